@@ -1,0 +1,18 @@
+//! The C ABI: every `extern "C"` item of the library, and nothing else.
+//!
+//! Each function converts its arguments, calls the Rust API, and converts the result. Every
+//! body runs inside [`guard::ffi_guard`] or [`guard::ffi_guard_value`], so no panic crosses the
+//! boundary (`tests/ffi_guard.rs` checks it by reading these sources).
+
+#![allow(non_camel_case_types)]
+
+pub mod guard;
+pub mod io;
+pub mod mesh;
+pub mod status;
+pub mod topology;
+pub mod version;
+
+pub use mesh::umesh_mesh;
+pub use status::umesh_status;
+pub use topology::umesh_topology;

@@ -1,0 +1,125 @@
+//! Half-edges grouped by the undirected edge they lie on, in linear time.
+//!
+//! Half-edge `h = 3*t + i` runs from corner `i` to corner `(i + 1) % 3` of triangle `t`
+//! (DESIGN.md). Grouping is a counting sort on the smaller endpoint followed by a tiny sort of
+//! each vertex's bucket on the larger one, so it costs O(n) for bounded valence and never
+//! hashes.
+
+use super::TriMesh;
+
+/// The origin vertex of half-edge `h`.
+#[inline]
+pub fn origin(tris: &[[u32; 3]], h: u32) -> u32 {
+    tris[(h / 3) as usize][(h % 3) as usize]
+}
+
+/// The target vertex of half-edge `h`.
+#[inline]
+pub fn target(tris: &[[u32; 3]], h: u32) -> u32 {
+    tris[(h / 3) as usize][((h % 3 + 1) % 3) as usize]
+}
+
+/// The next half-edge of the same triangle.
+#[inline]
+pub fn next(h: u32) -> u32 {
+    if h % 3 == 2 { h - 2 } else { h + 1 }
+}
+
+/// Every half-edge of a mesh, grouped by undirected edge.
+#[derive(Debug, Clone)]
+pub struct EdgeGroups {
+    order: Vec<u32>,
+    starts: Vec<u32>,
+}
+
+impl EdgeGroups {
+    /// Groups the half-edges of `mesh`. Groups come by increasing (smaller, larger) endpoint.
+    pub fn new(mesh: &TriMesh) -> Self {
+        let tris = mesh.triangles();
+        let nv = mesh.num_vertices();
+        let nh = tris.len() * 3;
+        let low = |h: u32| origin(tris, h).min(target(tris, h));
+        let high = |h: u32| origin(tris, h).max(target(tris, h));
+
+        let mut bucket = vec![0u32; nv + 1];
+        for h in 0..nh as u32 {
+            bucket[low(h) as usize + 1] += 1;
+        }
+        for v in 0..nv {
+            bucket[v + 1] += bucket[v];
+        }
+        let mut fill = bucket.clone();
+        let mut order = vec![0u32; nh];
+        for h in 0..nh as u32 {
+            let slot = &mut fill[low(h) as usize];
+            order[*slot as usize] = h;
+            *slot += 1;
+        }
+
+        let mut starts = Vec::with_capacity(nh / 2 + 2);
+        for v in 0..nv {
+            let run = &mut order[bucket[v] as usize..bucket[v + 1] as usize];
+            // Buckets hold a vertex's valence worth of half-edges: insertion sort wins there,
+            // and sort_by_key falls back to a merge sort for the rare huge fan.
+            if run.len() <= 32 {
+                for i in 1..run.len() {
+                    let mut j = i;
+                    while j > 0 && (high(run[j - 1]), run[j - 1]) > (high(run[j]), run[j]) {
+                        run.swap(j - 1, j);
+                        j -= 1;
+                    }
+                }
+            } else {
+                run.sort_by_key(|&h| (high(h), h));
+            }
+            let base = bucket[v];
+            for i in 0..run.len() {
+                if i == 0 || high(run[i]) != high(run[i - 1]) {
+                    starts.push(base + i as u32);
+                }
+            }
+        }
+        starts.push(nh as u32);
+        EdgeGroups { order, starts }
+    }
+
+    /// The number of distinct undirected edges.
+    pub fn len(&self) -> usize {
+        self.starts.len() - 1
+    }
+
+    /// True for a mesh without triangles.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// The half-edges of edge `g`, by increasing index.
+    pub fn group(&self, g: usize) -> &[u32] {
+        &self.order[self.starts[g] as usize..self.starts[g + 1] as usize]
+    }
+
+    /// All groups in order.
+    pub fn iter(&self) -> impl Iterator<Item = &[u32]> + '_ {
+        (0..self.len()).map(move |g| self.group(g))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn groups_a_square_split_in_two() {
+        let m = TriMesh::new(2, vec![0., 0., 1., 0., 1., 1., 0., 1.], vec![[0, 1, 2], [0, 2, 3]]).unwrap();
+        let g = EdgeGroups::new(&m);
+        assert_eq!(g.len(), 5);
+        let sizes: Vec<usize> = g.iter().map(|s| s.len()).collect();
+        assert_eq!(sizes.iter().sum::<usize>(), 6);
+        assert_eq!(sizes.iter().filter(|&&s| s == 2).count(), 1);
+        for grp in g.iter() {
+            let t = m.triangles();
+            let key = |h| (origin(t, h).min(target(t, h)), origin(t, h).max(target(t, h)));
+            assert!(grp.iter().all(|&h| key(h) == key(grp[0])));
+        }
+    }
+}

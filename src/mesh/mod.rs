@@ -1,0 +1,8 @@
+//! The mesh structure and what is computed from its connectivity.
+
+pub mod edges;
+pub mod topology;
+pub mod trimesh;
+
+pub use topology::{Topology, topology};
+pub use trimesh::{MAX_COUNT, NONE, TriMesh};

@@ -1,0 +1,187 @@
+//! `TriMesh`: the one mesh structure, vertices and triangles as flat arrays.
+
+use crate::error::{Error, Result};
+
+/// Marks "no such element" in index arrays (a boundary half-edge's twin, say).
+pub const NONE: u32 = u32::MAX;
+
+/// The largest vertex or triangle count a mesh may have: counts cross the C ABI as `int32_t`.
+pub const MAX_COUNT: usize = i32::MAX as usize;
+
+/// A triangle mesh in 2D or 3D, stored as structure of arrays.
+///
+/// `coords` holds `dim` doubles per vertex, interleaved; `tris` holds three vertex indices
+/// per triangle (counter-clockwise in 2D by convention, not enforced). Every index is in
+/// range and no triangle repeats a vertex: the constructors check it, so every algorithm can
+/// rely on it. Vertices referenced by no triangle are allowed.
+///
+/// ```
+/// use umesh::TriMesh;
+/// let m = TriMesh::new(2, vec![0.0, 0.0, 1.0, 0.0, 0.0, 1.0], vec![[0, 1, 2]]).unwrap();
+/// assert_eq!((m.num_vertices(), m.num_triangles()), (3, 1));
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct TriMesh {
+    dim: usize,
+    coords: Vec<f64>,
+    tris: Vec<[u32; 3]>,
+}
+
+impl TriMesh {
+    /// A mesh from its coordinates and triangles, after checking them all.
+    ///
+    /// Errors: `InvalidArgument` when `dim` is not 2 or 3 or `coords.len()` is not a multiple of
+    /// `dim`; `InvalidInput` for a NaN or infinite coordinate, an index out of range, or a
+    /// triangle that repeats a vertex (the message names the vertex or triangle and the value);
+    /// `Limit` for more than `i32::MAX` vertices or triangles.
+    pub fn new(dim: usize, coords: Vec<f64>, tris: Vec<[u32; 3]>) -> Result<Self> {
+        if dim != 2 && dim != 3 {
+            return Err(Error::invalid_argument(format!("dim is {dim}; it must be 2 or 3")));
+        }
+        if coords.len() % dim != 0 {
+            return Err(Error::invalid_argument(format!(
+                "coords has {} values, not a multiple of dim = {dim}",
+                coords.len()
+            )));
+        }
+        let nv = coords.len() / dim;
+        check_counts(nv, tris.len())?;
+        check_coords(dim, &coords)?;
+        check_triangles(nv, &tris)?;
+        Ok(TriMesh { dim, coords, tris })
+    }
+
+    /// An empty mesh of dimension `dim` (2 or 3).
+    pub fn empty(dim: usize) -> Self {
+        assert!(dim == 2 || dim == 3, "dim must be 2 or 3");
+        TriMesh {
+            dim,
+            coords: Vec::new(),
+            tris: Vec::new(),
+        }
+    }
+
+    /// For code inside the crate that has established the invariants itself.
+    pub(crate) fn from_parts_unchecked(dim: usize, coords: Vec<f64>, tris: Vec<[u32; 3]>) -> Self {
+        debug_assert!(dim == 2 || dim == 3);
+        debug_assert_eq!(coords.len() % dim, 0);
+        debug_assert!(check_triangles(coords.len() / dim, &tris).is_ok());
+        TriMesh { dim, coords, tris }
+    }
+
+    /// 2 or 3.
+    pub fn dim(&self) -> usize {
+        self.dim
+    }
+
+    /// The number of vertices, referenced or not.
+    pub fn num_vertices(&self) -> usize {
+        self.coords.len() / self.dim
+    }
+
+    /// The number of triangles.
+    pub fn num_triangles(&self) -> usize {
+        self.tris.len()
+    }
+
+    /// All coordinates, `dim` per vertex.
+    pub fn coords(&self) -> &[f64] {
+        &self.coords
+    }
+
+    /// The coordinates of vertex `v`, `dim` values.
+    pub fn point(&self, v: usize) -> &[f64] {
+        &self.coords[v * self.dim..(v + 1) * self.dim]
+    }
+
+    /// Vertex `v` as a 3D point (z = 0 in 2D).
+    pub fn point3(&self, v: usize) -> [f64; 3] {
+        let p = self.point(v);
+        [p[0], p[1], if self.dim == 3 { p[2] } else { 0.0 }]
+    }
+
+    /// All triangles, three vertex indices each.
+    pub fn triangles(&self) -> &[[u32; 3]] {
+        &self.tris
+    }
+
+    /// Takes the mesh apart into `(dim, coords, triangles)`.
+    pub fn into_parts(self) -> (usize, Vec<f64>, Vec<[u32; 3]>) {
+        (self.dim, self.coords, self.tris)
+    }
+}
+
+fn check_counts(nv: usize, nt: usize) -> Result<()> {
+    if nv > MAX_COUNT {
+        return Err(Error::limit(format!("{nv} vertices exceed the limit of {MAX_COUNT}")));
+    }
+    if nt > MAX_COUNT {
+        return Err(Error::limit(format!("{nt} triangles exceed the limit of {MAX_COUNT}")));
+    }
+    Ok(())
+}
+
+/// Every coordinate finite; the message names the vertex and the axis.
+pub(crate) fn check_coords(dim: usize, coords: &[f64]) -> Result<()> {
+    if let Some(i) = coords.iter().position(|c| !c.is_finite()) {
+        return Err(Error::invalid_input(format!(
+            "vertex {} has a non-finite {} coordinate ({})",
+            i / dim,
+            ["x", "y", "z"][i % dim],
+            coords[i]
+        )));
+    }
+    Ok(())
+}
+
+/// Every index below `nv` and no triangle with a repeated vertex.
+pub(crate) fn check_triangles(nv: usize, tris: &[[u32; 3]]) -> Result<()> {
+    for (t, tri) in tris.iter().enumerate() {
+        for (c, &v) in tri.iter().enumerate() {
+            if v as usize >= nv {
+                return Err(Error::invalid_input(format!(
+                    "triangle {t} corner {c}: vertex index {v} is out of range (num_vertices = {nv})"
+                )));
+            }
+        }
+        if tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2] {
+            return Err(Error::invalid_input(format!(
+                "triangle {t} repeats a vertex: ({}, {}, {})",
+                tri[0], tri[1], tri[2]
+            )));
+        }
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ErrorKind;
+
+    #[test]
+    fn rejects_bad_dim_and_lengths() {
+        assert_eq!(TriMesh::new(4, vec![], vec![]).unwrap_err().kind(), ErrorKind::InvalidArgument);
+        let e = TriMesh::new(3, vec![0.0; 4], vec![]).unwrap_err();
+        assert_eq!(e.kind(), ErrorKind::InvalidArgument);
+        assert!(e.message().contains("multiple"));
+    }
+
+    #[test]
+    fn names_the_bad_coordinate() {
+        let e = TriMesh::new(2, vec![0.0, 0.0, 1.0, f64::NAN], vec![]).unwrap_err();
+        assert_eq!(e.kind(), ErrorKind::InvalidInput);
+        assert!(e.message().contains("vertex 1") && e.message().contains(" y "), "{e}");
+        let e = TriMesh::new(3, vec![0.0, 0.0, f64::INFINITY], vec![]).unwrap_err();
+        assert!(e.message().contains("vertex 0") && e.message().contains(" z "), "{e}");
+    }
+
+    #[test]
+    fn names_the_bad_triangle() {
+        let c = vec![0.0; 6];
+        let e = TriMesh::new(2, c.clone(), vec![[0, 1, 2], [0, 1, 3]]).unwrap_err();
+        assert!(e.message().contains("triangle 1 corner 2") && e.message().contains('3'), "{e}");
+        let e = TriMesh::new(2, c, vec![[0, 2, 2]]).unwrap_err();
+        assert!(e.message().contains("triangle 0 repeats"), "{e}");
+    }
+}
