@@ -4,7 +4,8 @@
 use std::path::PathBuf;
 
 fn main() {
-    let root = PathBuf::from(std::env::var("CARGO_MANIFEST_DIR").expect("cargo sets CARGO_MANIFEST_DIR"));
+    let root =
+        PathBuf::from(std::env::var("CARGO_MANIFEST_DIR").expect("cargo sets CARGO_MANIFEST_DIR"));
     println!("cargo:rerun-if-changed=src/ffi");
     println!("cargo:rerun-if-changed=cbindgen.toml");
     println!("cargo:rerun-if-changed=build.rs");
@@ -14,13 +15,14 @@ fn main() {
         println!("cargo:rustc-cdylib-link-arg=-Wl,-soname,libumesh.so.{major}");
     }
 
-    let config = cbindgen::Config::from_file(root.join("cbindgen.toml")).expect("cbindgen.toml is valid");
+    let config =
+        cbindgen::Config::from_file(root.join("cbindgen.toml")).expect("cbindgen.toml is valid");
     // Only src/ffi makes the ABI: parse its module tree alone, so that no Rust-side item
     // leaks into the header.
-    let builder = cbindgen::Builder::new().with_config(config).with_src(root.join("src/ffi/mod.rs"));
-    let bindings = builder
-        .generate()
-        .expect("cbindgen can read src/ffi");
+    let builder = cbindgen::Builder::new()
+        .with_config(config)
+        .with_src(root.join("src/ffi/mod.rs"));
+    let bindings = builder.generate().expect("cbindgen can read src/ffi");
     let header = root.join("include").join("umesh.h");
     // Write only on change, so that a fresh build leaves a current header untouched and the
     // test command can tell a stale committed header by `git diff`.

@@ -196,8 +196,8 @@ enum umesh_status umesh_mesh_write(const struct umesh_mesh *mesh, const char *pa
  * Creates a mesh from coordinates and triangles, after checking them all.
  *
  * dim: 2 or 3, the number of coordinates per vertex.
- * coords: dim*num_vertices doubles, interleaved (x0 y0 [z0] x1 ...); read, not retained;
- *         may be NULL only when num_vertices is 0.
+ * coords: dim*num_vertices doubles, interleaved (x0 y0 x1 y1 ..., or with z); read, not
+ *         retained; may be NULL only when num_vertices is 0.
  * triangles: 3*num_triangles vertex indices, 0-based; read, not retained; may be NULL only
  *            when num_triangles is 0. Counter-clockwise order is the 2D convention.
  * out: receives a new mesh owned by the caller (release with umesh_mesh_free), or NULL on

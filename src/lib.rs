@@ -1,7 +1,7 @@
 //! umesh: unstructured triangle meshes, with a C ABI.
 //!
 //! The Rust API is the core: [`TriMesh`] holds a mesh, [`io`] reads and writes files, and
-//! [`mesh::topology`] reports its combinatorial topology. The C ABI in `src/ffi` (header
+//! [`mesh::topology()`] reports its combinatorial topology. The C ABI in `src/ffi` (header
 //! `include/umesh.h`) is a thin translation of this API.
 //!
 //! ```

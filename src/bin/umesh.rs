@@ -4,7 +4,7 @@ use clap::{Parser, Subcommand};
 use std::path::PathBuf;
 use std::process::ExitCode;
 use umesh::ffi::umesh_status;
-use umesh::{Error, TriMesh, Topology};
+use umesh::{Error, Topology, TriMesh};
 
 /// Unstructured triangle meshes: inspect, convert, generate.
 #[derive(Parser)]
@@ -37,7 +37,10 @@ fn yes(b: bool) -> &'static str {
 fn print_info(path: &std::path::Path, m: &TriMesh, t: &Topology) {
     println!("file                  {}", path.display());
     println!("dimension             {}", m.dim());
-    println!("vertices              {} ({} isolated)", t.num_vertices, t.num_isolated_vertices);
+    println!(
+        "vertices              {} ({} isolated)",
+        t.num_vertices, t.num_isolated_vertices
+    );
     println!("edges                 {}", t.num_edges);
     println!("triangles             {}", t.num_triangles);
     println!("boundary edges        {}", t.num_boundary_edges);
@@ -76,7 +79,12 @@ fn run(cli: Cli) -> Result<(), Error> {
         Command::Convert { input, output } => {
             let m = umesh::io::read(&input)?;
             umesh::io::write(&m, &output)?;
-            println!("wrote {} ({} vertices, {} triangles)", output.display(), m.num_vertices(), m.num_triangles());
+            println!(
+                "wrote {} ({} vertices, {} triangles)",
+                output.display(),
+                m.num_vertices(),
+                m.num_triangles()
+            );
         }
     }
     Ok(())

@@ -84,10 +84,14 @@ pub(crate) unsafe fn input_slice<'a, T>(ptr: *const T, len: usize, name: &str) -
         if len == 0 {
             return Ok(&[]);
         }
-        return Err(Error::invalid_argument(format!("argument '{name}' is NULL")));
+        return Err(Error::invalid_argument(format!(
+            "argument '{name}' is NULL"
+        )));
     }
     if !ptr.is_aligned() {
-        return Err(Error::invalid_argument(format!("argument '{name}' is not aligned")));
+        return Err(Error::invalid_argument(format!(
+            "argument '{name}' is not aligned"
+        )));
     }
     // SAFETY: non-null and aligned, and the caller promises `len` readable values.
     Ok(unsafe { std::slice::from_raw_parts(ptr, len) })
@@ -95,14 +99,17 @@ pub(crate) unsafe fn input_slice<'a, T>(ptr: *const T, len: usize, name: &str) -
 
 /// A count argument: negative is `INVALID_ARGUMENT` naming it.
 pub(crate) fn count_arg(value: i32, name: &str) -> Result<usize> {
-    usize::try_from(value)
-        .map_err(|_| Error::invalid_argument(format!("argument '{name}' is {value}; it must be >= 0")))
+    usize::try_from(value).map_err(|_| {
+        Error::invalid_argument(format!("argument '{name}' is {value}; it must be >= 0"))
+    })
 }
 
 /// Fails with `INVALID_ARGUMENT` naming `name` when `ptr` is NULL.
 pub(crate) fn non_null<T>(ptr: *const T, name: &str) -> Result<()> {
     if ptr.is_null() {
-        return Err(Error::invalid_argument(format!("argument '{name}' is NULL")));
+        return Err(Error::invalid_argument(format!(
+            "argument '{name}' is NULL"
+        )));
     }
     Ok(())
 }
@@ -111,7 +118,13 @@ pub(crate) fn non_null<T>(ptr: *const T, name: &str) -> Result<()> {
 pub(crate) fn try_copy<T: Copy>(values: &[T], name: &str) -> Result<Vec<T>> {
     let mut v = Vec::new();
     v.try_reserve_exact(values.len()).map_err(|_| {
-        Error::new(crate::ErrorKind::OutOfMemory, format!("cannot allocate a copy of '{name}' ({} values)", values.len()))
+        Error::new(
+            crate::ErrorKind::OutOfMemory,
+            format!(
+                "cannot allocate a copy of '{name}' ({} values)",
+                values.len()
+            ),
+        )
     })?;
     v.extend_from_slice(values);
     Ok(v)
@@ -124,7 +137,9 @@ mod tests {
 
     fn last() -> String {
         // SAFETY: the pointer is to this thread's live message.
-        unsafe { CStr::from_ptr(last_error_ptr()) }.to_string_lossy().into_owned()
+        unsafe { CStr::from_ptr(last_error_ptr()) }
+            .to_string_lossy()
+            .into_owned()
     }
 
     #[test]
@@ -143,6 +158,8 @@ mod tests {
         let s = ffi_guard(|| Err(Error::parse("line 3: bad\0byte")));
         assert_eq!(s, umesh_status::UMESH_ERR_PARSE);
         assert_eq!(last(), "line 3: bad\\0byte");
-        std::thread::spawn(|| assert_eq!(last(), "")).join().unwrap();
+        std::thread::spawn(|| assert_eq!(last(), ""))
+            .join()
+            .unwrap();
     }
 }

@@ -18,9 +18,10 @@ unsafe fn path_arg<'a>(path: *const c_char) -> Result<&'a Path> {
     #[cfg(unix)]
     let os: &OsStr = std::os::unix::ffi::OsStrExt::from_bytes(bytes);
     #[cfg(not(unix))]
-    let os: &OsStr = OsStr::new(std::str::from_utf8(bytes).map_err(|_| {
-        crate::Error::invalid_argument("argument 'path' is not valid UTF-8")
-    })?);
+    let os: &OsStr = OsStr::new(
+        std::str::from_utf8(bytes)
+            .map_err(|_| crate::Error::invalid_argument("argument 'path' is not valid UTF-8"))?,
+    );
     Ok(Path::new(os))
 }
 
@@ -38,7 +39,10 @@ unsafe fn path_arg<'a>(path: *const c_char) -> Result<&'a Path> {
 /// vertices or triangles).
 /// Reentrant.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn umesh_mesh_read(path: *const c_char, out: *mut *mut umesh_mesh) -> umesh_status {
+pub unsafe extern "C" fn umesh_mesh_read(
+    path: *const c_char,
+    out: *mut *mut umesh_mesh,
+) -> umesh_status {
     ffi_guard(|| {
         non_null(out, "out")?;
         // SAFETY: `out` is non-NULL; `path` is the caller's string.
@@ -56,7 +60,10 @@ pub unsafe extern "C" fn umesh_mesh_read(path: *const c_char, out: *mut *mut ume
 /// UMESH_ERR_IO (the file cannot be written; a partial file is removed).
 /// Thread-safe: the mesh is only read.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn umesh_mesh_write(mesh: *const umesh_mesh, path: *const c_char) -> umesh_status {
+pub unsafe extern "C" fn umesh_mesh_write(
+    mesh: *const umesh_mesh,
+    path: *const c_char,
+) -> umesh_status {
     ffi_guard(|| {
         // SAFETY: NULL or a live handle; the path is the caller's string.
         let m = unsafe { mesh_ref(mesh, "mesh") }?;

@@ -46,9 +46,17 @@ pub(crate) unsafe fn put_mesh(out: *mut *mut umesh_mesh, result: Result<TriMesh>
     }
 }
 
-fn build(dim: i32, coords: *const f64, num_vertices: i32, triangles: *const i32, num_triangles: i32) -> Result<TriMesh> {
+fn build(
+    dim: i32,
+    coords: *const f64,
+    num_vertices: i32,
+    triangles: *const i32,
+    num_triangles: i32,
+) -> Result<TriMesh> {
     if dim != 2 && dim != 3 {
-        return Err(Error::invalid_argument(format!("argument 'dim' is {dim}; it must be 2 or 3")));
+        return Err(Error::invalid_argument(format!(
+            "argument 'dim' is {dim}; it must be 2 or 3"
+        )));
     }
     let nv = count_arg(num_vertices, "num_vertices")?;
     let nt = count_arg(num_triangles, "num_triangles")?;
@@ -66,17 +74,25 @@ fn build(dim: i32, coords: *const f64, num_vertices: i32, triangles: *const i32,
     }
     let coords = try_copy(coords, "coords")?;
     let mut tris = Vec::new();
-    tris.try_reserve_exact(nt)
-        .map_err(|_| Error::new(ErrorKind::OutOfMemory, format!("cannot allocate {nt} triangles")))?;
-    tris.extend(triangles.chunks_exact(3).map(|c| [c[0] as u32, c[1] as u32, c[2] as u32]));
+    tris.try_reserve_exact(nt).map_err(|_| {
+        Error::new(
+            ErrorKind::OutOfMemory,
+            format!("cannot allocate {nt} triangles"),
+        )
+    })?;
+    tris.extend(
+        triangles
+            .chunks_exact(3)
+            .map(|c| [c[0] as u32, c[1] as u32, c[2] as u32]),
+    );
     TriMesh::new(dim, coords, tris)
 }
 
 /// Creates a mesh from coordinates and triangles, after checking them all.
 ///
 /// dim: 2 or 3, the number of coordinates per vertex.
-/// coords: dim*num_vertices doubles, interleaved (x0 y0 [z0] x1 ...); read, not retained;
-///         may be NULL only when num_vertices is 0.
+/// coords: dim*num_vertices doubles, interleaved (x0 y0 x1 y1 ..., or with z); read, not
+///         retained; may be NULL only when num_vertices is 0.
 /// triangles: 3*num_triangles vertex indices, 0-based; read, not retained; may be NULL only
 ///            when num_triangles is 0. Counter-clockwise order is the 2D convention.
 /// out: receives a new mesh owned by the caller (release with umesh_mesh_free), or NULL on
@@ -98,7 +114,12 @@ pub unsafe extern "C" fn umesh_mesh_new(
     ffi_guard(|| {
         non_null(out, "out")?;
         // SAFETY: `out` is non-NULL; the arrays are the caller's promise.
-        unsafe { put_mesh(out, build(dim, coords, num_vertices, triangles, num_triangles)) }
+        unsafe {
+            put_mesh(
+                out,
+                build(dim, coords, num_vertices, triangles, num_triangles),
+            )
+        }
     })
 }
 
@@ -121,7 +142,9 @@ pub unsafe extern "C" fn umesh_mesh_free(mesh: *mut umesh_mesh) {
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umesh_mesh_dim(mesh: *const umesh_mesh) -> i32 {
     // SAFETY: NULL or a live handle.
-    ffi_guard_value(0, || unsafe { mesh.as_ref() }.map_or(0, |m| m.mesh.dim() as i32))
+    ffi_guard_value(0, || {
+        unsafe { mesh.as_ref() }.map_or(0, |m| m.mesh.dim() as i32)
+    })
 }
 
 /// The number of vertices (referenced or not), or 0 when mesh is NULL.
@@ -129,7 +152,9 @@ pub unsafe extern "C" fn umesh_mesh_dim(mesh: *const umesh_mesh) -> i32 {
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umesh_mesh_num_vertices(mesh: *const umesh_mesh) -> i32 {
     // SAFETY: NULL or a live handle.
-    ffi_guard_value(0, || unsafe { mesh.as_ref() }.map_or(0, |m| m.mesh.num_vertices() as i32))
+    ffi_guard_value(0, || {
+        unsafe { mesh.as_ref() }.map_or(0, |m| m.mesh.num_vertices() as i32)
+    })
 }
 
 /// The number of triangles, or 0 when mesh is NULL.
@@ -137,7 +162,9 @@ pub unsafe extern "C" fn umesh_mesh_num_vertices(mesh: *const umesh_mesh) -> i32
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umesh_mesh_num_triangles(mesh: *const umesh_mesh) -> i32 {
     // SAFETY: NULL or a live handle.
-    ffi_guard_value(0, || unsafe { mesh.as_ref() }.map_or(0, |m| m.mesh.num_triangles() as i32))
+    ffi_guard_value(0, || {
+        unsafe { mesh.as_ref() }.map_or(0, |m| m.mesh.num_triangles() as i32)
+    })
 }
 
 /// A borrowed view of the coordinates: dim*num_vertices doubles, interleaved.
@@ -172,9 +199,16 @@ pub unsafe extern "C" fn umesh_mesh_triangles(mesh: *const umesh_mesh) -> *const
 }
 
 /// Copies `values` into a caller's buffer of `capacity` elements, reporting the size needed.
-unsafe fn copy_out<T: Copy>(values: &[T], buffer: *mut T, capacity: i64, needed: *mut i64) -> Result<()> {
+unsafe fn copy_out<T: Copy>(
+    values: &[T],
+    buffer: *mut T,
+    capacity: i64,
+    needed: *mut i64,
+) -> Result<()> {
     if capacity < 0 {
-        return Err(Error::invalid_argument(format!("argument 'capacity' is {capacity}; it must be >= 0")));
+        return Err(Error::invalid_argument(format!(
+            "argument 'capacity' is {capacity}; it must be >= 0"
+        )));
     }
     if !needed.is_null() {
         // SAFETY: the caller passes NULL or a writable int64_t.
@@ -184,12 +218,17 @@ unsafe fn copy_out<T: Copy>(values: &[T], buffer: *mut T, capacity: i64, needed:
         if capacity == 0 {
             return Ok(());
         }
-        return Err(Error::invalid_argument("argument 'buffer' is NULL but 'capacity' is not 0"));
+        return Err(Error::invalid_argument(
+            "argument 'buffer' is NULL but 'capacity' is not 0",
+        ));
     }
     if (capacity as u64) < values.len() as u64 {
         return Err(Error::new(
             ErrorKind::BufferTooSmall,
-            format!("argument 'buffer' holds {capacity} values; {} are needed", values.len()),
+            format!(
+                "argument 'buffer' holds {capacity} values; {} are needed",
+                values.len()
+            ),
         ));
     }
     if !buffer.is_aligned() {

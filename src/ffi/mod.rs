@@ -1,12 +1,15 @@
 //! The C ABI: every `extern "C"` item of the library, and nothing else.
 //!
 //! Each function converts its arguments, calls the Rust API, and converts the result. Every
-//! body runs inside [`guard::ffi_guard`] or [`guard::ffi_guard_value`], so no panic crosses the
+//! body runs inside `guard::ffi_guard` or `guard::ffi_guard_value`, so no panic crosses the
 //! boundary (`tests/ffi_guard.rs` checks it by reading these sources).
 
 #![allow(non_camel_case_types)]
+// Each function's doc comment, which cbindgen copies into the header, states what every
+// pointer must be; a separate `# Safety` heading would only repeat it.
+#![allow(clippy::missing_safety_doc)]
 
-pub mod guard;
+mod guard;
 pub mod io;
 pub mod mesh;
 pub mod status;

@@ -52,10 +52,15 @@ fn convert(t: &Topology) -> Result<umesh_topology> {
     let i = |v: usize, what: &str| {
         i32::try_from(v).map_err(|_| Error::limit(format!("{what} ({v}) does not fit in int32_t")))
     };
-    let euler = i32::try_from(t.euler_characteristic)
-        .map_err(|_| Error::limit(format!("the Euler characteristic ({}) does not fit in int32_t", t.euler_characteristic)))?;
+    let euler = i32::try_from(t.euler_characteristic).map_err(|_| {
+        Error::limit(format!(
+            "the Euler characteristic ({}) does not fit in int32_t",
+            t.euler_characteristic
+        ))
+    })?;
     let genus = match t.genus {
-        Some(g) => i32::try_from(g).map_err(|_| Error::limit(format!("the genus ({g}) does not fit in int32_t")))?,
+        Some(g) => i32::try_from(g)
+            .map_err(|_| Error::limit(format!("the genus ({g}) does not fit in int32_t")))?,
         None => -1,
     };
     Ok(umesh_topology {
@@ -84,7 +89,10 @@ fn convert(t: &Topology) -> Result<umesh_topology> {
 /// count does not fit in int32_t, possible only for meshes near INT32_MAX triangles).
 /// Thread-safe: the mesh is only read.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn umesh_mesh_topology(mesh: *const umesh_mesh, out: *mut umesh_topology) -> umesh_status {
+pub unsafe extern "C" fn umesh_mesh_topology(
+    mesh: *const umesh_mesh,
+    out: *mut umesh_topology,
+) -> umesh_status {
     ffi_guard(|| {
         non_null(out, "out")?;
         // SAFETY: NULL or a live handle; `out` is non-NULL and writable by contract.

@@ -81,7 +81,12 @@ struct Corner {
 /// `out`; their new diagonals go to `edges`. With `strict`, only convex, empty ears with new
 /// diagonals are cut, and false is returned (with `poly` what is left) when none remains;
 /// otherwise the best available ear is always cut, preferring a new diagonal.
-fn clip_ears(poly: &mut Vec<Corner>, edges: &mut HashSet<u64>, out: &mut Vec<[u32; 3]>, strict: bool) -> bool {
+fn clip_ears(
+    poly: &mut Vec<Corner>,
+    edges: &mut HashSet<u64>,
+    out: &mut Vec<[u32; 3]>,
+    strict: bool,
+) -> bool {
     while poly.len() > 3 {
         let n = poly.len();
         let mut best: Option<(usize, u8, f64)> = None;
@@ -130,7 +135,11 @@ pub fn triangulate_face(
 ) -> Outcome {
     let xy = project(points);
     let mut poly: Vec<Corner> = (0..ids.len())
-        .map(|i| Corner { id: ids[i], xy: xy[i], p: points[i] })
+        .map(|i| Corner {
+            id: ids[i],
+            xy: xy[i],
+            p: points[i],
+        })
         .collect();
     if clip_ears(&mut poly, edges, out, true) {
         return Outcome::Ears;
@@ -141,14 +150,15 @@ pub fn triangulate_face(
     let mut c3 = [0.0; 3];
     let mut c2 = [0.0; 2];
     for k in &poly {
-        for a in 0..3 {
-            c3[a] += k.p[a] / n;
+        for (c, p) in c3.iter_mut().zip(k.p) {
+            *c += p / n;
         }
-        for a in 0..2 {
-            c2[a] += k.xy[a] / n;
+        for (c, p) in c2.iter_mut().zip(k.xy) {
+            *c += p / n;
         }
     }
-    let star = (0..poly.len()).all(|i| orient2d(poly[i].xy, poly[(i + 1) % poly.len()].xy, c2) > 0.0);
+    let star =
+        (0..poly.len()).all(|i| orient2d(poly[i].xy, poly[(i + 1) % poly.len()].xy, c2) > 0.0);
     if star {
         let c = new_vertex(c3);
         for i in 0..poly.len() {
@@ -182,7 +192,13 @@ mod tests {
     #[test]
     fn non_convex_face_gives_no_inverted_triangle() {
         // An arrow head (reflex vertex 2), counter-clockwise.
-        let pts = [[0., 0., 0.], [4., 0., 0.], [2., 1., 0.], [4., 4., 0.], [0., 4., 0.]];
+        let pts = [
+            [0., 0., 0.],
+            [4., 0., 0.],
+            [2., 1., 0.],
+            [4., 4., 0.],
+            [0., 4., 0.],
+        ];
         for rot in 0..5 {
             let ids: Vec<u32> = (0..5).map(|i| ((i + rot) % 5) as u32).collect();
             let p: Vec<[f64; 3]> = ids.iter().map(|&i| pts[i as usize]).collect();
@@ -206,7 +222,10 @@ mod tests {
             let mut edges: HashSet<u64> = [edge_key(a, b)].into_iter().collect();
             let (tris, o) = run(&[0, 1, 2, 3], &pts, &mut edges);
             assert_eq!(o, Outcome::Ears);
-            assert!(tris.iter().all(|t| !(t.contains(&a) && t.contains(&b))), "{tris:?}");
+            assert!(
+                tris.iter().all(|t| !(t.contains(&a) && t.contains(&b))),
+                "{tris:?}"
+            );
         }
         // Both diagonals taken: a centroid fan.
         let mut edges: HashSet<u64> = [edge_key(0, 2), edge_key(1, 3)].into_iter().collect();

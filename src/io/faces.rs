@@ -37,7 +37,9 @@ impl FaceSoup {
     /// Appends a vertex, or fails when the vertex count would pass the ABI's limit.
     pub fn push_vertex(&mut self, p: &[f64], line: usize) -> Result<()> {
         if self.num_vertices() >= MAX_COUNT {
-            return Err(Error::limit(format!("line {line}: more than {MAX_COUNT} vertices")));
+            return Err(Error::limit(format!(
+                "line {line}: more than {MAX_COUNT} vertices"
+            )));
         }
         self.coords.extend_from_slice(p);
         Ok(())
@@ -71,7 +73,10 @@ impl FaceSoup {
             let mut seen: Vec<u32> = face.to_vec();
             seen.sort_unstable();
             if let Some(w) = seen.windows(2).find(|w| w[0] == w[1]) {
-                return Err(Error::parse(format!("line {line}: the face visits vertex {} twice", w[0])));
+                return Err(Error::parse(format!(
+                    "line {line}: the face visits vertex {} twice",
+                    w[0]
+                )));
             }
         }
         self.offsets.push(self.indices.len());
@@ -87,7 +92,9 @@ impl FaceSoup {
         let face = |s: &FaceSoup, f: usize| s.offsets[f]..s.offsets[f + 1];
         let num_tris: usize = (0..nf).map(|f| face(&self, f).len() - 2).sum();
         if num_tris > MAX_COUNT {
-            return Err(Error::limit(format!("{num_tris} triangles exceed the limit of {MAX_COUNT}")));
+            return Err(Error::limit(format!(
+                "{num_tris} triangles exceed the limit of {MAX_COUNT}"
+            )));
         }
         let mut tris: Vec<[u32; 3]> = Vec::with_capacity(num_tris);
         let polygons = (0..nf).any(|f| face(&self, f).len() > 3);
@@ -143,15 +150,33 @@ mod tests {
     fn quad_cube_has_the_polygon_euler_characteristic() {
         let mut s = FaceSoup::new(3);
         for i in 0..8 {
-            s.push_vertex(&[(i & 1) as f64, ((i >> 1) & 1) as f64, ((i >> 2) & 1) as f64], 1).unwrap();
+            s.push_vertex(
+                &[(i & 1) as f64, ((i >> 1) & 1) as f64, ((i >> 2) & 1) as f64],
+                1,
+            )
+            .unwrap();
         }
-        for f in [[0, 2, 3, 1], [4, 5, 7, 6], [0, 1, 5, 4], [2, 6, 7, 3], [0, 4, 6, 2], [1, 3, 7, 5]] {
+        for f in [
+            [0, 2, 3, 1],
+            [4, 5, 7, 6],
+            [0, 1, 5, 4],
+            [2, 6, 7, 3],
+            [0, 4, 6, 2],
+            [1, 3, 7, 5],
+        ] {
             s.indices.extend_from_slice(&f);
             s.end_face(1).unwrap();
         }
         let m = s.into_mesh().unwrap();
         let t = topology(&m);
-        assert_eq!((m.num_triangles(), t.euler_characteristic, t.num_nonmanifold_edges), (12, 2, 0));
+        assert_eq!(
+            (
+                m.num_triangles(),
+                t.euler_characteristic,
+                t.num_nonmanifold_edges
+            ),
+            (12, 2, 0)
+        );
         assert!(t.is_closed && t.is_consistently_oriented);
     }
 
@@ -167,7 +192,11 @@ mod tests {
         s.indices.extend_from_slice(&[1, 5, 3]);
         s.end_face(2).unwrap();
         let m = s.into_mesh().unwrap();
-        assert!(m.triangles()[..2].iter().all(|t| !(t.contains(&1) && t.contains(&3))));
+        assert!(
+            m.triangles()[..2]
+                .iter()
+                .all(|t| !(t.contains(&1) && t.contains(&3)))
+        );
     }
 
     #[test]

@@ -73,8 +73,12 @@ pub fn read(path: impl AsRef<Path>) -> Result<TriMesh> {
 /// Reads the mesh file at `path` in `format`, whatever its extension.
 pub fn read_format(path: impl AsRef<Path>, format: Format) -> Result<TriMesh> {
     let path = path.as_ref();
-    let bytes = std::fs::read(path)
-        .map_err(|e| Error::new(ErrorKind::Io, format!("cannot read '{}': {e}", path.display())))?;
+    let bytes = std::fs::read(path).map_err(|e| {
+        Error::new(
+            ErrorKind::Io,
+            format!("cannot read '{}': {e}", path.display()),
+        )
+    })?;
     parse(&bytes, format).map_err(|e| e.context(format!("'{}'", path.display())))
 }
 
@@ -88,7 +92,12 @@ pub fn write(mesh: &TriMesh, path: impl AsRef<Path>) -> Result<()> {
 /// Writes `mesh` to `path` in `format`, whatever its extension.
 pub fn write_format(mesh: &TriMesh, path: impl AsRef<Path>, format: Format) -> Result<()> {
     let path = path.as_ref();
-    let io_error = |e: std::io::Error| Error::new(ErrorKind::Io, format!("cannot write '{}': {e}", path.display()));
+    let io_error = |e: std::io::Error| {
+        Error::new(
+            ErrorKind::Io,
+            format!("cannot write '{}': {e}", path.display()),
+        )
+    };
     let file = std::fs::File::create(path).map_err(io_error)?;
     let mut out = BufWriter::with_capacity(1 << 16, file);
     let written = match format {

@@ -9,10 +9,43 @@ use std::io::Write;
 
 /// Statements of the OBJ format that carry nothing a triangle mesh keeps.
 const SKIPPED: &[&[u8]] = &[
-    b"vt", b"vn", b"vp", b"l", b"p", b"g", b"o", b"s", b"mg", b"usemtl", b"mtllib", b"usemap",
-    b"maplib", b"cstype", b"deg", b"bmat", b"step", b"curv", b"curv2", b"surf", b"parm", b"trim",
-    b"hole", b"scrv", b"sp", b"end", b"con", b"bevel", b"c_interp", b"d_interp", b"lod",
-    b"shadow_obj", b"trace_obj", b"ctech", b"stech", b"call", b"csh",
+    b"vt",
+    b"vn",
+    b"vp",
+    b"l",
+    b"p",
+    b"g",
+    b"o",
+    b"s",
+    b"mg",
+    b"usemtl",
+    b"mtllib",
+    b"usemap",
+    b"maplib",
+    b"cstype",
+    b"deg",
+    b"bmat",
+    b"step",
+    b"curv",
+    b"curv2",
+    b"surf",
+    b"parm",
+    b"trim",
+    b"hole",
+    b"scrv",
+    b"sp",
+    b"end",
+    b"con",
+    b"bevel",
+    b"c_interp",
+    b"d_interp",
+    b"lod",
+    b"shadow_obj",
+    b"trace_obj",
+    b"ctech",
+    b"stech",
+    b"call",
+    b"csh",
 ];
 
 /// Resolves an OBJ index (1-based, or negative counting back from the last one defined).
@@ -40,7 +73,7 @@ pub fn parse(bytes: &[u8]) -> Result<TriMesh> {
         if line.last() == Some(&b'\\') {
             joined.clear();
             joined.extend_from_slice(&line[..line.len() - 1]);
-            while let Some((_, more)) = lines.next() {
+            for (_, more) in lines.by_ref() {
                 joined.push(b' ');
                 if more.last() == Some(&b'\\') {
                     joined.extend_from_slice(&more[..more.len() - 1]);
@@ -62,10 +95,14 @@ pub fn parse(bytes: &[u8]) -> Result<TriMesh> {
                     n += 1;
                 }
                 if n < 2 {
-                    return Err(Error::parse(format!("line {number}: a vertex needs 3 coordinates, found {n}")));
+                    return Err(Error::parse(format!(
+                        "line {number}: a vertex needs 3 coordinates, found {n}"
+                    )));
                 }
                 // A weight or a colour may follow; they are checked, then dropped.
-                let extra = tok.try_fold(0usize, |k, t| parse_f64(t, number, "vertex value").map(|_| k + 1))?;
+                let extra = tok.try_fold(0usize, |k, t| {
+                    parse_f64(t, number, "vertex value").map(|_| k + 1)
+                })?;
                 if n == 3 || extra > 0 {
                     all_2d = false;
                 }
@@ -85,23 +122,37 @@ pub fn parse(bytes: &[u8]) -> Result<TriMesh> {
                         resolve(vn, num_vn, number, "normal index")?;
                     }
                     if parts.next().is_some() {
-                        return Err(Error::parse(format!("line {number}: malformed face corner '{}'", show(t))));
+                        return Err(Error::parse(format!(
+                            "line {number}: malformed face corner '{}'",
+                            show(t)
+                        )));
                     }
                     count += 1;
                 }
                 if count < 3 {
-                    return Err(Error::parse(format!("line {number}: a face needs at least 3 vertices, found {count}")));
+                    return Err(Error::parse(format!(
+                        "line {number}: a face needs at least 3 vertices, found {count}"
+                    )));
                 }
                 soup.end_face(number)?;
             }
             b"vt" => num_vt += 1,
             b"vn" => num_vn += 1,
             k if SKIPPED.contains(&k) => {}
-            k => return Err(Error::parse(format!("line {number}: unknown statement '{}'", show(k)))),
+            k => {
+                return Err(Error::parse(format!(
+                    "line {number}: unknown statement '{}'",
+                    show(k)
+                )));
+            }
         }
     }
     if all_2d && soup.num_vertices() > 0 {
-        soup.coords = soup.coords.chunks_exact(3).flat_map(|p| [p[0], p[1]]).collect();
+        soup.coords = soup
+            .coords
+            .chunks_exact(3)
+            .flat_map(|p| [p[0], p[1]])
+            .collect();
         soup.dim = 2;
     }
     soup.into_mesh()
@@ -127,8 +178,13 @@ mod tests {
 
     #[test]
     fn reads_corner_forms_negative_indices_and_crlf() {
-        let m = parse(b"v 0 0 0\r\nv 1 0 0\r\nvt 0 0\r\nvn 0 0 1\r\nv 0 1 0\r\nf 1/1/1 2//1 -1/1\r\n").unwrap();
-        assert_eq!((m.dim(), m.num_vertices(), m.triangles()), (3, 3, &[[0, 1, 2]][..]));
+        let m =
+            parse(b"v 0 0 0\r\nv 1 0 0\r\nvt 0 0\r\nvn 0 0 1\r\nv 0 1 0\r\nf 1/1/1 2//1 -1/1\r\n")
+                .unwrap();
+        assert_eq!(
+            (m.dim(), m.num_vertices(), m.triangles()),
+            (3, 3, &[[0, 1, 2]][..])
+        );
     }
 
     #[test]
@@ -150,20 +206,32 @@ mod tests {
             (b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n", 4, "out of range"),
             (b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2\n", 4, "at least 3"),
             (b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 0\n", 4, "out of range"),
-            (b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/2 2 3\n", 4, "texture index"),
+            (
+                b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/2 2 3\n",
+                4,
+                "texture index",
+            ),
             (b"v 0 0 0\nbogus 1\n", 2, "unknown statement"),
             (b"v 0 0\nv 1\n", 2, "needs 3"),
             (b"v 0 0 inf\n", 1, "not finite"),
         ] {
             let e = parse(text).unwrap_err();
             assert_eq!(e.kind(), crate::ErrorKind::Parse);
-            assert!(e.message().starts_with(&format!("line {line}:")) && e.message().contains(what), "{e}");
+            assert!(
+                e.message().starts_with(&format!("line {line}:")) && e.message().contains(what),
+                "{e}"
+            );
         }
     }
 
     #[test]
     fn round_trips_exactly() {
-        let m = TriMesh::new(3, vec![0.1, 1e-300, -3.5, 1.0 / 3.0, 2.0, 7e20, 5.0, 6.0, 7.0], vec![[0, 1, 2]]).unwrap();
+        let m = TriMesh::new(
+            3,
+            vec![0.1, 1e-300, -3.5, 1.0 / 3.0, 2.0, 7e20, 5.0, 6.0, 7.0],
+            vec![[0, 1, 2]],
+        )
+        .unwrap();
         let mut buf = Vec::new();
         write(&m, &mut buf).unwrap();
         assert_eq!(parse(&buf).unwrap(), m);

@@ -22,7 +22,12 @@ struct Layout {
 }
 
 fn parse_header(keyword: &[u8], line: usize) -> Result<(Layout, bool)> {
-    let bad = || Error::parse(format!("line {line}: '{}' is not an OFF header", show(keyword)));
+    let bad = || {
+        Error::parse(format!(
+            "line {line}: '{}' is not an OFF header",
+            show(keyword)
+        ))
+    };
     let mut k = keyword.strip_suffix(b"OFF").ok_or_else(bad)?;
     let mut take = |prefix: &[u8]| {
         let found = k.starts_with(prefix);
@@ -72,7 +77,9 @@ pub fn parse(bytes: &[u8]) -> Result<TriMesh> {
         pending.remove(0);
         layout.binary = true;
         if !pending.is_empty() {
-            return Err(Error::parse(format!("line {header_line}: unexpected text after 'BINARY'")));
+            return Err(Error::parse(format!(
+                "line {header_line}: unexpected text after 'BINARY'"
+            )));
         }
         return parse_binary(lines.rest(), layout, ndim);
     }
@@ -83,7 +90,10 @@ pub fn parse(bytes: &[u8]) -> Result<TriMesh> {
     let mut next_tokens = |pending: &mut Vec<Vec<u8>>, count_line: &mut usize| -> Result<()> {
         while pending.is_empty() {
             let Some((n, line)) = lines.next() else {
-                return Err(Error::parse(format!("line {}: the file ends before the vertex and face counts", lines.number())));
+                return Err(Error::parse(format!(
+                    "line {}: the file ends before the vertex and face counts",
+                    lines.number()
+                )));
             };
             *count_line = n;
             pending.extend(tokens(line).map(|t| t.to_vec()));
@@ -94,7 +104,9 @@ pub fn parse(bytes: &[u8]) -> Result<TriMesh> {
         next_tokens(&mut pending, &mut count_line)?;
         let d = parse_count(&pending.remove(0), count_line, "dimension")?;
         if d != 2 && d != 3 {
-            return Err(Error::parse(format!("line {count_line}: dimension {d} is not 2 or 3")));
+            return Err(Error::parse(format!(
+                "line {count_line}: dimension {d} is not 2 or 3"
+            )));
         }
         layout.dim = d;
         layout.stored = d + layout.homogeneous as usize;
@@ -106,7 +118,6 @@ pub fn parse(bytes: &[u8]) -> Result<TriMesh> {
             pending.len()
         )));
     }
-    drop(next_tokens);
     let mut pending = pending.iter();
     let nv = parse_count(pending.next().unwrap(), count_line, "vertex count")?;
     let nf = parse_count(pending.next().unwrap(), count_line, "face count")?;
@@ -132,7 +143,11 @@ pub fn parse(bytes: &[u8]) -> Result<TriMesh> {
         }
         for (k, slot) in p.iter_mut().enumerate().take(layout.stored) {
             let t = tok.next().ok_or_else(|| {
-                Error::parse(format!("line {n}: vertex {} has {k} coordinates, {} expected", soup.num_vertices(), layout.stored))
+                Error::parse(format!(
+                    "line {n}: vertex {} has {k} coordinates, {} expected",
+                    soup.num_vertices(),
+                    layout.stored
+                ))
             })?;
             *slot = parse_f64(t, n, "coordinate")?;
         }
@@ -144,18 +159,25 @@ pub fn parse(bytes: &[u8]) -> Result<TriMesh> {
     let mut faces = 0;
     while faces < nf {
         let Some((n, line)) = lines.next() else {
-            return Err(Error::parse(format!("line {}: the file ends after {faces} of {nf} faces", lines.number())));
+            return Err(Error::parse(format!(
+                "line {}: the file ends after {faces} of {nf} faces",
+                lines.number()
+            )));
         };
         let mut tok = tokens(line);
         let Some(first) = tok.next() else { continue };
         let k = parse_count(first, n, "face size")?;
         for i in 0..k {
-            let t = tok
-                .next()
-                .ok_or_else(|| Error::parse(format!("line {n}: face {faces} lists {i} of its {k} vertices")))?;
+            let t = tok.next().ok_or_else(|| {
+                Error::parse(format!(
+                    "line {n}: face {faces} lists {i} of its {k} vertices"
+                ))
+            })?;
             let v = parse_count(t, n, "vertex index")?;
             if v >= nv {
-                return Err(Error::parse(format!("line {n}: vertex index {v} is out of range ({nv} vertices)")));
+                return Err(Error::parse(format!(
+                    "line {n}: vertex index {v} is out of range ({nv} vertices)"
+                )));
             }
             soup.indices.push(v as u32);
         }
@@ -163,14 +185,18 @@ pub fn parse(bytes: &[u8]) -> Result<TriMesh> {
             parse_f64(t, n, "face colour value")?;
         }
         if k < 3 {
-            return Err(Error::parse(format!("line {n}: face {faces} has {k} vertices; at least 3 are needed")));
+            return Err(Error::parse(format!(
+                "line {n}: face {faces} has {k} vertices; at least 3 are needed"
+            )));
         }
         soup.end_face(n)?;
         faces += 1;
     }
     for (n, line) in lines {
         if !is_blank(line) {
-            return Err(Error::parse(format!("line {n}: unexpected content after the last face")));
+            return Err(Error::parse(format!(
+                "line {n}: unexpected content after the last face"
+            )));
         }
     }
     soup.into_mesh()
@@ -181,11 +207,17 @@ fn push_vertex(soup: &mut FaceSoup, p: &[f64; 4], layout: Layout, line: usize) -
     if layout.homogeneous {
         let w = p[d];
         if w == 0.0 {
-            return Err(Error::parse(format!("line {line}: homogeneous weight 0 puts vertex {} at infinity", soup.num_vertices())));
+            return Err(Error::parse(format!(
+                "line {line}: homogeneous weight 0 puts vertex {} at infinity",
+                soup.num_vertices()
+            )));
         }
         let q: Vec<f64> = p[..d].iter().map(|c| c / w).collect();
         if q.iter().any(|c| !c.is_finite()) {
-            return Err(Error::parse(format!("line {line}: vertex {} overflows on division by its weight", soup.num_vertices())));
+            return Err(Error::parse(format!(
+                "line {line}: vertex {} overflows on division by its weight",
+                soup.num_vertices()
+            )));
         }
         soup.push_vertex(&q, line)
     } else {
@@ -201,7 +233,9 @@ fn parse_binary(data: &[u8], layout: Layout, ndim: bool) -> Result<TriMesh> {
     if ndim {
         let d = r.count("dimension")?;
         if d != 2 && d != 3 {
-            return Err(Error::parse(format!("binary OFF: dimension {d} is not 2 or 3")));
+            return Err(Error::parse(format!(
+                "binary OFF: dimension {d} is not 2 or 3"
+            )));
         }
         layout.dim = d;
         layout.stored = d + layout.homogeneous as usize;
@@ -226,7 +260,10 @@ fn parse_binary(data: &[u8], layout: Layout, ndim: bool) -> Result<TriMesh> {
         for (k, slot) in p.iter_mut().enumerate().take(layout.stored) {
             let x = f32::from_be_bytes(r.word("vertices")?) as f64;
             if !x.is_finite() {
-                return Err(Error::parse(format!("byte {}: vertex {v} coordinate {k} is not finite", r.at - 4)));
+                return Err(Error::parse(format!(
+                    "byte {}: vertex {v} coordinate {k} is not finite",
+                    r.at - 4
+                )));
             }
             *slot = x;
         }
@@ -239,20 +276,26 @@ fn parse_binary(data: &[u8], layout: Layout, ndim: bool) -> Result<TriMesh> {
         let start = r.at;
         let k = r.count("face size")?;
         if k < 3 || k > data.len() / 4 {
-            return Err(Error::parse(format!("byte {start}: face {f} has {k} vertices")));
+            return Err(Error::parse(format!(
+                "byte {start}: face {f} has {k} vertices"
+            )));
         }
         for _ in 0..k {
             let pos = r.at;
             let v = r.count("vertex index")?;
             if v >= nv {
-                return Err(Error::parse(format!("byte {pos}: face {f} vertex index {v} is out of range")));
+                return Err(Error::parse(format!(
+                    "byte {pos}: face {f} vertex index {v} is out of range"
+                )));
             }
             soup.indices.push(v as u32);
         }
         let pos = r.at;
         let colours = r.count("colour count")?;
         if colours > 4 {
-            return Err(Error::parse(format!("byte {pos}: face {f} has {colours} colour values")));
+            return Err(Error::parse(format!(
+                "byte {pos}: face {f} has {colours} colour values"
+            )));
         }
         for _ in 0..colours {
             r.word("face colour")?;
@@ -273,10 +316,9 @@ struct BeReader<'a> {
 
 impl BeReader<'_> {
     fn word(&mut self, what: &str) -> Result<[u8; 4]> {
-        let w = self
-            .data
-            .get(self.at..self.at + 4)
-            .ok_or_else(|| Error::parse(format!("byte {}: the file ends in the {what}", self.at)))?;
+        let w = self.data.get(self.at..self.at + 4).ok_or_else(|| {
+            Error::parse(format!("byte {}: the file ends in the {what}", self.at))
+        })?;
         self.at += 4;
         Ok([w[0], w[1], w[2], w[3]])
     }
@@ -293,7 +335,13 @@ impl BeReader<'_> {
 pub fn write(mesh: &TriMesh, out: &mut impl Write) -> std::io::Result<()> {
     writeln!(out, "OFF")?;
     writeln!(out, "# written by umesh {}", env!("CARGO_PKG_VERSION"))?;
-    writeln!(out, "{} {} {}", mesh.num_vertices(), mesh.num_triangles(), EdgeGroups::new(mesh).len())?;
+    writeln!(
+        out,
+        "{} {} {}",
+        mesh.num_vertices(),
+        mesh.num_triangles(),
+        EdgeGroups::new(mesh).len()
+    )?;
     for v in 0..mesh.num_vertices() {
         let [x, y, z] = mesh.point3(v);
         writeln!(out, "{x} {y} {z}")?;
@@ -310,7 +358,9 @@ mod tests {
 
     #[test]
     fn reads_polygons_comments_and_colours() {
-        let m = parse(b"# a square\nOFF\n4 1 4\n0 0 0\n1 0 0 # c\n1 1 0\n0 1 0\n4 0 1 2 3 255 0 0\n").unwrap();
+        let m =
+            parse(b"# a square\nOFF\n4 1 4\n0 0 0\n1 0 0 # c\n1 1 0\n0 1 0\n4 0 1 2 3 255 0 0\n")
+                .unwrap();
         assert_eq!((m.num_vertices(), m.num_triangles()), (4, 2));
     }
 
@@ -341,25 +391,56 @@ mod tests {
         let m = parse(&b).unwrap();
         assert_eq!((m.num_vertices(), m.triangles()), (3, &[[0, 1, 2]][..]));
         for cut in 11..b.len() {
-            assert_eq!(parse(&b[..cut]).unwrap_err().kind(), crate::ErrorKind::Parse, "cut at {cut}");
+            assert_eq!(
+                parse(&b[..cut]).unwrap_err().kind(),
+                crate::ErrorKind::Parse,
+                "cut at {cut}"
+            );
         }
     }
 
     #[test]
     fn errors_name_the_line() {
         for (text, line, what) in [
-            (&b"OFF\n3 1 0\n0 0 0\n1 0 0\n"[..], 4, "ends after 2 of 3 vertices"),
-            (b"OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n", 6, "out of range"),
-            (b"OFF\n3 1 0\n0 0 0\n1 0\n0 1 0\n3 0 1 2\n", 4, "coordinates"),
-            (b"OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1\n", 6, "lists 2 of its 3"),
-            (b"OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", 6, "ends after 1 of 2 faces"),
+            (
+                &b"OFF\n3 1 0\n0 0 0\n1 0 0\n"[..],
+                4,
+                "ends after 2 of 3 vertices",
+            ),
+            (
+                b"OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n",
+                6,
+                "out of range",
+            ),
+            (
+                b"OFF\n3 1 0\n0 0 0\n1 0\n0 1 0\n3 0 1 2\n",
+                4,
+                "coordinates",
+            ),
+            (
+                b"OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1\n",
+                6,
+                "lists 2 of its 3",
+            ),
+            (
+                b"OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n",
+                6,
+                "ends after 1 of 2 faces",
+            ),
             (b"OFX\n", 1, "not an OFF header"),
             (b"OFF\n-3 1 0\n", 2, "out of range"),
-            (b"OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\nextra\n", 7, "after the last face"),
+            (
+                b"OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\nextra\n",
+                7,
+                "after the last face",
+            ),
         ] {
             let e = parse(text).unwrap_err();
             assert_eq!(e.kind(), crate::ErrorKind::Parse);
-            assert!(e.message().starts_with(&format!("line {line}:")) && e.message().contains(what), "{e}");
+            assert!(
+                e.message().starts_with(&format!("line {line}:")) && e.message().contains(what),
+                "{e}"
+            );
         }
     }
 
@@ -376,7 +457,12 @@ mod tests {
 
     #[test]
     fn round_trips_exactly() {
-        let m = TriMesh::new(3, vec![0.1, 1e-300, -3.5, 1.0 / 3.0, 2.0, 7e20, 5.0, 6.0, 7.0], vec![[0, 2, 1]]).unwrap();
+        let m = TriMesh::new(
+            3,
+            vec![0.1, 1e-300, -3.5, 1.0 / 3.0, 2.0, 7e20, 5.0, 6.0, 7.0],
+            vec![[0, 2, 1]],
+        )
+        .unwrap();
         let mut buf = Vec::new();
         write(&m, &mut buf).unwrap();
         assert_eq!(parse(&buf).unwrap(), m);

@@ -12,7 +12,10 @@ pub struct Lines<'a> {
 impl<'a> Lines<'a> {
     /// Lines of `bytes`, numbered from 1.
     pub fn new(bytes: &'a [u8]) -> Self {
-        Lines { rest: bytes, number: 0 }
+        Lines {
+            rest: bytes,
+            number: 0,
+        }
     }
 
     /// The number of the last line returned (0 before the first).
@@ -33,9 +36,17 @@ impl<'a> Iterator for Lines<'a> {
         if self.rest.is_empty() {
             return None;
         }
-        let end = self.rest.iter().position(|&b| b == b'\n').unwrap_or(self.rest.len());
+        let end = self
+            .rest
+            .iter()
+            .position(|&b| b == b'\n')
+            .unwrap_or(self.rest.len());
         let mut line = &self.rest[..end];
-        self.rest = if end < self.rest.len() { &self.rest[end + 1..] } else { &[] };
+        self.rest = if end < self.rest.len() {
+            &self.rest[end + 1..]
+        } else {
+            &[]
+        };
         self.number += 1;
         if let Some(hash) = line.iter().position(|&b| b == b'#') {
             line = &line[..hash];
@@ -49,7 +60,8 @@ impl<'a> Iterator for Lines<'a> {
 
 /// Whitespace-separated tokens of a line.
 pub fn tokens(line: &[u8]) -> impl Iterator<Item = &[u8]> {
-    line.split(|b| b.is_ascii_whitespace()).filter(|t| !t.is_empty())
+    line.split(|b| b.is_ascii_whitespace())
+        .filter(|t| !t.is_empty())
 }
 
 /// True when the line holds nothing but white space.
@@ -60,7 +72,11 @@ pub fn is_blank(line: &[u8]) -> bool {
 /// A token shown in an error message, shortened and made printable.
 pub fn show(token: &[u8]) -> String {
     let s = String::from_utf8_lossy(&token[..token.len().min(40)]).into_owned();
-    if token.len() > 40 { format!("{s}...") } else { s }
+    if token.len() > 40 {
+        format!("{s}...")
+    } else {
+        s
+    }
 }
 
 /// A finite f64, or a parse error naming the line and the token.
@@ -68,9 +84,17 @@ pub fn parse_f64(token: &[u8], line: usize, what: &str) -> Result<f64> {
     let v: f64 = std::str::from_utf8(token)
         .ok()
         .and_then(|s| s.parse().ok())
-        .ok_or_else(|| Error::parse(format!("line {line}: {what} '{}' is not a number", show(token))))?;
+        .ok_or_else(|| {
+            Error::parse(format!(
+                "line {line}: {what} '{}' is not a number",
+                show(token)
+            ))
+        })?;
     if !v.is_finite() {
-        return Err(Error::parse(format!("line {line}: {what} '{}' is not finite", show(token))));
+        return Err(Error::parse(format!(
+            "line {line}: {what} '{}' is not finite",
+            show(token)
+        )));
     }
     Ok(v)
 }
@@ -80,14 +104,21 @@ pub fn parse_i64(token: &[u8], line: usize, what: &str) -> Result<i64> {
     std::str::from_utf8(token)
         .ok()
         .and_then(|s| s.parse().ok())
-        .ok_or_else(|| Error::parse(format!("line {line}: {what} '{}' is not an integer", show(token))))
+        .ok_or_else(|| {
+            Error::parse(format!(
+                "line {line}: {what} '{}' is not an integer",
+                show(token)
+            ))
+        })
 }
 
 /// A count (non-negative, at most `i32::MAX`), or a parse error.
 pub fn parse_count(token: &[u8], line: usize, what: &str) -> Result<usize> {
     let v = parse_i64(token, line, what)?;
     if v < 0 || v > i32::MAX as i64 {
-        return Err(Error::parse(format!("line {line}: {what} {v} is out of range")));
+        return Err(Error::parse(format!(
+            "line {line}: {what} {v} is out of range"
+        )));
     }
     Ok(v as usize)
 }
@@ -99,7 +130,10 @@ mod tests {
     #[test]
     fn numbers_lines_and_strips_comments_and_cr() {
         let l: Vec<(usize, &[u8])> = Lines::new(b"a b\r\n# c\nd # e\n\nf").collect();
-        assert_eq!(l, vec![(1, &b"a b"[..]), (2, b""), (3, b"d "), (4, b""), (5, b"f")]);
+        assert_eq!(
+            l,
+            vec![(1, &b"a b"[..]), (2, b""), (3, b"d "), (4, b""), (5, b"f")]
+        );
     }
 
     #[test]

@@ -110,7 +110,12 @@ mod tests {
 
     #[test]
     fn groups_a_square_split_in_two() {
-        let m = TriMesh::new(2, vec![0., 0., 1., 0., 1., 1., 0., 1.], vec![[0, 1, 2], [0, 2, 3]]).unwrap();
+        let m = TriMesh::new(
+            2,
+            vec![0., 0., 1., 0., 1., 1., 0., 1.],
+            vec![[0, 1, 2], [0, 2, 3]],
+        )
+        .unwrap();
         let g = EdgeGroups::new(&m);
         assert_eq!(g.len(), 5);
         let sizes: Vec<usize> = g.iter().map(|s| s.len()).collect();
@@ -118,7 +123,12 @@ mod tests {
         assert_eq!(sizes.iter().filter(|&&s| s == 2).count(), 1);
         for grp in g.iter() {
             let t = m.triangles();
-            let key = |h| (origin(t, h).min(target(t, h)), origin(t, h).max(target(t, h)));
+            let key = |h| {
+                (
+                    origin(t, h).min(target(t, h)),
+                    origin(t, h).max(target(t, h)),
+                )
+            };
             assert!(grp.iter().all(|&h| key(h) == key(grp[0])));
         }
     }

@@ -92,7 +92,11 @@ pub fn topology(mesh: &TriMesh) -> Topology {
         let (mut forward, mut backward) = (0, 0);
         for &h in g {
             let same = origin(tris, h) == origin(tris, h0);
-            if same { forward += 1 } else { backward += 1 }
+            if same {
+                forward += 1
+            } else {
+                backward += 1
+            }
             if g.len() == 2 && h != h0 {
                 comps.union(h0 / 3, h / 3);
                 if same {
@@ -265,7 +269,10 @@ mod tests {
         };
         let tris = grid_tris(nx, ny).into_iter().map(|t| t.map(wrap)).collect();
         let t = topology(&mesh((nx * ny) as usize, tris));
-        assert_eq!((t.euler_characteristic, t.genus, t.num_boundary_loops), (0, Some(1), 0));
+        assert_eq!(
+            (t.euler_characteristic, t.genus, t.num_boundary_loops),
+            (0, Some(1), 0)
+        );
         assert!(t.is_closed && t.is_manifold && t.is_consistently_oriented);
     }
 

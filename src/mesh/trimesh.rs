@@ -36,7 +36,9 @@ impl TriMesh {
     /// `Limit` for more than `i32::MAX` vertices or triangles.
     pub fn new(dim: usize, coords: Vec<f64>, tris: Vec<[u32; 3]>) -> Result<Self> {
         if dim != 2 && dim != 3 {
-            return Err(Error::invalid_argument(format!("dim is {dim}; it must be 2 or 3")));
+            return Err(Error::invalid_argument(format!(
+                "dim is {dim}; it must be 2 or 3"
+            )));
         }
         if coords.len() % dim != 0 {
             return Err(Error::invalid_argument(format!(
@@ -113,10 +115,14 @@ impl TriMesh {
 
 fn check_counts(nv: usize, nt: usize) -> Result<()> {
     if nv > MAX_COUNT {
-        return Err(Error::limit(format!("{nv} vertices exceed the limit of {MAX_COUNT}")));
+        return Err(Error::limit(format!(
+            "{nv} vertices exceed the limit of {MAX_COUNT}"
+        )));
     }
     if nt > MAX_COUNT {
-        return Err(Error::limit(format!("{nt} triangles exceed the limit of {MAX_COUNT}")));
+        return Err(Error::limit(format!(
+            "{nt} triangles exceed the limit of {MAX_COUNT}"
+        )));
     }
     Ok(())
 }
@@ -161,7 +167,10 @@ mod tests {
 
     #[test]
     fn rejects_bad_dim_and_lengths() {
-        assert_eq!(TriMesh::new(4, vec![], vec![]).unwrap_err().kind(), ErrorKind::InvalidArgument);
+        assert_eq!(
+            TriMesh::new(4, vec![], vec![]).unwrap_err().kind(),
+            ErrorKind::InvalidArgument
+        );
         let e = TriMesh::new(3, vec![0.0; 4], vec![]).unwrap_err();
         assert_eq!(e.kind(), ErrorKind::InvalidArgument);
         assert!(e.message().contains("multiple"));
@@ -171,16 +180,25 @@ mod tests {
     fn names_the_bad_coordinate() {
         let e = TriMesh::new(2, vec![0.0, 0.0, 1.0, f64::NAN], vec![]).unwrap_err();
         assert_eq!(e.kind(), ErrorKind::InvalidInput);
-        assert!(e.message().contains("vertex 1") && e.message().contains(" y "), "{e}");
+        assert!(
+            e.message().contains("vertex 1") && e.message().contains(" y "),
+            "{e}"
+        );
         let e = TriMesh::new(3, vec![0.0, 0.0, f64::INFINITY], vec![]).unwrap_err();
-        assert!(e.message().contains("vertex 0") && e.message().contains(" z "), "{e}");
+        assert!(
+            e.message().contains("vertex 0") && e.message().contains(" z "),
+            "{e}"
+        );
     }
 
     #[test]
     fn names_the_bad_triangle() {
         let c = vec![0.0; 6];
         let e = TriMesh::new(2, c.clone(), vec![[0, 1, 2], [0, 1, 3]]).unwrap_err();
-        assert!(e.message().contains("triangle 1 corner 2") && e.message().contains('3'), "{e}");
+        assert!(
+            e.message().contains("triangle 1 corner 2") && e.message().contains('3'),
+            "{e}"
+        );
         let e = TriMesh::new(2, c, vec![[0, 2, 2]]).unwrap_err();
         assert!(e.message().contains("triangle 0 repeats"), "{e}");
     }

@@ -1,0 +1,67 @@
+# Tests of the installed umesh, built the way a user's project would build: find_package(umesh).
+#   cmake -S ctests -B build/ctests -DCMAKE_PREFIX_PATH=<prefix> && cmake --build build/ctests
+#   ctest --test-dir build/ctests --output-on-failure
+cmake_minimum_required(VERSION 3.16)
+project(umesh_ctests C CXX)
+
+find_package(umesh 0.1 CONFIG REQUIRED)
+find_package(OpenMesh CONFIG REQUIRED)
+find_package(CGAL CONFIG REQUIRED)
+enable_testing()
+
+get_filename_component(UMESH_PREFIX "${umesh_DIR}/../../.." ABSOLUTE)
+get_filename_component(UMESH_DATA "${CMAKE_CURRENT_SOURCE_DIR}/../../shared/data" ABSOLUTE)
+if(NOT EXISTS "${UMESH_DATA}/meshes")
+  message(FATAL_ERROR "test data not found at ${UMESH_DATA} (../shared/data beside the project)")
+endif()
+set(CMAKE_C_STANDARD 99)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(STRICT_C -Wall -Wextra -pedantic -Werror)
+set(STRICT_CXX -Wall -Wextra -pedantic -Werror)
+
+# The header, alone, as C99 and as C++17.
+add_executable(header_c99 header_c99.c)
+target_compile_options(header_c99 PRIVATE ${STRICT_C})
+target_link_libraries(header_c99 PRIVATE umesh::umesh)
+add_test(NAME header_c99 COMMAND header_c99)
+add_executable(header_cxx17 header_cxx17.cpp)
+target_compile_options(header_cxx17 PRIVATE ${STRICT_CXX})
+target_link_libraries(header_cxx17 PRIVATE umesh::umesh)
+add_test(NAME header_cxx17 COMMAND header_cxx17)
+
+# The whole handle API from C, with every bad input; and again under valgrind.
+add_executable(test_mesh_api test_mesh_api.c)
+target_compile_options(test_mesh_api PRIVATE ${STRICT_C})
+target_link_libraries(test_mesh_api PRIVATE umesh::umesh m)
+file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/scratch")
+add_test(NAME mesh_api COMMAND test_mesh_api "${CMAKE_CURRENT_BINARY_DIR}/scratch")
+find_program(VALGRIND valgrind)
+if(VALGRIND)
+  file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/scratch-valgrind")
+  add_test(NAME mesh_api_valgrind
+    COMMAND "${VALGRIND}" --error-exitcode=1 --leak-check=full --errors-for-leak-kinds=definite,indirect
+            --show-leak-kinds=definite,indirect $<TARGET_FILE:test_mesh_api> "${CMAKE_CURRENT_BINARY_DIR}/scratch-valgrind")
+endif()
+
+# Exported symbols equal the header's functions.
+add_test(NAME exported_symbols
+  COMMAND "${CMAKE_COMMAND}" "-DLIB=${UMESH_PREFIX}/lib/libumesh.so" "-DHEADER=${UMESH_PREFIX}/include/umesh.h"
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/check_symbols.cmake")
+
+# OpenMesh cross-check of counts and topology on the shared meshes.
+add_executable(test_openmesh_topology test_openmesh_topology.cpp)
+target_link_libraries(test_openmesh_topology PRIVATE umesh::umesh OpenMeshCore)
+add_test(NAME openmesh_topology COMMAND test_openmesh_topology "${UMESH_DATA}/meshes")
+
+# Consumers: a separate project configured against the prefix, shared and static, by CMake
+# and by pkg-config.
+foreach(mode cmake-shared cmake-static pkgconfig-shared pkgconfig-static)
+  add_test(NAME consumer_${mode}
+    COMMAND "${CMAKE_COMMAND}" "-DMODE=${mode}" "-DPREFIX=${UMESH_PREFIX}"
+            "-DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer" "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer-${mode}"
+            -P "${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.cmake")
+endforeach()

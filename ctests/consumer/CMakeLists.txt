@@ -1,0 +1,11 @@
+# A user's project: find the installed umesh and link it, shared or static.
+cmake_minimum_required(VERSION 3.16)
+project(umesh_consumer C)
+find_package(umesh 0.1 CONFIG REQUIRED)
+option(UMESH_CONSUMER_STATIC "link umesh::umesh_static" OFF)
+add_executable(consumer main.c)
+if(UMESH_CONSUMER_STATIC)
+  target_link_libraries(consumer PRIVATE umesh::umesh_static)
+else()
+  target_link_libraries(consumer PRIVATE umesh::umesh)
+endif()
