@@ -13,6 +13,7 @@
 
 #![warn(missing_docs)]
 
+pub mod delaunay;
 pub mod error;
 pub mod ffi;
 pub mod geom;

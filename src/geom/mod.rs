@@ -1,6 +1,7 @@
-//! Geometry: exact predicates and polygon triangulation.
+//! Geometry: exact predicates, spatial sorting and polygon triangulation.
 
 pub mod polygon;
 pub mod predicates;
+pub mod spatial_sort;
 
-pub use predicates::orient2d;
+pub use predicates::{incircle, orient2d};

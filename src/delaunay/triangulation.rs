@@ -1,0 +1,345 @@
+//! The incremental Delaunay kernel: triangles with twin half-edges, point location by walking,
+//! insertion inside, on an edge or outside the hull, and Lawson's edge flips.
+//!
+//! Half-edge `h = 3*t + i` runs from `v[h]` to `v[next(h)]`; `twin[h]` is the opposite
+//! half-edge or `NONE` on the convex hull. Triangles are counter-clockwise. The triangulation
+//! is Delaunay for the symbolically perturbed in-circle test ([`incircle_sos`]) after every
+//! insertion, which is what makes the straight walk terminate.
+
+use crate::geom::predicates::{incircle_sos, orient2d};
+use crate::mesh::NONE;
+
+#[inline]
+pub(crate) fn next(h: u32) -> u32 {
+    if h % 3 == 2 { h - 2 } else { h + 1 }
+}
+
+#[inline]
+pub(crate) fn prev(h: u32) -> u32 {
+    if h % 3 == 0 { h + 2 } else { h - 1 }
+}
+
+/// Where a point lies relative to the triangulation.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Location {
+    /// Strictly inside triangle `t`.
+    Inside(u32),
+    /// In the relative interior of the edge of half-edge `h`.
+    OnEdge(u32),
+    /// At vertex `v` exactly.
+    Vertex(u32),
+    /// Outside the convex hull; hull half-edge `h` sees the point strictly.
+    Outside(u32),
+}
+
+/// A Delaunay triangulation under construction.
+#[derive(Debug, Clone)]
+pub struct Triangulation {
+    /// Every point, inserted or not; vertex `i` is point `i`.
+    pub pts: Vec<[f64; 2]>,
+    /// Three vertex indices per triangle.
+    pub v: Vec<u32>,
+    /// The twin of each half-edge, or `NONE` on the hull.
+    pub twin: Vec<u32>,
+    /// A triangle near the last insertion, where the next walk starts.
+    pub last: u32,
+    stack: Vec<u32>,
+    /// Flips performed so far.
+    pub flips: u64,
+}
+
+impl Triangulation {
+    /// A triangulation of the single triangle `(a, b, c)`, which must be counter-clockwise.
+    pub fn new(pts: Vec<[f64; 2]>, a: u32, b: u32, c: u32, capacity: usize) -> Self {
+        debug_assert!(orient2d(pts[a as usize], pts[b as usize], pts[c as usize]) > 0.0);
+        let mut v = Vec::with_capacity(3 * capacity);
+        let mut twin = Vec::with_capacity(3 * capacity);
+        v.extend_from_slice(&[a, b, c]);
+        twin.extend_from_slice(&[NONE; 3]);
+        Triangulation {
+            pts,
+            v,
+            twin,
+            last: 0,
+            stack: Vec::new(),
+            flips: 0,
+        }
+    }
+
+    /// A triangulation from triangles and twins already known to be valid.
+    pub fn from_parts(pts: Vec<[f64; 2]>, v: Vec<u32>, twin: Vec<u32>) -> Self {
+        Triangulation {
+            pts,
+            v,
+            twin,
+            last: 0,
+            stack: Vec::new(),
+            flips: 0,
+        }
+    }
+
+    /// The number of triangles.
+    pub fn num_triangles(&self) -> usize {
+        self.v.len() / 3
+    }
+
+    #[inline]
+    fn p(&self, i: u32) -> [f64; 2] {
+        self.pts[i as usize]
+    }
+
+    #[inline]
+    fn orient_edge(&self, h: u32, q: [f64; 2]) -> f64 {
+        orient2d(
+            self.p(self.v[h as usize]),
+            self.p(self.v[next(h) as usize]),
+            q,
+        )
+    }
+
+    #[inline]
+    fn link(&mut self, h: u32, g: u32) {
+        self.twin[h as usize] = g;
+        if g != NONE {
+            self.twin[g as usize] = h;
+        }
+    }
+
+    fn new_triangle(&mut self, a: u32, b: u32, c: u32) -> u32 {
+        let t = self.num_triangles() as u32;
+        self.v.extend_from_slice(&[a, b, c]);
+        self.twin.extend_from_slice(&[NONE; 3]);
+        t
+    }
+
+    /// Locates `q` by a straight visibility walk from triangle `start`, which terminates in a
+    /// Delaunay triangulation; past a step budget (never reached in one) it scans every
+    /// triangle instead.
+    pub fn locate(&self, q: [f64; 2], start: u32) -> Location {
+        let nt = self.num_triangles() as u32;
+        let mut t = if start < nt { start } else { 0 };
+        let mut came = NONE;
+        let budget = 4 * nt as usize + 64;
+        'walk: for _ in 0..budget {
+            let base = 3 * t;
+            let mut o = [0.0f64; 3];
+            for k in 0..3 {
+                let h = base + k;
+                if h == came {
+                    o[k as usize] = 1.0;
+                    continue;
+                }
+                o[k as usize] = self.orient_edge(h, q);
+                if o[k as usize] < 0.0 {
+                    let g = self.twin[h as usize];
+                    if g == NONE {
+                        return Location::Outside(h);
+                    }
+                    came = g;
+                    t = g / 3;
+                    continue 'walk;
+                }
+            }
+            return self.classify(t, o, q);
+        }
+        self.locate_by_scan(q)
+    }
+
+    fn classify(&self, t: u32, o: [f64; 3], q: [f64; 2]) -> Location {
+        let base = 3 * t;
+        for k in 0..3 {
+            let w = self.v[(base + k) as usize];
+            if self.p(w) == q {
+                return Location::Vertex(w);
+            }
+        }
+        match (0..3).find(|&k| o[k as usize] == 0.0) {
+            Some(k) => Location::OnEdge(base + k),
+            None => Location::Inside(t),
+        }
+    }
+
+    fn locate_by_scan(&self, q: [f64; 2]) -> Location {
+        for t in 0..self.num_triangles() as u32 {
+            let o = [0, 1, 2].map(|k| self.orient_edge(3 * t + k, q));
+            if o.iter().all(|&x| x >= 0.0) {
+                return self.classify(t, o, q);
+            }
+        }
+        for h in 0..self.v.len() as u32 {
+            if self.twin[h as usize] == NONE && self.orient_edge(h, q) < 0.0 {
+                return Location::Outside(h);
+            }
+        }
+        unreachable!("a point is inside, on, or outside a triangulation with positive area")
+    }
+
+    /// Inserts point `i` (not yet a vertex), starting the walk at `self.last`. Returns the
+    /// vertex it coincides with when it duplicates one (nothing is changed then).
+    pub fn insert(&mut self, i: u32) -> Option<u32> {
+        let q = self.p(i);
+        match self.locate(q, self.last) {
+            Location::Vertex(w) => return Some(w),
+            Location::Inside(t) => self.split_triangle(t, i),
+            Location::OnEdge(h) => self.split_edge(h, i),
+            Location::Outside(h) => self.insert_outside(h, i),
+        }
+        self.legalize(i);
+        None
+    }
+
+    /// Inserts `i` strictly inside triangle `t`: three triangles around it.
+    fn split_triangle(&mut self, t: u32, i: u32) {
+        let base = 3 * t as usize;
+        let (a, b, c) = (self.v[base], self.v[base + 1], self.v[base + 2]);
+        let (tab, tbc, tca) = (self.twin[base], self.twin[base + 1], self.twin[base + 2]);
+        let t1 = self.new_triangle(b, c, i);
+        let t2 = self.new_triangle(c, a, i);
+        self.v[base + 2] = i; // t = (a, b, i)
+        self.link(3 * t, tab);
+        self.link(3 * t1, tbc);
+        self.link(3 * t2, tca);
+        self.link(3 * t + 1, 3 * t1 + 2); // b->i with i->b
+        self.link(3 * t1 + 1, 3 * t2 + 2); // c->i with i->c
+        self.link(3 * t2 + 1, 3 * t + 2); // a->i with i->a
+        self.stack.extend_from_slice(&[3 * t, 3 * t1, 3 * t2]);
+        self.last = t;
+    }
+
+    /// Inserts `i` in the interior of the edge of half-edge `h`: two or four triangles.
+    fn split_edge(&mut self, h: u32, i: u32) {
+        let t = h / 3;
+        let (a, b, c) = (
+            self.v[h as usize],
+            self.v[next(h) as usize],
+            self.v[prev(h) as usize],
+        );
+        let (tbc, tca) = (self.twin[next(h) as usize], self.twin[prev(h) as usize]);
+        let g = self.twin[h as usize];
+        // t becomes (c, a, i); t1 = (b, c, i).
+        self.v[3 * t as usize..3 * t as usize + 3].copy_from_slice(&[c, a, i]);
+        let t1 = self.new_triangle(b, c, i);
+        self.link(3 * t, tca);
+        self.link(3 * t1, tbc);
+        self.link(3 * t + 2, 3 * t1 + 1); // i->c with c->i
+        self.stack.extend_from_slice(&[3 * t, 3 * t1]);
+        if g == NONE {
+            self.twin[3 * t as usize + 1] = NONE; // a->i on the hull
+            self.twin[3 * t1 as usize + 2] = NONE; // i->b on the hull
+        } else {
+            let u = g / 3;
+            let d = self.v[prev(g) as usize];
+            let (tad, tdb) = (self.twin[next(g) as usize], self.twin[prev(g) as usize]);
+            // u becomes (a, d, i); u1 = (d, b, i).
+            self.v[3 * u as usize..3 * u as usize + 3].copy_from_slice(&[a, d, i]);
+            let u1 = self.new_triangle(d, b, i);
+            self.link(3 * u, tad);
+            self.link(3 * u1, tdb);
+            self.link(3 * u + 1, 3 * u1 + 2); // d->i with i->d
+            self.link(3 * u + 2, 3 * t + 1); // i->a with a->i
+            self.link(3 * u1 + 1, 3 * t1 + 2); // b->i with i->b
+            self.stack.extend_from_slice(&[3 * u, 3 * u1]);
+        }
+        self.last = t;
+    }
+
+    /// The hull half-edge leaving the head of hull half-edge `h`.
+    fn hull_next(&self, h: u32) -> u32 {
+        let mut e = next(h);
+        while self.twin[e as usize] != NONE {
+            e = next(self.twin[e as usize]);
+        }
+        e
+    }
+
+    /// The hull half-edge entering the tail of hull half-edge `h`.
+    fn hull_prev(&self, h: u32) -> u32 {
+        let mut e = prev(h);
+        while self.twin[e as usize] != NONE {
+            e = prev(self.twin[e as usize]);
+        }
+        e
+    }
+
+    /// Inserts `i` outside the hull, seen strictly by hull half-edge `h`: a fan of triangles
+    /// over every hull edge that sees it.
+    fn insert_outside(&mut self, h: u32, i: u32) {
+        let q = self.p(i);
+        let (a, b) = (self.v[h as usize], self.v[next(h) as usize]);
+        // Find the neighbours before attaching anything, while the hull is intact.
+        let first = self.new_triangle(b, a, i);
+        self.link(3 * first, h);
+        self.stack.push(3 * first);
+        self.last = first;
+        // Forward from b: the triangle's open edge i->b waits for the next triangle's b->i.
+        let mut open = 3 * first + 2;
+        let mut e = self.hull_next(h);
+        while self.orient_edge(e, q) < 0.0 {
+            let (x, y) = (self.v[e as usize], self.v[next(e) as usize]);
+            let following = self.hull_next(e);
+            let t = self.new_triangle(y, x, i);
+            self.link(3 * t, e);
+            self.link(3 * t + 1, open);
+            open = 3 * t + 2;
+            self.stack.push(3 * t);
+            e = following;
+        }
+        // Backward from a: the first triangle's open edge a->i waits for i->a.
+        let mut open = 3 * first + 1;
+        let mut e = self.hull_prev(h);
+        while self.orient_edge(e, q) < 0.0 {
+            let (x, y) = (self.v[e as usize], self.v[next(e) as usize]);
+            let preceding = self.hull_prev(e);
+            let t = self.new_triangle(y, x, i);
+            self.link(3 * t, e);
+            self.link(3 * t + 2, open);
+            open = 3 * t + 1;
+            self.stack.push(3 * t);
+            e = preceding;
+        }
+    }
+
+    /// Lawson's flips from the edges on the stack, each opposite the new vertex `i` in its
+    /// triangle, until every edge around `i` is locally Delaunay.
+    fn legalize(&mut self, i: u32) {
+        while let Some(h) = self.stack.pop() {
+            let g = self.twin[h as usize];
+            if g == NONE {
+                continue;
+            }
+            let (a, b) = (self.v[h as usize], self.v[next(h) as usize]);
+            debug_assert_eq!(self.v[prev(h) as usize], i);
+            let d = self.v[prev(g) as usize];
+            if incircle_sos(&self.pts, a, b, i, d) {
+                let (t, u) = self.flip(h);
+                self.stack.push(3 * t);
+                self.stack.push(3 * u);
+            }
+        }
+    }
+
+    /// Flips the edge of half-edge `h` (in triangle (a, b, c), twin in (b, a, d)) to c-d.
+    /// The triangles become (a, d, c) and (d, b, c), each with its outer edge opposite c in
+    /// slot 0; returns them.
+    pub fn flip(&mut self, h: u32) -> (u32, u32) {
+        let g = self.twin[h as usize];
+        let (t, u) = (h / 3, g / 3);
+        let (a, b, c) = (
+            self.v[h as usize],
+            self.v[next(h) as usize],
+            self.v[prev(h) as usize],
+        );
+        let d = self.v[prev(g) as usize];
+        let (tbc, tca) = (self.twin[next(h) as usize], self.twin[prev(h) as usize]);
+        let (tad, tdb) = (self.twin[next(g) as usize], self.twin[prev(g) as usize]);
+        self.v[3 * t as usize..3 * t as usize + 3].copy_from_slice(&[a, d, c]);
+        self.v[3 * u as usize..3 * u as usize + 3].copy_from_slice(&[d, b, c]);
+        self.link(3 * t, tad);
+        self.link(3 * t + 2, tca);
+        self.link(3 * u, tdb);
+        self.link(3 * u + 1, tbc);
+        self.link(3 * t + 1, 3 * u + 2);
+        self.flips += 1;
+        (t, u)
+    }
+}

@@ -1,0 +1,191 @@
+//! Spatially coherent insertion orders: Hilbert-curve keys and biased randomized insertion
+//! (BRIO, Amenta–Choi–Rote), plus the detection of exact duplicates that the one sort gives
+//! for free.
+
+/// Bits per axis of the Hilbert grid.
+const ORDER: u32 = 31;
+
+/// The index along a Hilbert curve of order 31 of a cell `(x, y)` in `[0, 2^31)²`.
+#[inline]
+pub fn hilbert_index(mut x: u32, mut y: u32) -> u64 {
+    let mut d = 0u64;
+    let mut s = 1u32 << (ORDER - 1);
+    while s > 0 {
+        let rx = (x & s != 0) as u32;
+        let ry = (y & s != 0) as u32;
+        d += (s as u64) * (s as u64) * ((3 * rx) ^ ry) as u64;
+        if ry == 0 {
+            if rx == 1 {
+                x = !x;
+                y = !y;
+            }
+            std::mem::swap(&mut x, &mut y);
+        }
+        s >>= 1;
+    }
+    d
+}
+
+/// Hilbert keys of points scaled to their bounding box.
+pub fn hilbert_keys(pts: &[[f64; 2]]) -> Vec<u64> {
+    let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+    for p in pts {
+        for a in 0..2 {
+            lo[a] = lo[a].min(p[a]);
+            hi[a] = hi[a].max(p[a]);
+        }
+    }
+    let side = (hi[0] - lo[0]).max(hi[1] - lo[1]);
+    let max = ((1u64 << ORDER) - 1) as f64;
+    let scale = if side > 0.0 { max / side } else { 0.0 };
+    pts.iter()
+        .map(|p| {
+            // Differences of finite doubles may overflow to infinity; clamp keeps the cell valid.
+            let q = |a: usize| (((p[a] - lo[a]) * scale).clamp(0.0, max)) as u32;
+            hilbert_index(q(0), q(1))
+        })
+        .collect()
+}
+
+/// A cheap, fixed pseudo-random hash of an index (SplitMix64's finaliser).
+#[inline]
+fn mix(i: u64) -> u64 {
+    let mut z = i.wrapping_add(0x9E37_79B9_7F4A_7C15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^ (z >> 31)
+}
+
+/// The result of [`brio_order`].
+pub struct InsertionOrder {
+    /// Indices of the distinct points, in insertion order.
+    pub order: Vec<u32>,
+    /// For each input point, the index of the point it duplicates exactly (the smallest index
+    /// with the same coordinates), or `u32::MAX` when it is kept.
+    pub duplicate_of: Vec<u32>,
+    /// The number of duplicates.
+    pub num_duplicates: usize,
+}
+
+/// A BRIO insertion order of `pts`: rounds of geometrically growing size (each point falls in
+/// the last round with probability 1/2, the one before with 1/4, ...; a fixed hash of its index
+/// decides, so the order is deterministic), each round in Hilbert order. Exact duplicates are
+/// left out and mapped to the first point with their coordinates.
+pub fn brio_order(pts: &[[f64; 2]]) -> InsertionOrder {
+    let n = pts.len();
+    let keys = hilbert_keys(pts);
+    let mut by_key: Vec<(u64, u32)> = keys
+        .iter()
+        .enumerate()
+        .map(|(i, &k)| (k, i as u32))
+        .collect();
+    by_key.sort_unstable();
+
+    // Equal points have equal keys: find them within runs of equal keys.
+    let mut duplicate_of = vec![u32::MAX; n];
+    let mut num_duplicates = 0;
+    let mut i = 0;
+    while i < n {
+        let mut j = i + 1;
+        while j < n && by_key[j].0 == by_key[i].0 {
+            j += 1;
+        }
+        if j - i > 1 {
+            let run = &mut by_key[i..j];
+            run.sort_unstable_by(|a, b| {
+                let (p, q) = (pts[a.1 as usize], pts[b.1 as usize]);
+                // + 0.0 makes -0.0 equal to 0.0, as == has it.
+                (p[0] + 0.0)
+                    .total_cmp(&(q[0] + 0.0))
+                    .then((p[1] + 0.0).total_cmp(&(q[1] + 0.0)))
+                    .then(a.1.cmp(&b.1))
+            });
+            for k in 1..run.len() {
+                let (p, q) = (pts[run[k - 1].1 as usize], pts[run[k].1 as usize]);
+                if p[0] == q[0] && p[1] == q[1] {
+                    let first = duplicate_of[run[k - 1].1 as usize];
+                    let keep = if first == u32::MAX {
+                        run[k - 1].1
+                    } else {
+                        first
+                    };
+                    duplicate_of[run[k].1 as usize] = keep;
+                    num_duplicates += 1;
+                }
+            }
+        }
+        i = j;
+    }
+
+    // Rounds: round r holds the points whose hash has r trailing ones, capped so that the
+    // first round is not tiny beyond use; insert from the highest round down.
+    let max_round = (usize::BITS - n.max(1).leading_zeros()).saturating_sub(4) as usize;
+    let round_of = |i: u32| ((mix(i as u64).trailing_ones() as usize).min(max_round)) as u8;
+    let mut count = vec![0usize; max_round + 2];
+    for &(_, i) in &by_key {
+        if duplicate_of[i as usize] == u32::MAX {
+            count[max_round - round_of(i) as usize + 1] += 1;
+        }
+    }
+    for r in 1..count.len() {
+        count[r] += count[r - 1];
+    }
+    let mut order = vec![0u32; n - num_duplicates];
+    for &(_, i) in &by_key {
+        if duplicate_of[i as usize] == u32::MAX {
+            let slot = &mut count[max_round - round_of(i) as usize];
+            order[*slot] = i;
+            *slot += 1;
+        }
+    }
+    InsertionOrder {
+        order,
+        duplicate_of,
+        num_duplicates,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn hilbert_curve_visits_neighbouring_cells() {
+        // On a 2^31 grid restricted to the corner 4x4 block, consecutive indices are adjacent.
+        let mut cells: Vec<(u64, (u32, u32))> = (0..4)
+            .flat_map(|x| (0..4).map(move |y| (hilbert_index(x, y), (x, y))))
+            .collect();
+        cells.sort();
+        for w in cells.windows(2) {
+            let ((x0, y0), (x1, y1)) = (w[0].1, w[1].1);
+            assert_eq!(x0.abs_diff(x1) + y0.abs_diff(y1), 1, "{cells:?}");
+            assert_eq!(w[1].0, w[0].0 + 1);
+        }
+    }
+
+    #[test]
+    fn order_is_a_permutation_of_distinct_points() {
+        let mut pts: Vec<[f64; 2]> = (0..1000)
+            .map(|i| [(i % 37) as f64, (i * 7 % 101) as f64])
+            .collect();
+        pts.push([3.0, 7.0 * 3.0 % 101.0]);
+        pts.push(pts[5]);
+        pts.push(pts[5]);
+        let o = brio_order(&pts);
+        let mut seen = vec![false; pts.len()];
+        for &i in &o.order {
+            assert!(!seen[i as usize]);
+            seen[i as usize] = true;
+        }
+        assert_eq!(o.order.len() + o.num_duplicates, pts.len());
+        assert_eq!(o.duplicate_of[1002], 5);
+        assert_eq!(o.duplicate_of[1001], 5);
+        assert_eq!(o.duplicate_of[5], u32::MAX);
+        for (i, &d) in o.duplicate_of.iter().enumerate() {
+            assert_eq!(seen[i], d == u32::MAX);
+            if d != u32::MAX {
+                assert!(d < i as u32 && pts[d as usize] == pts[i]);
+            }
+        }
+    }
+}
