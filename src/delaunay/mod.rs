@@ -12,7 +12,7 @@ pub mod verify;
 
 use crate::error::{Error, Result};
 use crate::geom::spatial_sort::brio_order;
-use crate::mesh::{MAX_COUNT, NONE, TriMesh};
+use crate::mesh::{MAX_COUNT, TriMesh};
 
 /// Which algorithm builds the triangulation.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -89,15 +89,8 @@ pub fn delaunay(xy: &[f64], options: &DelaunayOptions) -> Result<Delaunay> {
     let pts = points_from_xy(xy)?;
     let order = brio_order(&pts);
     let _ = options.algorithm;
-    let tri = incremental::triangulate(pts.clone(), &order);
-    let (tris, hull) = match tri {
-        Some(t) => {
-            let hull = hull_of(&t.v, &t.twin);
-            (
-                t.v.chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect(),
-                hull,
-            )
-        }
+    let (tris, hull) = match incremental::triangulate(&pts, &order) {
+        Some(r) => r,
         None => (Vec::new(), collinear_chain(&pts, &order.order)),
     };
     let coords = xy.to_vec();
@@ -107,29 +100,6 @@ pub fn delaunay(xy: &[f64], options: &DelaunayOptions) -> Result<Delaunay> {
         num_duplicates: order.num_duplicates,
         hull,
     })
-}
-
-/// The boundary of a triangulation with twins: vertices in counter-clockwise order.
-fn hull_of(v: &[u32], twin: &[u32]) -> Vec<u32> {
-    let Some(start) = (0..twin.len()).find(|&h| twin[h] == NONE) else {
-        return Vec::new();
-    };
-    let next = |h: usize| if h % 3 == 2 { h - 2 } else { h + 1 };
-    let mut hull = Vec::new();
-    let mut h = start;
-    loop {
-        hull.push(v[h]);
-        // The hull half-edge leaving the head of h.
-        let mut e = next(h);
-        while twin[e] != NONE {
-            e = next(twin[e] as usize);
-        }
-        h = e;
-        if h == start {
-            break;
-        }
-    }
-    hull
 }
 
 /// Collinear points in order along their line (by x, then y).

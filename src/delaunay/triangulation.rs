@@ -6,7 +6,7 @@
 //! is Delaunay for the symbolically perturbed in-circle test ([`incircle_sos`]) after every
 //! insertion, which is what makes the straight walk terminate.
 
-use crate::geom::predicates::{incircle_sos, orient2d};
+use crate::geom::predicates::{incircle, incircle_sos, orient2d};
 use crate::mesh::NONE;
 
 #[inline]
@@ -35,10 +35,13 @@ pub enum Location {
 /// A Delaunay triangulation under construction.
 #[derive(Debug, Clone)]
 pub struct Triangulation {
-    /// Every point, inserted or not; vertex `i` is point `i`.
-    pub pts: Vec<[f64; 2]>,
+    /// Every point, inserted or not, in the kernel's own numbering: x0 y0 x1 y1 ...
+    pub pts: Vec<f64>,
+    /// The priority of each point for breaking in-circle ties (its input index); `None` when
+    /// the kernel numbering is the input numbering.
+    pub rank: Option<Vec<u32>>,
     /// Three vertex indices per triangle.
-    pub v: Vec<u32>,
+    pub tris: Vec<[u32; 3]>,
     /// The twin of each half-edge, or `NONE` on the hull.
     pub twin: Vec<u32>,
     /// A triangle near the last insertion, where the next walk starts.
@@ -50,15 +53,15 @@ pub struct Triangulation {
 
 impl Triangulation {
     /// A triangulation of the single triangle `(a, b, c)`, which must be counter-clockwise.
-    pub fn new(pts: Vec<[f64; 2]>, a: u32, b: u32, c: u32, capacity: usize) -> Self {
-        debug_assert!(orient2d(pts[a as usize], pts[b as usize], pts[c as usize]) > 0.0);
-        let mut v = Vec::with_capacity(3 * capacity);
+    pub fn new(pts: Vec<f64>, rank: Option<Vec<u32>>, a: u32, b: u32, c: u32, capacity: usize) -> Self {
+        let mut tris = Vec::with_capacity(capacity);
         let mut twin = Vec::with_capacity(3 * capacity);
-        v.extend_from_slice(&[a, b, c]);
+        tris.push([a, b, c]);
         twin.extend_from_slice(&[NONE; 3]);
         Triangulation {
             pts,
-            v,
+            rank,
+            tris,
             twin,
             last: 0,
             stack: Vec::new(),
@@ -67,10 +70,11 @@ impl Triangulation {
     }
 
     /// A triangulation from triangles and twins already known to be valid.
-    pub fn from_parts(pts: Vec<[f64; 2]>, v: Vec<u32>, twin: Vec<u32>) -> Self {
+    pub fn from_parts(pts: Vec<f64>, rank: Option<Vec<u32>>, tris: Vec<[u32; 3]>, twin: Vec<u32>) -> Self {
         Triangulation {
             pts,
-            v,
+            rank,
+            tris,
             twin,
             last: 0,
             stack: Vec::new(),
@@ -80,19 +84,56 @@ impl Triangulation {
 
     /// The number of triangles.
     pub fn num_triangles(&self) -> usize {
-        self.v.len() / 3
+        self.tris.len()
     }
 
-    #[inline]
-    fn p(&self, i: u32) -> [f64; 2] {
-        self.pts[i as usize]
+    /// Takes the triangulation apart into (points, triangles, twins).
+    pub fn into_parts(self) -> (Vec<f64>, Vec<[u32; 3]>, Vec<u32>) {
+        (self.pts, self.tris, self.twin)
     }
 
-    #[inline]
+    #[inline(always)]
+    pub(crate) fn p(&self, i: u32) -> [f64; 2] {
+        let i = 2 * i as usize;
+        [self.pts[i], self.pts[i + 1]]
+    }
+
+    #[inline(always)]
+    fn rank(&self, i: u32) -> u32 {
+        match &self.rank {
+            Some(r) => r[i as usize],
+            None => i,
+        }
+    }
+
+    /// Whether `d` is inside the circle of the counter-clockwise triangle (a, b, c), ties broken
+    /// by symbolic perturbation (the ranks are read only on an exact tie).
+    #[inline(always)]
+    pub(crate) fn in_circle(&self, a: u32, b: u32, c: u32, d: u32) -> bool {
+        let (pa, pb, pc, pd) = (self.p(a), self.p(b), self.p(c), self.p(d));
+        let det = incircle(pa, pb, pc, pd);
+        if det != 0.0 {
+            return det > 0.0;
+        }
+        incircle_sos(pa, pb, pc, pd, self.rank(a), self.rank(b), self.rank(c), self.rank(d))
+    }
+
+    /// The vertex at the tail of half-edge `h`.
+    #[inline(always)]
+    pub(crate) fn vert(&self, h: u32) -> u32 {
+        self.tris.as_flattened()[h as usize]
+    }
+
+    #[inline(always)]
+    fn set_tri(&mut self, t: u32, a: u32, b: u32, c: u32) {
+        self.tris[t as usize] = [a, b, c];
+    }
+
+    #[inline(always)]
     fn orient_edge(&self, h: u32, q: [f64; 2]) -> f64 {
         orient2d(
-            self.p(self.v[h as usize]),
-            self.p(self.v[next(h) as usize]),
+            self.p(self.vert(h)),
+            self.p(self.vert(next(h))),
             q,
         )
     }
@@ -107,7 +148,7 @@ impl Triangulation {
 
     fn new_triangle(&mut self, a: u32, b: u32, c: u32) -> u32 {
         let t = self.num_triangles() as u32;
-        self.v.extend_from_slice(&[a, b, c]);
+        self.tris.push([a, b, c]);
         self.twin.extend_from_slice(&[NONE; 3]);
         t
     }
@@ -148,7 +189,7 @@ impl Triangulation {
     fn classify(&self, t: u32, o: [f64; 3], q: [f64; 2]) -> Location {
         let base = 3 * t;
         for k in 0..3 {
-            let w = self.v[(base + k) as usize];
+            let w = self.vert(base + k);
             if self.p(w) == q {
                 return Location::Vertex(w);
             }
@@ -166,7 +207,7 @@ impl Triangulation {
                 return self.classify(t, o, q);
             }
         }
-        for h in 0..self.v.len() as u32 {
+        for h in 0..self.twin.len() as u32 {
             if self.twin[h as usize] == NONE && self.orient_edge(h, q) < 0.0 {
                 return Location::Outside(h);
             }
@@ -191,11 +232,11 @@ impl Triangulation {
     /// Inserts `i` strictly inside triangle `t`: three triangles around it.
     fn split_triangle(&mut self, t: u32, i: u32) {
         let base = 3 * t as usize;
-        let (a, b, c) = (self.v[base], self.v[base + 1], self.v[base + 2]);
+        let [a, b, c] = self.tris[t as usize];
         let (tab, tbc, tca) = (self.twin[base], self.twin[base + 1], self.twin[base + 2]);
         let t1 = self.new_triangle(b, c, i);
         let t2 = self.new_triangle(c, a, i);
-        self.v[base + 2] = i; // t = (a, b, i)
+        self.tris[t as usize][2] = i; // t = (a, b, i)
         self.link(3 * t, tab);
         self.link(3 * t1, tbc);
         self.link(3 * t2, tca);
@@ -210,14 +251,14 @@ impl Triangulation {
     fn split_edge(&mut self, h: u32, i: u32) {
         let t = h / 3;
         let (a, b, c) = (
-            self.v[h as usize],
-            self.v[next(h) as usize],
-            self.v[prev(h) as usize],
+            self.vert(h),
+            self.vert(next(h)),
+            self.vert(prev(h)),
         );
         let (tbc, tca) = (self.twin[next(h) as usize], self.twin[prev(h) as usize]);
         let g = self.twin[h as usize];
         // t becomes (c, a, i); t1 = (b, c, i).
-        self.v[3 * t as usize..3 * t as usize + 3].copy_from_slice(&[c, a, i]);
+        self.set_tri(t, c, a, i);
         let t1 = self.new_triangle(b, c, i);
         self.link(3 * t, tca);
         self.link(3 * t1, tbc);
@@ -228,10 +269,10 @@ impl Triangulation {
             self.twin[3 * t1 as usize + 2] = NONE; // i->b on the hull
         } else {
             let u = g / 3;
-            let d = self.v[prev(g) as usize];
+            let d = self.vert(prev(g));
             let (tad, tdb) = (self.twin[next(g) as usize], self.twin[prev(g) as usize]);
             // u becomes (a, d, i); u1 = (d, b, i).
-            self.v[3 * u as usize..3 * u as usize + 3].copy_from_slice(&[a, d, i]);
+            self.set_tri(u, a, d, i);
             let u1 = self.new_triangle(d, b, i);
             self.link(3 * u, tad);
             self.link(3 * u1, tdb);
@@ -241,6 +282,22 @@ impl Triangulation {
             self.stack.extend_from_slice(&[3 * u, 3 * u1]);
         }
         self.last = t;
+    }
+
+    /// The hull's vertices, counter-clockwise from the tail of the first hull half-edge.
+    pub fn hull(&self) -> Vec<u32> {
+        let Some(start) = (0..self.twin.len() as u32).find(|&h| self.twin[h as usize] == NONE) else {
+            return Vec::new();
+        };
+        let mut hull = Vec::new();
+        let mut h = start;
+        loop {
+            hull.push(self.vert(h));
+            h = self.hull_next(h);
+            if h == start {
+                return hull;
+            }
+        }
     }
 
     /// The hull half-edge leaving the head of hull half-edge `h`.
@@ -265,7 +322,7 @@ impl Triangulation {
     /// over every hull edge that sees it.
     fn insert_outside(&mut self, h: u32, i: u32) {
         let q = self.p(i);
-        let (a, b) = (self.v[h as usize], self.v[next(h) as usize]);
+        let (a, b) = (self.vert(h), self.vert(next(h)));
         // Find the neighbours before attaching anything, while the hull is intact.
         let first = self.new_triangle(b, a, i);
         self.link(3 * first, h);
@@ -275,7 +332,7 @@ impl Triangulation {
         let mut open = 3 * first + 2;
         let mut e = self.hull_next(h);
         while self.orient_edge(e, q) < 0.0 {
-            let (x, y) = (self.v[e as usize], self.v[next(e) as usize]);
+            let (x, y) = (self.vert(e), self.vert(next(e)));
             let following = self.hull_next(e);
             let t = self.new_triangle(y, x, i);
             self.link(3 * t, e);
@@ -288,7 +345,7 @@ impl Triangulation {
         let mut open = 3 * first + 1;
         let mut e = self.hull_prev(h);
         while self.orient_edge(e, q) < 0.0 {
-            let (x, y) = (self.v[e as usize], self.v[next(e) as usize]);
+            let (x, y) = (self.vert(e), self.vert(next(e)));
             let preceding = self.hull_prev(e);
             let t = self.new_triangle(y, x, i);
             self.link(3 * t, e);
@@ -307,10 +364,10 @@ impl Triangulation {
             if g == NONE {
                 continue;
             }
-            let (a, b) = (self.v[h as usize], self.v[next(h) as usize]);
-            debug_assert_eq!(self.v[prev(h) as usize], i);
-            let d = self.v[prev(g) as usize];
-            if incircle_sos(&self.pts, a, b, i, d) {
+            let (a, b) = (self.vert(h), self.vert(next(h)));
+            debug_assert_eq!(self.vert(prev(h)), i);
+            let d = self.vert(prev(g));
+            if self.in_circle(a, b, i, d) {
                 let (t, u) = self.flip(h);
                 self.stack.push(3 * t);
                 self.stack.push(3 * u);
@@ -325,15 +382,15 @@ impl Triangulation {
         let g = self.twin[h as usize];
         let (t, u) = (h / 3, g / 3);
         let (a, b, c) = (
-            self.v[h as usize],
-            self.v[next(h) as usize],
-            self.v[prev(h) as usize],
+            self.vert(h),
+            self.vert(next(h)),
+            self.vert(prev(h)),
         );
-        let d = self.v[prev(g) as usize];
+        let d = self.vert(prev(g));
         let (tbc, tca) = (self.twin[next(h) as usize], self.twin[prev(h) as usize]);
         let (tad, tdb) = (self.twin[next(g) as usize], self.twin[prev(g) as usize]);
-        self.v[3 * t as usize..3 * t as usize + 3].copy_from_slice(&[a, d, c]);
-        self.v[3 * u as usize..3 * u as usize + 3].copy_from_slice(&[d, b, c]);
+        self.set_tri(t, a, d, c);
+        self.set_tri(u, d, b, c);
         self.link(3 * t, tad);
         self.link(3 * t + 2, tca);
         self.link(3 * u, tdb);

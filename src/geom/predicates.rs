@@ -68,31 +68,33 @@ pub fn incircle(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2]) -> f64 {
 }
 
 /// The in-circle test with ties broken by symbolic perturbation, for distinct points `a`, `b`,
-/// `c` (counter-clockwise) and `d` with indices `ia`..`id`: true when `d` is inside.
+/// `c` (counter-clockwise) and `d` whose priorities (their input indices) are `ka`..`kd`:
+/// true when `d` is inside.
 ///
 /// Each point is lifted to the paraboloid z = x² + y² and then raised by an infinitesimal
 /// that is larger the smaller its index is, so four cocircular points are decided by the
 /// point of smallest index: the result is the one Delaunay triangulation of the perturbed
 /// points, whatever the insertion order or algorithm.
 #[inline]
-pub fn incircle_sos(pts: &[[f64; 2]], ia: u32, ib: u32, ic: u32, id: u32) -> bool {
-    let (a, b, c, d) = (
-        pts[ia as usize],
-        pts[ib as usize],
-        pts[ic as usize],
-        pts[id as usize],
-    );
+#[allow(clippy::too_many_arguments)]
+pub fn incircle_sos(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2], ka: u32, kb: u32, kc: u32, kd: u32) -> bool {
     let det = incircle(a, b, c, d);
     if det != 0.0 {
         return det > 0.0;
     }
-    // d(det)/d(lift of x) for each point; raising the lowest index decides.
-    let m = ia.min(ib).min(ic).min(id);
-    let s = if m == id {
+    perturbed(a, b, c, d, ka, kb, kc, kd)
+}
+
+/// The sign of d(det)/d(lift) of the point of smallest index: raising it decides the tie.
+#[cold]
+#[allow(clippy::too_many_arguments)]
+fn perturbed(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2], ka: u32, kb: u32, kc: u32, kd: u32) -> bool {
+    let m = ka.min(kb).min(kc).min(kd);
+    let s = if m == kd {
         -orient2d(a, b, c)
-    } else if m == ia {
+    } else if m == ka {
         orient2d(d, b, c)
-    } else if m == ib {
+    } else if m == kb {
         orient2d(a, d, c)
     } else {
         orient2d(a, b, d)
@@ -139,15 +141,18 @@ mod tests {
     fn perturbation_is_consistent_on_a_square() {
         // Square 0 1 2 3 counter-clockwise: exactly one diagonal is Delaunay after perturbation.
         let pts = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
-        let flip_02 = incircle_sos(&pts, 0, 1, 2, 3); // is 3 inside (0,1,2)?
-        let flip_13 = incircle_sos(&pts, 1, 2, 3, 0); // is 0 inside (1,2,3)?
+        let sos = |a: usize, b: usize, c: usize, d: usize| {
+            incircle_sos(pts[a], pts[b], pts[c], pts[d], a as u32, b as u32, c as u32, d as u32)
+        };
+        let flip_02 = sos(0, 1, 2, 3); // is 3 inside (0,1,2)?
+        let flip_13 = sos(1, 2, 3, 0); // is 0 inside (1,2,3)?
         assert_ne!(flip_02, flip_13, "exactly one diagonal must be legal");
         // Raising point 0 most means 0 should not be joined to 2: diagonal 1-3 wins.
         assert!(flip_02);
         // Rotations of the same triangle give the same answer.
-        assert_eq!(incircle_sos(&pts, 1, 2, 0, 3), flip_02);
-        assert_eq!(incircle_sos(&pts, 2, 0, 1, 3), flip_02);
+        assert_eq!(sos(1, 2, 0, 3), flip_02);
+        assert_eq!(sos(2, 0, 1, 3), flip_02);
         // The other triangle of the same diagonal agrees: 1 inside (2, 3, 0).
-        assert_eq!(incircle_sos(&pts, 2, 3, 0, 1), flip_02);
+        assert_eq!(sos(2, 3, 0, 1), flip_02);
     }
 }

@@ -3,25 +3,52 @@
 //! for free.
 
 /// Bits per axis of the Hilbert grid.
-const ORDER: u32 = 31;
+const ORDER: u32 = 32;
 
-/// The index along a Hilbert curve of order 31 of a cell `(x, y)` in `[0, 2^31)²`.
-#[inline]
-pub fn hilbert_index(mut x: u32, mut y: u32) -> u64 {
-    let mut d = 0u64;
-    let mut s = 1u32 << (ORDER - 1);
-    while s > 0 {
-        let rx = (x & s != 0) as u32;
-        let ry = (y & s != 0) as u32;
-        d += (s as u64) * (s as u64) * ((3 * rx) ^ ry) as u64;
-        if ry == 0 {
-            if rx == 1 {
-                x = !x;
-                y = !y;
+/// The curve as a four-state machine read four levels at a time: for a state (bit 0: axes
+/// swapped, bit 1: both complemented) and a nibble of x and of y, the eight bits of curve index
+/// and the next state.
+const HILBERT_TABLE: [[(u8, u8); 256]; 4] = {
+    let mut table = [[(0u8, 0u8); 256]; 4];
+    let mut s = 0;
+    while s < 4 {
+        let mut xy = 0;
+        while xy < 256 {
+            let (x4, y4) = (xy >> 4, xy & 15);
+            let (mut sw, mut cm) = (s & 1, s >> 1);
+            let mut digits = 0;
+            let mut bit = 4;
+            while bit > 0 {
+                bit -= 1;
+                let (u, v) = if sw == 1 { (y4, x4) } else { (x4, y4) };
+                let xb = ((u >> bit) & 1) ^ cm;
+                let yb = ((v >> bit) & 1) ^ cm;
+                digits = (digits << 2) | ((3 * xb) ^ yb);
+                if yb == 0 {
+                    sw ^= 1;
+                    cm ^= xb;
+                }
             }
-            std::mem::swap(&mut x, &mut y);
+            table[s][xy] = (digits as u8, (sw | (cm << 1)) as u8);
+            xy += 1;
         }
-        s >>= 1;
+        s += 1;
+    }
+    table
+};
+
+/// The index of cell `(x, y)` along a Hilbert curve over the `2^32 x 2^32` grid.
+#[inline]
+pub fn hilbert_index(x: u32, y: u32) -> u64 {
+    let mut d = 0u64;
+    let mut state = 0usize;
+    let mut shift = 32;
+    while shift > 0 {
+        shift -= 4;
+        let nib = (((x >> shift) & 15) << 4 | ((y >> shift) & 15)) as usize;
+        let (digits, next) = HILBERT_TABLE[state][nib];
+        d = (d << 8) | digits as u64;
+        state = next as usize;
     }
     d
 }
