@@ -52,3 +52,103 @@ fn grid_circle_duplicates_collinear() {
     let d = check(&line);
     assert_eq!((d.mesh.num_triangles(), d.hull.len()), (0, 10));
 }
+
+fn triangle_set(m: &umesh::TriMesh) -> std::collections::BTreeSet<[u32; 3]> {
+    m.triangles()
+        .iter()
+        .map(|t| {
+            // Rotate so the smallest index comes first; orientation is kept.
+            let k = (0..3).min_by_key(|&k| t[k]).unwrap();
+            [t[k], t[(k + 1) % 3], t[(k + 2) % 3]]
+        })
+        .collect()
+}
+
+#[test]
+fn one_by_one_insertion_gives_the_batch_triangulation() {
+    let mut s = 7;
+    // Random points, then integer grid points (cocircular quadruples everywhere).
+    let mut xy: Vec<f64> = (0..400).map(|_| lcg(&mut s)).collect();
+    xy.extend((0..12).flat_map(|i| (0..12).flat_map(move |j| [i as f64 / 11.0, j as f64 / 11.0])));
+    let n = xy.len() / 2;
+    let batch = delaunay(&xy, &DelaunayOptions::default()).unwrap();
+    let mut m = delaunay(&xy[..20], &DelaunayOptions::default())
+        .unwrap()
+        .mesh;
+    for i in 10..n {
+        match umesh::delaunay::edit::insert(&mut m, [xy[2 * i], xy[2 * i + 1]]).unwrap() {
+            umesh::delaunay::edit::Inserted::New(v) => assert_eq!(v as usize, i),
+            other => panic!("{other:?}"),
+        }
+    }
+    assert!(check_delaunay(&m).unwrap().is_delaunay());
+    assert_eq!(triangle_set(&m), triangle_set(&batch.mesh));
+    // A duplicate is reported, not added.
+    let e = umesh::delaunay::edit::insert(&mut m, [xy[6], xy[7]]).unwrap();
+    assert_eq!(e, umesh::delaunay::edit::Inserted::Existing(3));
+    assert_eq!(m.num_vertices(), n);
+}
+
+#[test]
+fn lawson_flips_any_triangulation_to_delaunay() {
+    // A fan triangulation of a convex polygon with interior points is far from Delaunay:
+    // triangulate by fan from vertex 0 of a circle, then flip.
+    let k = 60;
+    let xy: Vec<f64> = (0..k)
+        .flat_map(|i| {
+            let a = i as f64 * std::f64::consts::TAU / k as f64;
+            [3.0 * a.cos(), a.sin()]
+        })
+        .collect();
+    let tris: Vec<[u32; 3]> = (1..k - 1).map(|i| [0, i as u32, i as u32 + 1]).collect();
+    let mut m = umesh::TriMesh::new(2, xy.clone(), tris).unwrap();
+    assert!(!check_delaunay(&m).unwrap().is_delaunay());
+    let flips = umesh::delaunay::edit::make_delaunay(&mut m, |_, _| false).unwrap();
+    assert!(flips > 0);
+    assert!(check_delaunay(&m).unwrap().is_delaunay());
+    assert_eq!(
+        umesh::delaunay::edit::make_delaunay(&mut m, |_, _| false).unwrap(),
+        0
+    );
+    assert_eq!(
+        triangle_set(&m),
+        triangle_set(&delaunay(&xy, &DelaunayOptions::default()).unwrap().mesh)
+    );
+    // A constrained edge survives.
+    let tris: Vec<[u32; 3]> = (1..k - 1).map(|i| [0, i as u32, i as u32 + 1]).collect();
+    let mut m = umesh::TriMesh::new(2, xy, tris).unwrap();
+    umesh::delaunay::edit::make_delaunay(&mut m, |a, b| (a.min(b), a.max(b)) == (0, 30)).unwrap();
+    assert!(
+        m.triangles()
+            .iter()
+            .any(|t| t.contains(&0) && t.contains(&30))
+    );
+}
+
+#[test]
+fn locate_agrees_with_brute_force() {
+    let mut s = 3;
+    let xy: Vec<f64> = (0..600).map(|_| lcg(&mut s)).collect();
+    let m = delaunay(&xy, &DelaunayOptions::default()).unwrap().mesh;
+    let p = |v: u32| [xy[2 * v as usize], xy[2 * v as usize + 1]];
+    for k in 0..500 {
+        let q = [lcg(&mut s) * 1.2 - 0.1, lcg(&mut s) * 1.2 - 0.1];
+        let l = umesh::delaunay::edit::locate(&m, q, Some(k % 7)).unwrap();
+        let containing: Vec<usize> = m
+            .triangles()
+            .iter()
+            .enumerate()
+            .filter(|(_, t)| {
+                let o = |a: u32, b: u32| umesh::geom::orient2d(p(a), p(b), q) >= 0.0;
+                o(t[0], t[1]) && o(t[1], t[2]) && o(t[2], t[0])
+            })
+            .map(|(i, _)| i)
+            .collect();
+        match l.triangle {
+            Some(t) => assert!(containing.contains(&(t as usize))),
+            None => assert!(containing.is_empty()),
+        }
+        let b = l.barycentric;
+        assert!((b[0] + b[1] + b[2] - 1.0).abs() < 1e-9);
+    }
+}

@@ -10,7 +10,10 @@ use crate::geom::spatial_sort::InsertionOrder;
 ///
 /// The kernel numbers the points in insertion order, so that consecutive insertions touch
 /// nearby memory; the triangles are mapped back to input indices at the end.
-pub fn triangulate(input: &[[f64; 2]], order: &InsertionOrder) -> Option<(Vec<[u32; 3]>, Vec<u32>)> {
+pub fn triangulate(
+    input: &[[f64; 2]],
+    order: &InsertionOrder,
+) -> Option<(Vec<[u32; 3]>, Vec<u32>)> {
     let o = &order.order;
     let mut pts = Vec::with_capacity(2 * o.len());
     for &i in o {
@@ -36,7 +39,11 @@ pub fn build(pts: Vec<f64>, rank: Option<Vec<u32>>, o: &[u32]) -> Option<Triangu
     let (p0, p1) = (o[0], o[1]);
     let k = (2..o.len()).find(|&k| orient2d(p(p0), p(p1), p(o[k])) != 0.0)?;
     let p2 = o[k];
-    let (a, b, c) = if orient2d(p(p0), p(p1), p(p2)) > 0.0 { (p0, p1, p2) } else { (p1, p0, p2) };
+    let (a, b, c) = if orient2d(p(p0), p(p1), p(p2)) > 0.0 {
+        (p0, p1, p2)
+    } else {
+        (p1, p0, p2)
+    };
     let mut t = Triangulation::new(pts, rank, a, b, c, 2 * o.len() + 2);
     for &i in o[2..k].iter().chain(&o[k + 1..]) {
         let dup = t.insert(i);

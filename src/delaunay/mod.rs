@@ -6,6 +6,7 @@
 //! triangulation is unique, the same from every algorithm and every insertion order, and
 //! Delaunay in the ordinary (non-strict) sense.
 
+pub mod edit;
 pub mod incremental;
 pub mod triangulation;
 pub mod verify;

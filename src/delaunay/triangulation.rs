@@ -53,7 +53,14 @@ pub struct Triangulation {
 
 impl Triangulation {
     /// A triangulation of the single triangle `(a, b, c)`, which must be counter-clockwise.
-    pub fn new(pts: Vec<f64>, rank: Option<Vec<u32>>, a: u32, b: u32, c: u32, capacity: usize) -> Self {
+    pub fn new(
+        pts: Vec<f64>,
+        rank: Option<Vec<u32>>,
+        a: u32,
+        b: u32,
+        c: u32,
+        capacity: usize,
+    ) -> Self {
         let mut tris = Vec::with_capacity(capacity);
         let mut twin = Vec::with_capacity(3 * capacity);
         tris.push([a, b, c]);
@@ -70,7 +77,12 @@ impl Triangulation {
     }
 
     /// A triangulation from triangles and twins already known to be valid.
-    pub fn from_parts(pts: Vec<f64>, rank: Option<Vec<u32>>, tris: Vec<[u32; 3]>, twin: Vec<u32>) -> Self {
+    pub fn from_parts(
+        pts: Vec<f64>,
+        rank: Option<Vec<u32>>,
+        tris: Vec<[u32; 3]>,
+        twin: Vec<u32>,
+    ) -> Self {
         Triangulation {
             pts,
             rank,
@@ -115,7 +127,16 @@ impl Triangulation {
         if det != 0.0 {
             return det > 0.0;
         }
-        incircle_sos(pa, pb, pc, pd, self.rank(a), self.rank(b), self.rank(c), self.rank(d))
+        incircle_sos(
+            pa,
+            pb,
+            pc,
+            pd,
+            self.rank(a),
+            self.rank(b),
+            self.rank(c),
+            self.rank(d),
+        )
     }
 
     /// The vertex at the tail of half-edge `h`.
@@ -131,11 +152,7 @@ impl Triangulation {
 
     #[inline(always)]
     fn orient_edge(&self, h: u32, q: [f64; 2]) -> f64 {
-        orient2d(
-            self.p(self.vert(h)),
-            self.p(self.vert(next(h))),
-            q,
-        )
+        orient2d(self.p(self.vert(h)), self.p(self.vert(next(h))), q)
     }
 
     #[inline]
@@ -153,66 +170,20 @@ impl Triangulation {
         t
     }
 
-    /// Locates `q` by a straight visibility walk from triangle `start`, which terminates in a
-    /// Delaunay triangulation; past a step budget (never reached in one) it scans every
-    /// triangle instead.
+    /// A borrowed view for walking.
+    #[inline(always)]
+    pub fn view(&self) -> View<'_> {
+        View {
+            pts: &self.pts,
+            tris: &self.tris,
+            twin: &self.twin,
+        }
+    }
+
+    /// Locates `q` by a straight visibility walk from triangle `start` (see [`View::locate`]).
+    #[inline(always)]
     pub fn locate(&self, q: [f64; 2], start: u32) -> Location {
-        let nt = self.num_triangles() as u32;
-        let mut t = if start < nt { start } else { 0 };
-        let mut came = NONE;
-        let budget = 4 * nt as usize + 64;
-        'walk: for _ in 0..budget {
-            let base = 3 * t;
-            let mut o = [0.0f64; 3];
-            for k in 0..3 {
-                let h = base + k;
-                if h == came {
-                    o[k as usize] = 1.0;
-                    continue;
-                }
-                o[k as usize] = self.orient_edge(h, q);
-                if o[k as usize] < 0.0 {
-                    let g = self.twin[h as usize];
-                    if g == NONE {
-                        return Location::Outside(h);
-                    }
-                    came = g;
-                    t = g / 3;
-                    continue 'walk;
-                }
-            }
-            return self.classify(t, o, q);
-        }
-        self.locate_by_scan(q)
-    }
-
-    fn classify(&self, t: u32, o: [f64; 3], q: [f64; 2]) -> Location {
-        let base = 3 * t;
-        for k in 0..3 {
-            let w = self.vert(base + k);
-            if self.p(w) == q {
-                return Location::Vertex(w);
-            }
-        }
-        match (0..3).find(|&k| o[k as usize] == 0.0) {
-            Some(k) => Location::OnEdge(base + k),
-            None => Location::Inside(t),
-        }
-    }
-
-    fn locate_by_scan(&self, q: [f64; 2]) -> Location {
-        for t in 0..self.num_triangles() as u32 {
-            let o = [0, 1, 2].map(|k| self.orient_edge(3 * t + k, q));
-            if o.iter().all(|&x| x >= 0.0) {
-                return self.classify(t, o, q);
-            }
-        }
-        for h in 0..self.twin.len() as u32 {
-            if self.twin[h as usize] == NONE && self.orient_edge(h, q) < 0.0 {
-                return Location::Outside(h);
-            }
-        }
-        unreachable!("a point is inside, on, or outside a triangulation with positive area")
+        self.view().locate(q, start)
     }
 
     /// Inserts point `i` (not yet a vertex), starting the walk at `self.last`. Returns the
@@ -250,11 +221,7 @@ impl Triangulation {
     /// Inserts `i` in the interior of the edge of half-edge `h`: two or four triangles.
     fn split_edge(&mut self, h: u32, i: u32) {
         let t = h / 3;
-        let (a, b, c) = (
-            self.vert(h),
-            self.vert(next(h)),
-            self.vert(prev(h)),
-        );
+        let (a, b, c) = (self.vert(h), self.vert(next(h)), self.vert(prev(h)));
         let (tbc, tca) = (self.twin[next(h) as usize], self.twin[prev(h) as usize]);
         let g = self.twin[h as usize];
         // t becomes (c, a, i); t1 = (b, c, i).
@@ -286,7 +253,8 @@ impl Triangulation {
 
     /// The hull's vertices, counter-clockwise from the tail of the first hull half-edge.
     pub fn hull(&self) -> Vec<u32> {
-        let Some(start) = (0..self.twin.len() as u32).find(|&h| self.twin[h as usize] == NONE) else {
+        let Some(start) = (0..self.twin.len() as u32).find(|&h| self.twin[h as usize] == NONE)
+        else {
             return Vec::new();
         };
         let mut hull = Vec::new();
@@ -381,11 +349,7 @@ impl Triangulation {
     pub fn flip(&mut self, h: u32) -> (u32, u32) {
         let g = self.twin[h as usize];
         let (t, u) = (h / 3, g / 3);
-        let (a, b, c) = (
-            self.vert(h),
-            self.vert(next(h)),
-            self.vert(prev(h)),
-        );
+        let (a, b, c) = (self.vert(h), self.vert(next(h)), self.vert(prev(h)));
         let d = self.vert(prev(g));
         let (tbc, tca) = (self.twin[next(h) as usize], self.twin[prev(h) as usize]);
         let (tad, tdb) = (self.twin[next(g) as usize], self.twin[prev(g) as usize]);
@@ -398,5 +362,103 @@ impl Triangulation {
         self.link(3 * t + 1, 3 * u + 2);
         self.flips += 1;
         (t, u)
+    }
+}
+
+/// A triangulation's arrays, borrowed: what point location needs.
+#[derive(Clone, Copy)]
+pub struct View<'a> {
+    /// x0 y0 x1 y1 ...
+    pub pts: &'a [f64],
+    /// Three vertices per triangle, counter-clockwise.
+    pub tris: &'a [[u32; 3]],
+    /// The twin of each half-edge, `NONE` on the boundary.
+    pub twin: &'a [u32],
+}
+
+impl View<'_> {
+    #[inline(always)]
+    fn p(&self, i: u32) -> [f64; 2] {
+        let i = 2 * i as usize;
+        [self.pts[i], self.pts[i + 1]]
+    }
+
+    #[inline(always)]
+    fn vert(&self, h: u32) -> u32 {
+        self.tris.as_flattened()[h as usize]
+    }
+
+    #[inline(always)]
+    fn orient_edge(&self, h: u32, q: [f64; 2]) -> f64 {
+        orient2d(self.p(self.vert(h)), self.p(self.vert(next(h))), q)
+    }
+
+    fn num_triangles(&self) -> usize {
+        self.tris.len()
+    }
+
+    /// Locates `q` by a straight visibility walk from triangle `start`, which terminates in a
+    /// Delaunay triangulation; past a step budget (never reached in one) it scans every
+    /// triangle instead.
+    pub fn locate(&self, q: [f64; 2], start: u32) -> Location {
+        let nt = self.num_triangles() as u32;
+        let mut t = if start < nt { start } else { 0 };
+        let mut came = NONE;
+        let budget = 4 * nt as usize + 64;
+        'walk: for _ in 0..budget {
+            let base = 3 * t;
+            let mut o = [0.0f64; 3];
+            for k in 0..3 {
+                let h = base + k;
+                if h == came {
+                    o[k as usize] = 1.0;
+                    continue;
+                }
+                o[k as usize] = self.orient_edge(h, q);
+                if o[k as usize] < 0.0 {
+                    let g = self.twin[h as usize];
+                    if g == NONE {
+                        return Location::Outside(h);
+                    }
+                    came = g;
+                    t = g / 3;
+                    continue 'walk;
+                }
+            }
+            return self.classify(t, o, q);
+        }
+        self.locate_by_scan(q, false)
+            .expect("a point outside every triangle is seen by a boundary edge")
+    }
+
+    fn classify(&self, t: u32, o: [f64; 3], q: [f64; 2]) -> Location {
+        let base = 3 * t;
+        for k in 0..3 {
+            let w = self.vert(base + k);
+            if self.p(w) == q {
+                return Location::Vertex(w);
+            }
+        }
+        match (0..3).find(|&k| o[k as usize] == 0.0) {
+            Some(k) => Location::OnEdge(base + k),
+            None => Location::Inside(t),
+        }
+    }
+
+    /// Locates `q` by testing every triangle; with `inside_only`, `None` when no triangle
+    /// contains it, else a boundary half-edge that sees it.
+    pub fn locate_by_scan(&self, q: [f64; 2], inside_only: bool) -> Option<Location> {
+        for t in 0..self.num_triangles() as u32 {
+            let o = [0, 1, 2].map(|k| self.orient_edge(3 * t + k, q));
+            if o.iter().all(|&x| x >= 0.0) {
+                return Some(self.classify(t, o, q));
+            }
+        }
+        if inside_only {
+            return None;
+        }
+        (0..self.twin.len() as u32)
+            .find(|&h| self.twin[h as usize] == NONE && self.orient_edge(h, q) < 0.0)
+            .map(Location::Outside)
     }
 }

@@ -77,7 +77,16 @@ pub fn incircle(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2]) -> f64 {
 /// points, whatever the insertion order or algorithm.
 #[inline]
 #[allow(clippy::too_many_arguments)]
-pub fn incircle_sos(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2], ka: u32, kb: u32, kc: u32, kd: u32) -> bool {
+pub fn incircle_sos(
+    a: [f64; 2],
+    b: [f64; 2],
+    c: [f64; 2],
+    d: [f64; 2],
+    ka: u32,
+    kb: u32,
+    kc: u32,
+    kd: u32,
+) -> bool {
     let det = incircle(a, b, c, d);
     if det != 0.0 {
         return det > 0.0;
@@ -88,7 +97,16 @@ pub fn incircle_sos(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2], ka: u32,
 /// The sign of d(det)/d(lift) of the point of smallest index: raising it decides the tie.
 #[cold]
 #[allow(clippy::too_many_arguments)]
-fn perturbed(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2], ka: u32, kb: u32, kc: u32, kd: u32) -> bool {
+fn perturbed(
+    a: [f64; 2],
+    b: [f64; 2],
+    c: [f64; 2],
+    d: [f64; 2],
+    ka: u32,
+    kb: u32,
+    kc: u32,
+    kd: u32,
+) -> bool {
     let m = ka.min(kb).min(kc).min(kd);
     let s = if m == kd {
         -orient2d(a, b, c)
@@ -142,7 +160,9 @@ mod tests {
         // Square 0 1 2 3 counter-clockwise: exactly one diagonal is Delaunay after perturbation.
         let pts = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
         let sos = |a: usize, b: usize, c: usize, d: usize| {
-            incircle_sos(pts[a], pts[b], pts[c], pts[d], a as u32, b as u32, c as u32, d as u32)
+            incircle_sos(
+                pts[a], pts[b], pts[c], pts[d], a as u32, b as u32, c as u32, d as u32,
+            )
         };
         let flip_02 = sos(0, 1, 2, 3); // is 3 inside (0,1,2)?
         let flip_13 = sos(1, 2, 3, 0); // is 0 inside (1,2,3)?

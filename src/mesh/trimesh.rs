@@ -1,6 +1,8 @@
 //! `TriMesh`: the one mesh structure, vertices and triangles as flat arrays.
 
-use crate::error::{Error, Result};
+use crate::error::{Error, ErrorKind, Result};
+use crate::mesh::edges::{EdgeGroups, origin};
+use std::sync::OnceLock;
 
 /// Marks "no such element" in index arrays (a boundary half-edge's twin, say).
 pub const NONE: u32 = u32::MAX;
@@ -20,11 +22,25 @@ pub const MAX_COUNT: usize = i32::MAX as usize;
 /// let m = TriMesh::new(2, vec![0.0, 0.0, 1.0, 0.0, 0.0, 1.0], vec![[0, 1, 2]]).unwrap();
 /// assert_eq!((m.num_vertices(), m.num_triangles()), (3, 1));
 /// ```
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone)]
 pub struct TriMesh {
     dim: usize,
     coords: Vec<f64>,
     tris: Vec<[u32; 3]>,
+    /// The twin of each half-edge (`NONE` on the boundary), built on first use and kept up to
+    /// date by the operations that edit the mesh in place.
+    twin: OnceLock<Vec<u32>>,
+    /// Whether the boundary of this planar mesh turns left or goes straight everywhere.
+    convex: OnceLock<bool>,
+    /// The first triangle of a 2D mesh that is clockwise or degenerate, if any.
+    not_ccw: OnceLock<Option<u32>>,
+}
+
+impl PartialEq for TriMesh {
+    /// Meshes are equal when their dimension, coordinates and triangles are; caches do not count.
+    fn eq(&self, other: &Self) -> bool {
+        self.dim == other.dim && self.coords == other.coords && self.tris == other.tris
+    }
 }
 
 impl TriMesh {
@@ -50,7 +66,14 @@ impl TriMesh {
         check_counts(nv, tris.len())?;
         check_coords(dim, &coords)?;
         check_triangles(nv, &tris)?;
-        Ok(TriMesh { dim, coords, tris })
+        Ok(TriMesh {
+            dim,
+            coords,
+            tris,
+            twin: OnceLock::new(),
+            convex: OnceLock::new(),
+            not_ccw: OnceLock::new(),
+        })
     }
 
     /// An empty mesh of dimension `dim` (2 or 3).
@@ -60,6 +83,9 @@ impl TriMesh {
             dim,
             coords: Vec::new(),
             tris: Vec::new(),
+            twin: OnceLock::new(),
+            convex: OnceLock::new(),
+            not_ccw: OnceLock::new(),
         }
     }
 
@@ -68,7 +94,70 @@ impl TriMesh {
         debug_assert!(dim == 2 || dim == 3);
         debug_assert_eq!(coords.len() % dim, 0);
         debug_assert!(check_triangles(coords.len() / dim, &tris).is_ok());
-        TriMesh { dim, coords, tris }
+        TriMesh {
+            dim,
+            coords,
+            tris,
+            twin: OnceLock::new(),
+            convex: OnceLock::new(),
+            not_ccw: OnceLock::new(),
+        }
+    }
+
+    /// The twin of every half-edge (`h = 3*t + i` runs from corner `i` to corner `i + 1` of
+    /// triangle `t`), `NONE` on the boundary; built in linear time on first use.
+    ///
+    /// Errors: `Topology` when an edge has more than two triangles or two triangles that
+    /// traverse it the same way (the message names the edge).
+    pub fn twins(&self) -> Result<&[u32]> {
+        if let Some(t) = self.twin.get() {
+            return Ok(t);
+        }
+        let t = build_twins(self)?;
+        Ok(self.twin.get_or_init(|| t))
+    }
+
+    /// The first triangle that is clockwise or degenerate by the exact orientation test, for a
+    /// 2D mesh (always `None` in 3D); cached.
+    pub fn first_non_ccw_triangle(&self) -> Option<u32> {
+        *self.not_ccw.get_or_init(|| {
+            if self.dim != 2 {
+                return None;
+            }
+            let p = |v: u32| [self.coords[2 * v as usize], self.coords[2 * v as usize + 1]];
+            self.tris
+                .iter()
+                .position(|t| crate::geom::orient2d(p(t[0]), p(t[1]), p(t[2])) <= 0.0)
+                .map(|t| t as u32)
+        })
+    }
+
+    /// True when this is a 2D mesh with twins whose boundary turns left or goes straight at
+    /// every boundary vertex (so a triangulation of a convex region); cached.
+    pub fn is_convex_planar(&self) -> bool {
+        *self.convex.get_or_init(|| {
+            let Ok(twin) = self.twins() else { return false };
+            if self.dim != 2 {
+                return false;
+            }
+            let flat = self.tris.as_flattened();
+            let p = |v: u32| [self.coords[2 * v as usize], self.coords[2 * v as usize + 1]];
+            let next = |h: usize| if h % 3 == 2 { h - 2 } else { h + 1 };
+            (0..twin.len()).filter(|&h| twin[h] == NONE).all(|h| {
+                let mut e = next(h);
+                while twin[e] != NONE {
+                    e = next(twin[e] as usize);
+                }
+                crate::geom::orient2d(p(flat[h]), p(flat[next(h)]), p(flat[next(e)])) >= 0.0
+            })
+        })
+    }
+
+    /// The mesh's arrays for an in-place edit: coordinates, triangles and the twin cache (which
+    /// the editor must leave consistent, or clear). Editors keep a convex boundary convex
+    /// and counter-clockwise triangles counter-clockwise.
+    pub(crate) fn edit(&mut self) -> (&mut Vec<f64>, &mut Vec<[u32; 3]>, &mut OnceLock<Vec<u32>>) {
+        (&mut self.coords, &mut self.tris, &mut self.twin)
     }
 
     /// 2 or 3.
@@ -111,6 +200,27 @@ impl TriMesh {
     pub fn into_parts(self) -> (usize, Vec<f64>, Vec<[u32; 3]>) {
         (self.dim, self.coords, self.tris)
     }
+}
+
+fn build_twins(mesh: &TriMesh) -> Result<Vec<u32>> {
+    let tris = mesh.triangles();
+    let mut twin = vec![NONE; 3 * tris.len()];
+    for g in EdgeGroups::new(mesh).iter() {
+        let named = |what: &str| {
+            let (a, b) = (origin(tris, g[0]), crate::mesh::edges::target(tris, g[0]));
+            Error::new(ErrorKind::Topology, format!("edge ({a}, {b}) {what}"))
+        };
+        match g.len() {
+            1 => {}
+            2 if origin(tris, g[0]) != origin(tris, g[1]) => {
+                twin[g[0] as usize] = g[1];
+                twin[g[1] as usize] = g[0];
+            }
+            2 => return Err(named("is traversed the same way by both of its triangles")),
+            k => return Err(named(&format!("has {k} triangles"))),
+        }
+    }
+    Ok(twin)
 }
 
 fn check_counts(nv: usize, nt: usize) -> Result<()> {
