@@ -47,6 +47,12 @@ if(VALGRIND)
             --show-leak-kinds=definite,indirect $<TARGET_FILE:test_mesh_api> "${CMAKE_CURRENT_BINARY_DIR}/scratch-valgrind")
 endif()
 
+# The Delaunay API from C.
+add_executable(test_delaunay_api test_delaunay_api.c)
+target_compile_options(test_delaunay_api PRIVATE ${STRICT_C})
+target_link_libraries(test_delaunay_api PRIVATE umesh::umesh m)
+add_test(NAME delaunay_api COMMAND test_delaunay_api)
+
 # Exported symbols equal the header's functions.
 add_test(NAME exported_symbols
   COMMAND "${CMAKE_COMMAND}" "-DLIB=${UMESH_PREFIX}/lib/libumesh.so" "-DHEADER=${UMESH_PREFIX}/include/umesh.h"

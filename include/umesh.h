@@ -19,6 +19,17 @@
 #include <stddef.h>
 
 /**
+ * umesh_delaunay_options.algorithm: the fastest algorithm for the input.
+ */
+#define UMESH_DELAUNAY_AUTO 0
+
+/**
+ * umesh_delaunay_options.algorithm: incremental insertion (BRIO order, walking location,
+ * Lawson flips).
+ */
+#define UMESH_DELAUNAY_INCREMENTAL 1
+
+/**
  * Major version of the header; the shared library's SONAME carries it.
  */
 #define UMESH_VERSION_MAJOR 0
@@ -88,6 +99,16 @@ typedef enum umesh_status {
  * An opaque mesh handle owned by the caller once returned.
  */
 typedef struct umesh_mesh umesh_mesh;
+
+/**
+ * Options of umesh_delaunay(); fill with umesh_delaunay_options_default().
+ */
+typedef struct umesh_delaunay_options {
+  /**
+   * UMESH_DELAUNAY_AUTO (default) or UMESH_DELAUNAY_INCREMENTAL.
+   */
+  int32_t algorithm;
+} umesh_delaunay_options;
 
 /**
  * The combinatorial topology of a mesh, as umesh_mesh_topology() reports it. Counts are of
@@ -163,6 +184,131 @@ typedef struct umesh_topology {
 #ifdef __cplusplus
 extern "C" {
 #endif // __cplusplus
+
+/**
+ * The default options: algorithm UMESH_DELAUNAY_AUTO. Never fails.
+ */
+struct umesh_delaunay_options umesh_delaunay_options_default(void);
+
+/**
+ * Delaunay triangulation of a planar point set.
+ *
+ * xy: 2*num_points doubles, x0 y0 x1 y1 ...; read, not retained (NULL only if num_points is 0).
+ * options: NULL for the defaults of umesh_delaunay_options_default().
+ * out: receives a new 2D mesh owned by the caller (release with umesh_mesh_free), NULL on
+ *      failure. Vertex i is input point i; triangles are counter-clockwise. Exact duplicates
+ *      are unreferenced vertices (umesh_mesh_duplicate_of names the point each repeats).
+ *      Collinear input (or fewer than 3 distinct points) gives a mesh with no triangles;
+ *      umesh_convex_hull(..., 1, ...) then gives the chain. Four or more cocircular points
+ *      are triangulated as if each point were lifted by an infinitesimal that is larger the
+ *      smaller its index: the result is unique and Delaunay.
+ * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (xy or out NULL, num_points < 0, an unknown
+ * algorithm), UMESH_ERR_INVALID_INPUT (a NaN or infinite coordinate; the message names the
+ * point), UMESH_ERR_OUT_OF_MEMORY.
+ * Reentrant: distinct calls may run at once on different threads.
+ */
+enum umesh_status umesh_delaunay(const double *xy,
+                                 int32_t num_points,
+                                 const struct umesh_delaunay_options *options,
+                                 struct umesh_mesh **out);
+
+/**
+ * Which earlier point a vertex duplicates exactly.
+ *
+ * mesh: a mesh from umesh_delaunay (other meshes know no duplicates: every answer is -1).
+ * vertex: 0 <= vertex < num_vertices.
+ * kept: receives the smallest index with the same coordinates, or -1 when vertex is not a
+ *       duplicate.
+ * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (mesh or kept NULL, vertex out of range;
+ * kept is untouched then). Thread-safe: the mesh is only read.
+ */
+enum umesh_status umesh_mesh_duplicate_of(const struct umesh_mesh *mesh,
+                                          int32_t vertex,
+                                          int32_t *kept);
+
+/**
+ * The convex hull of a planar point set.
+ *
+ * xy: 2*num_points doubles; read, not retained.
+ * include_collinear: non-zero to keep points that lie inside hull edges.
+ * hull: room for num_points int32_t; receives the hull's point indices counter-clockwise
+ *       from the lowest-x (then lowest-y) point. Duplicates appear once, by their smallest
+ *       index. Collinear input gives the chain along its line (its two ends only, unless
+ *       include_collinear).
+ * hull_count: receives the number of indices written.
+ * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (a pointer NULL, num_points < 0),
+ * UMESH_ERR_INVALID_INPUT (a NaN or infinite coordinate, named). Reentrant.
+ */
+enum umesh_status umesh_convex_hull(const double *xy,
+                                    int32_t num_points,
+                                    int32_t include_collinear,
+                                    int32_t *hull,
+                                    int32_t *hull_count);
+
+/**
+ * Flips edges of a planar triangulation until every interior edge is locally Delaunay
+ * (Lawson's algorithm, exact in-circle test; cocircular quadrilaterals are left as they are).
+ *
+ * mesh: a 2D mesh with counter-clockwise triangles, each edge in at most two of them; changed
+ *       in place (vertex numbering kept, triangles rewritten). Any boundary shape works.
+ * num_flips: if not NULL, receives the number of flips.
+ * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (mesh NULL or 3D), UMESH_ERR_INVALID_INPUT
+ * (a clockwise or degenerate triangle, named), UMESH_ERR_TOPOLOGY (an edge in more than two
+ * triangles, named); the mesh is unchanged on failure. Not thread-safe for the same mesh.
+ */
+enum umesh_status umesh_make_delaunay(struct umesh_mesh *mesh, int64_t *num_flips);
+
+/**
+ * Adds a point to a Delaunay triangulation of a convex region (such as umesh_delaunay makes)
+ * and restores the Delaunay property around it: expected O(1) flips after locating it.
+ *
+ * mesh: changed in place; the new vertex is appended. A point outside the hull extends it.
+ *       A mesh without triangles (collinear points) is triangulated anew with the point.
+ * index: receives the new vertex's index, or, when the point equals an existing vertex
+ *        exactly, that vertex's index (then nothing is added: compare with
+ *        umesh_mesh_num_vertices).
+ * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (mesh or index NULL, a 3D mesh),
+ * UMESH_ERR_INVALID_INPUT (x or y not finite, a clockwise triangle, a boundary that is not
+ * convex), UMESH_ERR_TOPOLOGY (a non-manifold edge), UMESH_ERR_LIMIT (INT32_MAX vertices);
+ * the mesh is unchanged on failure. Borrowed views of the mesh are invalid after a success.
+ * Not thread-safe for the same mesh.
+ */
+enum umesh_status umesh_delaunay_insert(struct umesh_mesh *mesh,
+                                        double x,
+                                        double y,
+                                        int32_t *index);
+
+/**
+ * Finds the triangle of a planar mesh containing a point.
+ *
+ * triangle: in: a triangle to start the walk from (or -1 for any); out: the triangle
+ *           containing (x, y), on its boundary included, or -1 when the point is outside.
+ * barycentric: if not NULL, 3 doubles receiving the point's barycentric coordinates in that
+ *              triangle (outside: in the triangle whose boundary edge sees the point; some
+ *              are then negative).
+ * The walk uses exact orientation tests; on meshes where it cannot finish (not Delaunay, not
+ * convex) every triangle is scanned, so the answer is always right.
+ * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (mesh or triangle NULL, a 3D mesh),
+ * UMESH_ERR_INVALID_INPUT (x or y not finite, no triangles, a clockwise triangle),
+ * UMESH_ERR_TOPOLOGY (a non-manifold edge). Thread-safe: the mesh is only read.
+ */
+enum umesh_status umesh_locate(const struct umesh_mesh *mesh,
+                               double x,
+                               double y,
+                               int32_t *triangle,
+                               double *barycentric);
+
+/**
+ * Checks a planar triangulation with exact predicates.
+ *
+ * violations: receives the number of interior edges that are not locally Delaunay, plus the
+ *             triangles that are clockwise or degenerate, plus the edges in more than two
+ *             triangles or traversed the same way twice; 0 means a valid Delaunay
+ *             triangulation.
+ * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (mesh or violations NULL, a 3D mesh).
+ * Thread-safe: the mesh is only read.
+ */
+enum umesh_status umesh_check_delaunay(const struct umesh_mesh *mesh, int32_t *violations);
 
 /**
  * Reads a mesh file; the format comes from the extension (.off, .obj).

@@ -7,6 +7,7 @@
 //! Delaunay in the ordinary (non-strict) sense.
 
 pub mod edit;
+pub mod hull;
 pub mod incremental;
 pub mod triangulation;
 pub mod verify;

@@ -8,12 +8,20 @@ use crate::mesh::TriMesh;
 /// An opaque mesh handle owned by the caller once returned.
 pub struct umesh_mesh {
     pub(crate) mesh: TriMesh,
+    /// For meshes made from point sets: each vertex's exact duplicate of smaller index, or
+    /// NONE; empty when not known.
+    pub(crate) duplicate_of: Vec<u32>,
 }
 
 impl umesh_mesh {
     /// A new handle owning `mesh`, as a raw pointer for C.
     pub(crate) fn into_raw(mesh: TriMesh) -> *mut umesh_mesh {
-        Box::into_raw(Box::new(umesh_mesh { mesh }))
+        Self::with_duplicates(mesh, Vec::new())
+    }
+
+    /// A new handle owning `mesh` and its duplicate map.
+    pub(crate) fn with_duplicates(mesh: TriMesh, duplicate_of: Vec<u32>) -> *mut umesh_mesh {
+        Box::into_raw(Box::new(umesh_mesh { mesh, duplicate_of }))
     }
 }
 
@@ -25,6 +33,26 @@ pub(crate) unsafe fn mesh_ref<'a>(ptr: *const umesh_mesh, name: &str) -> Result<
     non_null(ptr, name)?;
     // SAFETY: non-null, and the caller passes a live handle.
     Ok(unsafe { &(*ptr).mesh })
+}
+
+/// Borrows a handle mutably, or fails naming `name` when it is NULL.
+///
+/// # Safety
+/// `ptr` must be NULL or a live handle from this library, not used elsewhere meanwhile.
+pub(crate) unsafe fn handle_mut<'a>(ptr: *mut umesh_mesh, name: &str) -> Result<&'a mut umesh_mesh> {
+    non_null(ptr, name)?;
+    // SAFETY: non-null, and the caller passes a live handle used by this thread alone.
+    Ok(unsafe { &mut *ptr })
+}
+
+/// Borrows a handle, or fails naming `name` when it is NULL.
+///
+/// # Safety
+/// `ptr` must be NULL or a live handle from this library.
+pub(crate) unsafe fn handle_ref<'a>(ptr: *const umesh_mesh, name: &str) -> Result<&'a umesh_mesh> {
+    non_null(ptr, name)?;
+    // SAFETY: non-null, and the caller passes a live handle.
+    Ok(unsafe { &*ptr })
 }
 
 /// Writes a new handle to `out`, or NULL when `result` failed.

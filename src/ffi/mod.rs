@@ -9,6 +9,7 @@
 // pointer must be; a separate `# Safety` heading would only repeat it.
 #![allow(clippy::missing_safety_doc)]
 
+pub mod delaunay;
 mod guard;
 pub mod io;
 pub mod mesh;
@@ -16,6 +17,7 @@ pub mod status;
 pub mod topology;
 pub mod version;
 
+pub use delaunay::umesh_delaunay_options;
 pub use mesh::umesh_mesh;
 pub use status::umesh_status;
 pub use topology::umesh_topology;

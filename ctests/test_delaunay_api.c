@@ -1,0 +1,206 @@
+/* The Delaunay C API: triangulation, duplicates, collinear input, hull, insertion, location,
+ * Lawson flips, the check, and every bad input. */
+#include <umesh.h>
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static int failures = 0, checks = 0;
+#define CHECK(cond)                                                                          \
+  do {                                                                                       \
+    ++checks;                                                                                \
+    if (!(cond)) {                                                                           \
+      ++failures;                                                                            \
+      fprintf(stderr, "%s:%d: CHECK failed: %s (last error: \"%s\")\n", __FILE__, __LINE__, \
+              #cond, umesh_last_error_message());                                            \
+    }                                                                                        \
+  } while (0)
+#define CHECK_ERR(call, status, needle)                                                      \
+  do {                                                                                       \
+    umesh_status s_ = (call);                                                                \
+    CHECK(s_ == (status));                                                                   \
+    CHECK(strstr(umesh_last_error_message(), (needle)) != NULL);                             \
+  } while (0)
+
+static double rnd(unsigned long long *s) {
+  *s = *s * 6364136223846793005ULL + 1442695040888963407ULL;
+  return (double)(*s >> 11) / 9007199254740992.0;
+}
+
+static void test_basic(void) {
+  /* A unit square with its centre, and a duplicate of corner 1. */
+  const double xy[] = {0, 0, 1, 0, 1, 1, 0, 1, 0.5, 0.5, 1, 0};
+  umesh_mesh *m = NULL;
+  umesh_delaunay_options o = umesh_delaunay_options_default();
+  int32_t kept = 99, violations = -1, i;
+  CHECK(o.algorithm == UMESH_DELAUNAY_AUTO);
+  CHECK(umesh_delaunay(xy, 6, &o, &m) == UMESH_OK);
+  CHECK(umesh_mesh_num_vertices(m) == 6 && umesh_mesh_num_triangles(m) == 4);
+  CHECK(umesh_mesh_duplicate_of(m, 5, &kept) == UMESH_OK && kept == 1);
+  CHECK(umesh_mesh_duplicate_of(m, 4, &kept) == UMESH_OK && kept == -1);
+  CHECK_ERR(umesh_mesh_duplicate_of(m, 6, &kept), UMESH_ERR_INVALID_ARGUMENT, "vertex");
+  CHECK_ERR(umesh_mesh_duplicate_of(m, -1, &kept), UMESH_ERR_INVALID_ARGUMENT, "vertex");
+  CHECK(kept == -1);
+  CHECK(umesh_check_delaunay(m, &violations) == UMESH_OK && violations == 0);
+  for (i = 0; i < 3 * umesh_mesh_num_triangles(m); ++i) CHECK(umesh_mesh_triangles(m)[i] != 5);
+  umesh_mesh_free(m);
+
+  /* Collinear: no triangles, still OK. */
+  {
+    const double line[] = {0, 0, 1, 1, 2, 2, 3, 3};
+    int32_t hull[4], count = 0;
+    CHECK(umesh_delaunay(line, 4, NULL, &m) == UMESH_OK);
+    CHECK(umesh_mesh_num_triangles(m) == 0 && umesh_mesh_num_vertices(m) == 4);
+    CHECK(umesh_convex_hull(line, 4, 1, hull, &count) == UMESH_OK && count == 4);
+    CHECK(hull[0] == 0 && hull[3] == 3);
+    CHECK(umesh_convex_hull(line, 4, 0, hull, &count) == UMESH_OK && count == 2);
+    /* Inserting a point off the line triangulates anew. */
+    CHECK(umesh_delaunay_insert(m, 0, 1, &i) == UMESH_OK && i == 4);
+    CHECK(umesh_mesh_num_triangles(m) == 3);
+    umesh_mesh_free(m);
+  }
+  /* Empty input is a valid empty mesh. */
+  CHECK(umesh_delaunay(NULL, 0, NULL, &m) == UMESH_OK && umesh_mesh_num_vertices(m) == 0);
+  umesh_mesh_free(m);
+}
+
+static void test_bad_inputs(void) {
+  double xy[] = {0, 0, 1, 0, 0, 1};
+  umesh_mesh *m = (umesh_mesh *)16;
+  umesh_delaunay_options o = umesh_delaunay_options_default();
+  int32_t hull[3], count = -5;
+  CHECK_ERR(umesh_delaunay(xy, 3, NULL, NULL), UMESH_ERR_INVALID_ARGUMENT, "out");
+  CHECK_ERR(umesh_delaunay(NULL, 3, NULL, &m), UMESH_ERR_INVALID_ARGUMENT, "xy");
+  CHECK(m == NULL);
+  CHECK_ERR(umesh_delaunay(xy, -1, NULL, &m), UMESH_ERR_INVALID_ARGUMENT, "num_points");
+  o.algorithm = 77;
+  CHECK_ERR(umesh_delaunay(xy, 3, &o, &m), UMESH_ERR_INVALID_ARGUMENT, "algorithm");
+  xy[3] = NAN;
+  CHECK_ERR(umesh_delaunay(xy, 3, NULL, &m), UMESH_ERR_INVALID_INPUT, "point 1");
+  xy[3] = 0;
+  xy[4] = INFINITY;
+  CHECK_ERR(umesh_delaunay(xy, 3, NULL, &m), UMESH_ERR_INVALID_INPUT, "point 2");
+  CHECK_ERR(umesh_convex_hull(xy, 3, 0, hull, &count), UMESH_ERR_INVALID_INPUT, "point 2");
+  CHECK(count == -5);
+  xy[4] = 0;
+  CHECK_ERR(umesh_convex_hull(xy, 3, 0, NULL, &count), UMESH_ERR_INVALID_ARGUMENT, "hull");
+  CHECK_ERR(umesh_convex_hull(xy, 3, 0, hull, NULL), UMESH_ERR_INVALID_ARGUMENT, "hull_count");
+
+  CHECK(umesh_delaunay(xy, 3, NULL, &m) == UMESH_OK);
+  {
+    int32_t t = -1, idx = -7;
+    int64_t flips = -1;
+    double bc[3];
+    CHECK_ERR(umesh_delaunay_insert(m, NAN, 0, &idx), UMESH_ERR_INVALID_INPUT, "not finite");
+    CHECK(idx == -7 && umesh_mesh_num_vertices(m) == 3);
+    CHECK_ERR(umesh_delaunay_insert(NULL, 0, 0, &idx), UMESH_ERR_INVALID_ARGUMENT, "mesh");
+    CHECK_ERR(umesh_delaunay_insert(m, 0, 0, NULL), UMESH_ERR_INVALID_ARGUMENT, "index");
+    CHECK_ERR(umesh_locate(m, 0, INFINITY, &t, bc), UMESH_ERR_INVALID_INPUT, "not finite");
+    CHECK_ERR(umesh_locate(m, 0, 0, NULL, bc), UMESH_ERR_INVALID_ARGUMENT, "triangle");
+    CHECK_ERR(umesh_make_delaunay(NULL, &flips), UMESH_ERR_INVALID_ARGUMENT, "mesh");
+    CHECK_ERR(umesh_check_delaunay(m, NULL), UMESH_ERR_INVALID_ARGUMENT, "violations");
+  }
+  umesh_mesh_free(m);
+
+  /* A clockwise triangle and a 3D mesh are refused by the planar operations. */
+  {
+    const int32_t cw[] = {0, 2, 1};
+    const double xyz[] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+    const int32_t tri[] = {0, 1, 2};
+    int32_t t = -1;
+    int64_t flips = -1;
+    CHECK(umesh_mesh_new(2, xy, 3, cw, 1, &m) == UMESH_OK);
+    CHECK_ERR(umesh_make_delaunay(m, &flips), UMESH_ERR_INVALID_INPUT, "triangle 0");
+    CHECK(flips == -1);
+    CHECK_ERR(umesh_locate(m, 0.1, 0.1, &t, NULL), UMESH_ERR_INVALID_INPUT, "clockwise");
+    umesh_mesh_free(m);
+    CHECK(umesh_mesh_new(3, xyz, 3, tri, 1, &m) == UMESH_OK);
+    CHECK_ERR(umesh_make_delaunay(m, &flips), UMESH_ERR_INVALID_ARGUMENT, "2D");
+    umesh_mesh_free(m);
+  }
+  /* A non-manifold edge. */
+  {
+    const double p[] = {0, 0, 1, 0, 0.5, 1, 0.5, -1, 0.5, 2};
+    const int32_t tri[] = {0, 1, 2, 1, 0, 3, 0, 1, 4};
+    int64_t flips = -1;
+    CHECK(umesh_mesh_new(2, p, 5, tri, 3, &m) == UMESH_OK);
+    CHECK_ERR(umesh_make_delaunay(m, &flips), UMESH_ERR_TOPOLOGY, "edge (0, 1)");
+    umesh_mesh_free(m);
+  }
+}
+
+static void test_insert_locate_flip(void) {
+  enum { N = 2000 };
+  static double xy[2 * N];
+  unsigned long long s = 99;
+  umesh_mesh *all = NULL, *inc = NULL;
+  int32_t i, violations = -1;
+  for (i = 0; i < 2 * N; ++i) xy[i] = rnd(&s);
+  CHECK(umesh_delaunay(xy, N, NULL, &all) == UMESH_OK);
+  CHECK(umesh_delaunay(xy, 3, NULL, &inc) == UMESH_OK);
+  for (i = 3; i < N; ++i) {
+    int32_t idx = -1;
+    CHECK(umesh_delaunay_insert(inc, xy[2 * i], xy[2 * i + 1], &idx) == UMESH_OK && idx == i);
+  }
+  CHECK(umesh_mesh_num_triangles(inc) == umesh_mesh_num_triangles(all));
+  CHECK(umesh_check_delaunay(inc, &violations) == UMESH_OK && violations == 0);
+  {
+    int32_t idx = -1;
+    CHECK(umesh_delaunay_insert(inc, xy[10], xy[11], &idx) == UMESH_OK && idx == 5);
+    CHECK(umesh_mesh_num_vertices(inc) == N);
+  }
+  /* Location: inside gives a triangle whose barycentric coordinates rebuild the point. */
+  for (i = 0; i < 200; ++i) {
+    double q[2], bc[3], x = 0, y = 0;
+    int32_t t = i % 5 - 1, k;
+    q[0] = rnd(&s) * 0.8 + 0.1;
+    q[1] = rnd(&s) * 0.8 + 0.1;
+    CHECK(umesh_locate(all, q[0], q[1], &t, bc) == UMESH_OK && t >= 0);
+    for (k = 0; k < 3; ++k) {
+      int32_t v = umesh_mesh_triangles(all)[3 * t + k];
+      x += bc[k] * xy[2 * v];
+      y += bc[k] * xy[2 * v + 1];
+      CHECK(bc[k] >= -1e-12);
+    }
+    CHECK(fabs(x - q[0]) < 1e-12 && fabs(y - q[1]) < 1e-12);
+  }
+  {
+    int32_t t = 0;
+    CHECK(umesh_locate(all, 5.0, 5.0, &t, NULL) == UMESH_OK && t == -1);
+  }
+  umesh_mesh_free(inc);
+
+  /* Lawson: a fan of a convex polygon becomes the Delaunay triangulation. */
+  {
+    enum { K = 40 };
+    double poly[2 * K];
+    int32_t fan[3 * (K - 2)];
+    int64_t flips = 0;
+    umesh_mesh *m = NULL;
+    for (i = 0; i < K; ++i) {
+      poly[2 * i] = 2.0 * cos(6.283185307179586 * i / K);
+      poly[2 * i + 1] = sin(6.283185307179586 * i / K);
+    }
+    for (i = 0; i < K - 2; ++i) {
+      fan[3 * i] = 0;
+      fan[3 * i + 1] = i + 1;
+      fan[3 * i + 2] = i + 2;
+    }
+    CHECK(umesh_mesh_new(2, poly, K, fan, K - 2, &m) == UMESH_OK);
+    CHECK(umesh_check_delaunay(m, &violations) == UMESH_OK && violations > 0);
+    CHECK(umesh_make_delaunay(m, &flips) == UMESH_OK && flips > 0);
+    CHECK(umesh_check_delaunay(m, &violations) == UMESH_OK && violations == 0);
+    umesh_mesh_free(m);
+  }
+  umesh_mesh_free(all);
+}
+
+int main(void) {
+  test_basic();
+  test_bad_inputs();
+  test_insert_locate_flip();
+  printf("%d checks, %d failed\n", checks, failures);
+  return failures == 0 ? 0 : 1;
+}
