@@ -3,6 +3,9 @@
 #   ctest --test-dir build/ctests --output-on-failure
 cmake_minimum_required(VERSION 3.16)
 project(umesh_ctests C CXX)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
 
 find_package(umesh 0.1 CONFIG REQUIRED)
 find_package(OpenMesh CONFIG REQUIRED)
@@ -52,6 +55,11 @@ add_executable(test_delaunay_api test_delaunay_api.c)
 target_compile_options(test_delaunay_api PRIVATE ${STRICT_C})
 target_link_libraries(test_delaunay_api PRIVATE umesh::umesh m)
 add_test(NAME delaunay_api COMMAND test_delaunay_api)
+
+# CGAL cross-checks, in one translation unit (CGAL compiles slowly).
+add_executable(cgal_crosscheck cgal_crosscheck.cpp)
+target_link_libraries(cgal_crosscheck PRIVATE umesh::umesh CGAL::CGAL)
+add_test(NAME cgal_crosscheck COMMAND cgal_crosscheck)
 
 # Exported symbols equal the header's functions.
 add_test(NAME exported_symbols

@@ -1,0 +1,220 @@
+// Cross-checks of umesh's planar algorithms against CGAL on the same inputs, in one
+// translation unit because CGAL compiles slowly.
+//
+// Delaunay: identical edge sets on random points (general position); on degenerate sets (grid,
+// circle, duplicates, collinear) CGAL's exact predicates confirm that umesh's output is
+// Delaunay, with the same triangle count as CGAL's. Convex hulls: identical.
+#include <umesh.h>
+
+#include <CGAL/Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+#include <CGAL/convex_hull_2.h>
+
+#include <cmath>
+#include <map>
+#include <cstdio>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Vb = CGAL::Triangulation_vertex_base_with_info_2<int, K>;
+using Tds = CGAL::Triangulation_data_structure_2<Vb>;
+using DT = CGAL::Delaunay_triangulation_2<K, Tds>;
+using Point = K::Point_2;
+using Edges = std::set<std::pair<int, int>>;
+
+namespace {
+
+int failures = 0;
+
+void expect(bool ok, const std::string &what) {
+  std::printf("  %-60s %s\n", what.c_str(), ok ? "ok" : "FAILED");
+  if (!ok) ++failures;
+}
+
+struct Rng {
+  unsigned long long s;
+  double next() {
+    s = s * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(s >> 11) / 9007199254740992.0;
+  }
+};
+
+struct UmeshResult {
+  umesh_mesh *mesh = nullptr;
+  Edges edges;
+  int triangles = 0;
+};
+
+UmeshResult run_umesh(const std::vector<double> &xy) {
+  UmeshResult r;
+  if (umesh_delaunay(xy.data(), static_cast<int32_t>(xy.size() / 2), nullptr, &r.mesh) != UMESH_OK) {
+    std::fprintf(stderr, "umesh_delaunay: %s\n", umesh_last_error_message());
+    ++failures;
+    return r;
+  }
+  r.triangles = umesh_mesh_num_triangles(r.mesh);
+  const int32_t *t = umesh_mesh_triangles(r.mesh);
+  for (int i = 0; i < r.triangles; ++i)
+    for (int k = 0; k < 3; ++k) {
+      int a = t[3 * i + k], b = t[3 * i + (k + 1) % 3];
+      r.edges.insert({std::min(a, b), std::max(a, b)});
+    }
+  return r;
+}
+
+DT run_cgal(const std::vector<double> &xy) {
+  std::vector<std::pair<Point, int>> pts;
+  for (size_t i = 0; i < xy.size() / 2; ++i) pts.push_back({Point(xy[2 * i], xy[2 * i + 1]), static_cast<int>(i)});
+  DT dt;
+  dt.insert(pts.begin(), pts.end());
+  return dt;
+}
+
+Edges cgal_edges(const DT &dt) {
+  Edges e;
+  for (auto it = dt.finite_edges_begin(); it != dt.finite_edges_end(); ++it) {
+    int a = it->first->vertex(DT::cw(it->second))->info();
+    int b = it->first->vertex(DT::ccw(it->second))->info();
+    e.insert({std::min(a, b), std::max(a, b)});
+  }
+  return e;
+}
+
+// Every triangle counter-clockwise and every interior edge locally Delaunay, by CGAL's exact
+// predicates on umesh's triangles.
+bool cgal_confirms_delaunay(const std::vector<double> &xy, const UmeshResult &r) {
+  auto p = [&](int v) { return Point(xy[2 * v], xy[2 * v + 1]); };
+  const int32_t *t = umesh_mesh_triangles(r.mesh);
+  std::map<std::pair<int, int>, int> apex;  // directed edge -> opposite vertex
+  for (int i = 0; i < r.triangles; ++i) {
+    int a = t[3 * i], b = t[3 * i + 1], c = t[3 * i + 2];
+    if (CGAL::orientation(p(a), p(b), p(c)) != CGAL::LEFT_TURN) return false;
+    apex[{a, b}] = c;
+    apex[{b, c}] = a;
+    apex[{c, a}] = b;
+  }
+  for (auto &[e, c] : apex) {
+    auto other = apex.find({e.second, e.first});
+    if (other == apex.end()) continue;
+    if (CGAL::side_of_oriented_circle(p(e.first), p(e.second), p(c), p(other->second)) == CGAL::ON_POSITIVE_SIDE)
+      return false;
+  }
+  return true;
+}
+
+void random_sets() {
+  std::printf("Delaunay, random points: identical edge sets\n");
+  for (int n : {10, 1000, 100000})
+    for (unsigned long long seed : {1ULL, 2ULL, 3ULL}) {
+      Rng rng{seed * 7919};
+      std::vector<double> xy(2 * n);
+      for (auto &c : xy) c = rng.next();
+      UmeshResult u = run_umesh(xy);
+      DT dt = run_cgal(xy);
+      expect(u.edges == cgal_edges(dt) && u.triangles == static_cast<int>(dt.number_of_faces()),
+             std::to_string(n) + " points, seed " + std::to_string(seed));
+      umesh_mesh_free(u.mesh);
+    }
+}
+
+void degenerate_sets() {
+  std::printf("Delaunay, degenerate points: both valid, same triangle count\n");
+  std::vector<std::pair<std::string, std::vector<double>>> sets;
+  {
+    std::vector<double> g;
+    for (int i = 0; i < 60; ++i)
+      for (int j = 0; j < 45; ++j) {
+        g.push_back(i);
+        g.push_back(j);
+      }
+    sets.push_back({"integer grid 60x45", g});
+    std::vector<double> d = g;
+    d.insert(d.end(), g.begin(), g.begin() + 800);
+    sets.push_back({"grid with 400 duplicates", d});
+  }
+  {
+    std::vector<double> c;
+    for (int k = 0; k < 1000; ++k) {
+      double a = 6.283185307179586 * k / 1000;
+      c.push_back(std::cos(a));
+      c.push_back(std::sin(a));
+    }
+    sets.push_back({"1000 points on a circle", c});
+    // Exactly cocircular integer points: x^2 + y^2 = 5^4 * 13^2.
+    std::vector<double> e;
+    const long r2 = 625L * 169L;
+    for (long x = -325; x <= 325; ++x)
+      for (long y = -325; y <= 325; ++y)
+        if (x * x + y * y == r2) {
+          e.push_back(static_cast<double>(x));
+          e.push_back(static_cast<double>(y));
+        }
+    e.push_back(0);
+    e.push_back(0);
+    sets.push_back({"exactly cocircular integer points and the centre", e});
+  }
+  {
+    std::vector<double> l;
+    for (int i = 0; i < 50; ++i) {
+      l.push_back((i * 37) % 50);
+      l.push_back(3.0 * ((i * 37) % 50));
+    }
+    sets.push_back({"50 exactly collinear points", l});
+    std::vector<double> tiny, huge;
+    Rng rng{5};
+    for (int i = 0; i < 2000; ++i) {
+      double x = rng.next(), y = rng.next();
+      tiny.push_back(x * 1e-15);
+      tiny.push_back(y * 1e-15);
+      // A cluster spread over 64 steps of the spacing of doubles at 1e15 (0.125).
+      huge.push_back(1e15 + 0.125 * std::floor(x * 64));
+      huge.push_back(1e15 + 0.125 * std::floor(y * 64));
+    }
+    sets.push_back({"2000 points of magnitude 1e-15", tiny});
+    sets.push_back({"2000 points near 1e15, 64x64 steps of the double spacing", huge});
+  }
+  for (auto &[name, xy] : sets) {
+    UmeshResult u = run_umesh(xy);
+    DT dt = run_cgal(xy);
+    const bool ok = u.triangles == static_cast<int>(dt.number_of_faces()) && cgal_confirms_delaunay(xy, u);
+    expect(ok, name + " (" + std::to_string(u.triangles) + " triangles)");
+    umesh_mesh_free(u.mesh);
+  }
+}
+
+void hulls() {
+  std::printf("Convex hulls: identical\n");
+  for (int n : {3, 100, 10000}) {
+    Rng rng{static_cast<unsigned long long>(n)};
+    std::vector<double> xy;
+    for (int i = 0; i < n; ++i) {
+      // Points on a coarse grid, so that hull edges carry collinear points.
+      xy.push_back(std::floor(rng.next() * 50));
+      xy.push_back(std::floor(rng.next() * 50));
+    }
+    std::vector<int32_t> hull(n);
+    int32_t count = 0;
+    umesh_convex_hull(xy.data(), n, 0, hull.data(), &count);
+    std::vector<Point> pts, cg;
+    for (int i = 0; i < n; ++i) pts.push_back(Point(xy[2 * i], xy[2 * i + 1]));
+    CGAL::convex_hull_2(pts.begin(), pts.end(), std::back_inserter(cg));
+    bool same = static_cast<int>(cg.size()) == count;
+    // Both start at the lexicographically smallest point and run counter-clockwise.
+    for (int k = 0; same && k < count; ++k) same = cg[k] == Point(xy[2 * hull[k]], xy[2 * hull[k] + 1]);
+    expect(same, std::to_string(n) + " grid points: " + std::to_string(count) + " hull vertices");
+  }
+}
+
+}  // namespace
+
+int main() {
+  random_sets();
+  degenerate_sets();
+  hulls();
+  std::printf("%d failed\n", failures);
+  return failures == 0 ? 0 : 1;
+}
