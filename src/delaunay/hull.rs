@@ -21,7 +21,10 @@ pub fn convex_hull(xy: &[f64], include_collinear: bool) -> Result<Vec<u32>> {
     let p = |i: u32| pts[i as usize];
     order.sort_by(|&a, &b| {
         let (u, v) = (p(a), p(b));
-        (u[0] + 0.0).total_cmp(&(v[0] + 0.0)).then((u[1] + 0.0).total_cmp(&(v[1] + 0.0))).then(a.cmp(&b))
+        (u[0] + 0.0)
+            .total_cmp(&(v[0] + 0.0))
+            .then((u[1] + 0.0).total_cmp(&(v[1] + 0.0)))
+            .then(a.cmp(&b))
     });
     order.dedup_by(|b, a| p(*a) == p(*b));
     if order.len() <= 2 {
@@ -47,9 +50,15 @@ pub fn convex_hull(xy: &[f64], include_collinear: bool) -> Result<Vec<u32>> {
         upper.push(i);
     }
     // All collinear: with collinear points kept, the two chains are the same line twice.
-    let all_collinear = order.iter().all(|&i| crate::geom::orient2d(p(order[0]), p(*order.last().unwrap()), p(i)) == 0.0);
+    let all_collinear = order
+        .iter()
+        .all(|&i| crate::geom::orient2d(p(order[0]), p(*order.last().unwrap()), p(i)) == 0.0);
     if all_collinear {
-        return Ok(if include_collinear { order } else { vec![order[0], *order.last().unwrap()] });
+        return Ok(if include_collinear {
+            order
+        } else {
+            vec![order[0], *order.last().unwrap()]
+        });
     }
     lower.pop();
     upper.pop();
@@ -63,7 +72,9 @@ mod tests {
 
     #[test]
     fn square_with_edge_points() {
-        let xy = [0., 0., 1., 0., 2., 0., 2., 2., 0., 2., 1., 1., 0., 1., 2., 0.];
+        let xy = [
+            0., 0., 1., 0., 2., 0., 2., 2., 0., 2., 1., 1., 0., 1., 2., 0.,
+        ];
         assert_eq!(convex_hull(&xy, false).unwrap(), vec![0, 2, 3, 4]);
         assert_eq!(convex_hull(&xy, true).unwrap(), vec![0, 1, 2, 3, 4, 6]);
     }
@@ -75,6 +86,11 @@ mod tests {
         let line = [0., 0., 3., 3., 1., 1., 2., 2.];
         assert_eq!(convex_hull(&line, false).unwrap(), vec![0, 1]);
         assert_eq!(convex_hull(&line, true).unwrap(), vec![0, 2, 3, 1]);
-        assert!(convex_hull(&[0., f64::NAN], false).unwrap_err().message().contains("point 0"));
+        assert!(
+            convex_hull(&[0., f64::NAN], false)
+                .unwrap_err()
+                .message()
+                .contains("point 0")
+        );
     }
 }

@@ -6,7 +6,7 @@
 //! is Delaunay for the symbolically perturbed in-circle test ([`incircle_sos`]) after every
 //! insertion, which is what makes the straight walk terminate.
 
-use crate::geom::predicates::{incircle, incircle_sos, orient2d};
+use crate::geom::predicates::{incircle, orient2d, perturbed};
 use crate::mesh::NONE;
 
 #[inline]
@@ -127,7 +127,7 @@ impl Triangulation {
         if det != 0.0 {
             return det > 0.0;
         }
-        incircle_sos(
+        perturbed(
             pa,
             pb,
             pc,

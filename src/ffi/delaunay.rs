@@ -21,7 +21,9 @@ pub struct umesh_delaunay_options {
     pub algorithm: i32,
 }
 
-const DEFAULT_OPTIONS: umesh_delaunay_options = umesh_delaunay_options { algorithm: UMESH_DELAUNAY_AUTO };
+const DEFAULT_OPTIONS: umesh_delaunay_options = umesh_delaunay_options {
+    algorithm: UMESH_DELAUNAY_AUTO,
+};
 
 /// The default options: algorithm UMESH_DELAUNAY_AUTO. Never fails.
 #[unsafe(no_mangle)]
@@ -31,11 +33,17 @@ pub extern "C" fn umesh_delaunay_options_default() -> umesh_delaunay_options {
 
 fn read_options(o: *const umesh_delaunay_options) -> Result<DelaunayOptions> {
     // SAFETY: NULL or a readable options struct.
-    let Some(o) = (unsafe { o.as_ref() }) else { return Ok(DelaunayOptions::default()) };
+    let Some(o) = (unsafe { o.as_ref() }) else {
+        return Ok(DelaunayOptions::default());
+    };
     let algorithm = match o.algorithm {
         UMESH_DELAUNAY_AUTO => Algorithm::Auto,
         UMESH_DELAUNAY_INCREMENTAL => Algorithm::Incremental,
-        a => return Err(Error::invalid_argument(format!("options->algorithm is {a}, not a UMESH_DELAUNAY_* value"))),
+        a => {
+            return Err(Error::invalid_argument(format!(
+                "options->algorithm is {a}, not a UMESH_DELAUNAY_* value"
+            )));
+        }
     };
     Ok(DelaunayOptions { algorithm })
 }
@@ -94,7 +102,11 @@ pub unsafe extern "C" fn umesh_delaunay(
 /// Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (mesh or kept NULL, vertex out of range;
 /// kept is untouched then). Thread-safe: the mesh is only read.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn umesh_mesh_duplicate_of(mesh: *const umesh_mesh, vertex: i32, kept: *mut i32) -> umesh_status {
+pub unsafe extern "C" fn umesh_mesh_duplicate_of(
+    mesh: *const umesh_mesh,
+    vertex: i32,
+    kept: *mut i32,
+) -> umesh_status {
     ffi_guard(|| {
         // SAFETY: NULL or a live handle; `kept` is checked.
         let h = unsafe { handle_ref(mesh, "mesh") }?;
@@ -103,7 +115,11 @@ pub unsafe extern "C" fn umesh_mesh_duplicate_of(mesh: *const umesh_mesh, vertex
         let v = usize::try_from(vertex)
             .ok()
             .filter(|&v| v < n)
-            .ok_or_else(|| Error::invalid_argument(format!("argument 'vertex' is {vertex}; the mesh has {n} vertices")))?;
+            .ok_or_else(|| {
+                Error::invalid_argument(format!(
+                    "argument 'vertex' is {vertex}; the mesh has {n} vertices"
+                ))
+            })?;
         let d = h.duplicate_of.get(v).copied().unwrap_or(NONE);
         unsafe { kept.write_unaligned(if d == NONE { -1 } else { d as i32 }) };
         Ok(())
@@ -156,7 +172,10 @@ pub unsafe extern "C" fn umesh_convex_hull(
 /// (a clockwise or degenerate triangle, named), UMESH_ERR_TOPOLOGY (an edge in more than two
 /// triangles, named); the mesh is unchanged on failure. Not thread-safe for the same mesh.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn umesh_make_delaunay(mesh: *mut umesh_mesh, num_flips: *mut i64) -> umesh_status {
+pub unsafe extern "C" fn umesh_make_delaunay(
+    mesh: *mut umesh_mesh,
+    num_flips: *mut i64,
+) -> umesh_status {
     ffi_guard(|| {
         // SAFETY: NULL or a live handle.
         let h = unsafe { handle_mut(mesh, "mesh") }?;
@@ -182,7 +201,12 @@ pub unsafe extern "C" fn umesh_make_delaunay(mesh: *mut umesh_mesh, num_flips: *
 /// the mesh is unchanged on failure. Borrowed views of the mesh are invalid after a success.
 /// Not thread-safe for the same mesh.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn umesh_delaunay_insert(mesh: *mut umesh_mesh, x: f64, y: f64, index: *mut i32) -> umesh_status {
+pub unsafe extern "C" fn umesh_delaunay_insert(
+    mesh: *mut umesh_mesh,
+    x: f64,
+    y: f64,
+    index: *mut i32,
+) -> umesh_status {
     ffi_guard(|| {
         // SAFETY: NULL or a live handle; `index` is checked.
         let h = unsafe { handle_mut(mesh, "mesh") }?;
@@ -246,7 +270,10 @@ pub unsafe extern "C" fn umesh_locate(
 /// Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (mesh or violations NULL, a 3D mesh).
 /// Thread-safe: the mesh is only read.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn umesh_check_delaunay(mesh: *const umesh_mesh, violations: *mut i32) -> umesh_status {
+pub unsafe extern "C" fn umesh_check_delaunay(
+    mesh: *const umesh_mesh,
+    violations: *mut i32,
+) -> umesh_status {
     ffi_guard(|| {
         // SAFETY: NULL or a live handle; `violations` is checked.
         let m = unsafe { mesh_ref(mesh, "mesh") }?;

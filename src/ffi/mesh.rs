@@ -39,7 +39,10 @@ pub(crate) unsafe fn mesh_ref<'a>(ptr: *const umesh_mesh, name: &str) -> Result<
 ///
 /// # Safety
 /// `ptr` must be NULL or a live handle from this library, not used elsewhere meanwhile.
-pub(crate) unsafe fn handle_mut<'a>(ptr: *mut umesh_mesh, name: &str) -> Result<&'a mut umesh_mesh> {
+pub(crate) unsafe fn handle_mut<'a>(
+    ptr: *mut umesh_mesh,
+    name: &str,
+) -> Result<&'a mut umesh_mesh> {
     non_null(ptr, name)?;
     // SAFETY: non-null, and the caller passes a live handle used by this thread alone.
     Ok(unsafe { &mut *ptr })

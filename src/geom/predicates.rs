@@ -1,8 +1,11 @@
 //! Exact orientation and in-circle predicates.
 //!
 //! Each first evaluates the determinant in floating point and returns its sign when Shewchuk's
-//! error bound proves it right; only the rare uncertain case goes to the adaptive exact
-//! evaluation of the `robust` crate. No epsilon decides anything.
+//! error bound proves it right; ties on lattices (integer grids and their power-of-two
+//! scalings) are then settled exactly in doubles, and only the remaining uncertain cases go to
+//! the adaptive exact evaluation of the `robust` crate. No epsilon decides anything. Like that
+//! evaluation, the predicates are exact while coordinate differences stay between about 1e-75
+//! and 1e75 in magnitude (products of four of them neither underflow nor overflow).
 
 use robust::Coord;
 
@@ -17,7 +20,7 @@ fn coord(p: [f64; 2]) -> Coord<f64> {
 
 /// The sign of the orientation of `a`, `b`, `c`: positive when they turn counter-clockwise,
 /// negative when clockwise, zero exactly when they are collinear.
-#[inline]
+#[inline(always)]
 pub fn orient2d(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> f64 {
     let left = (a[0] - c[0]) * (b[1] - c[1]);
     let right = (a[1] - c[1]) * (b[0] - c[0]);
@@ -32,18 +35,59 @@ pub fn orient2d(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> f64 {
             return det;
         }
         -left - right
+    } else if a[0] == c[0] || b[1] == c[1] {
+        // The left product is truly zero, so the right one alone decides.
+        return det;
     } else {
-        return det;
+        // The left product underflowed: only exact arithmetic can tell.
+        left.abs() + right.abs()
     };
-    if det.abs() >= CCW_ERR_A * sum {
+    if det.abs() >= CCW_ERR_A * sum && sum >= f64::MIN_POSITIVE {
         return det;
+    }
+    orient2d_exact(a, b, c)
+}
+
+/// The exact stages of [`orient2d`], out of the hot path.
+#[cold]
+#[inline(never)]
+fn orient2d_exact(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> f64 {
+    let d = [a[0] - c[0], a[1] - c[1], b[0] - c[0], b[1] - c[1]];
+    // Exact differences on a coarse common grid: the products and their difference are exact.
+    if (a[0] - d[0] == c[0] && a[1] - d[1] == c[1] && b[0] - d[2] == c[0] && b[1] - d[3] == c[1])
+        && let Some(d) = on_small_grid::<4>(d, 1 << 25)
+    {
+        return d[0] * d[3] - d[1] * d[2];
     }
     robust::orient2d(coord(a), coord(b), coord(c))
 }
 
+/// The values scaled by one power of two so that the largest is below `limit` (itself a power
+/// of two), when every scaled value is then an integer; `None` otherwise. Arithmetic on such
+/// small integers is exact in doubles, which decides the many exact ties of integer grids and
+/// other lattice inputs without the expansion arithmetic.
+#[inline]
+fn on_small_grid<const N: usize>(v: [f64; N], limit: u32) -> Option<[f64; N]> {
+    let m = v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    if m == 0.0 || !m.is_normal() {
+        return None;
+    }
+    // 2^e <= m < 2^(e+1); scale so that the largest lands in [limit/2, limit).
+    let e = ((m.to_bits() >> 52) & 0x7ff) as i32 - 1023;
+    let shift = limit.trailing_zeros() as i32 - 1 - e;
+    if !(-1000..=1000).contains(&shift) {
+        return None;
+    }
+    let scale = f64::from_bits(((1023 + shift) as u64) << 52);
+    let w = v.map(|x| x * scale);
+    // Below 2^51, adding and removing 1.5 * 2^52 rounds to an integer: unchanged iff integral.
+    const MAGIC: f64 = 6755399441055744.0;
+    w.iter().all(|&x| (x + MAGIC) - MAGIC == x).then_some(w)
+}
+
 /// Positive when `d` lies inside the circle through `a`, `b`, `c` (taken counter-clockwise),
 /// negative outside, zero exactly on it.
-#[inline]
+#[inline(always)]
 pub fn incircle(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2]) -> f64 {
     let (adx, ady) = (a[0] - d[0], a[1] - d[1]);
     let (bdx, bdy) = (b[0] - d[0], b[1] - d[1]);
@@ -63,6 +107,31 @@ pub fn incircle(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2]) -> f64 {
         + (adxbdy.abs() + bdxady.abs()) * clift;
     if det.abs() > ICC_ERR_A * permanent {
         return det;
+    }
+    incircle_exact(a, b, c, d)
+}
+
+/// The exact stages of [`incircle`], out of the hot path.
+#[cold]
+#[inline(never)]
+fn incircle_exact(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2]) -> f64 {
+    let (adx, ady) = (a[0] - d[0], a[1] - d[1]);
+    let (bdx, bdy) = (b[0] - d[0], b[1] - d[1]);
+    let (cdx, cdy) = (c[0] - d[0], c[1] - d[1]);
+    // Exact differences with at most 12 significant bits on a common grid: every product and
+    // sum below stays under 2^53, so the determinant is exact.
+    let exact_differences = a[0] - adx == d[0]
+        && a[1] - ady == d[1]
+        && b[0] - bdx == d[0]
+        && b[1] - bdy == d[1]
+        && c[0] - cdx == d[0]
+        && c[1] - cdy == d[1];
+    if exact_differences
+        && let Some([ax, ay, bx, by, cx, cy]) =
+            on_small_grid([adx, ady, bdx, bdy, cdx, cdy], 1 << 12)
+    {
+        let (al, bl, cl) = (ax * ax + ay * ay, bx * bx + by * by, cx * cx + cy * cy);
+        return al * (bx * cy - cx * by) + bl * (cx * ay - ax * cy) + cl * (ax * by - bx * ay);
     }
     robust::incircle(coord(a), coord(b), coord(c), coord(d))
 }
@@ -97,7 +166,7 @@ pub fn incircle_sos(
 /// The sign of d(det)/d(lift) of the point of smallest index: raising it decides the tie.
 #[cold]
 #[allow(clippy::too_many_arguments)]
-fn perturbed(
+pub(crate) fn perturbed(
     a: [f64; 2],
     b: [f64; 2],
     c: [f64; 2],
@@ -153,6 +222,47 @@ mod tests {
         assert_eq!(incircle(a, b, c, [1.0, 1.0]), 0.0);
         let near = [1.0, f64::from_bits(1.0f64.to_bits() - 1)];
         assert!(incircle(a, b, c, near) > 0.0);
+    }
+
+    #[test]
+    fn the_small_grid_stage_agrees_with_exact_arithmetic() {
+        // Lattice points at several scales, ties and near-ties, against robust's exact answer.
+        let mut seed = 11u64;
+        let mut r = |k: u64| {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 33) % k
+        };
+        for scale in [1.0, 0.125, 1024.0, 3.0, 0.1, 1e-150, 1e150] {
+            for _ in 0..4000 {
+                let mut p = || [r(9) as f64 * scale - 4.0 * scale, r(9) as f64 * scale];
+                let (a, b, c, d) = (p(), p(), p(), p());
+                let sign = |x: f64| (x > 0.0) as i8 - (x < 0.0) as i8;
+                let e = robust::incircle(coord(a), coord(b), coord(c), coord(d));
+                assert_eq!(
+                    sign(incircle(a, b, c, d)),
+                    sign(e),
+                    "{a:?} {b:?} {c:?} {d:?}"
+                );
+                let e = robust::orient2d(coord(a), coord(b), coord(c));
+                assert_eq!(sign(orient2d(a, b, c)), sign(e), "{a:?} {b:?} {c:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn lattice_ties_are_exact_where_products_would_overflow() {
+        // (a - c) x (b - c) = -12e600: beyond doubles, yet its sign is decided exactly.
+        let (a, b, c) = ([-1e300, 4e300], [2e300, 7e300], [0.0, 1e300]);
+        assert!(orient2d(a, b, c) < 0.0);
+        // A lattice far below the documented range is still exact.
+        let (a, b, c) = (
+            [-0.5f64.powi(560), 0.5f64.powi(558)],
+            [0.5f64.powi(559), 7.0 * 0.5f64.powi(560)],
+            [0.0, 0.5f64.powi(560)],
+        );
+        assert!(orient2d(a, b, c) < 0.0);
     }
 
     #[test]

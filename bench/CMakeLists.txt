@@ -1,0 +1,10 @@
+# The C++ anchors of the benchmarks (run by bench/run_delaunay.sh).
+cmake_minimum_required(VERSION 3.16)
+project(umesh_bench_anchors CXX)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+find_package(CGAL CONFIG REQUIRED)
+add_executable(cgal_delaunay cgal_delaunay.cpp)
+target_link_libraries(cgal_delaunay PRIVATE CGAL::CGAL)

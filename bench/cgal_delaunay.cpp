@@ -1,0 +1,56 @@
+// Times CGAL's Delaunay_triangulation_2 (Epick, range insertion with input indices as vertex
+// info) on one binary point file: `cgal_delaunay FILE REPS`. Prints the same line as
+// delaunay_rs: tool, set, median seconds (coordinates to index triples), peak MiB, triangles.
+#include <CGAL/Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <fstream>
+#include <string>
+#include <vector>
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Vb = CGAL::Triangulation_vertex_base_with_info_2<uint32_t, K>;
+using DT = CGAL::Delaunay_triangulation_2<K, CGAL::Triangulation_data_structure_2<Vb>>;
+
+static double peak_mib() {
+  std::ifstream s("/proc/self/status");
+  std::string line;
+  while (std::getline(s, line))
+    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
+  return -1;
+}
+
+int main(int argc, char **argv) {
+  std::ifstream f(argv[1], std::ios::binary);
+  uint64_t n = 0;
+  f.read(reinterpret_cast<char *>(&n), 8);
+  std::vector<double> xy(2 * n);
+  f.read(reinterpret_cast<char *>(xy.data()), static_cast<std::streamsize>(16 * n));
+  const int reps = std::stoi(argv[2]);
+  std::vector<double> times;
+  size_t tris = 0;
+  for (int r = 0; r < reps; ++r) {
+    auto t0 = std::chrono::steady_clock::now();
+    std::vector<std::pair<K::Point_2, uint32_t>> pts;
+    pts.reserve(n);
+    for (uint64_t i = 0; i < n; ++i) pts.push_back({K::Point_2(xy[2 * i], xy[2 * i + 1]), static_cast<uint32_t>(i)});
+    DT dt(pts.begin(), pts.end());
+    std::vector<std::array<uint32_t, 3>> out;
+    out.reserve(dt.number_of_faces());
+    for (auto fit = dt.finite_faces_begin(); fit != dt.finite_faces_end(); ++fit)
+      out.push_back({fit->vertex(0)->info(), fit->vertex(1)->info(), fit->vertex(2)->info()});
+    tris = out.size();
+    times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  std::sort(times.begin(), times.end());
+  std::string set = argv[1];
+  set = set.substr(set.find_last_of('/') + 1);
+  set = set.substr(0, set.rfind('.'));
+  std::printf("cgal %s %.4f %.1f %zu\n", set.c_str(), times[times.size() / 2], peak_mib(), tris);
+}
