@@ -11,6 +11,8 @@
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 #include <CGAL/convex_hull_2.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <cstdio>
@@ -209,12 +211,53 @@ void hulls() {
   }
 }
 
+void voronoi_vertices() {
+  std::printf("Voronoi: vertices equal CGAL's dual circumcentres (1e-12 relative)\n");
+  for (int n : {100, 20000}) {
+    Rng rng{static_cast<unsigned long long>(n) * 31};
+    std::vector<double> xy(2 * n);
+    for (auto &c : xy) c = rng.next() * 1000.0;
+    umesh_mesh *m = nullptr;
+    umesh_voronoi_diagram *v = nullptr;
+    umesh_delaunay(xy.data(), n, nullptr, &m);
+    umesh_voronoi(xy.data(), n, nullptr, &v);
+    DT dt = run_cgal(xy);
+    std::map<std::array<int, 3>, Point> centre;
+    for (auto f = dt.finite_faces_begin(); f != dt.finite_faces_end(); ++f) {
+      std::array<int, 3> key{f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()};
+      std::sort(key.begin(), key.end());
+      centre[key] = dt.dual(f);
+    }
+    double worst = 0;
+    bool all_found = umesh_voronoi_num_vertices(v) == umesh_mesh_num_triangles(m);
+    for (int t = 0; t < umesh_mesh_num_triangles(m); ++t) {
+      std::array<int, 3> key{umesh_mesh_triangles(m)[3 * t], umesh_mesh_triangles(m)[3 * t + 1],
+                             umesh_mesh_triangles(m)[3 * t + 2]};
+      std::sort(key.begin(), key.end());
+      auto it = centre.find(key);
+      if (it == centre.end()) {
+        all_found = false;
+        continue;
+      }
+      const double *q = umesh_voronoi_vertices(v) + 2 * t;
+      const double scale = std::max({std::abs(it->second.x()), std::abs(it->second.y()), 1.0});
+      worst = std::max(worst, std::max(std::abs(q[0] - it->second.x()), std::abs(q[1] - it->second.y())) / scale);
+    }
+    char what[128];
+    std::snprintf(what, sizeof what, "%d points: worst relative difference %.2e", n, worst);
+    expect(all_found && worst <= 1e-12, what);
+    umesh_voronoi_free(v);
+    umesh_mesh_free(m);
+  }
+}
+
 }  // namespace
 
 int main() {
   random_sets();
   degenerate_sets();
   hulls();
+  voronoi_vertices();
   std::printf("%d failed\n", failures);
   return failures == 0 ? 0 : 1;
 }

@@ -197,7 +197,69 @@ static void test_insert_locate_flip(void) {
   umesh_mesh_free(all);
 }
 
+static double polygon_area(const double *v, const int32_t *idx, int32_t k) {
+  double a = 0;
+  int32_t i;
+  for (i = 0; i < k; ++i) {
+    const double *p = v + 2 * idx[i], *q = v + 2 * idx[(i + 1) % k];
+    a += p[0] * q[1] - p[1] * q[0];
+  }
+  return a / 2;
+}
+
+static void test_voronoi(void) {
+  enum { N = 500 };
+  static double xy[2 * N];
+  unsigned long long s = 4;
+  umesh_voronoi_diagram *v = NULL;
+  umesh_voronoi_options o = umesh_voronoi_options_default();
+  int32_t i;
+  double total = 0;
+  for (i = 0; i < 2 * N; ++i) xy[i] = rnd(&s);
+  CHECK(o.clip == UMESH_VORONOI_CLIP_NONE);
+  CHECK(umesh_voronoi(xy, N, NULL, &v) == UMESH_OK);
+  CHECK(umesh_voronoi_num_edges(v) > 0 && umesh_voronoi_num_vertices(v) > 0);
+  {
+    int32_t rays = 0, bounded = 0;
+    for (i = 0; i < umesh_voronoi_num_edges(v); ++i) rays += umesh_voronoi_edges(v)[4 * i + 3] == -1;
+    for (i = 0; i < N; ++i) bounded += umesh_voronoi_cell_bounded(v)[i];
+    CHECK(rays == N - bounded); /* one ray per hull edge, as many as hull sites */
+  }
+  umesh_voronoi_free(v);
+  o.clip = UMESH_VORONOI_CLIP_BOX;
+  o.clip_box[0] = -1;
+  o.clip_box[1] = -1;
+  o.clip_box[2] = 2;
+  o.clip_box[3] = 2;
+  CHECK(umesh_voronoi(xy, N, &o, &v) == UMESH_OK);
+  for (i = 0; i < N; ++i) {
+    const int32_t *off = umesh_voronoi_cell_offsets(v);
+    total += polygon_area(umesh_voronoi_vertices(v), umesh_voronoi_cell_vertices(v) + off[i], off[i + 1] - off[i]);
+  }
+  CHECK(fabs(total - 9.0) < 1e-9);
+  umesh_voronoi_free(v);
+  umesh_voronoi_free(NULL);
+
+  v = (umesh_voronoi_diagram *)16;
+  o.clip_box[2] = -2;
+  CHECK_ERR(umesh_voronoi(xy, N, &o, &v), UMESH_ERR_INVALID_INPUT, "box");
+  CHECK(v == NULL);
+  o.clip = 9;
+  CHECK_ERR(umesh_voronoi(xy, N, &o, &v), UMESH_ERR_INVALID_ARGUMENT, "clip");
+  o.clip = UMESH_VORONOI_CLIP_POLYGON;
+  o.polygon = NULL;
+  o.polygon_count = 4;
+  CHECK_ERR(umesh_voronoi(xy, N, &o, &v), UMESH_ERR_INVALID_ARGUMENT, "polygon");
+  {
+    const double line[] = {0, 0, 1, 1, 2, 2};
+    CHECK_ERR(umesh_voronoi(line, 3, NULL, &v), UMESH_ERR_INVALID_INPUT, "collinear");
+  }
+  CHECK_ERR(umesh_voronoi(xy, N, NULL, NULL), UMESH_ERR_INVALID_ARGUMENT, "out");
+  CHECK(umesh_voronoi_num_vertices(NULL) == 0 && umesh_voronoi_vertices(NULL) == NULL);
+}
+
 int main(void) {
+  test_voronoi();
   test_basic();
   test_bad_inputs();
   test_insert_locate_flip();

@@ -45,6 +45,26 @@
 #define UMESH_VERSION_PATCH 0
 
 /**
+ * umesh_voronoi_options.clip: no clipping; hull sites have unbounded cells.
+ */
+#define UMESH_VORONOI_CLIP_NONE 0
+
+/**
+ * umesh_voronoi_options.clip: clip every cell to options.clip_box.
+ */
+#define UMESH_VORONOI_CLIP_BOX 1
+
+/**
+ * umesh_voronoi_options.clip: clip every cell to the convex hull of the points.
+ */
+#define UMESH_VORONOI_CLIP_HULL 2
+
+/**
+ * umesh_voronoi_options.clip: clip every cell to the simple polygon options.polygon.
+ */
+#define UMESH_VORONOI_CLIP_POLYGON 3
+
+/**
  * The result of a fallible umesh function. 0 is success; the values are fixed and never
  * renumbered. On failure umesh_last_error_message() says what was wrong.
  */
@@ -99,6 +119,11 @@ typedef enum umesh_status {
  * An opaque mesh handle owned by the caller once returned.
  */
 typedef struct umesh_mesh umesh_mesh;
+
+/**
+ * An opaque Voronoi diagram owned by the caller; release with umesh_voronoi_free.
+ */
+typedef struct umesh_voronoi_diagram umesh_voronoi_diagram;
 
 /**
  * Options of umesh_delaunay(); fill with umesh_delaunay_options_default().
@@ -180,6 +205,29 @@ typedef struct umesh_topology {
    */
   int32_t is_closed;
 } umesh_topology;
+
+/**
+ * Options of umesh_voronoi(); fill with umesh_voronoi_options_default().
+ */
+typedef struct umesh_voronoi_options {
+  /**
+   * One of UMESH_VORONOI_CLIP_*; default UMESH_VORONOI_CLIP_NONE.
+   */
+  int32_t clip;
+  /**
+   * For UMESH_VORONOI_CLIP_BOX: xmin, ymin, xmax, ymax.
+   */
+  double clip_box[4];
+  /**
+   * For UMESH_VORONOI_CLIP_POLYGON: 2*polygon_count doubles, a simple polygon in either
+   * orientation; read during the call only.
+   */
+  const double *polygon;
+  /**
+   * The number of polygon vertices.
+   */
+  int32_t polygon_count;
+} umesh_voronoi_options;
 
 #ifdef __cplusplus
 extern "C" {
@@ -469,6 +517,84 @@ const char *umesh_version_string(void);
  * Never fails. Thread-safe.
  */
 void umesh_version(int32_t *major, int32_t *minor, int32_t *patch);
+
+/**
+ * The default options: no clipping. Never fails.
+ */
+struct umesh_voronoi_options umesh_voronoi_options_default(void);
+
+/**
+ * The Voronoi diagram of a planar point set, the dual of its Delaunay triangulation.
+ *
+ * xy: 2*num_points doubles; read, not retained. options: NULL for no clipping.
+ * out: receives a new diagram owned by the caller (release with umesh_voronoi_free), NULL on
+ *      failure. Vertices are the circumcentres of the Delaunay triangles, then (when clipped)
+ *      the points where cells meet the clip boundary; edges are one per Delaunay edge, a ray
+ *      for hull edges; cells are counter-clockwise polygons, one per input point, duplicates
+ *      sharing the cell of the point they repeat. Clipped, every cell is a closed polygon
+ *      (possibly empty); unclipped, a hull site's cell is its chain of finite vertices.
+ * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (xy or out NULL, num_points < 0, an unknown
+ * clip), UMESH_ERR_INVALID_INPUT (a NaN or infinite coordinate, named; collinear points; an
+ * empty box; a polygon with fewer than 3 vertices, a non-finite vertex or no area).
+ * Reentrant.
+ */
+enum umesh_status umesh_voronoi(const double *xy,
+                                int32_t num_points,
+                                const struct umesh_voronoi_options *options,
+                                struct umesh_voronoi_diagram **out);
+
+/**
+ * Releases a diagram; NULL is a no-op. Its views become invalid.
+ */
+void umesh_voronoi_free(struct umesh_voronoi_diagram *diagram);
+
+/**
+ * The number of Voronoi vertices (0 for NULL).
+ */
+int32_t umesh_voronoi_num_vertices(const struct umesh_voronoi_diagram *diagram);
+
+/**
+ * A borrowed view of the vertices: 2*num_vertices doubles, valid until the diagram is freed;
+ * NULL for NULL or when there are none.
+ */
+const double *umesh_voronoi_vertices(const struct umesh_voronoi_diagram *diagram);
+
+/**
+ * The number of edges, one per Delaunay edge (0 for NULL).
+ */
+int32_t umesh_voronoi_num_edges(const struct umesh_voronoi_diagram *diagram);
+
+/**
+ * A borrowed view of the edges: 4 int32_t per edge, the two sites it separates, the vertex
+ * it starts at and the vertex it ends at (-1 for a ray, whose direction is in
+ * umesh_voronoi_ray_directions). Valid until the diagram is freed; NULL for NULL or none.
+ */
+const int32_t *umesh_voronoi_edges(const struct umesh_voronoi_diagram *diagram);
+
+/**
+ * A borrowed view of 2 doubles per edge: a ray's unit direction, (0, 0) for a finite edge.
+ * Valid until the diagram is freed; NULL for NULL or none.
+ */
+const double *umesh_voronoi_ray_directions(const struct umesh_voronoi_diagram *diagram);
+
+/**
+ * A borrowed view of num_points + 1 offsets: the cell of site i is
+ * cell_vertices[offsets[i] .. offsets[i + 1]]. Valid until the diagram is freed; NULL for NULL.
+ */
+const int32_t *umesh_voronoi_cell_offsets(const struct umesh_voronoi_diagram *diagram);
+
+/**
+ * A borrowed view of the cells' vertex indices, counter-clockwise per cell. Valid until the
+ * diagram is freed; NULL for NULL or when empty.
+ */
+const int32_t *umesh_voronoi_cell_vertices(const struct umesh_voronoi_diagram *diagram);
+
+/**
+ * A borrowed view of one int32_t per site: 1 when its cell is bounded (always once clipped),
+ * 0 for the unbounded cells of hull sites. Valid until the diagram is freed; NULL for NULL or
+ * no sites.
+ */
+const int32_t *umesh_voronoi_cell_bounded(const struct umesh_voronoi_diagram *diagram);
 
 #ifdef __cplusplus
 }  // extern "C"

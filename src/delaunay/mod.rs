@@ -11,6 +11,7 @@ pub mod hull;
 pub mod incremental;
 pub mod triangulation;
 pub mod verify;
+pub mod voronoi;
 
 use crate::error::{Error, Result};
 use crate::geom::spatial_sort::brio_order;

@@ -3,7 +3,7 @@
 //!
 //! Half-edge `h = 3*t + i` runs from `v[h]` to `v[next(h)]`; `twin[h]` is the opposite
 //! half-edge or `NONE` on the convex hull. Triangles are counter-clockwise. The triangulation
-//! is Delaunay for the symbolically perturbed in-circle test ([`incircle_sos`]) after every
+//! is Delaunay for the symbolically perturbed in-circle test ([`crate::geom::predicates::incircle_sos`]) after every
 //! insertion, which is what makes the straight walk terminate.
 
 use crate::geom::predicates::{incircle, orient2d, perturbed};

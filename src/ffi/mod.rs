@@ -16,6 +16,7 @@ pub mod mesh;
 pub mod status;
 pub mod topology;
 pub mod version;
+pub mod voronoi;
 
 pub use delaunay::umesh_delaunay_options;
 pub use mesh::umesh_mesh;
