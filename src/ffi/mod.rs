@@ -8,6 +8,8 @@
 // Each function's doc comment, which cbindgen copies into the header, states what every
 // pointer must be; a separate `# Safety` heading would only repeat it.
 #![allow(clippy::missing_safety_doc)]
+// The same comments are C documentation, where a[i] is an array, not a link.
+#![allow(rustdoc::broken_intra_doc_links)]
 
 pub mod delaunay;
 mod guard;
