@@ -3,7 +3,10 @@
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
 use std::process::ExitCode;
+use umesh::delaunay::voronoi::Clip;
+use umesh::delaunay::{Algorithm, DelaunayOptions};
 use umesh::ffi::umesh_status;
+use umesh::io::svg::SvgOptions;
 use umesh::{Error, Topology, TriMesh};
 
 /// Unstructured triangle meshes: inspect, convert, generate.
@@ -28,6 +31,48 @@ enum Command {
         /// The output mesh file.
         output: PathBuf,
     },
+    /// Delaunay triangulation of a point file (.node, plain "x y" text, or binary).
+    Delaunay {
+        /// The points.
+        points: PathBuf,
+        /// The mesh file to write (.off, .obj).
+        #[arg(short, long)]
+        output: Option<PathBuf>,
+        /// An SVG picture to write, triangles coloured by their smallest angle.
+        #[arg(long)]
+        svg: Option<PathBuf>,
+        /// The algorithm.
+        #[arg(long, value_enum, default_value = "auto")]
+        algorithm: AlgorithmArg,
+        /// Label the vertices in the picture.
+        #[arg(long)]
+        labels: bool,
+    },
+    /// Voronoi diagram of a point file, drawn over its Delaunay triangulation.
+    Voronoi {
+        /// The points.
+        points: PathBuf,
+        /// The SVG picture to write.
+        #[arg(long)]
+        svg: PathBuf,
+        /// What to clip the cells to.
+        #[arg(long, value_enum, default_value = "hull")]
+        clip: ClipArg,
+    },
+}
+
+#[derive(Clone, Copy, clap::ValueEnum)]
+enum AlgorithmArg {
+    Auto,
+    Incremental,
+}
+
+#[derive(Clone, Copy, clap::ValueEnum)]
+enum ClipArg {
+    /// The convex hull of the points.
+    Hull,
+    /// The bounding box of the points, enlarged by a tenth on each side.
+    Box,
 }
 
 fn yes(b: bool) -> &'static str {
@@ -86,7 +131,89 @@ fn run(cli: Cli) -> Result<(), Error> {
                 m.num_triangles()
             );
         }
+        Command::Delaunay {
+            points,
+            output,
+            svg,
+            algorithm,
+            labels,
+        } => {
+            let xy = umesh::io::points::read_points(&points)?;
+            let algorithm = match algorithm {
+                AlgorithmArg::Auto => Algorithm::Auto,
+                AlgorithmArg::Incremental => Algorithm::Incremental,
+            };
+            let start = std::time::Instant::now();
+            let d = umesh::delaunay::delaunay(&xy, &DelaunayOptions { algorithm })?;
+            let seconds = start.elapsed().as_secs_f64();
+            println!(
+                "{} points ({} duplicates), {} triangles, {} hull vertices, in {seconds:.3} s",
+                xy.len() / 2,
+                d.num_duplicates,
+                d.mesh.num_triangles(),
+                d.hull.len()
+            );
+            if let Some(out) = output {
+                umesh::io::write(&d.mesh, &out)?;
+                println!("wrote {}", out.display());
+            }
+            if let Some(file) = svg {
+                let options = SvgOptions {
+                    vertex_labels: labels,
+                    ..Default::default()
+                };
+                write_svg(&file, &umesh::io::svg::render(&d.mesh, &options))?;
+            }
+        }
+        Command::Voronoi { points, svg, clip } => {
+            let xy = umesh::io::points::read_points(&points)?;
+            let clip = match clip {
+                ClipArg::Hull => Clip::Hull,
+                ClipArg::Box => {
+                    let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+                    for p in xy.chunks_exact(2) {
+                        for a in 0..2 {
+                            lo[a] = lo[a].min(p[a]);
+                            hi[a] = hi[a].max(p[a]);
+                        }
+                    }
+                    let pad = 0.1 * (hi[0] - lo[0]).max(hi[1] - lo[1]);
+                    Clip::Box([lo[0] - pad, lo[1] - pad, hi[0] + pad, hi[1] + pad])
+                }
+            };
+            let v = umesh::delaunay::voronoi::voronoi(&xy, &clip)?;
+            let cells: Vec<Vec<[f64; 2]>> = (0..xy.len() / 2)
+                .map(|i| {
+                    v.cell_vertices[v.cell_offsets[i] as usize..v.cell_offsets[i + 1] as usize]
+                        .iter()
+                        .map(|&k| v.vertices[k as usize])
+                        .collect()
+                })
+                .collect();
+            println!(
+                "{} sites, {} Voronoi vertices, {} edges",
+                xy.len() / 2,
+                v.vertices.len(),
+                v.edges.len()
+            );
+            let options = SvgOptions {
+                overlay: cells,
+                ..Default::default()
+            };
+            write_svg(&svg, &umesh::io::svg::render(&v.delaunay.mesh, &options))?;
+        }
     }
+    Ok(())
+}
+
+fn write_svg(path: &std::path::Path, text: &str) -> Result<(), Error> {
+    std::fs::write(path, text).map_err(|e| {
+        Error::new(
+            umesh::ErrorKind::Io,
+            format!("cannot write '{}': {e}", path.display()),
+        )
+    })?;
+    println!("wrote {}", path.display());
     Ok(())
 }
 

@@ -3,6 +3,8 @@
 pub mod faces;
 pub mod obj;
 pub mod off;
+pub mod points;
+pub mod svg;
 pub mod text;
 
 use crate::error::{Error, ErrorKind, Result};

@@ -1,0 +1,96 @@
+//! The command-line tool: each subcommand on real files, and errors with the C API's message
+//! and the status value as exit code.
+
+use std::path::Path;
+use std::process::Command;
+
+fn umesh(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_umesh"))
+        .args(args)
+        .output()
+        .expect("the umesh binary runs")
+}
+
+fn data(rel: &str) -> String {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../shared/data")
+        .join(rel)
+        .to_string_lossy()
+        .into_owned()
+}
+
+#[test]
+fn info_convert_delaunay_voronoi() {
+    let dir = std::env::temp_dir().join(format!("umesh-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let out = umesh(&["info", &data("meshes/rocker-arm.obj")]);
+    assert!(out.status.success());
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(
+        text.contains("genus                 1") && text.contains("triangles             20088"),
+        "{text}"
+    );
+
+    let off = dir.join("rocker.off");
+    assert!(
+        umesh(&[
+            "convert",
+            &data("meshes/rocker-arm.obj"),
+            off.to_str().unwrap()
+        ])
+        .status
+        .success()
+    );
+    assert_eq!(umesh::io::read(&off).unwrap().num_triangles(), 20088);
+
+    let mesh = dir.join("dots.obj");
+    let svg = dir.join("dots.svg");
+    let out = umesh(&[
+        "delaunay",
+        &data("pslg/dots.node"),
+        "-o",
+        mesh.to_str().unwrap(),
+        "--svg",
+        svg.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let m = umesh::io::read(&mesh).unwrap();
+    assert_eq!(m.num_vertices(), 100);
+    let picture = std::fs::read_to_string(&svg).unwrap();
+    assert_eq!(picture.matches("<polygon").count(), m.num_triangles());
+
+    let vsvg = dir.join("voronoi.svg");
+    let out = umesh(&[
+        "voronoi",
+        &data("pslg/spiral.node"),
+        "--svg",
+        vsvg.to_str().unwrap(),
+        "--clip",
+        "box",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(std::fs::read_to_string(&vsvg).unwrap().contains("<svg"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn errors_carry_the_message_and_status() {
+    let out = umesh(&["info", "/no/such/mesh.obj"]);
+    assert_eq!(out.status.code(), Some(3)); // UMESH_ERR_IO
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert!(err.contains("cannot read '/no/such/mesh.obj'"), "{err}");
+    let bad = std::env::temp_dir().join(format!("umesh-cli-bad-{}.off", std::process::id()));
+    std::fs::write(&bad, "OFF\n3 1 0\n0 0 0\n1 0 0\n").unwrap();
+    let out = umesh(&["info", bad.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(4)); // UMESH_ERR_PARSE
+    assert!(String::from_utf8(out.stderr).unwrap().contains("line 4"));
+    std::fs::remove_file(&bad).unwrap();
+}
