@@ -258,7 +258,47 @@ static void test_voronoi(void) {
   CHECK(umesh_voronoi_num_vertices(NULL) == 0 && umesh_voronoi_vertices(NULL) == NULL);
 }
 
+static void test_queries(void) {
+  enum { N = 300 };
+  static double xy[2 * N], values[N];
+  unsigned long long s = 8;
+  umesh_mesh *m = NULL;
+  int32_t nearest[N], edges[2 * (N - 1)], ne = 0, i, j;
+  double q[8] = {0.3, 0.3, 0.5, 0.6, 0.7, 0.2, 9, 9}, out[4] = {0, 0, 0, 0};
+  for (i = 0; i < 2 * N; ++i) xy[i] = rnd(&s);
+  for (i = 0; i < N; ++i) values[i] = 2 * xy[2 * i] + 5 * xy[2 * i + 1] - 1;
+  CHECK(umesh_delaunay(xy, N, NULL, &m) == UMESH_OK);
+  CHECK(umesh_nearest_neighbors(m, nearest) == UMESH_OK);
+  for (i = 0; i < N; i += 37) {
+    double best = 1e300, got;
+    for (j = 0; j < N; ++j) {
+      double d = (xy[2 * i] - xy[2 * j]) * (xy[2 * i] - xy[2 * j]) + (xy[2 * i + 1] - xy[2 * j + 1]) * (xy[2 * i + 1] - xy[2 * j + 1]);
+      if (j != i && d < best) best = d;
+    }
+    j = nearest[i];
+    got = (xy[2 * i] - xy[2 * j]) * (xy[2 * i] - xy[2 * j]) + (xy[2 * i + 1] - xy[2 * j + 1]) * (xy[2 * i + 1] - xy[2 * j + 1]);
+    CHECK(got == best);
+  }
+  CHECK(umesh_euclidean_mst(m, edges, &ne) == UMESH_OK && ne == N - 1);
+  CHECK(umesh_interpolate_linear(m, values, q, 4, out) == UMESH_OK);
+  for (i = 0; i < 3; ++i) CHECK(fabs(out[i] - (2 * q[2 * i] + 5 * q[2 * i + 1] - 1)) < 1e-12);
+  CHECK(isnan(out[3]));
+  CHECK(umesh_interpolate_natural(m, values, q, 4, out) == UMESH_OK);
+  for (i = 0; i < 3; ++i) CHECK(fabs(out[i] - (2 * q[2 * i] + 5 * q[2 * i + 1] - 1)) < 1e-12);
+  CHECK(isnan(out[3]));
+  q[0] = NAN;
+  out[0] = 42;
+  CHECK_ERR(umesh_interpolate_natural(m, values, q, 4, out), UMESH_ERR_INVALID_INPUT, "query point 0");
+  CHECK(out[0] == 42);
+  CHECK_ERR(umesh_interpolate_linear(m, NULL, q, 4, out), UMESH_ERR_INVALID_ARGUMENT, "values");
+  CHECK_ERR(umesh_interpolate_linear(m, values, q, -1, out), UMESH_ERR_INVALID_ARGUMENT, "num_queries");
+  CHECK_ERR(umesh_nearest_neighbors(m, NULL), UMESH_ERR_INVALID_ARGUMENT, "nearest");
+  CHECK_ERR(umesh_euclidean_mst(NULL, edges, &ne), UMESH_ERR_INVALID_ARGUMENT, "mesh");
+  umesh_mesh_free(m);
+}
+
 int main(void) {
+  test_queries();
   test_voronoi();
   test_basic();
   test_bad_inputs();

@@ -482,6 +482,64 @@ enum umesh_status umesh_mesh_copy_triangles(const struct umesh_mesh *mesh,
                                             int64_t *needed);
 
 /**
+ * The nearest other point of every vertex of a Delaunay triangulation (always a Delaunay
+ * edge).
+ *
+ * mesh: a mesh from umesh_delaunay (or a Delaunay triangulation read from a file).
+ * nearest: room for num_vertices int32_t; receives for each vertex the index of its nearest
+ *          other vertex (ties to the smaller index; a duplicate's is the point it repeats),
+ *          or -1 for a vertex with no other.
+ * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (a pointer NULL, a 3D mesh),
+ * UMESH_ERR_TOPOLOGY (a non-manifold edge). Thread-safe: the mesh is only read.
+ */
+enum umesh_status umesh_nearest_neighbors(const struct umesh_mesh *mesh, int32_t *nearest);
+
+/**
+ * The Euclidean minimum spanning tree of the vertices of a Delaunay triangulation, by
+ * Kruskal's algorithm on its edges (duplicates are joined to the point they repeat).
+ *
+ * edges: room for 2*(num_vertices - 1) int32_t; receives the tree's edges as vertex pairs,
+ *        by increasing length.
+ * num_edges: receives the number of edges (num_vertices - 1 for a non-empty mesh).
+ * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (a pointer NULL, a 3D mesh),
+ * UMESH_ERR_TOPOLOGY (a non-manifold edge). Thread-safe: the mesh is only read.
+ */
+enum umesh_status umesh_euclidean_mst(const struct umesh_mesh *mesh,
+                                      int32_t *edges,
+                                      int32_t *num_edges);
+
+/**
+ * Piecewise-linear interpolation of vertex data over a planar triangulation.
+ *
+ * values: num_vertices doubles, one per vertex; read, not retained.
+ * queries: 2*num_queries doubles (x y pairs); read, not retained.
+ * out: room for num_queries doubles; receives the interpolated values, NaN outside the
+ *      triangulation; untouched on failure.
+ * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (a pointer NULL, num_queries < 0, a 3D
+ * mesh), UMESH_ERR_INVALID_INPUT (a non-finite query, named; a mesh without triangles),
+ * UMESH_ERR_TOPOLOGY (a non-manifold edge). Thread-safe: the mesh is only read.
+ */
+enum umesh_status umesh_interpolate_linear(const struct umesh_mesh *mesh,
+                                           const double *values,
+                                           const double *queries,
+                                           int32_t num_queries,
+                                           double *out);
+
+/**
+ * Natural-neighbour (Sibson) interpolation of vertex data over a Delaunay triangulation:
+ * weights are the areas the query point's Voronoi cell would take from its neighbours'.
+ * Exact for linear data; NaN outside the hull; linear along hull edges.
+ *
+ * Arguments, ownership and errors as for umesh_interpolate_linear; the mesh must be a
+ * Delaunay triangulation (from umesh_delaunay). Thread-safe: the mesh is only read.
+ */
+enum umesh_status umesh_interpolate_natural(const struct umesh_mesh *mesh,
+                                            const double *values,
+                                            const double *queries,
+                                            int32_t num_queries,
+                                            double *out);
+
+/**
  * Computes the topology of a mesh in time linear in its size.
  *
  * mesh: read, not changed. out: receives the report; untouched on failure.

@@ -9,6 +9,7 @@
 pub mod edit;
 pub mod hull;
 pub mod incremental;
+pub mod queries;
 pub mod triangulation;
 pub mod verify;
 pub mod voronoi;

@@ -15,6 +15,7 @@ pub mod delaunay;
 mod guard;
 pub mod io;
 pub mod mesh;
+pub mod queries;
 pub mod status;
 pub mod topology;
 pub mod version;
