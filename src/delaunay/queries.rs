@@ -369,7 +369,7 @@ mod tests {
         let nn = nearest_neighbours(&d).unwrap();
         let n = xy.len() / 2;
         let p = |v: usize| [xy[2 * v], xy[2 * v + 1]];
-        for i in 0..n {
+        for (i, &got) in nn.iter().enumerate() {
             let best = (0..n)
                 .filter(|&j| j != i)
                 .min_by(|&a, &b| {
