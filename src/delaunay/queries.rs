@@ -379,7 +379,7 @@ mod tests {
                 })
                 .unwrap();
             assert_eq!(
-                dist2(p(i), p(nn[i] as usize)),
+                dist2(p(i), p(got as usize)),
                 dist2(p(i), p(best)),
                 "point {i}"
             );
