@@ -18,7 +18,7 @@ results="$work/delaunay.txt"
 : > "$results"
 for set in uniform-1e5 uniform-1e6 uniform-4e6 clusters-1e6 grid-1000 duplicates-1e6; do
   f="$work/points/$set.bin"
-  for tool in umesh spade delaunator; do
+  for tool in umesh umesh-dc spade delaunator; do
     "$here/target/release/delaunay_rs" "$tool" "$f" "$reps" >> "$results"
   done
   "$work/build/cgal_delaunay" "$f" "$reps" >> "$results"
@@ -28,7 +28,7 @@ python3 - "$results" <<'PY'
 import sys
 rows = [l.split() for l in open(sys.argv[1]) if l.strip()]
 sets = list(dict.fromkeys(r[1] for r in rows))
-tools = ["umesh", "cgal", "triangle", "spade", "delaunator"]
+tools = ["umesh", "umesh-dc", "cgal", "triangle", "spade", "delaunator"]
 print(f"{'set':16} {'tool':11} {'seconds':>8} {'peak MiB':>9} {'triangles':>10}  umesh speed-up")
 for s in sets:
     by = {r[0]: r for r in rows if r[1] == s}
@@ -36,8 +36,8 @@ for s in sets:
     for t in tools:
         if t in by:
             sec, mib, tri = float(by[t][2]), float(by[t][3]), by[t][4]
-            ratio = "" if t == "umesh" else f"{sec / u:6.2f}x"
+            ratio = "" if t.startswith("umesh") else f"{sec / u:6.2f}x"
             print(f"{s:16} {t:11} {sec:8.3f} {mib:9.1f} {tri:>10}  {ratio}")
-    fastest = min((float(by[t][2]), t) for t in tools if t in by and t != "umesh")
+    fastest = min((float(by[t][2]), t) for t in tools if t in by and not t.startswith("umesh"))
     print(f"{s:16} umesh vs fastest anchor ({fastest[1]}): {fastest[0] / u:.2f}x\n")
 PY

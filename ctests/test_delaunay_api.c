@@ -145,6 +145,16 @@ static void test_insert_locate_flip(void) {
     CHECK(umesh_delaunay_insert(inc, xy[2 * i], xy[2 * i + 1], &idx) == UMESH_OK && idx == i);
   }
   CHECK(umesh_mesh_num_triangles(inc) == umesh_mesh_num_triangles(all));
+  {
+    /* Divide and conquer gives the same triangles. */
+    umesh_mesh *dc = NULL;
+    umesh_delaunay_options o = umesh_delaunay_options_default();
+    o.algorithm = UMESH_DELAUNAY_DIVIDE_AND_CONQUER;
+    CHECK(umesh_delaunay(xy, N, &o, &dc) == UMESH_OK);
+    CHECK(umesh_mesh_num_triangles(dc) == umesh_mesh_num_triangles(all));
+    CHECK(umesh_check_delaunay(dc, &violations) == UMESH_OK && violations == 0);
+    umesh_mesh_free(dc);
+  }
   CHECK(umesh_check_delaunay(inc, &violations) == UMESH_OK && violations == 0);
   {
     int32_t idx = -1;

@@ -30,6 +30,11 @@
 #define UMESH_DELAUNAY_INCREMENTAL 1
 
 /**
+ * umesh_delaunay_options.algorithm: divide and conquer (Guibas-Stolfi, alternating cuts).
+ */
+#define UMESH_DELAUNAY_DIVIDE_AND_CONQUER 2
+
+/**
  * Major version of the header; the shared library's SONAME carries it.
  */
 #define UMESH_VERSION_MAJOR 0
@@ -130,7 +135,8 @@ typedef struct umesh_voronoi_diagram umesh_voronoi_diagram;
  */
 typedef struct umesh_delaunay_options {
   /**
-   * UMESH_DELAUNAY_AUTO (default) or UMESH_DELAUNAY_INCREMENTAL.
+   * UMESH_DELAUNAY_AUTO (default), UMESH_DELAUNAY_INCREMENTAL or
+   * UMESH_DELAUNAY_DIVIDE_AND_CONQUER. All give the same triangulation.
    */
   int32_t algorithm;
 } umesh_delaunay_options;

@@ -152,3 +152,67 @@ fn locate_agrees_with_brute_force() {
         assert!((b[0] + b[1] + b[2] - 1.0).abs() < 1e-9);
     }
 }
+
+#[test]
+fn divide_and_conquer_gives_the_same_triangulation() {
+    use umesh::delaunay::Algorithm;
+    let dc = DelaunayOptions {
+        algorithm: Algorithm::DivideAndConquer,
+    };
+    let inc = DelaunayOptions {
+        algorithm: Algorithm::Incremental,
+    };
+    let mut s = 21;
+    let mut sets: Vec<Vec<f64>> = [4usize, 5, 7, 10, 33, 100, 1000, 30000]
+        .iter()
+        .map(|&n| (0..2 * n).map(|_| lcg(&mut s)).collect())
+        .collect();
+    // Degenerate: a grid (cocircular everywhere), points on a circle, duplicates, a line with
+    // one point off it, and a grid scaled by a non-power of two.
+    sets.push(
+        (0..30)
+            .flat_map(|i| (0..17).flat_map(move |j| [i as f64, j as f64]))
+            .collect(),
+    );
+    sets.push(
+        (0..64)
+            .flat_map(|k| {
+                [[4.0, 0.0], [0.0, 4.0], [-4.0, 0.0], [0.0, -4.0], [3.0, 0.0]][k % 5]
+                    .map(|c| c * (1 + k / 5) as f64)
+            })
+            .collect(),
+    );
+    sets.push(
+        (0..200)
+            .flat_map(|k| {
+                let a = k as f64 * std::f64::consts::TAU / 200.0;
+                [a.cos(), a.sin()]
+            })
+            .collect(),
+    );
+    let mut dup: Vec<f64> = (0..20)
+        .flat_map(|i| (0..20).flat_map(move |j| [i as f64 * 0.1, j as f64 * 0.1]))
+        .collect();
+    dup.extend_from_slice(&dup.clone()[..300]);
+    sets.push(dup);
+    let mut line: Vec<f64> = (0..40).flat_map(|i| [i as f64, 0.0]).collect();
+    line.extend_from_slice(&[7.5, 1.0]);
+    sets.push(line);
+    for xy in &sets {
+        let a = delaunay(xy, &inc).unwrap();
+        let b = delaunay(xy, &dc).unwrap();
+        assert!(
+            check_delaunay(&b.mesh).unwrap().is_delaunay(),
+            "{} points",
+            xy.len() / 2
+        );
+        assert_eq!(
+            triangle_set(&a.mesh),
+            triangle_set(&b.mesh),
+            "{} points",
+            xy.len() / 2
+        );
+        assert_eq!(a.hull.len(), b.hull.len());
+        assert_eq!(a.duplicate_of, b.duplicate_of);
+    }
+}

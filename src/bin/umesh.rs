@@ -65,6 +65,7 @@ enum Command {
 enum AlgorithmArg {
     Auto,
     Incremental,
+    DivideAndConquer,
 }
 
 #[derive(Clone, Copy, clap::ValueEnum)]
@@ -142,6 +143,7 @@ fn run(cli: Cli) -> Result<(), Error> {
             let algorithm = match algorithm {
                 AlgorithmArg::Auto => Algorithm::Auto,
                 AlgorithmArg::Incremental => Algorithm::Incremental,
+                AlgorithmArg::DivideAndConquer => Algorithm::DivideAndConquer,
             };
             let start = std::time::Instant::now();
             let d = umesh::delaunay::delaunay(&xy, &DelaunayOptions { algorithm })?;

@@ -6,6 +6,7 @@
 //! triangulation is unique, the same from every algorithm and every insertion order, and
 //! Delaunay in the ordinary (non-strict) sense.
 
+pub mod divide_and_conquer;
 pub mod edit;
 pub mod hull;
 pub mod incremental;
@@ -21,11 +22,14 @@ use crate::mesh::{MAX_COUNT, TriMesh};
 /// Which algorithm builds the triangulation.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Algorithm {
-    /// The fastest for the input (currently incremental insertion).
+    /// The fastest for the input (incremental insertion, measured faster on every benchmark
+    /// set).
     #[default]
     Auto,
     /// Incremental insertion in BRIO order with walking point location and Lawson flips.
     Incremental,
+    /// Divide and conquer (Guibas–Stolfi) with alternating cuts.
+    DivideAndConquer,
 }
 
 /// Options of [`delaunay`].
@@ -92,8 +96,11 @@ pub fn points_from_xy(xy: &[f64]) -> Result<Vec<[f64; 2]>> {
 pub fn delaunay(xy: &[f64], options: &DelaunayOptions) -> Result<Delaunay> {
     let pts = points_from_xy(xy)?;
     let order = brio_order(&pts);
-    let _ = options.algorithm;
-    let (tris, hull) = match incremental::triangulate(&pts, &order) {
+    let result = match options.algorithm {
+        Algorithm::Auto | Algorithm::Incremental => incremental::triangulate(&pts, &order),
+        Algorithm::DivideAndConquer => divide_and_conquer_of(&pts, &order.order),
+    };
+    let (tris, hull) = match result {
         Some(r) => r,
         None => (Vec::new(), collinear_chain(&pts, &order.order)),
     };
@@ -104,6 +111,35 @@ pub fn delaunay(xy: &[f64], options: &DelaunayOptions) -> Result<Delaunay> {
         num_duplicates: order.num_duplicates,
         hull,
     })
+}
+
+/// Divide and conquer on the distinct points; `None` when they are collinear (or too few).
+fn divide_and_conquer_of(pts: &[[f64; 2]], distinct: &[u32]) -> Option<(Vec<[u32; 3]>, Vec<u32>)> {
+    if distinct.len() < 3 {
+        return None;
+    }
+    let (a, b) = (pts[distinct[0] as usize], pts[distinct[1] as usize]);
+    distinct
+        .iter()
+        .find(|&&i| crate::geom::orient2d(a, b, pts[i as usize]) != 0.0)?;
+    let rank: Vec<u32> = (0..pts.len() as u32).collect();
+    let tris = divide_and_conquer::triangulate(pts, &rank, distinct);
+    let mut flat = Vec::with_capacity(2 * pts.len());
+    for p in pts {
+        flat.extend_from_slice(p);
+    }
+    let mesh = TriMesh::from_parts_unchecked(2, flat, tris);
+    let hull = {
+        let twin = mesh.twins().expect("a triangulation is manifold");
+        let t = triangulation::Triangulation::from_parts(
+            Vec::new(),
+            None,
+            mesh.triangles().to_vec(),
+            twin.to_vec(),
+        );
+        t.hull()
+    };
+    Some((mesh.into_parts().2, hull))
 }
 
 /// Collinear points in order along their line (by x, then y).

@@ -13,11 +13,15 @@ pub const UMESH_DELAUNAY_AUTO: i32 = 0;
 /// Lawson flips).
 pub const UMESH_DELAUNAY_INCREMENTAL: i32 = 1;
 
+/// umesh_delaunay_options.algorithm: divide and conquer (Guibas-Stolfi, alternating cuts).
+pub const UMESH_DELAUNAY_DIVIDE_AND_CONQUER: i32 = 2;
+
 /// Options of umesh_delaunay(); fill with umesh_delaunay_options_default().
 #[repr(C)]
 #[derive(Debug, Clone, Copy)]
 pub struct umesh_delaunay_options {
-    /// UMESH_DELAUNAY_AUTO (default) or UMESH_DELAUNAY_INCREMENTAL.
+    /// UMESH_DELAUNAY_AUTO (default), UMESH_DELAUNAY_INCREMENTAL or
+    /// UMESH_DELAUNAY_DIVIDE_AND_CONQUER. All give the same triangulation.
     pub algorithm: i32,
 }
 
@@ -39,6 +43,7 @@ fn read_options(o: *const umesh_delaunay_options) -> Result<DelaunayOptions> {
     let algorithm = match o.algorithm {
         UMESH_DELAUNAY_AUTO => Algorithm::Auto,
         UMESH_DELAUNAY_INCREMENTAL => Algorithm::Incremental,
+        UMESH_DELAUNAY_DIVIDE_AND_CONQUER => Algorithm::DivideAndConquer,
         a => {
             return Err(Error::invalid_argument(format!(
                 "options->algorithm is {a}, not a UMESH_DELAUNAY_* value"

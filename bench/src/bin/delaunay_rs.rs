@@ -1,11 +1,15 @@
 //! Times one Rust triangulator on one point file: `delaunay_rs TOOL FILE REPS`, TOOL one of
-//! umesh, spade, delaunator. Prints `TOOL SET SECONDS PEAK_MIB TRIANGLES`: the median
+//! umesh, umesh-dc (divide and conquer), spade, delaunator. Prints `TOOL SET SECONDS PEAK_MIB TRIANGLES`: the median
 //! in-process time from coordinates to index triples, and the process's peak memory.
 use spade::Triangulation;
 
 fn run(tool: &str, xy: &[f64]) -> usize {
     match tool {
         "umesh" => umesh::delaunay::delaunay(xy, &Default::default()).unwrap().mesh.num_triangles(),
+        "umesh-dc" => {
+            let o = umesh::delaunay::DelaunayOptions { algorithm: umesh::delaunay::Algorithm::DivideAndConquer };
+            umesh::delaunay::delaunay(xy, &o).unwrap().mesh.num_triangles()
+        }
         "spade" => {
             let pts: Vec<spade::Point2<f64>> = xy.chunks_exact(2).map(|c| spade::Point2::new(c[0], c[1])).collect();
             let t = spade::DelaunayTriangulation::<spade::Point2<f64>>::bulk_load(pts).unwrap();
