@@ -6,14 +6,14 @@ use crate::geom::spatial_sort::InsertionOrder;
 
 /// Triangulates the distinct points of `order` (in that order). `None` when they are all
 /// collinear (or fewer than three), where there is no triangle. Returns the triangles and the
-/// hull (counter-clockwise), in input indices.
+/// hull (counter-clockwise), in input indices, and the twin of every half-edge.
 ///
 /// The kernel numbers the points in insertion order, so that consecutive insertions touch
 /// nearby memory; the triangles are mapped back to input indices at the end.
 pub fn triangulate(
     input: &[[f64; 2]],
     order: &InsertionOrder,
-) -> Option<(Vec<[u32; 3]>, Vec<u32>)> {
+) -> Option<(Vec<[u32; 3]>, Vec<u32>, Vec<u32>)> {
     let o = &order.order;
     let mut pts = Vec::with_capacity(2 * o.len());
     for &i in o {
@@ -22,11 +22,11 @@ pub fn triangulate(
     let local: Vec<u32> = (0..o.len() as u32).collect();
     let t = build(pts, Some(o.clone()), &local)?;
     let hull = t.hull().into_iter().map(|v| o[v as usize]).collect();
-    let (_, mut tris, _) = t.into_parts();
+    let (_, mut tris, twin) = t.into_parts();
     for tri in &mut tris {
         *tri = tri.map(|v| o[v as usize]);
     }
-    Some((tris, hull))
+    Some((tris, hull, twin))
 }
 
 /// Inserts the points `o` (kernel indices into `pts`, distinct) in order; `rank` gives each

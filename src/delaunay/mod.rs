@@ -100,13 +100,13 @@ pub fn delaunay(xy: &[f64], options: &DelaunayOptions) -> Result<Delaunay> {
         Algorithm::Auto | Algorithm::Incremental => incremental::triangulate(&pts, &order),
         Algorithm::DivideAndConquer => divide_and_conquer_of(&pts, &order.order),
     };
-    let (tris, hull) = match result {
+    let (tris, hull, twin) = match result {
         Some(r) => r,
-        None => (Vec::new(), collinear_chain(&pts, &order.order)),
+        None => (Vec::new(), collinear_chain(&pts, &order.order), Vec::new()),
     };
     let coords = xy.to_vec();
     Ok(Delaunay {
-        mesh: TriMesh::from_parts_unchecked(2, coords, tris),
+        mesh: TriMesh::from_parts_with_twins(2, coords, tris, twin),
         duplicate_of: order.duplicate_of,
         num_duplicates: order.num_duplicates,
         hull,
@@ -114,7 +114,10 @@ pub fn delaunay(xy: &[f64], options: &DelaunayOptions) -> Result<Delaunay> {
 }
 
 /// Divide and conquer on the distinct points; `None` when they are collinear (or too few).
-fn divide_and_conquer_of(pts: &[[f64; 2]], distinct: &[u32]) -> Option<(Vec<[u32; 3]>, Vec<u32>)> {
+fn divide_and_conquer_of(
+    pts: &[[f64; 2]],
+    distinct: &[u32],
+) -> Option<(Vec<[u32; 3]>, Vec<u32>, Vec<u32>)> {
     if distinct.len() < 3 {
         return None;
     }
@@ -129,17 +132,11 @@ fn divide_and_conquer_of(pts: &[[f64; 2]], distinct: &[u32]) -> Option<(Vec<[u32
         flat.extend_from_slice(p);
     }
     let mesh = TriMesh::from_parts_unchecked(2, flat, tris);
-    let hull = {
-        let twin = mesh.twins().expect("a triangulation is manifold");
-        let t = triangulation::Triangulation::from_parts(
-            Vec::new(),
-            None,
-            mesh.triangles().to_vec(),
-            twin.to_vec(),
-        );
-        t.hull()
-    };
-    Some((mesh.into_parts().2, hull))
+    let twin = mesh.twins().expect("a triangulation is manifold").to_vec();
+    let t = triangulation::Triangulation::from_parts(Vec::new(), None, mesh.into_parts().2, twin);
+    let hull = t.hull();
+    let (_, tris, twin) = t.into_parts();
+    Some((tris, hull, twin))
 }
 
 /// Collinear points in order along their line (by x, then y).

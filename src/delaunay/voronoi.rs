@@ -28,10 +28,9 @@ pub struct VoronoiEdge {
     pub sites: [u32; 2],
     /// The Voronoi vertex it starts at.
     pub from: u32,
-    /// The Voronoi vertex it ends at, or `NONE` for a ray.
+    /// The Voronoi vertex it ends at, or `NONE` for a ray (whose direction is in
+    /// [`Voronoi::rays`]).
     pub to: u32,
-    /// For a ray, its unit direction; zero otherwise.
-    pub direction: [f64; 2],
 }
 
 /// A Voronoi diagram; see [`voronoi`].
@@ -43,6 +42,8 @@ pub struct Voronoi {
     pub vertices: Vec<[f64; 2]>,
     /// The edges, one per Delaunay edge (unclipped).
     pub edges: Vec<VoronoiEdge>,
+    /// The rays among the edges: (edge index, unit direction), one per hull edge.
+    pub rays: Vec<(u32, [f64; 2])>,
     /// Cell of site `i`: `cell_vertices[cell_offsets[i]..cell_offsets[i + 1]]`, counter-clockwise.
     /// Unclipped, a hull site's cell lists its finite vertices from the one where the ray of
     /// its outgoing hull edge enters to the one where its incoming hull edge's ray leaves.
@@ -136,7 +137,8 @@ pub fn voronoi(xy: &[f64], clip: &Clip) -> Result<Voronoi> {
         .map(|t| circumcentre(p(t[0]), p(t[1]), p(t[2])))
         .collect();
 
-    let mut edges = Vec::new();
+    let mut edges = Vec::with_capacity(twin.len() / 2 + d.hull.len());
+    let mut rays = Vec::with_capacity(d.hull.len());
     for h in 0..twin.len() as u32 {
         let g = twin[h as usize];
         let flat = tris.as_flattened();
@@ -145,52 +147,55 @@ pub fn voronoi(xy: &[f64], clip: &Clip) -> Result<Voronoi> {
             let (pa, pb) = (p(a), p(b));
             let dir = [pb[1] - pa[1], pa[0] - pb[0]];
             let len = dir[0].hypot(dir[1]);
+            rays.push((edges.len() as u32, [dir[0] / len, dir[1] / len]));
             edges.push(VoronoiEdge {
                 sites: [a, b],
                 from: h / 3,
                 to: NONE,
-                direction: [dir[0] / len, dir[1] / len],
             });
         } else if g > h {
             edges.push(VoronoiEdge {
                 sites: [a, b],
                 from: h / 3,
                 to: g / 3,
-                direction: [0.0, 0.0],
             });
         }
     }
 
-    // One outgoing half-edge per site, the hull one for hull sites.
-    let mut out_edge = vec![NONE; n];
-    for (h, &v) in tris.as_flattened().iter().enumerate() {
-        let h = h as u32;
-        if out_edge[v as usize] == NONE || twin[h as usize] == NONE {
-            out_edge[v as usize] = h;
-        }
-    }
+    let flat = tris.as_flattened();
     let prev = |h: u32| if h % 3 == 0 { h + 2 } else { h - 1 };
-    // Counter-clockwise around a site: from an outgoing half-edge h to twin(prev(h)).
-    let ring = |v: u32| -> (Vec<u32>, Vec<u32>, bool) {
-        let (mut ts, mut nbrs) = (Vec::new(), Vec::new());
-        let start = out_edge[v as usize];
+    // The triangles around site v counter-clockwise, from its hull out-edge if it has one,
+    // found by turning clockwise from any of its half-edges `h`.
+    let ring = |h: u32, ts: &mut Vec<u32>, nbrs: &mut Vec<u32>| -> bool {
+        let mut start = h;
+        loop {
+            let g = twin[start as usize];
+            if g == NONE {
+                break;
+            }
+            start = next(g);
+            if start == h {
+                break;
+            }
+        }
+        ts.clear();
+        nbrs.clear();
         let mut h = start;
         loop {
             ts.push(h / 3);
-            nbrs.push(tris.as_flattened()[next(h) as usize]);
+            nbrs.push(flat[next(h) as usize]);
             let back = prev(h);
             let g = twin[back as usize];
             if g == NONE {
-                nbrs.push(tris.as_flattened()[back as usize]);
-                return (ts, nbrs, false);
+                nbrs.push(flat[back as usize]);
+                return false;
             }
             h = g;
             if h == start {
-                return (ts, nbrs, true);
+                return true;
             }
         }
     };
-
     let region: Option<Vec<[f64; 2]>> = match clip {
         Clip::None | Clip::Polygon(_) => None,
         Clip::Box(b) => {
@@ -283,35 +288,76 @@ pub fn voronoi(xy: &[f64], clip: &Clip) -> Result<Voronoi> {
                 .collect()
         }
     };
-    let mut cell_offsets = vec![0u32; n + 1];
-    let mut cell_vertices = Vec::new();
-    let mut bounded = vec![false; n];
-    let mut cells: Vec<Option<(u32, u32, bool)>> = vec![None; n];
-    for v in 0..n as u32 {
-        if d.duplicate_of[v as usize] != NONE || out_edge[v as usize] == NONE {
-            continue;
+    // Sites are visited in the order of their first triangle (spatially coherent), each
+    // cell written to its own range of the output, sized by the site's triangle count.
+    let mut first_edge = vec![NONE; n];
+    let mut count = vec![0u32; n + 1];
+    for (h, &v) in flat.iter().enumerate() {
+        if first_edge[v as usize] == NONE {
+            first_edge[v as usize] = h as u32;
         }
-        let (ts, nbrs, closed) = ring(v);
-        let start = cell_vertices.len() as u32;
-        match &start_region {
-            None => cell_vertices.extend_from_slice(&ts),
-            Some(_) if domain.is_none() && closed && ts.iter().all(|&t| inside[t as usize]) => {
-                cell_vertices.extend_from_slice(&ts)
+        count[v as usize + 1] += 1;
+    }
+    let mut bounded = vec![false; n];
+    let (mut ts, mut nbrs) = (Vec::new(), Vec::new());
+    let cell_offsets: Vec<u32>;
+    let mut cell_vertices: Vec<u32>;
+    if start_region.is_none() {
+        // Unclipped: a cell is its ring of circumcentres, one per incident triangle.
+        for (v, &k) in d.duplicate_of.iter().enumerate() {
+            if k != NONE {
+                count[v + 1] = count[k as usize + 1];
             }
-            Some(r) if domain.is_none() && closed && matches!(clip, Clip::Hull) => {
+        }
+        for v in 0..n {
+            count[v + 1] += count[v];
+        }
+        cell_vertices = vec![0u32; count[n] as usize];
+        for &v in flat {
+            let h = first_edge[v as usize];
+            if h == NONE {
+                continue;
+            }
+            first_edge[v as usize] = NONE;
+            bounded[v as usize] = ring(h, &mut ts, &mut nbrs);
+            let at = count[v as usize] as usize;
+            cell_vertices[at..at + ts.len()].copy_from_slice(&ts);
+        }
+        for (v, &k) in d.duplicate_of.iter().enumerate() {
+            if k != NONE {
+                let (s, e) = (count[k as usize] as usize, count[k as usize + 1] as usize);
+                let at = count[v] as usize;
+                cell_vertices.copy_within(s..e, at);
+                bounded[v] = bounded[k as usize];
+            }
+        }
+        cell_offsets = count;
+    } else {
+        let r0 = start_region.clone().unwrap();
+        let mut cells: Vec<Vec<[f64; 2]>> = vec![Vec::new(); n];
+        let mut own: Vec<Option<Vec<u32>>> = vec![None; n];
+        for &v in flat {
+            let h = first_edge[v as usize];
+            if h == NONE {
+                continue;
+            }
+            first_edge[v as usize] = NONE;
+            let closed = ring(h, &mut ts, &mut nbrs);
+            bounded[v as usize] = true;
+            if domain.is_none() && closed && ts.iter().all(|&t| inside[t as usize]) {
+                own[v as usize] = Some(ts.clone());
+                continue;
+            }
+            let pv = p(v);
+            let hull_clip = matches!(clip, Clip::Hull);
+            let poly = if domain.is_none() && closed && hull_clip {
                 // An interior site's cell crossing the hull: clip the cell to the hull.
                 let poly: Vec<[f64; 2]> = ts.iter().map(|&t| vertices[t as usize]).collect();
-                for q in clip_by_convex(&poly, r) {
-                    cell_vertices.push(vertices.len() as u32);
-                    vertices.push(q);
-                }
-            }
-            Some(r) => {
-                // The cell is the region's part nearer to v than to each neighbour. For the hull,
-                // start from a far box and clip to the hull last.
-                let pv = p(v);
-                let hull_clip = matches!(clip, Clip::Hull);
-                let mut poly = if hull_clip { far.clone() } else { r.clone() };
+                clip_by_convex(&poly, &r0)
+            } else {
+                // The region's part nearer to v than to each neighbour; for the hull, start
+                // from a far box and clip to the hull last.
+                let mut poly = if hull_clip { far.clone() } else { r0.clone() };
                 for &u in &nbrs {
                     let pu = p(u);
                     let nrm = [pu[0] - pv[0], pu[1] - pv[1]];
@@ -321,44 +367,44 @@ pub fn voronoi(xy: &[f64], clip: &Clip) -> Result<Voronoi> {
                         break;
                     }
                 }
-                if let Some(dm) = &domain {
-                    poly = if poly.is_empty() {
-                        poly
-                    } else {
-                        clip_by_convex(dm, &poly)
-                    };
-                } else if hull_clip && !poly.is_empty() {
-                    poly = clip_by_convex(&poly, r);
+                match &domain {
+                    Some(dm) if !poly.is_empty() => clip_by_convex(dm, &poly),
+                    None if hull_clip && !poly.is_empty() => clip_by_convex(&poly, &r0),
+                    _ => poly,
                 }
-                for q in poly {
+            };
+            cells[v as usize] = poly;
+        }
+        let mut offsets = vec![0u32; n + 1];
+        cell_vertices = Vec::new();
+        for v in 0..n {
+            let owner = if d.duplicate_of[v] != NONE {
+                d.duplicate_of[v] as usize
+            } else {
+                v
+            };
+            bounded[v] = bounded[owner];
+            if let Some(ts) = &own[owner] {
+                cell_vertices.extend_from_slice(ts);
+            } else if d.duplicate_of[v] != NONE {
+                let (s, e) = (offsets[owner] as usize, offsets[owner + 1] as usize);
+                cell_vertices.extend_from_within(s..e);
+            } else {
+                for &q in &cells[v] {
                     cell_vertices.push(vertices.len() as u32);
                     vertices.push(q);
                 }
             }
+            offsets[v + 1] = cell_vertices.len() as u32;
         }
-        let is_bounded = closed || start_region.is_some();
-        bounded[v as usize] = is_bounded;
-        cells[v as usize] = Some((start, cell_vertices.len() as u32, is_bounded));
-    }
-    // Offsets, with duplicates pointing at the cell of the point they repeat.
-    let mut flat_vertices = Vec::with_capacity(cell_vertices.len());
-    for v in 0..n {
-        let owner = if d.duplicate_of[v] != NONE {
-            d.duplicate_of[v] as usize
-        } else {
-            v
-        };
-        if let Some((s, e, b)) = cells[owner] {
-            flat_vertices.extend_from_slice(&cell_vertices[s as usize..e as usize]);
-            bounded[v] = b;
-        }
-        cell_offsets[v + 1] = flat_vertices.len() as u32;
+        cell_offsets = offsets;
     }
     Ok(Voronoi {
         vertices,
         edges,
+        rays,
         cell_offsets,
-        cell_vertices: flat_vertices,
+        cell_vertices,
         bounded,
         delaunay: d,
     })

@@ -111,7 +111,13 @@ pub unsafe extern "C" fn umesh_voronoi(
                     .iter()
                     .flat_map(|e| [to_i(e.sites[0]), to_i(e.sites[1]), to_i(e.from), to_i(e.to)])
                     .collect(),
-                rays: v.edges.iter().flat_map(|e| e.direction).collect(),
+                rays: {
+                    let mut r = vec![0.0; 2 * v.edges.len()];
+                    for &(e, dir) in &v.rays {
+                        r[2 * e as usize..2 * e as usize + 2].copy_from_slice(&dir);
+                    }
+                    r
+                },
                 offsets: v.cell_offsets.iter().map(|&o| o as i32).collect(),
                 cells: v.cell_vertices.iter().map(|&c| c as i32).collect(),
                 bounded: v.bounded.iter().map(|&b| b as i32).collect(),

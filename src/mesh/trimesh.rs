@@ -104,6 +104,19 @@ impl TriMesh {
         }
     }
 
+    /// For code inside the crate that built the twins along with the triangles.
+    pub(crate) fn from_parts_with_twins(
+        dim: usize,
+        coords: Vec<f64>,
+        tris: Vec<[u32; 3]>,
+        twin: Vec<u32>,
+    ) -> Self {
+        debug_assert_eq!(twin.len(), 3 * tris.len());
+        let m = Self::from_parts_unchecked(dim, coords, tris);
+        let _ = m.twin.set(twin);
+        m
+    }
+
     /// The twin of every half-edge (`h = 3*t + i` runs from corner `i` to corner `i + 1` of
     /// triangle `t`), `NONE` on the boundary; built in linear time on first use.
     ///
