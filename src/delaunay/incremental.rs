@@ -4,16 +4,24 @@ use super::triangulation::Triangulation;
 use crate::geom::predicates::orient2d;
 use crate::geom::spatial_sort::InsertionOrder;
 
+/// A triangulation in input indices: triangles, the hull counter-clockwise, and the twin of
+/// every half-edge.
+pub struct Built {
+    /// Counter-clockwise triangles.
+    pub tris: Vec<[u32; 3]>,
+    /// The hull's vertices, counter-clockwise.
+    pub hull: Vec<u32>,
+    /// The twin of each half-edge, `NONE` on the hull.
+    pub twin: Vec<u32>,
+}
+
 /// Triangulates the distinct points of `order` (in that order). `None` when they are all
 /// collinear (or fewer than three), where there is no triangle. Returns the triangles and the
 /// hull (counter-clockwise), in input indices, and the twin of every half-edge.
 ///
 /// The kernel numbers the points in insertion order, so that consecutive insertions touch
 /// nearby memory; the triangles are mapped back to input indices at the end.
-pub fn triangulate(
-    input: &[[f64; 2]],
-    order: &InsertionOrder,
-) -> Option<(Vec<[u32; 3]>, Vec<u32>, Vec<u32>)> {
+pub fn triangulate(input: &[[f64; 2]], order: &InsertionOrder) -> Option<Built> {
     let o = &order.order;
     let mut pts = Vec::with_capacity(2 * o.len());
     for &i in o {
@@ -26,7 +34,7 @@ pub fn triangulate(
     for tri in &mut tris {
         *tri = tri.map(|v| o[v as usize]);
     }
-    Some((tris, hull, twin))
+    Some(Built { tris, hull, twin })
 }
 
 /// Inserts the points `o` (kernel indices into `pts`, distinct) in order; `rank` gives each

@@ -100,10 +100,11 @@ pub fn delaunay(xy: &[f64], options: &DelaunayOptions) -> Result<Delaunay> {
         Algorithm::Auto | Algorithm::Incremental => incremental::triangulate(&pts, &order),
         Algorithm::DivideAndConquer => divide_and_conquer_of(&pts, &order.order),
     };
-    let (tris, hull, twin) = match result {
-        Some(r) => r,
-        None => (Vec::new(), collinear_chain(&pts, &order.order), Vec::new()),
-    };
+    let incremental::Built { tris, hull, twin } = result.unwrap_or_else(|| incremental::Built {
+        tris: Vec::new(),
+        hull: collinear_chain(&pts, &order.order),
+        twin: Vec::new(),
+    });
     let coords = xy.to_vec();
     Ok(Delaunay {
         mesh: TriMesh::from_parts_with_twins(2, coords, tris, twin),
@@ -114,10 +115,7 @@ pub fn delaunay(xy: &[f64], options: &DelaunayOptions) -> Result<Delaunay> {
 }
 
 /// Divide and conquer on the distinct points; `None` when they are collinear (or too few).
-fn divide_and_conquer_of(
-    pts: &[[f64; 2]],
-    distinct: &[u32],
-) -> Option<(Vec<[u32; 3]>, Vec<u32>, Vec<u32>)> {
+fn divide_and_conquer_of(pts: &[[f64; 2]], distinct: &[u32]) -> Option<incremental::Built> {
     if distinct.len() < 3 {
         return None;
     }
@@ -136,7 +134,7 @@ fn divide_and_conquer_of(
     let t = triangulation::Triangulation::from_parts(Vec::new(), None, mesh.into_parts().2, twin);
     let hull = t.hull();
     let (_, tris, twin) = t.into_parts();
-    Some((tris, hull, twin))
+    Some(incremental::Built { tris, hull, twin })
 }
 
 /// Collinear points in order along their line (by x, then y).
