@@ -45,6 +45,11 @@ static void test_basic(void) {
   CHECK(kept == -1);
   CHECK(umesh_check_delaunay(m, &violations) == UMESH_OK && violations == 0);
   for (i = 0; i < 3 * umesh_mesh_num_triangles(m); ++i) CHECK(umesh_mesh_triangles(m)[i] != 5);
+  {
+    int32_t hull[6], count = 0;
+    CHECK(umesh_delaunay_hull(m, hull, &count) == UMESH_OK && count == 4);
+    CHECK_ERR(umesh_delaunay_hull(m, hull, NULL), UMESH_ERR_INVALID_ARGUMENT, "hull_count");
+  }
   umesh_mesh_free(m);
 
   /* Collinear: no triangles, still OK. */
@@ -56,6 +61,8 @@ static void test_basic(void) {
     CHECK(umesh_convex_hull(line, 4, 1, hull, &count) == UMESH_OK && count == 4);
     CHECK(hull[0] == 0 && hull[3] == 3);
     CHECK(umesh_convex_hull(line, 4, 0, hull, &count) == UMESH_OK && count == 2);
+    count = 0;
+    CHECK(umesh_delaunay_hull(m, hull, &count) == UMESH_OK && count == 4 && hull[0] == 0 && hull[3] == 3);
     /* Inserting a point off the line triangulates anew. */
     CHECK(umesh_delaunay_insert(m, 0, 1, &i) == UMESH_OK && i == 4);
     CHECK(umesh_mesh_num_triangles(m) == 3);

@@ -300,6 +300,21 @@ enum umesh_status umesh_convex_hull(const double *xy,
                                     int32_t *hull_count);
 
 /**
+ * The convex hull of a mesh made by umesh_delaunay, from the mesh alone.
+ *
+ * hull: room for num_vertices int32_t; receives the hull counter-clockwise: the boundary of
+ *       the triangulation, with the points that lie inside hull edges, or, for collinear
+ *       input (a mesh without triangles), the chain of its distinct points along their line.
+ * hull_count: receives the number of indices written.
+ * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (a pointer NULL, a 3D mesh),
+ * UMESH_ERR_TOPOLOGY (a boundary that is not one loop: not a triangulation of a convex
+ * region). Thread-safe: the mesh is only read.
+ */
+enum umesh_status umesh_delaunay_hull(const struct umesh_mesh *mesh,
+                                      int32_t *hull,
+                                      int32_t *hull_count);
+
+/**
  * Flips edges of a planar triangulation until every interior edge is locally Delaunay
  * (Lawson's algorithm, exact in-circle test; cocircular quadrilaterals are left as they are).
  *

@@ -14,6 +14,10 @@ fn check(xy: &[f64]) -> umesh::delaunay::Delaunay {
     assert!(c.is_delaunay(), "{c:?}");
     let t = umesh::topology(&d.mesh);
     let n = xy.len() / 2 - d.num_duplicates;
+    assert_eq!(
+        umesh::delaunay::edit::hull_of_mesh(&d.mesh).unwrap(),
+        d.hull
+    );
     if d.mesh.num_triangles() > 0 {
         assert_eq!(d.mesh.num_triangles(), 2 * n - d.hull.len() - 2);
         assert!(t.is_manifold && t.is_consistently_oriented && t.num_boundary_loops == 1);

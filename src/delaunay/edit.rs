@@ -223,3 +223,35 @@ pub fn insert(mesh: &mut TriMesh, q: [f64; 2]) -> Result<Inserted> {
         }
     })
 }
+
+/// The hull of a planar Delaunay mesh, counter-clockwise: its boundary loop (with points inside
+/// hull edges), or for a mesh without triangles the chain of its distinct vertices along their
+/// line (they are collinear when [`super::delaunay`] made it).
+///
+/// Errors: `InvalidArgument` for a 3D mesh; `Topology` when the boundary is not a single loop
+/// or an edge is non-manifold.
+pub fn hull_of_mesh(mesh: &TriMesh) -> Result<Vec<u32>> {
+    if mesh.dim() != 2 {
+        return Err(Error::invalid_argument(format!(
+            "the mesh is {}D; this needs a 2D mesh",
+            mesh.dim()
+        )));
+    }
+    if mesh.num_triangles() == 0 {
+        return super::hull::convex_hull(mesh.coords(), true);
+    }
+    let twin = mesh.twins()?;
+    let t = Triangulation::from_parts(Vec::new(), None, mesh.triangles().to_vec(), twin.to_vec());
+    let hull = t.hull();
+    let boundary = twin.iter().filter(|&&g| g == NONE).count();
+    if hull.len() != boundary {
+        return Err(Error::new(
+            ErrorKind::Topology,
+            format!(
+                "the boundary has {boundary} edges but its first loop only {}: not one convex region",
+                hull.len()
+            ),
+        ));
+    }
+    Ok(hull)
+}

@@ -167,6 +167,37 @@ pub unsafe extern "C" fn umesh_convex_hull(
     })
 }
 
+/// The convex hull of a mesh made by umesh_delaunay, from the mesh alone.
+///
+/// hull: room for num_vertices int32_t; receives the hull counter-clockwise: the boundary of
+///       the triangulation, with the points that lie inside hull edges, or, for collinear
+///       input (a mesh without triangles), the chain of its distinct points along their line.
+/// hull_count: receives the number of indices written.
+/// Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (a pointer NULL, a 3D mesh),
+/// UMESH_ERR_TOPOLOGY (a boundary that is not one loop: not a triangulation of a convex
+/// region). Thread-safe: the mesh is only read.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn umesh_delaunay_hull(
+    mesh: *const umesh_mesh,
+    hull: *mut i32,
+    hull_count: *mut i32,
+) -> umesh_status {
+    ffi_guard(|| {
+        // SAFETY: NULL or a live handle; `hull` holds num_vertices ints by contract.
+        let m = unsafe { mesh_ref(mesh, "mesh") }?;
+        non_null(hull_count, "hull_count")?;
+        if m.num_vertices() > 0 {
+            non_null(hull, "hull")?;
+        }
+        let h = delaunay::edit::hull_of_mesh(m)?;
+        for (k, &v) in h.iter().enumerate() {
+            unsafe { hull.add(k).write_unaligned(v as i32) };
+        }
+        unsafe { hull_count.write_unaligned(h.len() as i32) };
+        Ok(())
+    })
+}
+
 /// Flips edges of a planar triangulation until every interior edge is locally Delaunay
 /// (Lawson's algorithm, exact in-circle test; cocircular quadrilaterals are left as they are).
 ///
