@@ -3,7 +3,7 @@
 
 use super::triangulation::{Location, Triangulation, View, next, prev};
 use crate::error::{Error, ErrorKind, Result};
-use crate::geom::predicates::{incircle, orient2d};
+use crate::geom::predicates::incircle;
 use crate::mesh::{MAX_COUNT, NONE, TriMesh};
 
 fn require_planar(mesh: &TriMesh) -> Result<()> {
@@ -94,17 +94,6 @@ pub struct Located {
     pub reference: u32,
 }
 
-fn barycentric(t: &View, tri: u32, q: [f64; 2]) -> [f64; 3] {
-    let p = |v: u32| [t.pts[2 * v as usize], t.pts[2 * v as usize + 1]];
-    let [a, b, c] = t.tris[tri as usize].map(p);
-    let area = orient2d(a, b, c);
-    [
-        orient2d(b, c, q) / area,
-        orient2d(c, a, q) / area,
-        orient2d(a, b, q) / area,
-    ]
-}
-
 fn view(mesh: &TriMesh) -> Result<View<'_>> {
     Ok(View {
         pts: mesh.coords(),
@@ -159,7 +148,7 @@ pub fn locate(mesh: &TriMesh, q: [f64; 2], hint: Option<u32>) -> Result<Located>
     };
     Ok(Located {
         triangle: tri,
-        barycentric: barycentric(&t, reference, q),
+        barycentric: t.barycentric(reference, q),
         reference,
     })
 }

@@ -5,7 +5,8 @@
 
 use super::triangulation::{Location, View, next, prev};
 use crate::error::{Error, Result};
-use crate::geom::predicates::{incircle, orient2d};
+use crate::geom::constructions::circumcentre;
+use crate::geom::predicates::incircle;
 use crate::graph::UnionFind;
 use crate::mesh::NONE;
 use crate::mesh::TriMesh;
@@ -145,17 +146,6 @@ fn view<'a>(d: DelaunayRef<'a>) -> Result<View<'a>> {
     })
 }
 
-fn barycentric(v: &View, t: u32, q: [f64; 2]) -> [f64; 3] {
-    let p = |k: u32| [v.pts[2 * k as usize], v.pts[2 * k as usize + 1]];
-    let [a, b, c] = v.tris[t as usize].map(p);
-    let area = orient2d(a, b, c);
-    [
-        orient2d(b, c, q) / area,
-        orient2d(c, a, q) / area,
-        orient2d(a, b, q) / area,
-    ]
-}
-
 /// Piecewise-linear interpolation of vertex `values` at each query point (x0 y0 x1 y1 ...):
 /// NaN outside the triangulation.
 ///
@@ -166,31 +156,45 @@ pub fn interpolate_linear<'a>(
     values: &[f64],
     queries: &[f64],
 ) -> Result<Vec<f64>> {
-    let d = d.into();
+    interpolate(d.into(), values, queries, |v, t, _, q| {
+        linear_in(v, values, t, q)
+    })
+}
+
+fn linear_in(v: &View, values: &[f64], t: u32, q: [f64; 2]) -> f64 {
+    let b = v.barycentric(t, q);
+    let [a, bb, c] = v.tris[t as usize];
+    b[0] * values[a as usize] + b[1] * values[bb as usize] + b[2] * values[c as usize]
+}
+
+/// Locates every query point, walking from the last one's triangle, and lets `inside` value
+/// the points in a triangle (`t`, with the edge `h` they lie on, or `NONE`); vertices take
+/// their own value and points outside NaN.
+fn interpolate(
+    d: DelaunayRef,
+    values: &[f64],
+    queries: &[f64],
+    inside: impl Fn(&View, u32, u32, [f64; 2]) -> f64,
+) -> Result<Vec<f64>> {
     check_values(d, values)?;
     let v = view(d)?;
     let mut hint = 0;
     let mut out = Vec::with_capacity(queries.len() / 2);
     for (k, q) in queries.chunks_exact(2).enumerate() {
         let q = finite_query(q, k)?;
-        let t = match v.locate(q, hint) {
-            Location::Inside(t) => t,
-            Location::OnEdge(h) => h / 3,
-            Location::Vertex(w) => {
-                out.push(values[w as usize]);
-                continue;
+        let value = match v.locate(q, hint) {
+            Location::Vertex(w) => values[w as usize],
+            Location::Outside(_) => f64::NAN,
+            Location::OnEdge(h) => {
+                hint = h / 3;
+                inside(&v, h / 3, h, q)
             }
-            Location::Outside(_) => {
-                out.push(f64::NAN);
-                continue;
+            Location::Inside(t) => {
+                hint = t;
+                inside(&v, t, NONE, q)
             }
         };
-        hint = t;
-        let b = barycentric(&v, t, q);
-        let [a, bb, c] = v.tris[t as usize];
-        out.push(
-            b[0] * values[a as usize] + b[1] * values[bb as usize] + b[2] * values[c as usize],
-        );
+        out.push(value);
     }
     Ok(out)
 }
@@ -203,17 +207,6 @@ fn finite_query(q: &[f64], k: usize) -> Result<[f64; 2]> {
         )));
     }
     Ok([q[0], q[1]])
-}
-
-fn circumcentre(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> [f64; 2] {
-    let (bx, by) = (b[0] - a[0], b[1] - a[1]);
-    let (cx, cy) = (c[0] - a[0], c[1] - a[1]);
-    let d = 2.0 * (bx * cy - by * cx);
-    let (b2, c2) = (bx * bx + by * by, cx * cx + cy * cy);
-    [
-        a[0] + (cy * b2 - by * c2) / d,
-        a[1] + (bx * c2 - cx * b2) / d,
-    ]
 }
 
 /// Sibson's natural-neighbour coordinates of `q` strictly inside the hull, found in triangle
@@ -305,42 +298,15 @@ pub fn interpolate_natural<'a>(
     values: &[f64],
     queries: &[f64],
 ) -> Result<Vec<f64>> {
-    let d = d.into();
-    check_values(d, values)?;
-    let v = view(d)?;
-    let mut hint = 0;
-    let mut out = Vec::with_capacity(queries.len() / 2);
-    for (k, q) in queries.chunks_exact(2).enumerate() {
-        let q = finite_query(q, k)?;
-        let t = match v.locate(q, hint) {
-            Location::Vertex(w) => {
-                out.push(values[w as usize]);
-                continue;
-            }
-            Location::Outside(_) => {
-                out.push(f64::NAN);
-                continue;
-            }
-            Location::OnEdge(h) if v.twin[h as usize] == NONE => {
-                // On the hull: linear along the edge.
-                let b = barycentric(&v, h / 3, q);
-                let [a, bb, c] = v.tris[(h / 3) as usize];
-                out.push(
-                    b[0] * values[a as usize]
-                        + b[1] * values[bb as usize]
-                        + b[2] * values[c as usize],
-                );
-                continue;
-            }
-            Location::OnEdge(h) => h / 3,
-            Location::Inside(t) => t,
-        };
-        hint = t;
-        let w = sibson_weights(&v, t, q);
+    interpolate(d.into(), values, queries, |v, t, h, q| {
+        if h != NONE && v.twin[h as usize] == NONE {
+            // On the hull: linear along the edge.
+            return linear_in(v, values, t, q);
+        }
+        let w = sibson_weights(v, t, q);
         let total: f64 = w.iter().map(|x| x.1).sum();
-        out.push(w.iter().map(|&(i, a)| a * values[i as usize]).sum::<f64>() / total);
-    }
-    Ok(out)
+        w.iter().map(|&(i, a)| a * values[i as usize]).sum::<f64>() / total
+    })
 }
 
 #[cfg(test)]

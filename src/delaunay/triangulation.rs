@@ -397,6 +397,12 @@ impl View<'_> {
         self.tris.len()
     }
 
+    /// Barycentric coordinates of `q` in triangle `t`.
+    pub fn barycentric(&self, t: u32, q: [f64; 2]) -> [f64; 3] {
+        let [a, b, c] = self.tris[t as usize].map(|v| self.p(v));
+        crate::geom::constructions::barycentric(a, b, c, q)
+    }
+
     /// Locates `q` by a straight visibility walk from triangle `start`, which terminates in a
     /// Delaunay triangulation; past a step budget (never reached in one) it scans every
     /// triangle instead.

@@ -4,6 +4,7 @@
 
 use super::{Delaunay, DelaunayOptions, delaunay};
 use crate::error::{Error, Result};
+use crate::geom::constructions::circumcentre;
 use crate::mesh::NONE;
 use crate::mesh::edges::next;
 
@@ -56,18 +57,6 @@ pub struct Voronoi {
     pub bounded: Vec<bool>,
     /// The triangulation it is the dual of.
     pub delaunay: Delaunay,
-}
-
-fn circumcentre(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> [f64; 2] {
-    // Relative to a, for accuracy.
-    let (bx, by) = (b[0] - a[0], b[1] - a[1]);
-    let (cx, cy) = (c[0] - a[0], c[1] - a[1]);
-    let d = 2.0 * (bx * cy - by * cx);
-    let (b2, c2) = (bx * bx + by * by, cx * cx + cy * cy);
-    [
-        a[0] + (cy * b2 - by * c2) / d,
-        a[1] + (bx * c2 - cx * b2) / d,
-    ]
 }
 
 /// Clips the convex polygon `poly` to the half-plane `n · p <= k` (Sutherland–Hodgman).

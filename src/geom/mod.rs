@@ -1,5 +1,6 @@
 //! Geometry: exact predicates, spatial sorting and polygon triangulation.
 
+pub mod constructions;
 pub mod polygon;
 pub mod predicates;
 pub mod spatial_sort;
