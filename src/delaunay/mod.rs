@@ -6,8 +6,10 @@
 //! triangulation is unique, the same from every algorithm and every insertion order, and
 //! Delaunay in the ordinary (non-strict) sense.
 
+pub mod angle_optimal;
 pub mod divide_and_conquer;
 pub mod edit;
+pub mod farthest;
 pub mod hull;
 pub mod incremental;
 pub mod queries;

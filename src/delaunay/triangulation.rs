@@ -156,14 +156,14 @@ impl Triangulation {
     }
 
     #[inline]
-    fn link(&mut self, h: u32, g: u32) {
+    pub(crate) fn link(&mut self, h: u32, g: u32) {
         self.twin[h as usize] = g;
         if g != NONE {
             self.twin[g as usize] = h;
         }
     }
 
-    fn new_triangle(&mut self, a: u32, b: u32, c: u32) -> u32 {
+    pub(crate) fn new_triangle(&mut self, a: u32, b: u32, c: u32) -> u32 {
         let t = self.num_triangles() as u32;
         self.tris.push([a, b, c]);
         self.twin.extend_from_slice(&[NONE; 3]);

@@ -26,6 +26,15 @@ pub fn barycentric(a: [f64; 2], b: [f64; 2], c: [f64; 2], q: [f64; 2]) -> [f64; 
     ]
 }
 
+/// The angle at `b` of the corner a-b-c, in radians, in [0, π].
+#[inline]
+pub fn angle_at(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> f64 {
+    let (u, v) = ([a[0] - b[0], a[1] - b[1]], [c[0] - b[0], c[1] - b[1]]);
+    (u[0] * v[1] - u[1] * v[0])
+        .abs()
+        .atan2(u[0] * v[0] + u[1] * v[1])
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -17,15 +17,10 @@ pub struct SvgOptions {
 
 /// Smallest angle of a triangle, in degrees.
 pub fn min_angle_deg(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> f64 {
-    let ang = |p: [f64; 2], q: [f64; 2], r: [f64; 2]| {
-        let (u, v) = ([q[0] - p[0], q[1] - p[1]], [r[0] - p[0], r[1] - p[1]]);
-        (u[0] * v[1] - u[1] * v[0])
-            .abs()
-            .atan2(u[0] * v[0] + u[1] * v[1])
-    };
-    ang(a, b, c)
-        .min(ang(b, c, a))
-        .min(ang(c, a, b))
+    use crate::geom::constructions::angle_at;
+    angle_at(c, a, b)
+        .min(angle_at(a, b, c))
+        .min(angle_at(b, c, a))
         .to_degrees()
 }
 
