@@ -314,7 +314,66 @@ static void test_queries(void) {
   umesh_mesh_free(m);
 }
 
+static void test_farthest(void) {
+  enum { N = 400 };
+  static double xy[2 * N];
+  unsigned long long s = 12;
+  umesh_mesh *m = NULL;
+  umesh_voronoi_diagram *v = NULL;
+  int32_t unused = -1, i, a = -1, b = -1, c = -1, cmp = 9;
+  double angle = -1;
+  for (i = 0; i < 2 * N; ++i) xy[i] = rnd(&s);
+  CHECK(umesh_farthest_delaunay(xy, N, &m, &unused) == UMESH_OK);
+  CHECK(unused > 0 && umesh_mesh_num_triangles(m) == N - unused - 2);
+  umesh_mesh_free(m);
+  CHECK(umesh_farthest_voronoi(xy, N, &v) == UMESH_OK);
+  CHECK(umesh_voronoi_num_edges(v) == 2 * (N - unused) - 3);
+  umesh_voronoi_free(v);
+  {
+    /* The 12 integer points of x^2 + y^2 = 25, exactly cocircular, counter-clockwise. */
+    const double poly[24] = {5, 0, 4, 3, 3, 4, 0, 5, -3, 4, -4, 3, -5, 0, -4, -3, -3, -4, 0, -5, 3, -4, 4, -3};
+    double seq_a[30], seq_b[30], brute = 10;
+    umesh_mesh *lex = NULL, *maxmin = NULL;
+    int32_t x, y, z;
+    for (x = 0; x < 12; ++x)
+      for (y = 0; y < 12; ++y)
+        for (z = 0; z < 12; ++z)
+          if (x != y && y != z && x != z) {
+            double ux = poly[2 * x] - poly[2 * y], uy = poly[2 * x + 1] - poly[2 * y + 1];
+            double vx = poly[2 * z] - poly[2 * y], vy = poly[2 * z + 1] - poly[2 * y + 1];
+            double t = atan2(fabs(ux * vy - uy * vx), ux * vx + uy * vy);
+            if (t < brute) brute = t;
+          }
+    CHECK(umesh_sharpest_angle(poly, 12, &a, &b, &c, &angle) == UMESH_OK);
+    CHECK(fabs(angle - brute) < 1e-12);
+    CHECK(umesh_optimal_angle_triangulation(poly, 12, UMESH_ANGLE_LEX_MIN, &lex) == UMESH_OK);
+    CHECK(umesh_optimal_angle_triangulation(poly, 12, UMESH_ANGLE_MAX_MIN, &maxmin) == UMESH_OK);
+    CHECK(umesh_mesh_num_triangles(lex) == 10 && umesh_mesh_num_triangles(maxmin) == 10);
+    CHECK(umesh_angle_sequence(lex, seq_a) == UMESH_OK && umesh_angle_sequence(maxmin, seq_b) == UMESH_OK);
+    CHECK(umesh_compare_angle_sequences(seq_a, 30, seq_b, 30, &cmp) == UMESH_OK && cmp <= 0);
+    CHECK(umesh_compare_angle_sequences(seq_a, 30, seq_a, 30, &cmp) == UMESH_OK && cmp == 0);
+    CHECK(umesh_compare_angle_sequences(seq_a, 29, seq_a, 30, &cmp) == UMESH_OK && cmp == -1);
+    umesh_mesh_free(lex);
+    umesh_mesh_free(maxmin);
+  }
+  {
+    const double reflex[] = {0, 0, 2, 0, 1, 0.5, 2, 2, 0, 2};
+    const double line[] = {0, 0, 1, 1, 2, 2};
+    a = -7;
+    CHECK_ERR(umesh_sharpest_angle(reflex, 5, &a, &b, &c, &angle), UMESH_ERR_INVALID_INPUT, "vertex 2");
+    CHECK(a == -7);
+    m = (umesh_mesh *)16;
+    CHECK_ERR(umesh_optimal_angle_triangulation(reflex, 5, UMESH_ANGLE_LEX_MIN, &m), UMESH_ERR_INVALID_INPUT, "reflex");
+    CHECK(m == NULL);
+    CHECK_ERR(umesh_optimal_angle_triangulation(reflex, 5, 7, &m), UMESH_ERR_INVALID_ARGUMENT, "objective");
+    CHECK_ERR(umesh_farthest_delaunay(line, 3, &m, NULL), UMESH_ERR_INVALID_INPUT, "hull vertices");
+    CHECK_ERR(umesh_farthest_delaunay(NULL, 3, &m, NULL), UMESH_ERR_INVALID_ARGUMENT, "xy");
+    CHECK_ERR(umesh_compare_angle_sequences(NULL, 3, line, 3, &cmp), UMESH_ERR_INVALID_ARGUMENT, "a");
+  }
+}
+
 int main(void) {
+  test_farthest();
   test_queries();
   test_voronoi();
   test_basic();

@@ -35,6 +35,18 @@
 #define UMESH_DELAUNAY_DIVIDE_AND_CONQUER 2
 
 /**
+ * umesh_optimal_angle_triangulation objective: the lexicographically largest sorted angle
+ * sequence (the Delaunay side: the smallest angle as large as possible, then the next...).
+ */
+#define UMESH_ANGLE_MAX_MIN 0
+
+/**
+ * umesh_optimal_angle_triangulation objective: the lexicographically smallest sorted angle
+ * sequence (the farthest-point Delaunay side).
+ */
+#define UMESH_ANGLE_LEX_MIN 1
+
+/**
  * Major version of the header; the shared library's SONAME carries it.
  */
 #define UMESH_VERSION_MAJOR 0
@@ -378,6 +390,103 @@ enum umesh_status umesh_locate(const struct umesh_mesh *mesh,
  * Thread-safe: the mesh is only read.
  */
 enum umesh_status umesh_check_delaunay(const struct umesh_mesh *mesh, int32_t *violations);
+
+/**
+ * The farthest-point Delaunay triangulation of a planar point set: the triangulation of its
+ * hull's strictly convex vertices whose every circumcircle holds all the points (the upper
+ * hull of the points lifted to z = x^2 + y^2). Built in O(n log n): the hull, then Chew's
+ * algorithm. Cocircular ties are broken as in umesh_delaunay.
+ *
+ * xy: 2*num_points doubles; read, not retained.
+ * out: receives a new 2D mesh owned by the caller (umesh_mesh_free), NULL on failure; vertex i
+ *      is point i, points that are not hull vertices are unreferenced.
+ * num_unused: if not NULL, receives how many points are not used (interior, inside hull
+ *             edges, duplicates).
+ * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (xy or out NULL, num_points < 0),
+ * UMESH_ERR_INVALID_INPUT (a NaN or infinite coordinate, named; fewer than 3 hull vertices).
+ * Reentrant.
+ */
+enum umesh_status umesh_farthest_delaunay(const double *xy,
+                                          int32_t num_points,
+                                          struct umesh_mesh **out,
+                                          int32_t *num_unused);
+
+/**
+ * The farthest-point Voronoi diagram, the dual of umesh_farthest_delaunay: one unbounded
+ * region per hull vertex, where that vertex is the farthest point.
+ *
+ * out: receives a new diagram owned by the caller (umesh_voronoi_free), NULL on failure,
+ *      read with the umesh_voronoi_* accessors: vertices are the circumcentres of the
+ *      farthest-point Delaunay triangles, edges one per triangulation edge (rays for hull
+ *      edges, pointing inwards), and the cell of a hull vertex lists its region's finite
+ *      vertices counter-clockwise (empty for other points; no cell is bounded).
+ * Returns and errors as for umesh_farthest_delaunay. Reentrant.
+ */
+enum umesh_status umesh_farthest_voronoi(const double *xy,
+                                         int32_t num_points,
+                                         struct umesh_voronoi_diagram **out);
+
+/**
+ * The sharpest angle determined by three vertices of a strictly convex polygon given in
+ * order (either orientation), by the farthest-point Delaunay triangulation (Eppstein's
+ * Theorem 3) built with Chew's algorithm: expected O(n). Correct with cocircular vertices.
+ *
+ * a, b, c: receive the vertices, the angle being at b. angle: receives it in radians.
+ * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (a pointer NULL, num_points < 0),
+ * UMESH_ERR_INVALID_INPUT (fewer than 3 vertices, a non-finite coordinate, a reflex, straight
+ * or repeated vertex, named; a polygon winding more than once). Outputs untouched on
+ * failure. Reentrant.
+ */
+enum umesh_status umesh_sharpest_angle(const double *xy,
+                                       int32_t num_points,
+                                       int32_t *a,
+                                       int32_t *b,
+                                       int32_t *c,
+                                       double *angle);
+
+/**
+ * The angle-optimal triangulation of a strictly convex polygon given in order (either
+ * orientation), cocircular vertices included.
+ *
+ * objective: UMESH_ANGLE_MAX_MIN (the Delaunay side) or UMESH_ANGLE_LEX_MIN (the
+ *            farthest-point side).
+ * out: receives a new 2D mesh owned by the caller (umesh_mesh_free), NULL on failure:
+ *      vertex i is polygon vertex i, triangles counter-clockwise. Without cocircular ties the
+ *      result is Chew's (farthest-point) Delaunay triangulation in expected O(n); cocircular
+ *      vertices with distinct distances (LEX_MIN) take the greedy shortest-ear algorithm,
+ *      O(n log n); other ties an exact O(n^4) dynamic program.
+ * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (xy or out NULL, num_points < 0, an unknown
+ * objective), UMESH_ERR_INVALID_INPUT (as for umesh_sharpest_angle), UMESH_ERR_LIMIT (ties
+ * that only the dynamic program settles, on more than 96 vertices). Reentrant.
+ */
+enum umesh_status umesh_optimal_angle_triangulation(const double *xy,
+                                                    int32_t num_points,
+                                                    int32_t objective,
+                                                    struct umesh_mesh **out);
+
+/**
+ * The sorted angle sequence of a 2D mesh's triangles, for comparing triangulations.
+ *
+ * angles: room for 3*num_triangles doubles; receives every triangle's three angles in
+ *         radians, ascending.
+ * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (mesh or angles NULL with triangles, a 3D
+ * mesh). Thread-safe: the mesh is only read.
+ */
+enum umesh_status umesh_angle_sequence(const struct umesh_mesh *mesh, double *angles);
+
+/**
+ * Compares two sorted angle sequences lexicographically (angles within a relative 1e-12
+ * count as equal; a proper prefix is smaller).
+ *
+ * result: receives -1, 0 or 1 as a is smaller than, equal to or larger than b.
+ * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (a pointer NULL, a negative count).
+ * Reentrant.
+ */
+enum umesh_status umesh_compare_angle_sequences(const double *a,
+                                                int32_t count_a,
+                                                const double *b,
+                                                int32_t count_b,
+                                                int32_t *result);
 
 /**
  * Reads a mesh file; the format comes from the extension (.off, .obj).

@@ -59,6 +59,15 @@ enum Command {
         #[arg(long, value_enum, default_value = "hull")]
         clip: ClipArg,
     },
+    /// Delaunay and farthest-point Delaunay triangulations of a point file side by side, the
+    /// latter with its farthest-point Voronoi diagram.
+    Farthest {
+        /// The points.
+        points: PathBuf,
+        /// The SVG picture to write.
+        #[arg(long)]
+        svg: PathBuf,
+    },
 }
 
 #[derive(Clone, Copy, clap::ValueEnum)]
@@ -203,6 +212,57 @@ fn run(cli: Cli) -> Result<(), Error> {
                 ..Default::default()
             };
             write_svg(&svg, &umesh::io::svg::render(&v.delaunay.mesh, &options))?;
+        }
+        Command::Farthest { points, svg } => {
+            let xy = umesh::io::points::read_points(&points)?;
+            let d = umesh::delaunay::delaunay(&xy, &DelaunayOptions::default())?;
+            let v = umesh::delaunay::farthest::farthest_voronoi(&xy)?;
+            let fd = &v.triangulation;
+            let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+            for p in xy.chunks_exact(2) {
+                for a in 0..2 {
+                    lo[a] = lo[a].min(p[a]);
+                    hi[a] = hi[a].max(p[a]);
+                }
+            }
+            let reach = (hi[0] - lo[0]).hypot(hi[1] - lo[1]);
+            let mut segments: Vec<[[f64; 2]; 2]> = Vec::new();
+            let mut ray = vec![None; v.edges.len()];
+            for &(e, dir) in &v.rays {
+                ray[e as usize] = Some(dir);
+            }
+            for (e, edge) in v.edges.iter().enumerate() {
+                let a = v.vertices[edge.from as usize];
+                let b = match ray[e] {
+                    Some(dir) => [a[0] + reach * dir[0], a[1] + reach * dir[1]],
+                    None => v.vertices[edge.to as usize],
+                };
+                segments.push([a, b]);
+            }
+            println!(
+                "{} points: Delaunay {} triangles; farthest-point Delaunay {} triangles on {} hull vertices ({} points unused)",
+                xy.len() / 2,
+                d.mesh.num_triangles(),
+                fd.mesh.num_triangles(),
+                fd.hull.len(),
+                fd.num_unused
+            );
+            let left = umesh::io::svg::render(
+                &d.mesh,
+                &SvgOptions {
+                    width: 600,
+                    ..Default::default()
+                },
+            );
+            let right = umesh::io::svg::render(
+                &fd.mesh,
+                &SvgOptions {
+                    width: 600,
+                    segments,
+                    ..Default::default()
+                },
+            );
+            write_svg(&svg, &umesh::io::svg::side_by_side(&left, &right))?;
         }
     }
     Ok(())

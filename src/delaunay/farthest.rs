@@ -215,3 +215,150 @@ pub fn sharpest_angle(xy: &[f64]) -> Result<(u32, u32, u32, f64)> {
     }
     Ok(best)
 }
+
+/// The farthest-point Voronoi diagram: the dual of the farthest-point Delaunay triangulation.
+/// Every hull vertex has an unbounded region, where it is the farthest point; other points
+/// have none.
+#[derive(Debug, Clone)]
+pub struct FarthestVoronoi {
+    /// The circumcentres of the farthest-point Delaunay triangles (vertex t is triangle t's).
+    pub vertices: Vec<[f64; 2]>,
+    /// One edge per triangulation edge: between two circumcentres, or a ray for a hull edge.
+    pub edges: Vec<super::voronoi::VoronoiEdge>,
+    /// The rays among the edges: (edge index, unit direction).
+    pub rays: Vec<(u32, [f64; 2])>,
+    /// Region of point i: `cell_vertices[cell_offsets[i]..cell_offsets[i + 1]]`, its finite
+    /// vertices in counter-clockwise order along its boundary, from the ray of its outgoing
+    /// hull edge to the ray of its incoming one; empty for points that are not hull vertices.
+    pub cell_offsets: Vec<u32>,
+    /// See `cell_offsets`.
+    pub cell_vertices: Vec<u32>,
+    /// The triangulation it is the dual of.
+    pub triangulation: FarthestDelaunay,
+}
+
+/// The farthest-point Voronoi diagram of `xy`. Errors as for [`farthest_delaunay`].
+pub fn farthest_voronoi(xy: &[f64]) -> Result<FarthestVoronoi> {
+    use super::voronoi::VoronoiEdge;
+    let fd = farthest_delaunay(xy)?;
+    let p = |v: u32| [xy[2 * v as usize], xy[2 * v as usize + 1]];
+    let tris = fd.mesh.triangles();
+    let twin = fd.mesh.twins()?.to_vec();
+    let flat = tris.as_flattened();
+    let vertices: Vec<[f64; 2]> = tris
+        .iter()
+        .map(|t| crate::geom::constructions::circumcentre(p(t[0]), p(t[1]), p(t[2])))
+        .collect();
+    let (mut edges, mut rays) = (Vec::new(), Vec::new());
+    let mut out_hull = vec![NONE; xy.len() / 2];
+    for h in 0..flat.len() as u32 {
+        let (a, b) = (flat[h as usize], flat[next(h) as usize]);
+        let g = twin[h as usize];
+        if g == NONE {
+            // Far along the inward normal, a and b are the farthest points.
+            let (pa, pb) = (p(a), p(b));
+            let dir = [-(pb[1] - pa[1]), pb[0] - pa[0]];
+            let len = dir[0].hypot(dir[1]);
+            rays.push((edges.len() as u32, [dir[0] / len, dir[1] / len]));
+            edges.push(VoronoiEdge {
+                sites: [a, b],
+                from: h / 3,
+                to: NONE,
+            });
+            out_hull[a as usize] = h;
+        } else if g > h {
+            edges.push(VoronoiEdge {
+                sites: [a, b],
+                from: h / 3,
+                to: g / 3,
+            });
+        }
+    }
+    // A region's boundary meets the triangles around its site in their counter-clockwise order.
+    let mut cell_offsets = vec![0u32; xy.len() / 2 + 1];
+    let mut cell_vertices = Vec::with_capacity(flat.len());
+    for v in 0..xy.len() / 2 {
+        let start = out_hull[v];
+        if start != NONE {
+            let mut ring = Vec::new();
+            let mut h = start;
+            loop {
+                ring.push(h / 3);
+                let back = prev(h);
+                let g = twin[back as usize];
+                if g == NONE {
+                    break;
+                }
+                h = g;
+            }
+            cell_vertices.extend_from_slice(&ring);
+        }
+        cell_offsets[v + 1] = cell_vertices.len() as u32;
+    }
+    Ok(FarthestVoronoi {
+        vertices,
+        edges,
+        rays,
+        cell_offsets,
+        cell_vertices,
+        triangulation: fd,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn lcg(s: &mut u64) -> f64 {
+        *s = s
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (*s >> 11) as f64 / (1u64 << 53) as f64
+    }
+
+    #[test]
+    fn farthest_delaunay_circles_hold_every_point() {
+        let mut s = 3;
+        let xy: Vec<f64> = (0..4000).map(|_| lcg(&mut s)).collect();
+        let fd = farthest_delaunay(&xy).unwrap();
+        assert_eq!(fd.mesh.num_triangles(), fd.hull.len() - 2);
+        assert_eq!(fd.num_unused, 2000 - fd.hull.len());
+        let p = |v: u32| [xy[2 * v as usize], xy[2 * v as usize + 1]];
+        for t in fd.mesh.triangles() {
+            for i in 0..2000u32 {
+                assert!(crate::geom::incircle(p(t[0]), p(t[1]), p(t[2]), p(i)) >= 0.0);
+            }
+        }
+        assert!(farthest_delaunay(&[0.0, 0.0, 1.0, 1.0, 2.0, 2.0]).is_err());
+    }
+
+    #[test]
+    fn farthest_voronoi_vertices_and_regions() {
+        let mut s = 8;
+        let xy: Vec<f64> = (0..600).map(|_| lcg(&mut s)).collect();
+        let v = farthest_voronoi(&xy).unwrap();
+        let h = v.triangulation.hull.len();
+        assert_eq!((v.rays.len(), v.edges.len()), (h, 2 * h - 3));
+        let d2 = |a: [f64; 2], b: [f64; 2]| (a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2);
+        for site in 0..300 {
+            let cell =
+                &v.cell_vertices[v.cell_offsets[site] as usize..v.cell_offsets[site + 1] as usize];
+            let on_hull = v.triangulation.hull.contains(&(site as u32));
+            assert_eq!(!cell.is_empty(), on_hull);
+            // Each region vertex is (within rounding) at least as far from its site as from any point.
+            for &c in cell {
+                let q = v.vertices[c as usize];
+                let ds = d2(q, [xy[2 * site], xy[2 * site + 1]]);
+                let far = (0..300)
+                    .map(|i| d2(q, [xy[2 * i], xy[2 * i + 1]]))
+                    .fold(0.0, f64::max);
+                assert!(ds >= far * (1.0 - 1e-9), "site {site}");
+            }
+            // The chain turns one way: counter-clockwise.
+            for w in cell.windows(3) {
+                let [a, b, c] = [w[0], w[1], w[2]].map(|k| v.vertices[k as usize]);
+                assert!(orient2d(a, b, c) >= -1e-12);
+            }
+        }
+    }
+}

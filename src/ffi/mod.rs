@@ -12,6 +12,7 @@
 #![allow(rustdoc::broken_intra_doc_links)]
 
 pub mod delaunay;
+pub mod farthest;
 mod guard;
 pub mod io;
 pub mod mesh;

@@ -2,7 +2,7 @@
 
 use super::guard::{count_arg, ffi_guard, ffi_guard_value, input_slice, non_null};
 use super::status::umesh_status;
-use crate::delaunay::voronoi::{Clip, voronoi};
+use crate::delaunay::voronoi::{Clip, VoronoiEdge, voronoi};
 use crate::error::{Error, Result};
 use crate::mesh::NONE;
 
@@ -38,6 +38,35 @@ pub struct umesh_voronoi_diagram {
     offsets: Vec<i32>,
     cells: Vec<i32>,
     bounded: Vec<i32>,
+}
+
+impl umesh_voronoi_diagram {
+    /// The C-side arrays of a diagram (ints for indices, -1 for NONE; a direction per edge).
+    pub(crate) fn new(
+        vertices: &[[f64; 2]],
+        edges: &[VoronoiEdge],
+        rays: &[(u32, [f64; 2])],
+        offsets: &[u32],
+        cells: &[u32],
+        bounded: &[bool],
+    ) -> Self {
+        let to_i = |x: u32| if x == NONE { -1 } else { x as i32 };
+        let mut r = vec![0.0; 2 * edges.len()];
+        for &(e, dir) in rays {
+            r[2 * e as usize..2 * e as usize + 2].copy_from_slice(&dir);
+        }
+        umesh_voronoi_diagram {
+            vertices: vertices.as_flattened().to_vec(),
+            edges: edges
+                .iter()
+                .flat_map(|e| [to_i(e.sites[0]), to_i(e.sites[1]), to_i(e.from), to_i(e.to)])
+                .collect(),
+            rays: r,
+            offsets: offsets.iter().map(|&o| o as i32).collect(),
+            cells: cells.iter().map(|&c| c as i32).collect(),
+            bounded: bounded.iter().map(|&b| b as i32).collect(),
+        }
+    }
 }
 
 const DEFAULT_OPTIONS: umesh_voronoi_options = umesh_voronoi_options {
@@ -103,25 +132,14 @@ pub unsafe extern "C" fn umesh_voronoi(
             // SAFETY: the caller promises 2*num_points doubles.
             let xy = unsafe { input_slice(xy, 2 * n, "xy") }?;
             let v = voronoi(xy, &read_clip(options)?)?;
-            let to_i = |x: u32| if x == NONE { -1 } else { x as i32 };
-            Ok(umesh_voronoi_diagram {
-                vertices: v.vertices.as_flattened().to_vec(),
-                edges: v
-                    .edges
-                    .iter()
-                    .flat_map(|e| [to_i(e.sites[0]), to_i(e.sites[1]), to_i(e.from), to_i(e.to)])
-                    .collect(),
-                rays: {
-                    let mut r = vec![0.0; 2 * v.edges.len()];
-                    for &(e, dir) in &v.rays {
-                        r[2 * e as usize..2 * e as usize + 2].copy_from_slice(&dir);
-                    }
-                    r
-                },
-                offsets: v.cell_offsets.iter().map(|&o| o as i32).collect(),
-                cells: v.cell_vertices.iter().map(|&c| c as i32).collect(),
-                bounded: v.bounded.iter().map(|&b| b as i32).collect(),
-            })
+            Ok(umesh_voronoi_diagram::new(
+                &v.vertices,
+                &v.edges,
+                &v.rays,
+                &v.cell_offsets,
+                &v.cell_vertices,
+                &v.bounded,
+            ))
         })();
         match result {
             Ok(v) => {

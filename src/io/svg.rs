@@ -11,6 +11,8 @@ pub struct SvgOptions {
     pub vertex_labels: bool,
     /// Closed polygons drawn over the mesh (Voronoi cells, say).
     pub overlay: Vec<Vec<[f64; 2]>>,
+    /// Line segments drawn over the mesh (Voronoi edges, say).
+    pub segments: Vec<[[f64; 2]; 2]>,
     /// Width of the picture in pixels (the height follows); 0 means 800.
     pub width: u32,
 }
@@ -104,6 +106,17 @@ pub fn render(mesh: &TriMesh, options: &SvgOptions) -> String {
         }
         let _ = writeln!(s, "</g>");
     }
+    if !options.segments.is_empty() {
+        let _ = writeln!(s, r##"<g stroke="#1f5fbf" stroke-width="1.2">"##);
+        for seg in &options.segments {
+            let ((x0, y0), (x1, y1)) = (xy(seg[0]), xy(seg[1]));
+            let _ = writeln!(
+                s,
+                r#"<line x1="{x0:.2}" y1="{y0:.2}" x2="{x1:.2}" y2="{y1:.2}"/>"#
+            );
+        }
+        let _ = writeln!(s, "</g>");
+    }
     if options.vertex_labels {
         let _ = writeln!(
             s,
@@ -122,6 +135,33 @@ pub fn render(mesh: &TriMesh, options: &SvgOptions) -> String {
     }
     let _ = writeln!(s, "</svg>");
     s
+}
+
+/// Two pictures from [`render`] side by side in one SVG.
+pub fn side_by_side(left: &str, right: &str) -> String {
+    let size = |svg: &str| -> (f64, f64) {
+        let attr = |name: &str| {
+            let at = svg
+                .find(&format!("{name}=\""))
+                .map(|i| i + name.len() + 2)
+                .unwrap_or(0);
+            svg[at..]
+                .split('"')
+                .next()
+                .and_then(|v| v.parse().ok())
+                .unwrap_or(0.0)
+        };
+        (attr("width"), attr("height"))
+    };
+    let ((wl, hl), (wr, hr)) = (size(left), size(right));
+    let place = |svg: &str, x: f64| svg.replacen("<svg ", &format!("<svg x=\"{x:.0}\" "), 1);
+    format!(
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{:.0}\" height=\"{:.0}\">\n{}{}</svg>\n",
+        wl + wr,
+        hl.max(hr),
+        place(left, 0.0),
+        place(right, wl)
+    )
 }
 
 #[cfg(test)]
