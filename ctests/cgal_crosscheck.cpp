@@ -9,7 +9,9 @@
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
+#include <CGAL/Surface_mesh.h>
 #include <CGAL/convex_hull_2.h>
+#include <CGAL/convex_hull_3.h>
 
 #include <algorithm>
 #include <array>
@@ -251,6 +253,59 @@ void voronoi_vertices() {
   }
 }
 
+void farthest_point_delaunay() {
+  std::printf("Farthest-point Delaunay: the upper hull of the lifted points (CGAL convex_hull_3)\n");
+  using Point3 = K::Point_3;
+  using SM = CGAL::Surface_mesh<Point3>;
+  for (int convex = 0; convex < 2; ++convex)
+    for (int n : {10, 200, 3000}) {
+      Rng rng{static_cast<unsigned long long>(n) * 7 + convex};
+      std::vector<double> xy;
+      for (int i = 0; i < n; ++i) {
+        if (convex) {
+          // In convex position: on an ellipse, where no four random points are cocircular.
+          const double a = 6.283185307179586 * rng.next();
+          xy.push_back(2.0 * std::cos(a));
+          xy.push_back(std::sin(a));
+        } else {
+          xy.push_back(rng.next());
+          xy.push_back(rng.next());
+        }
+      }
+      umesh_mesh *m = nullptr;
+      int32_t unused = 0;
+      umesh_farthest_delaunay(xy.data(), n, &m, &unused);
+      std::set<std::array<int, 3>> mine, theirs;
+      for (int t = 0; m && t < umesh_mesh_num_triangles(m); ++t) {
+        std::array<int, 3> k{umesh_mesh_triangles(m)[3 * t], umesh_mesh_triangles(m)[3 * t + 1], umesh_mesh_triangles(m)[3 * t + 2]};
+        std::sort(k.begin(), k.end());
+        mine.insert(k);
+      }
+      std::map<std::pair<double, double>, int> index;
+      std::vector<Point3> lifted;
+      for (int i = 0; i < n; ++i) {
+        index[{xy[2 * i], xy[2 * i + 1]}] = i;
+        lifted.push_back(Point3(xy[2 * i], xy[2 * i + 1], xy[2 * i] * xy[2 * i] + xy[2 * i + 1] * xy[2 * i + 1]));
+      }
+      SM hull;
+      CGAL::convex_hull_3(lifted.begin(), lifted.end(), hull);
+      for (auto f : hull.faces()) {
+        std::vector<Point3> p;
+        for (auto v : hull.vertices_around_face(hull.halfedge(f))) p.push_back(hull.point(v));
+        if (p.size() != 3) continue;
+        const K::Vector_3 normal = CGAL::cross_product(p[1] - p[0], p[2] - p[0]);
+        if (normal.z() <= 0) continue;  // a lower face
+        std::array<int, 3> k{index[{p[0].x(), p[0].y()}], index[{p[1].x(), p[1].y()}], index[{p[2].x(), p[2].y()}]};
+        std::sort(k.begin(), k.end());
+        theirs.insert(k);
+      }
+      expect(!mine.empty() && mine == theirs,
+             std::to_string(n) + (convex ? " points in convex position" : " random points") + ": " +
+                 std::to_string(mine.size()) + " triangles");
+      umesh_mesh_free(m);
+    }
+}
+
 }  // namespace
 
 int main() {
@@ -258,6 +313,7 @@ int main() {
   degenerate_sets();
   hulls();
   voronoi_vertices();
+  farthest_point_delaunay();
   std::printf("%d failed\n", failures);
   return failures == 0 ? 0 : 1;
 }

@@ -37,6 +37,14 @@ pub fn generate(name: &str) -> Vec<f64> {
                 })
                 .collect()
         }
+        // A circle stretched by 5%: in convex position, but its lifted points are not coplanar
+        // (those of an exact circle are, which no 3D hull takes well).
+        "circle-1e6" => (0..1_000_000)
+            .flat_map(|_| {
+                let a = std::f64::consts::TAU * r.next();
+                [1.05 * a.cos(), a.sin()]
+            })
+            .collect(),
         "grid-1000" => (0..1000).flat_map(|i| (0..1000).flat_map(move |j| [i as f64, j as f64])).collect(),
         "duplicates-1e6" => {
             let base: Vec<f64> = (0..1_800_000).map(|_| r.next()).collect();
@@ -52,7 +60,20 @@ pub fn generate(name: &str) -> Vec<f64> {
 }
 
 /// Every point set, in the order of the table.
-pub const SETS: [&str; 6] = ["uniform-1e5", "uniform-1e6", "uniform-4e6", "clusters-1e6", "grid-1000", "duplicates-1e6"];
+pub const SETS: [&str; 7] =
+    ["uniform-1e5", "uniform-1e6", "uniform-4e6", "clusters-1e6", "grid-1000", "duplicates-1e6", "circle-1e6"];
+
+/// A strictly convex polygon of `n` vertices in order on an ellipse, at angles jittered by up
+/// to a tenth of their spacing (so consecutive vertices stay far above rounding).
+pub fn ellipse_polygon(n: usize) -> Vec<f64> {
+    let mut r = Lcg(n as u64);
+    (0..n)
+        .flat_map(|i| {
+            let t = std::f64::consts::TAU * (i as f64 + 0.1 * r.next()) / n as f64;
+            [2.0 * t.cos(), t.sin()]
+        })
+        .collect()
+}
 
 /// Writes a binary point file.
 pub fn write(path: &std::path::Path, xy: &[f64]) -> std::io::Result<()> {

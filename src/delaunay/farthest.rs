@@ -31,10 +31,10 @@ fn mix(i: u64) -> u64 {
 }
 
 /// Triangulates the strictly convex polygon `poly` (vertex indices into `xy`, counter-clockwise,
-/// at least 3) by Chew's algorithm: delete the vertices in a random order (a fixed hash of their
-/// indices, so the result is deterministic) remembering their neighbours, then put them back in
+/// at least 3) by Chew's algorithm: delete the vertices in a random order remembering their
+/// neighbours, then put them back in
 /// reverse order, each as an ear on the edge its neighbours then share, legalising by flips.
-/// Expected O(n). Returns counter-clockwise triangles in the indices of `xy`.
+/// Expected O(n). The order is a pseudo-random permutation fixed by the input. Returns counter-clockwise triangles in the indices of `xy`.
 pub fn triangulate_convex(xy: &[f64], poly: &[u32], criterion: Criterion) -> Vec<[u32; 3]> {
     let m = poly.len();
     debug_assert!(m >= 3);
@@ -49,8 +49,14 @@ pub fn triangulate_convex(xy: &[f64], poly: &[u32], criterion: Criterion) -> Vec
     let mut nxt: Vec<u32> = (0..m as u32)
         .map(|i| if i as usize == m - 1 { 0 } else { i + 1 })
         .collect();
+    // A Fisher-Yates shuffle driven by a fixed hash: uniformly random for the analysis,
+    // deterministic for the result, linear in time.
     let mut order: Vec<u32> = (0..m as u32).collect();
-    order.sort_by_key(|&i| mix(poly[i as usize] as u64));
+    let seed = mix(m as u64 ^ poly[0] as u64);
+    for i in (1..m).rev() {
+        let j = (mix(seed ^ i as u64) % (i as u64 + 1)) as usize;
+        order.swap(i, j);
+    }
     let mut removed: Vec<(u32, u32, u32)> = Vec::with_capacity(m);
     for &v in &order[..m - 3] {
         let (p, q) = (prv[v as usize], nxt[v as usize]);

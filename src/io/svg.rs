@@ -181,9 +181,13 @@ mod tests {
             &SvgOptions {
                 vertex_labels: true,
                 overlay: vec![vec![[0.0, 0.0], [1.0, 0.0], [0.5, 0.5]]],
+                segments: vec![[[0.0, 0.0], [1.0, 1.0]]],
                 width: 400,
             },
         );
+        assert_eq!(svg.matches("<line").count(), 1);
+        let both = side_by_side(&svg, &svg);
+        assert!(both.contains(r#"width="800""#) && both.matches("<svg").count() == 3);
         assert_eq!(svg.matches("<polygon").count(), 3);
         assert_eq!(svg.matches("<text").count(), 4);
         assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"));
