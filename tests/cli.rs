@@ -80,11 +80,29 @@ fn info_convert_delaunay_voronoi() {
     assert!(std::fs::read_to_string(&vsvg).unwrap().contains("<svg"));
 
     let fsvg = dir.join("farthest.svg");
-    let out = umesh(&["farthest", &data("pslg/dots.node"), "--svg", fsvg.to_str().unwrap()]);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = umesh(&[
+        "farthest",
+        &data("pslg/dots.node"),
+        "--svg",
+        fsvg.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let text = String::from_utf8(out.stdout).unwrap();
-    assert!(text.contains("farthest-point Delaunay 9 triangles on 11 hull vertices"), "{text}");
-    assert_eq!(std::fs::read_to_string(&fsvg).unwrap().matches("<svg").count(), 3);
+    assert!(
+        text.contains("farthest-point Delaunay 9 triangles on 11 hull vertices"),
+        "{text}"
+    );
+    assert_eq!(
+        std::fs::read_to_string(&fsvg)
+            .unwrap()
+            .matches("<svg")
+            .count(),
+        3
+    );
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
