@@ -3,6 +3,8 @@
 // and every vertex's cell as the circumcentres of its faces in order. `cgal_voronoi FILE REPS`.
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#include "anchor_common.hpp"
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
@@ -19,20 +21,9 @@ using Vb = CGAL::Triangulation_vertex_base_with_info_2<uint32_t, K>;
 using Fb = CGAL::Triangulation_face_base_with_info_2<uint32_t, K>;
 using DT = CGAL::Delaunay_triangulation_2<K, CGAL::Triangulation_data_structure_2<Vb, Fb>>;
 
-static double peak_mib() {
-  std::ifstream s("/proc/self/status");
-  std::string line;
-  while (std::getline(s, line))
-    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
-  return -1;
-}
-
 int main(int argc, char **argv) {
-  std::ifstream f(argv[1], std::ios::binary);
-  uint64_t n = 0;
-  f.read(reinterpret_cast<char *>(&n), 8);
-  std::vector<double> xy(2 * n);
-  f.read(reinterpret_cast<char *>(xy.data()), static_cast<std::streamsize>(16 * n));
+  const std::vector<double> xy = read_points(argv[1]);
+  const uint64_t n = xy.size() / 2;
   const int reps = std::stoi(argv[2]);
   std::vector<double> times;
   size_t nv = 0;
@@ -66,9 +57,5 @@ int main(int argc, char **argv) {
     nv = vertices.size() + (segments + rays) * 0;
     times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
-  std::sort(times.begin(), times.end());
-  std::string set = argv[1];
-  set = set.substr(set.find_last_of('/') + 1);
-  set = set.substr(0, set.rfind('.'));
-  std::printf("cgal %s %.4f %.1f %zu\n", set.c_str(), times[times.size() / 2], peak_mib(), nv);
+  std::printf("cgal %s %.4f %.1f %zu\n", set_name(argv[1]).c_str(), median(times), peak_mib(), nv);
 }

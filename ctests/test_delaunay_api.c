@@ -1,28 +1,11 @@
 /* The Delaunay C API: triangulation, duplicates, collinear input, hull, insertion, location,
  * Lawson flips, the check, and every bad input. */
-#include <umesh.h>
+#include "check.h"
 
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-
-static int failures = 0, checks = 0;
-#define CHECK(cond)                                                                          \
-  do {                                                                                       \
-    ++checks;                                                                                \
-    if (!(cond)) {                                                                           \
-      ++failures;                                                                            \
-      fprintf(stderr, "%s:%d: CHECK failed: %s (last error: \"%s\")\n", __FILE__, __LINE__, \
-              #cond, umesh_last_error_message());                                            \
-    }                                                                                        \
-  } while (0)
-#define CHECK_ERR(call, status, needle)                                                      \
-  do {                                                                                       \
-    umesh_status s_ = (call);                                                                \
-    CHECK(s_ == (status));                                                                   \
-    CHECK(strstr(umesh_last_error_message(), (needle)) != NULL);                             \
-  } while (0)
 
 static double rnd(unsigned long long *s) {
   *s = *s * 6364136223846793005ULL + 1442695040888963407ULL;

@@ -1,32 +1,11 @@
 /* The mesh handle API from C: every function, every bad input, and the error contract
  * (status, message naming the culprit, outputs untouched or NULL, inputs unchanged). */
-#include <umesh.h>
+#include "check.h"
 
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-
-static int failures = 0;
-static int checks = 0;
-
-#define CHECK(cond)                                                                     \
-  do {                                                                                  \
-    ++checks;                                                                           \
-    if (!(cond)) {                                                                      \
-      ++failures;                                                                       \
-      fprintf(stderr, "%s:%d: CHECK failed: %s (last error: \"%s\")\n", __FILE__,      \
-              __LINE__, #cond, umesh_last_error_message());                             \
-    }                                                                                   \
-  } while (0)
-
-/* The call failed with `status`, and the message mentions `needle`. */
-#define CHECK_ERR(call, status, needle)                                                 \
-  do {                                                                                  \
-    umesh_status s_ = (call);                                                           \
-    CHECK(s_ == (status));                                                              \
-    CHECK(strstr(umesh_last_error_message(), (needle)) != NULL);                        \
-  } while (0)
 
 static umesh_mesh *const SENTINEL = (umesh_mesh *)16;
 
