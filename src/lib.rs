@@ -20,6 +20,7 @@ pub mod geom;
 pub mod graph;
 pub mod io;
 pub mod mesh;
+pub mod refine;
 
 pub use error::{Error, ErrorKind, Result};
 pub use mesh::{Topology, TriMesh, topology};

@@ -188,7 +188,15 @@ impl Triangulation {
 
     /// Inserts point `i` (not yet a vertex), starting the walk at `self.last`. Returns the
     /// vertex it coincides with when it duplicates one (nothing is changed then).
+    #[inline]
     pub fn insert(&mut self, i: u32) -> Option<u32> {
+        self.insert_with(i, |_, _| false)
+    }
+
+    /// [`Triangulation::insert`], never flipping an edge (a, b) for which `blocked(a, b)`:
+    /// the constrained edges of a constrained triangulation.
+    #[inline]
+    pub fn insert_with(&mut self, i: u32, blocked: impl Fn(u32, u32) -> bool) -> Option<u32> {
         let q = self.p(i);
         match self.locate(q, self.last) {
             Location::Vertex(w) => return Some(w),
@@ -196,7 +204,7 @@ impl Triangulation {
             Location::OnEdge(h) => self.split_edge(h, i),
             Location::Outside(h) => self.insert_outside(h, i),
         }
-        self.legalize(i);
+        self.legalize(i, blocked);
         None
     }
 
@@ -326,13 +334,17 @@ impl Triangulation {
 
     /// Lawson's flips from the edges on the stack, each opposite the new vertex `i` in its
     /// triangle, until every edge around `i` is locally Delaunay.
-    fn legalize(&mut self, i: u32) {
+    #[inline(always)]
+    fn legalize(&mut self, i: u32, blocked: impl Fn(u32, u32) -> bool) {
         while let Some(h) = self.stack.pop() {
             let g = self.twin[h as usize];
             if g == NONE {
                 continue;
             }
             let (a, b) = (self.vert(h), self.vert(next(h)));
+            if blocked(a, b) {
+                continue;
+            }
             debug_assert_eq!(self.vert(prev(h)), i);
             let d = self.vert(prev(g));
             if self.in_circle(a, b, i, d) {

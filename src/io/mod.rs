@@ -4,6 +4,7 @@ pub mod faces;
 pub mod obj;
 pub mod off;
 pub mod points;
+pub mod poly;
 pub mod svg;
 pub mod text;
 

@@ -1,0 +1,6 @@
+//! Constrained Delaunay triangulation of planar straight-line graphs.
+
+pub mod cdt;
+pub mod pslg;
+
+pub use pslg::{Pslg, Region};
