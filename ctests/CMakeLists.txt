@@ -59,7 +59,13 @@ add_test(NAME delaunay_api COMMAND test_delaunay_api)
 # CGAL cross-checks, in one translation unit (CGAL compiles slowly).
 add_executable(cgal_crosscheck cgal_crosscheck.cpp)
 target_link_libraries(cgal_crosscheck PRIVATE umesh::umesh CGAL::CGAL)
-add_test(NAME cgal_crosscheck COMMAND cgal_crosscheck)
+add_test(NAME cgal_crosscheck COMMAND cgal_crosscheck "${UMESH_DATA}")
+
+# The constrained triangulation API from C.
+add_executable(test_triangulate_api test_triangulate_api.c)
+target_compile_options(test_triangulate_api PRIVATE ${STRICT_C})
+target_link_libraries(test_triangulate_api PRIVATE umesh::umesh m)
+add_test(NAME triangulate_api COMMAND test_triangulate_api "${UMESH_DATA}")
 
 # Exported symbols equal the header's functions.
 add_test(NAME exported_symbols

@@ -6,6 +6,7 @@
 // Delaunay, with the same triangle count as CGAL's. Convex hulls: identical.
 #include <umesh.h>
 
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
@@ -306,14 +307,123 @@ void farthest_point_delaunay() {
     }
 }
 
+using CVb = CGAL::Triangulation_vertex_base_with_info_2<int, K>;
+using CFb = CGAL::Constrained_triangulation_face_base_2<K>;
+using CTds = CGAL::Triangulation_data_structure_2<CVb, CFb>;
+using CDT = CGAL::Constrained_Delaunay_triangulation_2<K, CTds, CGAL::Exact_predicates_tag>;
+
+// umesh's and CGAL's CDT of the same points and segments, over the whole convex hull.
+void compare_cdt(const std::vector<double> &xy, const std::vector<int32_t> &seg, const std::string &what, bool exact_edges) {
+  umesh_pslg p{};
+  p.points = xy.data();
+  p.num_points = static_cast<int32_t>(xy.size() / 2);
+  p.segments = seg.data();
+  p.num_segments = static_cast<int32_t>(seg.size() / 2);
+  umesh_triangulate_options o = umesh_triangulate_options_default();
+  o.convex_hull = 1;
+  o.auto_holes = 0;
+  umesh_mesh *m = nullptr;
+  if (umesh_triangulate(&p, &o, &m) != UMESH_OK) {
+    std::fprintf(stderr, "umesh_triangulate: %s\n", umesh_last_error_message());
+    ++failures;
+    return;
+  }
+  Edges mine;
+  const int nt = umesh_mesh_num_triangles(m);
+  for (int t = 0; t < nt; ++t)
+    for (int k = 0; k < 3; ++k) {
+      int a = umesh_mesh_triangles(m)[3 * t + k], b = umesh_mesh_triangles(m)[3 * t + (k + 1) % 3];
+      mine.insert({std::min(a, b), std::max(a, b)});
+    }
+  CDT cdt;
+  std::vector<CDT::Vertex_handle> vh(xy.size() / 2);
+  for (size_t i = 0; i < xy.size() / 2; ++i) {
+    vh[i] = cdt.insert(Point(xy[2 * i], xy[2 * i + 1]));
+    vh[i]->info() = static_cast<int>(i);
+  }
+  for (size_t k = 0; k < seg.size() / 2; ++k) cdt.insert_constraint(vh[seg[2 * k]], vh[seg[2 * k + 1]]);
+  Edges theirs;
+  for (auto e = cdt.finite_edges_begin(); e != cdt.finite_edges_end(); ++e) {
+    int a = e->first->vertex(CDT::cw(e->second))->info(), b = e->first->vertex(CDT::ccw(e->second))->info();
+    theirs.insert({std::min(a, b), std::max(a, b)});
+  }
+  // Whatever the ties: every umesh edge off the constraints is locally Delaunay by CGAL's
+  // exact predicates.
+  std::set<std::pair<int, int>> cons;
+  for (int e = 0; e < umesh_mesh_num_constrained_edges(m); ++e)
+    cons.insert({umesh_mesh_constrained_edges(m)[2 * e], umesh_mesh_constrained_edges(m)[2 * e + 1]});
+  std::map<std::pair<int, int>, int> apex;
+  for (int t = 0; t < nt; ++t)
+    for (int k = 0; k < 3; ++k)
+      apex[{umesh_mesh_triangles(m)[3 * t + k], umesh_mesh_triangles(m)[3 * t + (k + 1) % 3]}] = umesh_mesh_triangles(m)[3 * t + (k + 2) % 3];
+  bool locally_delaunay = true;
+  auto pt = [&](int v) { return Point(xy[2 * v], xy[2 * v + 1]); };
+  for (auto &[e, c] : apex) {
+    auto other = apex.find({e.second, e.first});
+    if (other == apex.end() || cons.count({std::min(e.first, e.second), std::max(e.first, e.second)})) continue;
+    if (CGAL::side_of_oriented_circle(pt(e.first), pt(e.second), pt(c), pt(other->second)) == CGAL::ON_POSITIVE_SIDE)
+      locally_delaunay = false;
+  }
+  // Edges may differ only where four points are exactly cocircular (the tie-breaks differ).
+  int differ = 0, untied = 0;
+  for (auto &e : mine) {
+    if (theirs.count(e)) continue;
+    ++differ;
+    auto x = apex.find({e.first, e.second}), y = apex.find({e.second, e.first});
+    if (x == apex.end() || y == apex.end() ||
+        CGAL::side_of_oriented_circle(pt(e.first), pt(e.second), pt(x->second), pt(y->second)) != CGAL::ON_ORIENTED_BOUNDARY)
+      ++untied;
+  }
+  const bool ok = locally_delaunay && static_cast<int>(cdt.number_of_faces()) == nt && (!exact_edges || untied == 0);
+  expect(ok, what + " (" + std::to_string(nt) + " triangles, " + std::to_string(differ) + " edges differ, all at exact ties)");
+  umesh_mesh_free(m);
+}
+
+void constrained_delaunay(const std::string &data) {
+  std::printf("Constrained Delaunay: CGAL Constrained_Delaunay_triangulation_2 on the same graph\n");
+  for (const char *name : {"A.poly", "box.poly", "double_hex.poly", "double_hex2.poly", "square_circle_hole.poly"}) {
+    umesh_pslg_file *f = nullptr;
+    const std::string path = data + "/pslg/" + name;
+    if (umesh_pslg_read(path.c_str(), &f) != UMESH_OK) {
+      std::fprintf(stderr, "%s: %s\n", name, umesh_last_error_message());
+      ++failures;
+      continue;
+    }
+    const umesh_pslg *p = umesh_pslg_file_view(f);
+    std::vector<double> xy(p->points, p->points + 2 * p->num_points);
+    std::vector<int32_t> seg(p->segments, p->segments + 2 * p->num_segments);
+    compare_cdt(xy, seg, name, true);
+    umesh_pslg_file_free(f);
+  }
+  for (int n : {50, 500, 5000}) {
+    Rng rng{static_cast<unsigned long long>(n) * 13};
+    std::vector<std::pair<double, double>> pts(n);
+    for (auto &q : pts) q = {rng.next(), rng.next()};
+    std::sort(pts.begin(), pts.end());
+    std::vector<double> xy;
+    for (auto &q : pts) {
+      xy.push_back(q.first);
+      xy.push_back(q.second);
+    }
+    // An x-monotone chain through every other point: non-crossing, far from Delaunay.
+    std::vector<int32_t> seg;
+    for (int i = 0; i + 2 < n; i += 2) {
+      seg.push_back(i);
+      seg.push_back(i + 2);
+    }
+    compare_cdt(xy, seg, std::to_string(n) + " random points, x-monotone chain", true);
+  }
+}
+
 }  // namespace
 
-int main() {
+int main(int argc, char **argv) {
   random_sets();
   degenerate_sets();
   hulls();
   voronoi_vertices();
   farthest_point_delaunay();
+  if (argc > 1) constrained_delaunay(argv[1]);
   std::printf("%d failed\n", failures);
   return failures == 0 ? 0 : 1;
 }

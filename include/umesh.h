@@ -138,6 +138,11 @@ typedef enum umesh_status {
 typedef struct umesh_mesh umesh_mesh;
 
 /**
+ * A planar straight-line graph read from a file, owned by the library.
+ */
+typedef struct umesh_pslg_file umesh_pslg_file;
+
+/**
  * An opaque Voronoi diagram owned by the caller; release with umesh_voronoi_free.
  */
 typedef struct umesh_voronoi_diagram umesh_voronoi_diagram;
@@ -223,6 +228,74 @@ typedef struct umesh_topology {
    */
   int32_t is_closed;
 } umesh_topology;
+
+/**
+ * Options of umesh_triangulate(); fill with umesh_triangulate_options_default().
+ */
+typedef struct umesh_triangulate_options {
+  /**
+   * Non-zero (default): crossing segments are split at their intersection, a new point.
+   * Zero: crossing segments are UMESH_ERR_INVALID_INPUT naming both.
+   */
+  int32_t split_crossing;
+  /**
+   * Non-zero: the whole convex hull is the domain (only holes are removed), as Triangle's -c.
+   * Zero (default): the exterior, reached from the hull without crossing a segment, is removed.
+   */
+  int32_t convex_hull;
+  /**
+   * 1: holes are the regions at even nesting depth of closed segment loops; 0: holes come
+   * from the hole seeds; -1 (default): the former when there are no hole seeds.
+   */
+  int32_t auto_holes;
+} umesh_triangulate_options;
+
+/**
+ * A planar straight-line graph, as the caller holds it. Every array is read during the call
+ * only.
+ */
+typedef struct umesh_pslg {
+  /**
+   * x y pairs, num_points of them.
+   */
+  const double *points;
+  /**
+   * The number of points.
+   */
+  int32_t num_points;
+  /**
+   * Index pairs, num_segments of them.
+   */
+  const int32_t *segments;
+  /**
+   * The number of segments.
+   */
+  int32_t num_segments;
+  /**
+   * One marker per segment, or NULL.
+   */
+  const int32_t *segment_markers;
+  /**
+   * One marker per point, or NULL.
+   */
+  const int32_t *point_markers;
+  /**
+   * x y pairs of points inside holes, num_holes of them.
+   */
+  const double *holes;
+  /**
+   * The number of hole seeds.
+   */
+  int32_t num_holes;
+  /**
+   * Region seeds, 4 doubles each: x y attribute max_area (max_area <= 0: none).
+   */
+  const double *regions;
+  /**
+   * The number of region seeds.
+   */
+  int32_t num_regions;
+} umesh_pslg;
 
 /**
  * Options of umesh_voronoi(); fill with umesh_voronoi_options_default().
@@ -678,6 +751,86 @@ enum umesh_status umesh_interpolate_natural(const struct umesh_mesh *mesh,
  * Thread-safe: the mesh is only read.
  */
 enum umesh_status umesh_mesh_topology(const struct umesh_mesh *mesh, struct umesh_topology *out);
+
+/**
+ * The default options: split crossings, remove the exterior, find holes from loop nesting
+ * when no hole seeds are given. Never fails.
+ */
+struct umesh_triangulate_options umesh_triangulate_options_default(void);
+
+/**
+ * The constrained Delaunay triangulation of a planar straight-line graph.
+ *
+ * input: the graph; read during the call only.
+ * options: NULL for the defaults of umesh_triangulate_options_default().
+ * out: receives a new 2D mesh owned by the caller (umesh_mesh_free), NULL on failure. Vertex
+ *      i is input point i; points made where segments cross follow; exact duplicates are
+ *      unreferenced (segments through them use the first occurrence). Every segment is a
+ *      union of mesh edges (umesh_mesh_constrained_edges); every other edge is locally
+ *      Delaunay with respect to the points it sees. umesh_mesh_triangle_attributes gives the
+ *      region attributes.
+ * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (input or out NULL, a NULL array with a
+ * positive count, a negative count), UMESH_ERR_INVALID_INPUT (a non-finite coordinate, a
+ * segment index out of range or negative, a zero-length segment, crossing segments with
+ * splitting off, a hole or region seed outside the triangulation; each named).
+ * Reentrant.
+ */
+enum umesh_status umesh_triangulate(const struct umesh_pslg *input,
+                                    const struct umesh_triangulate_options *options,
+                                    struct umesh_mesh **out);
+
+/**
+ * The number of constrained edges of a mesh from umesh_triangulate (0 for other meshes and
+ * for NULL). Leaves the last error unchanged.
+ */
+int32_t umesh_mesh_num_constrained_edges(const struct umesh_mesh *mesh);
+
+/**
+ * A borrowed view of the constrained edges: 2 int32_t vertex indices per edge (smaller
+ * first). Valid until the mesh is changed or freed; NULL when there are none.
+ */
+const int32_t *umesh_mesh_constrained_edges(const struct umesh_mesh *mesh);
+
+/**
+ * A borrowed view of one int32_t per constrained edge: the input segment it lies on. Valid
+ * until the mesh is changed or freed; NULL when there are none.
+ */
+const int32_t *umesh_mesh_constrained_edge_segments(const struct umesh_mesh *mesh);
+
+/**
+ * A borrowed view of one int32_t per constrained edge: its segment's marker (0 without
+ * segment markers). Valid until the mesh is changed or freed; NULL when there are none.
+ */
+const int32_t *umesh_mesh_constrained_edge_markers(const struct umesh_mesh *mesh);
+
+/**
+ * A borrowed view of one double per triangle: its region attribute (0 where no region seed
+ * reaches). Valid until the mesh is changed or freed; NULL for meshes not from
+ * umesh_triangulate or without triangles.
+ */
+const double *umesh_mesh_triangle_attributes(const struct umesh_mesh *mesh);
+
+/**
+ * Reads a Triangle .poly file (its points, or those of the .node file beside it when it has
+ * none; segments with markers; holes; regions).
+ *
+ * path: NUL-terminated file name. out: receives a new graph owned by the caller (release with
+ * umesh_pslg_file_free), NULL on failure; umesh_pslg_file_view gives it as a umesh_pslg.
+ * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (path or out NULL), UMESH_ERR_IO,
+ * UMESH_ERR_PARSE (with the line). Reentrant.
+ */
+enum umesh_status umesh_pslg_read(const char *path, struct umesh_pslg_file **out);
+
+/**
+ * The graph of a file as a umesh_pslg whose arrays belong to the file handle: valid until it
+ * is freed. NULL for NULL.
+ */
+const struct umesh_pslg *umesh_pslg_file_view(const struct umesh_pslg_file *file);
+
+/**
+ * Releases a graph read by umesh_pslg_read; NULL is a no-op.
+ */
+void umesh_pslg_file_free(struct umesh_pslg_file *file);
 
 /**
  * The message of the last failed umesh call on this thread.

@@ -11,6 +11,17 @@ pub struct umesh_mesh {
     /// For meshes made from point sets: each vertex's exact duplicate of smaller index, or
     /// NONE; empty when not known.
     pub(crate) duplicate_of: Vec<u32>,
+    /// For meshes of planar straight-line graphs: what the triangulation knows beyond the mesh.
+    pub(crate) constrained: Option<Constrained>,
+}
+
+/// The constrained edges and region attributes of a triangulated planar straight-line graph,
+/// as the C views read them.
+pub(crate) struct Constrained {
+    pub(crate) edges: Vec<i32>,
+    pub(crate) segments: Vec<i32>,
+    pub(crate) markers: Vec<i32>,
+    pub(crate) attributes: Vec<f64>,
 }
 
 impl umesh_mesh {
@@ -21,7 +32,11 @@ impl umesh_mesh {
 
     /// A new handle owning `mesh` and its duplicate map.
     pub(crate) fn with_duplicates(mesh: TriMesh, duplicate_of: Vec<u32>) -> *mut umesh_mesh {
-        Box::into_raw(Box::new(umesh_mesh { mesh, duplicate_of }))
+        Box::into_raw(Box::new(umesh_mesh {
+            mesh,
+            duplicate_of,
+            constrained: None,
+        }))
     }
 }
 

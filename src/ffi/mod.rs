@@ -19,6 +19,7 @@ pub mod mesh;
 pub mod queries;
 pub mod status;
 pub mod topology;
+pub mod triangulate;
 pub mod version;
 pub mod voronoi;
 

@@ -1,0 +1,106 @@
+/* The constrained triangulation C API: a square with a square hole read from and built in
+ * memory, markers and attributes, and every bad input. */
+#include "check.h"
+
+#include <math.h>
+#include <stdlib.h>
+
+static double area(const umesh_mesh *m) {
+  double a = 0;
+  int32_t t;
+  for (t = 0; t < umesh_mesh_num_triangles(m); ++t) {
+    const int32_t *v = umesh_mesh_triangles(m) + 3 * t;
+    const double *p = umesh_mesh_coords(m);
+    a += ((p[2 * v[1]] - p[2 * v[0]]) * (p[2 * v[2] + 1] - p[2 * v[0] + 1]) -
+          (p[2 * v[1] + 1] - p[2 * v[0] + 1]) * (p[2 * v[2]] - p[2 * v[0]])) / 2;
+  }
+  return a;
+}
+
+int main(int argc, char **argv) {
+  const double pts[] = {0, 0, 4, 0, 4, 4, 0, 4, 1, 1, 3, 1, 3, 3, 1, 3};
+  int32_t seg[] = {0, 1, 1, 2, 2, 3, 3, 0, 4, 5, 5, 6, 6, 7, 7, 4};
+  const int32_t markers[] = {1, 2, 3, 4, 9, 9, 9, 9};
+  double hole[] = {2, 2};
+  const double region[] = {0.5, 0.5, 7.0, 0.0};
+  umesh_pslg p = {pts, 8, seg, 8, markers, NULL, hole, 1, region, 1};
+  umesh_triangulate_options o = umesh_triangulate_options_default();
+  umesh_mesh *m = NULL;
+  int32_t e;
+  CHECK(o.split_crossing == 1 && o.convex_hull == 0 && o.auto_holes == -1);
+  CHECK(umesh_triangulate(&p, NULL, &m) == UMESH_OK);
+  CHECK(fabs(area(m) - 12.0) < 1e-12);
+  CHECK(umesh_mesh_num_constrained_edges(m) == 8);
+  for (e = 0; e < 8; ++e) {
+    int32_t s = umesh_mesh_constrained_edge_segments(m)[e];
+    CHECK(umesh_mesh_constrained_edge_markers(m)[e] == markers[s]);
+  }
+  for (e = 0; e < umesh_mesh_num_triangles(m); ++e) CHECK(umesh_mesh_triangle_attributes(m)[e] == 7.0);
+  umesh_mesh_free(m);
+  /* Without the hole seed, the hole is found from the nesting of the loops. */
+  p.num_holes = 0;
+  CHECK(umesh_triangulate(&p, NULL, &m) == UMESH_OK && fabs(area(m) - 12.0) < 1e-12);
+  umesh_mesh_free(m);
+  o.convex_hull = 1;
+  o.auto_holes = 0;
+  CHECK(umesh_triangulate(&p, &o, &m) == UMESH_OK && fabs(area(m) - 16.0) < 1e-12);
+  umesh_mesh_free(m);
+  p.num_holes = 1;
+
+  /* A .poly file. */
+  if (argc > 1) {
+    umesh_pslg_file *f = NULL;
+    char path[1024];
+    snprintf(path, sizeof path, "%s/pslg/A.poly", argv[1]);
+    CHECK(umesh_pslg_read(path, &f) == UMESH_OK);
+    CHECK(umesh_pslg_file_view(f)->num_points == 29 && umesh_pslg_file_view(f)->num_segments == 29);
+    CHECK(umesh_triangulate(umesh_pslg_file_view(f), NULL, &m) == UMESH_OK && umesh_mesh_num_triangles(m) > 0);
+    umesh_mesh_free(m);
+    umesh_pslg_file_free(f);
+    f = (umesh_pslg_file *)16;
+    CHECK_ERR(umesh_pslg_read("/no/such.poly", &f), UMESH_ERR_IO, "/no/such.poly");
+    CHECK(f == NULL);
+  }
+  umesh_pslg_file_free(NULL);
+
+  /* Bad inputs: the message names the culprit, out is NULL. */
+  m = (umesh_mesh *)16;
+  CHECK_ERR(umesh_triangulate(NULL, NULL, &m), UMESH_ERR_INVALID_ARGUMENT, "input");
+  CHECK(m == NULL);
+  CHECK_ERR(umesh_triangulate(&p, NULL, NULL), UMESH_ERR_INVALID_ARGUMENT, "out");
+  seg[3] = 99;
+  CHECK_ERR(umesh_triangulate(&p, NULL, &m), UMESH_ERR_INVALID_INPUT, "99");
+  seg[3] = -1;
+  CHECK_ERR(umesh_triangulate(&p, NULL, &m), UMESH_ERR_INVALID_INPUT, "negative");
+  seg[3] = 1;
+  CHECK_ERR(umesh_triangulate(&p, NULL, &m), UMESH_ERR_INVALID_INPUT, "zero length");
+  seg[3] = 2;
+  hole[0] = 50;
+  CHECK_ERR(umesh_triangulate(&p, NULL, &m), UMESH_ERR_INVALID_INPUT, "hole 0");
+  hole[0] = 2;
+  {
+    double nan_pts[16];
+    int32_t i;
+    umesh_pslg q = p;
+    for (i = 0; i < 16; ++i) nan_pts[i] = pts[i];
+    nan_pts[5] = NAN;
+    q.points = nan_pts;
+    CHECK_ERR(umesh_triangulate(&q, NULL, &m), UMESH_ERR_INVALID_INPUT, "point 2");
+  }
+  {
+    /* Crossing diagonals: split by default, an error naming both with splitting off. */
+    const int32_t cross[] = {0, 1, 1, 2, 2, 3, 3, 0, 0, 2, 1, 3};
+    umesh_pslg q = {pts, 4, cross, 6, NULL, NULL, NULL, 0, NULL, 0};
+    CHECK(umesh_triangulate(&q, NULL, &m) == UMESH_OK && umesh_mesh_num_vertices(m) == 5);
+    umesh_mesh_free(m);
+    o = umesh_triangulate_options_default();
+    o.split_crossing = 0;
+    CHECK_ERR(umesh_triangulate(&q, &o, &m), UMESH_ERR_INVALID_INPUT, "cross");
+    o.split_crossing = 1;
+    o.auto_holes = 5;
+    CHECK_ERR(umesh_triangulate(&q, &o, &m), UMESH_ERR_INVALID_ARGUMENT, "auto_holes");
+  }
+  CHECK(umesh_mesh_num_constrained_edges(NULL) == 0 && umesh_mesh_triangle_attributes(NULL) == NULL);
+  printf("%d checks, %d failed\n", checks, failures);
+  return failures == 0 ? 0 : 1;
+}

@@ -1,0 +1,366 @@
+//! Planar straight-line graphs and their constrained Delaunay triangulation.
+
+use super::guard::{count_arg, ffi_guard, ffi_guard_value, input_slice, non_null};
+use super::mesh::{Constrained, umesh_mesh};
+use super::status::umesh_status;
+use crate::error::{Error, Result};
+use crate::refine::cdt::{CdtOptions, triangulate_pslg};
+use crate::refine::{Pslg, Region};
+use std::ffi::{CStr, c_char};
+
+/// A planar straight-line graph, as the caller holds it. Every array is read during the call
+/// only.
+#[repr(C)]
+#[derive(Debug, Clone, Copy)]
+pub struct umesh_pslg {
+    /// x y pairs, num_points of them.
+    pub points: *const f64,
+    /// The number of points.
+    pub num_points: i32,
+    /// Index pairs, num_segments of them.
+    pub segments: *const i32,
+    /// The number of segments.
+    pub num_segments: i32,
+    /// One marker per segment, or NULL.
+    pub segment_markers: *const i32,
+    /// One marker per point, or NULL.
+    pub point_markers: *const i32,
+    /// x y pairs of points inside holes, num_holes of them.
+    pub holes: *const f64,
+    /// The number of hole seeds.
+    pub num_holes: i32,
+    /// Region seeds, 4 doubles each: x y attribute max_area (max_area <= 0: none).
+    pub regions: *const f64,
+    /// The number of region seeds.
+    pub num_regions: i32,
+}
+
+/// Options of umesh_triangulate(); fill with umesh_triangulate_options_default().
+#[repr(C)]
+#[derive(Debug, Clone, Copy)]
+pub struct umesh_triangulate_options {
+    /// Non-zero (default): crossing segments are split at their intersection, a new point.
+    /// Zero: crossing segments are UMESH_ERR_INVALID_INPUT naming both.
+    pub split_crossing: i32,
+    /// Non-zero: the whole convex hull is the domain (only holes are removed), as Triangle's -c.
+    /// Zero (default): the exterior, reached from the hull without crossing a segment, is removed.
+    pub convex_hull: i32,
+    /// 1: holes are the regions at even nesting depth of closed segment loops; 0: holes come
+    /// from the hole seeds; -1 (default): the former when there are no hole seeds.
+    pub auto_holes: i32,
+}
+
+const DEFAULT_OPTIONS: umesh_triangulate_options = umesh_triangulate_options {
+    split_crossing: 1,
+    convex_hull: 0,
+    auto_holes: -1,
+};
+
+/// The default options: split crossings, remove the exterior, find holes from loop nesting
+/// when no hole seeds are given. Never fails.
+#[unsafe(no_mangle)]
+pub extern "C" fn umesh_triangulate_options_default() -> umesh_triangulate_options {
+    ffi_guard_value(DEFAULT_OPTIONS, || DEFAULT_OPTIONS)
+}
+
+unsafe fn read_pslg(p: &umesh_pslg) -> Result<Pslg> {
+    let np = count_arg(p.num_points, "input->num_points")?;
+    let ns = count_arg(p.num_segments, "input->num_segments")?;
+    let nh = count_arg(p.num_holes, "input->num_holes")?;
+    let nr = count_arg(p.num_regions, "input->num_regions")?;
+    // SAFETY: the caller promises arrays of the stated sizes (markers may be NULL).
+    let points = unsafe { input_slice(p.points, 2 * np, "input->points") }?;
+    let segments = unsafe { input_slice(p.segments, 2 * ns, "input->segments") }?;
+    let holes = unsafe { input_slice(p.holes, 2 * nh, "input->holes") }?;
+    let regions = unsafe { input_slice(p.regions, 4 * nr, "input->regions") }?;
+    let markers = |ptr: *const i32, n: usize, name: &str| -> Result<Vec<i32>> {
+        if ptr.is_null() {
+            Ok(Vec::new())
+        } else {
+            unsafe { input_slice(ptr, n, name) }.map(|s| s.to_vec())
+        }
+    };
+    let mut seg = Vec::with_capacity(ns);
+    for (k, c) in segments.chunks_exact(2).enumerate() {
+        if c[0] < 0 || c[1] < 0 {
+            return Err(Error::invalid_input(format!(
+                "segment {k}: point index {} is negative",
+                c[0].min(c[1])
+            )));
+        }
+        seg.push([c[0] as u32, c[1] as u32]);
+    }
+    Ok(Pslg {
+        points: points.chunks_exact(2).map(|c| [c[0], c[1]]).collect(),
+        segments: seg,
+        segment_markers: markers(p.segment_markers, ns, "input->segment_markers")?,
+        point_markers: markers(p.point_markers, np, "input->point_markers")?,
+        holes: holes.chunks_exact(2).map(|c| [c[0], c[1]]).collect(),
+        regions: regions
+            .chunks_exact(4)
+            .map(|c| Region {
+                point: [c[0], c[1]],
+                attribute: c[2],
+                max_area: c[3],
+            })
+            .collect(),
+    })
+}
+
+/// The constrained Delaunay triangulation of a planar straight-line graph.
+///
+/// input: the graph; read during the call only.
+/// options: NULL for the defaults of umesh_triangulate_options_default().
+/// out: receives a new 2D mesh owned by the caller (umesh_mesh_free), NULL on failure. Vertex
+///      i is input point i; points made where segments cross follow; exact duplicates are
+///      unreferenced (segments through them use the first occurrence). Every segment is a
+///      union of mesh edges (umesh_mesh_constrained_edges); every other edge is locally
+///      Delaunay with respect to the points it sees. umesh_mesh_triangle_attributes gives the
+///      region attributes.
+/// Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (input or out NULL, a NULL array with a
+/// positive count, a negative count), UMESH_ERR_INVALID_INPUT (a non-finite coordinate, a
+/// segment index out of range or negative, a zero-length segment, crossing segments with
+/// splitting off, a hole or region seed outside the triangulation; each named).
+/// Reentrant.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn umesh_triangulate(
+    input: *const umesh_pslg,
+    options: *const umesh_triangulate_options,
+    out: *mut *mut umesh_mesh,
+) -> umesh_status {
+    ffi_guard(|| {
+        non_null(out, "out")?;
+        let r = (|| {
+            non_null(input, "input")?;
+            // SAFETY: non-null input; NULL options are the defaults.
+            let p = unsafe { read_pslg(&*input) }?;
+            let o = unsafe { options.as_ref() }
+                .copied()
+                .unwrap_or(DEFAULT_OPTIONS);
+            let auto_holes = match o.auto_holes {
+                -1 => None,
+                0 => Some(false),
+                1 => Some(true),
+                a => {
+                    return Err(Error::invalid_argument(format!(
+                        "options->auto_holes is {a}; it must be -1, 0 or 1"
+                    )));
+                }
+            };
+            let cdt = triangulate_pslg(
+                &p,
+                &CdtOptions {
+                    split_crossing: o.split_crossing != 0,
+                    convex_hull: o.convex_hull != 0,
+                    auto_holes,
+                },
+            )?;
+            let markers = cdt
+                .edge_segment
+                .iter()
+                .map(|&s| p.segment_markers.get(s as usize).copied().unwrap_or(0))
+                .collect();
+            let extra = Constrained {
+                edges: cdt
+                    .constrained_edges
+                    .iter()
+                    .flat_map(|e| [e[0] as i32, e[1] as i32])
+                    .collect(),
+                segments: cdt.edge_segment.iter().map(|&s| s as i32).collect(),
+                markers,
+                attributes: cdt.triangle_attribute,
+            };
+            Ok((cdt.mesh, cdt.duplicate_of, extra))
+        })();
+        match r {
+            Ok((mesh, dup, extra)) => {
+                let h = umesh_mesh::with_duplicates(mesh, dup);
+                // SAFETY: h was just made; `out` is non-NULL.
+                unsafe {
+                    (*h).constrained = Some(extra);
+                    out.write(h);
+                }
+                Ok(())
+            }
+            Err(e) => {
+                unsafe { out.write(std::ptr::null_mut()) };
+                Err(e)
+            }
+        }
+    })
+}
+
+/// The number of constrained edges of a mesh from umesh_triangulate (0 for other meshes and
+/// for NULL). Leaves the last error unchanged.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn umesh_mesh_num_constrained_edges(mesh: *const umesh_mesh) -> i32 {
+    // SAFETY: NULL or a live handle.
+    ffi_guard_value(0, || {
+        unsafe { mesh.as_ref() }
+            .and_then(|m| m.constrained.as_ref())
+            .map_or(0, |c| (c.edges.len() / 2) as i32)
+    })
+}
+
+/// A borrowed view of the constrained edges: 2 int32_t vertex indices per edge (smaller
+/// first). Valid until the mesh is changed or freed; NULL when there are none.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn umesh_mesh_constrained_edges(mesh: *const umesh_mesh) -> *const i32 {
+    // SAFETY: NULL or a live handle.
+    ffi_guard_value(std::ptr::null(), || {
+        view(unsafe { mesh.as_ref() }, |c| &c.edges)
+    })
+}
+
+/// A borrowed view of one int32_t per constrained edge: the input segment it lies on. Valid
+/// until the mesh is changed or freed; NULL when there are none.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn umesh_mesh_constrained_edge_segments(
+    mesh: *const umesh_mesh,
+) -> *const i32 {
+    // SAFETY: NULL or a live handle.
+    ffi_guard_value(std::ptr::null(), || {
+        view(unsafe { mesh.as_ref() }, |c| &c.segments)
+    })
+}
+
+/// A borrowed view of one int32_t per constrained edge: its segment's marker (0 without
+/// segment markers). Valid until the mesh is changed or freed; NULL when there are none.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn umesh_mesh_constrained_edge_markers(
+    mesh: *const umesh_mesh,
+) -> *const i32 {
+    // SAFETY: NULL or a live handle.
+    ffi_guard_value(std::ptr::null(), || {
+        view(unsafe { mesh.as_ref() }, |c| &c.markers)
+    })
+}
+
+/// A borrowed view of one double per triangle: its region attribute (0 where no region seed
+/// reaches). Valid until the mesh is changed or freed; NULL for meshes not from
+/// umesh_triangulate or without triangles.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn umesh_mesh_triangle_attributes(mesh: *const umesh_mesh) -> *const f64 {
+    // SAFETY: NULL or a live handle.
+    ffi_guard_value(std::ptr::null(), || {
+        view(unsafe { mesh.as_ref() }, |c| &c.attributes)
+    })
+}
+
+fn view<T>(m: Option<&umesh_mesh>, f: impl Fn(&Constrained) -> &Vec<T>) -> *const T {
+    match m.and_then(|m| m.constrained.as_ref()).map(f) {
+        Some(v) if !v.is_empty() => v.as_ptr(),
+        _ => std::ptr::null(),
+    }
+}
+
+/// A planar straight-line graph read from a file, owned by the library.
+pub struct umesh_pslg_file {
+    pslg: Pslg,
+    points: Vec<f64>,
+    segments: Vec<i32>,
+    holes: Vec<f64>,
+    regions: Vec<f64>,
+    view: umesh_pslg,
+}
+
+/// Reads a Triangle .poly file (its points, or those of the .node file beside it when it has
+/// none; segments with markers; holes; regions).
+///
+/// path: NUL-terminated file name. out: receives a new graph owned by the caller (release with
+/// umesh_pslg_file_free), NULL on failure; umesh_pslg_file_view gives it as a umesh_pslg.
+/// Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (path or out NULL), UMESH_ERR_IO,
+/// UMESH_ERR_PARSE (with the line). Reentrant.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn umesh_pslg_read(
+    path: *const c_char,
+    out: *mut *mut umesh_pslg_file,
+) -> umesh_status {
+    ffi_guard(|| {
+        non_null(out, "out")?;
+        let r = (|| {
+            non_null(path, "path")?;
+            // SAFETY: a NUL-terminated string by contract.
+            let bytes = unsafe { CStr::from_ptr(path) }.to_bytes();
+            let os: &std::ffi::OsStr = std::os::unix::ffi::OsStrExt::from_bytes(bytes);
+            crate::io::poly::read_poly(std::path::Path::new(os))
+        })();
+        match r {
+            Ok(pslg) => {
+                let mut f = Box::new(umesh_pslg_file {
+                    points: pslg.points.iter().flatten().copied().collect(),
+                    segments: pslg
+                        .segments
+                        .iter()
+                        .flat_map(|s| [s[0] as i32, s[1] as i32])
+                        .collect(),
+                    holes: pslg.holes.iter().flatten().copied().collect(),
+                    regions: pslg
+                        .regions
+                        .iter()
+                        .flat_map(|r| [r.point[0], r.point[1], r.attribute, r.max_area])
+                        .collect(),
+                    pslg,
+                    view: umesh_pslg {
+                        points: std::ptr::null(),
+                        num_points: 0,
+                        segments: std::ptr::null(),
+                        num_segments: 0,
+                        segment_markers: std::ptr::null(),
+                        point_markers: std::ptr::null(),
+                        holes: std::ptr::null(),
+                        num_holes: 0,
+                        regions: std::ptr::null(),
+                        num_regions: 0,
+                    },
+                });
+                let opt = |v: &Vec<i32>| {
+                    if v.is_empty() {
+                        std::ptr::null()
+                    } else {
+                        v.as_ptr()
+                    }
+                };
+                f.view = umesh_pslg {
+                    points: f.points.as_ptr(),
+                    num_points: f.pslg.points.len() as i32,
+                    segments: f.segments.as_ptr(),
+                    num_segments: f.pslg.segments.len() as i32,
+                    segment_markers: opt(&f.pslg.segment_markers),
+                    point_markers: opt(&f.pslg.point_markers),
+                    holes: f.holes.as_ptr(),
+                    num_holes: f.pslg.holes.len() as i32,
+                    regions: f.regions.as_ptr(),
+                    num_regions: f.pslg.regions.len() as i32,
+                };
+                unsafe { out.write(Box::into_raw(f)) };
+                Ok(())
+            }
+            Err(e) => {
+                unsafe { out.write(std::ptr::null_mut()) };
+                Err(e)
+            }
+        }
+    })
+}
+
+/// The graph of a file as a umesh_pslg whose arrays belong to the file handle: valid until it
+/// is freed. NULL for NULL.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn umesh_pslg_file_view(file: *const umesh_pslg_file) -> *const umesh_pslg {
+    // SAFETY: NULL or a live handle.
+    ffi_guard_value(std::ptr::null(), || {
+        unsafe { file.as_ref() }.map_or(std::ptr::null(), |f| &f.view as *const umesh_pslg)
+    })
+}
+
+/// Releases a graph read by umesh_pslg_read; NULL is a no-op.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn umesh_pslg_file_free(file: *mut umesh_pslg_file) {
+    ffi_guard_value((), || {
+        if !file.is_null() {
+            // SAFETY: from Box::into_raw in umesh_pslg_read, freed once.
+            drop(unsafe { Box::from_raw(file) });
+        }
+    })
+}
