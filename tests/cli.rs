@@ -79,6 +79,31 @@ fn info_convert_delaunay_voronoi() {
     );
     assert!(std::fs::read_to_string(&vsvg).unwrap().contains("<svg"));
 
+    let msvg = dir.join("a.svg");
+    let out = umesh(&[
+        "mesh",
+        &data("pslg/A.poly"),
+        "--svg",
+        msvg.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(
+        String::from_utf8(out.stdout)
+            .unwrap()
+            .contains("29 constrained edges")
+    );
+    assert!(
+        std::fs::read_to_string(&msvg)
+            .unwrap()
+            .matches("<line")
+            .count()
+            == 29
+    );
+
     let fsvg = dir.join("farthest.svg");
     let out = umesh(&[
         "farthest",

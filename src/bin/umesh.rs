@@ -59,6 +59,23 @@ enum Command {
         #[arg(long, value_enum, default_value = "hull")]
         clip: ClipArg,
     },
+    /// Constrained Delaunay triangulation of a planar straight-line graph (Triangle's .poly).
+    Mesh {
+        /// The graph.
+        poly: PathBuf,
+        /// The mesh file to write (.off, .obj).
+        #[arg(short, long)]
+        output: Option<PathBuf>,
+        /// An SVG picture to write.
+        #[arg(long)]
+        svg: Option<PathBuf>,
+        /// Keep the whole convex hull as the domain (only holes are removed).
+        #[arg(long)]
+        convex_hull: bool,
+        /// Reject crossing segments instead of splitting them where they cross.
+        #[arg(long)]
+        no_split_crossing: bool,
+    },
     /// Delaunay and farthest-point Delaunay triangulations of a point file side by side, the
     /// latter with its farthest-point Voronoi diagram.
     Farthest {
@@ -212,6 +229,56 @@ fn run(cli: Cli) -> Result<(), Error> {
                 ..Default::default()
             };
             write_svg(&svg, &umesh::io::svg::render(&v.delaunay.mesh, &options))?;
+        }
+        Command::Mesh {
+            poly,
+            output,
+            svg,
+            convex_hull,
+            no_split_crossing,
+        } => {
+            let pslg = umesh::io::poly::read_poly(&poly)?;
+            let options = umesh::refine::cdt::CdtOptions {
+                split_crossing: !no_split_crossing,
+                convex_hull,
+                ..Default::default()
+            };
+            let c = umesh::refine::cdt::triangulate_pslg(&pslg, &options)?;
+            println!(
+                "{} points, {} segments, {} holes: {} triangles, {} constrained edges, {} crossing points",
+                pslg.points.len(),
+                pslg.segments.len(),
+                pslg.holes.len(),
+                c.mesh.num_triangles(),
+                c.constrained_edges.len(),
+                c.num_steiner
+            );
+            if let Some(out) = output {
+                umesh::io::write(&c.mesh, &out)?;
+                println!("wrote {}", out.display());
+            }
+            if let Some(file) = svg {
+                let segments = c
+                    .constrained_edges
+                    .iter()
+                    .map(|e| {
+                        [e[0], e[1]].map(|v| {
+                            let p = c.mesh.point(v as usize);
+                            [p[0], p[1]]
+                        })
+                    })
+                    .collect();
+                write_svg(
+                    &file,
+                    &umesh::io::svg::render(
+                        &c.mesh,
+                        &SvgOptions {
+                            segments,
+                            ..Default::default()
+                        },
+                    ),
+                )?;
+            }
         }
         Command::Farthest { points, svg } => {
             let xy = umesh::io::points::read_points(&points)?;
