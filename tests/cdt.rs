@@ -308,36 +308,22 @@ fn regions_and_bad_input() {
     });
     let c = triangulate_pslg(&p, &CdtOptions::default()).unwrap();
     assert!(c.triangle_attribute.contains(&7.0) && c.triangle_max_area.contains(&0.01));
+    let failure = |q: &Pslg| {
+        triangulate_pslg(q, &CdtOptions::default())
+            .unwrap_err()
+            .message()
+            .to_string()
+    };
     let mut bad = p.clone();
     bad.holes.push([50.0, 50.0]);
-    assert!(
-        triangulate_pslg(&bad, &CdtOptions::default())
-            .unwrap_err()
-            .message()
-            .contains("hole 1")
-    );
+    assert!(failure(&bad).contains("hole 1"));
     let mut bad = p.clone();
     bad.segments.push([0, 999]);
-    assert!(
-        triangulate_pslg(&bad, &CdtOptions::default())
-            .unwrap_err()
-            .message()
-            .contains("999")
-    );
+    assert!(failure(&bad).contains("999"));
     let mut bad = p.clone();
     bad.segments.push([3, 3]);
-    assert!(
-        triangulate_pslg(&bad, &CdtOptions::default())
-            .unwrap_err()
-            .message()
-            .contains("zero length")
-    );
+    assert!(failure(&bad).contains("zero length"));
     let mut bad = p;
     bad.points[2][1] = f64::NAN;
-    assert!(
-        triangulate_pslg(&bad, &CdtOptions::default())
-            .unwrap_err()
-            .message()
-            .contains("point 2")
-    );
+    assert!(failure(&bad).contains("point 2"));
 }
