@@ -1,7 +1,9 @@
 //! umesh: unstructured triangle meshes, with a C ABI.
 //!
-//! The Rust API is the core: [`TriMesh`] holds a mesh, [`io`] reads and writes files, and
-//! [`mesh::topology()`] reports its combinatorial topology. The C ABI in `src/ffi` (header
+//! The Rust API is the core: [`TriMesh`] holds a mesh, [`io`] reads and writes files,
+//! [`mesh::topology()`] reports its combinatorial topology, [`delaunay`] builds Delaunay,
+//! farthest-point Delaunay and Voronoi diagrams and answers the queries that rest on them, and
+//! [`refine`] triangulates planar straight-line graphs. The C ABI in `src/ffi` (header
 //! `include/umesh.h`) is a thin translation of this API.
 //!
 //! ```
