@@ -50,6 +50,12 @@ if(VALGRIND)
             --show-leak-kinds=definite,indirect $<TARGET_FILE:test_mesh_api> "${CMAKE_CURRENT_BINARY_DIR}/scratch-valgrind")
 endif()
 
+# The C++17 wrapper, warnings as errors.
+add_executable(test_cpp_wrapper test_cpp_wrapper.cpp)
+target_compile_options(test_cpp_wrapper PRIVATE ${STRICT_CXX})
+target_link_libraries(test_cpp_wrapper PRIVATE umesh::umesh)
+add_test(NAME cpp_wrapper COMMAND test_cpp_wrapper "${UMESH_DATA}")
+
 # The Delaunay API from C.
 add_executable(test_delaunay_api test_delaunay_api.c)
 target_compile_options(test_delaunay_api PRIVATE ${STRICT_C})

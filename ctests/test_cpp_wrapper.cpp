@@ -1,0 +1,93 @@
+// The C++17 wrapper: RAII handles, views, free functions, and umesh::Error carrying the
+// status for bad inputs. Built with -Wall -Wextra -pedantic -Werror.
+#include <umesh.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+static int failures = 0, checks = 0;
+#define CHECK(cond)                                                            \
+  do {                                                                         \
+    ++checks;                                                                  \
+    if (!(cond)) {                                                             \
+      ++failures;                                                              \
+      std::fprintf(stderr, "%s:%d: CHECK failed: %s\n", __FILE__, __LINE__, #cond); \
+    }                                                                          \
+  } while (0)
+
+template <class F>
+static umesh_status status_of(F f, std::string *message = nullptr) {
+  try {
+    f();
+  } catch (const umesh::Error &e) {
+    if (message) *message = e.what();
+    return e.status();
+  }
+  return UMESH_OK;
+}
+
+int main(int argc, char **argv) {
+  // A mesh from vectors, moved around; views and topology.
+  umesh::Mesh square(2, {0, 0, 1, 0, 1, 1, 0, 1}, {0, 1, 2, 0, 2, 3});
+  umesh::Mesh moved = std::move(square);
+  CHECK(square.get() == nullptr && moved.num_triangles() == 2);
+  CHECK(moved.coords().size() == 8 && moved.triangles()[5] == 3);
+  CHECK(moved.topology().num_edges == 5);
+
+  // Delaunay and its queries.
+  std::vector<double> xy;
+  unsigned long long s = 3;
+  for (int i = 0; i < 400; ++i) {
+    s = s * 6364136223846793005ULL + 1442695040888963407ULL;
+    xy.push_back(static_cast<double>(s >> 11) / 9007199254740992.0);
+  }
+  umesh::Mesh d = umesh::delaunay(xy);
+  CHECK(d.num_vertices() == 200 && d.delaunay_violations() == 0);
+  CHECK(d.hull() == umesh::convex_hull(xy, true));
+  CHECK(d.euclidean_mst().size() == 2 * 199);
+  CHECK(d.nearest_neighbors().size() == 200);
+  const auto loc = d.locate(0.5, 0.5);
+  CHECK(loc.triangle >= 0 && std::fabs(loc.barycentric[0] + loc.barycentric[1] + loc.barycentric[2] - 1) < 1e-12);
+  CHECK(d.insert(0.123, 0.456) == 200);
+  const auto lin = d.interpolate_linear(std::vector<double>(201, 2.5), {0.4, 0.4, 7, 7});
+  CHECK(std::fabs(lin[0] - 2.5) < 1e-12 && std::isnan(lin[1]));
+  umesh::VoronoiDiagram v = umesh::voronoi(xy);
+  CHECK(v.vertices().size() > 0 && !v.cell(0).empty());
+  umesh::VoronoiDiagram fv = umesh::farthest_voronoi(xy);
+  CHECK(fv.edges().size() % 4 == 0);
+  CHECK(umesh::farthest_delaunay(xy).num_triangles() > 0);
+  const std::vector<double> hexagon{2, 0, 1, 2, -1, 2, -2, 0, -1, -2, 1, -2};
+  const auto sharp = umesh::sharpest_angle(hexagon);
+  CHECK(sharp.angle > 0 && sharp.angle < 1.1);
+  const auto lex = umesh::optimal_angle_triangulation(hexagon, UMESH_ANGLE_LEX_MIN).angle_sequence();
+  const auto max = umesh::optimal_angle_triangulation(hexagon, UMESH_ANGLE_MAX_MIN).angle_sequence();
+  CHECK(umesh::compare_angle_sequences(lex, max) <= 0);
+
+  // Constrained triangulation, from vectors and from a file.
+  umesh::Pslg g;
+  g.points = {0, 0, 4, 0, 4, 4, 0, 4, 1, 1, 3, 1, 3, 3, 1, 3};
+  g.segments = {0, 1, 1, 2, 2, 3, 3, 0, 4, 5, 5, 6, 6, 7, 7, 4};
+  g.holes = {2, 2};
+  umesh::Mesh c = umesh::triangulate(g);
+  CHECK(c.constrained_edges().size() == 16 && c.triangle_attributes().size() == static_cast<std::size_t>(c.num_triangles()));
+  if (argc > 1) {
+    const umesh::Pslg a = umesh::read_poly(std::string(argv[1]) + "/pslg/A.poly");
+    CHECK(a.points.size() == 58 && a.segments.size() == 58 && a.holes.size() == 2);
+    CHECK(umesh::triangulate(a).num_triangles() > 0);
+    CHECK(umesh::read(std::string(argv[1]) + "/meshes/spot.obj").topology().genus == 0);
+  }
+
+  // Errors carry the status and the message.
+  std::string msg;
+  CHECK(status_of([] { umesh::read("/no/such/file.obj"); }, &msg) == UMESH_ERR_IO && msg.find("file.obj") != std::string::npos);
+  CHECK(status_of([] { umesh::delaunay({0, 0, 1, NAN, 0, 1}); }, &msg) == UMESH_ERR_INVALID_INPUT && msg.find("point 1") != std::string::npos);
+  CHECK(status_of([] { umesh::Mesh(2, {0, 0, 1, 0, 0, 1}, {0, 1, 5}); }) == UMESH_ERR_INVALID_INPUT);
+  CHECK(status_of([] { umesh::Mesh(2, {0, 0, 1}, {}); }) == UMESH_ERR_INVALID_ARGUMENT);
+  CHECK(status_of([] { umesh::sharpest_angle({0, 0, 2, 0, 1, 0.5, 2, 2, 0, 2}); }, &msg) == UMESH_ERR_INVALID_INPUT &&
+        msg.find("vertex 2") != std::string::npos);
+  CHECK(status_of([&] { umesh::triangulate(umesh::Pslg{{0, 0, 1, 0, 0, 1}, {0, 7}, {}, {}, {}, {}}); }) == UMESH_ERR_INVALID_INPUT);
+  CHECK(umesh::version() == umesh_version_string());
+  std::printf("%d checks, %d failed\n", checks, failures);
+  return failures == 0 ? 0 : 1;
+}
