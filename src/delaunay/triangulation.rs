@@ -208,6 +208,19 @@ impl Triangulation {
         None
     }
 
+    /// Inserts `i` at a location found beforehand (not [`Location::Vertex`]), never flipping a
+    /// blocked edge. An [`Location::OnEdge`] location splits that edge even when rounding put
+    /// `i` a hair off it (a segment's split point, say); the caller checks the new triangles.
+    pub(crate) fn insert_at(&mut self, i: u32, at: Location, blocked: impl Fn(u32, u32) -> bool) {
+        match at {
+            Location::Vertex(_) => return,
+            Location::Inside(t) => self.split_triangle(t, i),
+            Location::OnEdge(h) => self.split_edge(h, i),
+            Location::Outside(h) => self.insert_outside(h, i),
+        }
+        self.legalize(i, blocked);
+    }
+
     /// Inserts `i` strictly inside triangle `t`: three triangles around it.
     fn split_triangle(&mut self, t: u32, i: u32) {
         let base = 3 * t as usize;

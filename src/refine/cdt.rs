@@ -48,30 +48,31 @@ pub struct Cdt {
     pub triangle_max_area: Vec<f64>,
     /// The mesh edges that lie on input segments, as vertex pairs.
     pub constrained_edges: Vec<[u32; 2]>,
-    /// For each constrained edge, the input segment it lies on.
+    /// For each constrained edge, the input segment it lies on (`u32::MAX` for hull edges that
+    /// refinement of a convex-hull domain constrains).
     pub edge_segment: Vec<u32>,
     /// Points added where segments cross.
     pub num_steiner: usize,
 }
 
-struct Builder {
-    t: Triangulation,
+pub(crate) struct Builder {
+    pub(crate) t: Triangulation,
     /// A triangle holding each vertex.
-    vt: Vec<u32>,
+    pub(crate) vt: Vec<u32>,
     /// Constrained edges (smaller, larger) -> input segment.
-    constrained: HashMap<(u32, u32), u32>,
+    pub(crate) constrained: HashMap<(u32, u32), u32>,
 }
 
-fn key(a: u32, b: u32) -> (u32, u32) {
+pub(crate) fn key(a: u32, b: u32) -> (u32, u32) {
     (a.min(b), a.max(b))
 }
 
 impl Builder {
-    fn p(&self, v: u32) -> [f64; 2] {
+    pub(crate) fn p(&self, v: u32) -> [f64; 2] {
         self.t.p(v)
     }
 
-    fn rebuild_vt(&mut self) {
+    pub(crate) fn rebuild_vt(&mut self) {
         self.vt.resize(self.t.pts.len() / 2, NONE);
         for (i, tri) in self.t.tris.iter().enumerate() {
             for &v in tri {
@@ -80,17 +81,52 @@ impl Builder {
         }
     }
 
+    /// A triangle holding `v`: the remembered one if it still does, else found by walking from
+    /// it (insertions flip triangles away from the vertices they were remembered for).
+    pub(crate) fn triangle_of(&self, v: u32) -> u32 {
+        let nt = self.t.tris.len() as u32;
+        let t0 = self.vt.get(v as usize).copied().unwrap_or(0).min(nt - 1);
+        if self.t.tris[t0 as usize].contains(&v) {
+            return t0;
+        }
+        let q = self.p(v);
+        let (mut t, mut came) = (t0, NONE);
+        'walk: for _ in 0..4 * nt + 64 {
+            for h in 3 * t..3 * t + 3 {
+                if h == came {
+                    continue;
+                }
+                if orient2d(self.p(self.t.vert(h)), self.p(self.t.vert(next(h))), q) < 0.0 {
+                    let g = self.t.twin[h as usize];
+                    if g == NONE {
+                        break 'walk;
+                    }
+                    came = g;
+                    t = g / 3;
+                    continue 'walk;
+                }
+            }
+            if self.t.tris[t as usize].contains(&v) {
+                return t;
+            }
+            break;
+        }
+        (0..nt)
+            .find(|&t| self.t.tris[t as usize].contains(&v))
+            .expect("every vertex is in a triangle")
+    }
+
     fn out_edge(&self, v: u32) -> u32 {
-        let t = self.vt[v as usize];
+        let t = self.triangle_of(v);
         let k = self.t.tris[t as usize]
             .iter()
             .position(|&w| w == v)
-            .expect("vt is current");
+            .expect("the triangle holds v");
         3 * t + k as u32
     }
 
     /// Every half-edge leaving `v`, counter-clockwise (both ways from a boundary).
-    fn around(&self, v: u32) -> Vec<u32> {
+    pub(crate) fn around(&self, v: u32) -> Vec<u32> {
         let start = self.out_edge(v);
         let mut out = vec![start];
         let mut h = start;
@@ -118,23 +154,23 @@ impl Builder {
     }
 
     /// The half-edge a->b, when there is one.
-    fn find_edge(&self, a: u32, b: u32) -> Option<u32> {
+    pub(crate) fn find_edge(&self, a: u32, b: u32) -> Option<u32> {
         self.around(a)
             .into_iter()
             .find(|&h| self.t.vert(next(h)) == b)
     }
 
     /// Whether a and b are joined (a boundary edge has one half-edge only).
-    fn has_edge(&self, a: u32, b: u32) -> bool {
+    pub(crate) fn has_edge(&self, a: u32, b: u32) -> bool {
         self.find_edge(a, b).is_some() || self.find_edge(b, a).is_some()
     }
 
-    fn is_constrained(&self, h: u32) -> bool {
+    pub(crate) fn is_constrained(&self, h: u32) -> bool {
         self.constrained
             .contains_key(&key(self.t.vert(h), self.t.vert(next(h))))
     }
 
-    fn flip(&mut self, h: u32) -> (u32, u32) {
+    pub(crate) fn flip(&mut self, h: u32) -> (u32, u32) {
         let (t, u) = self.t.flip(h);
         for &v in &self.t.tris[t as usize] {
             self.vt[v as usize] = t;
@@ -145,7 +181,7 @@ impl Builder {
     }
 
     /// Lawson's flips from `edges`, never flipping a constrained edge.
-    fn restore_delaunay(&mut self, edges: Vec<(u32, u32)>) {
+    pub(crate) fn restore_delaunay(&mut self, edges: Vec<(u32, u32)>) {
         let mut stack = edges;
         while let Some((a, b)) = stack.pop() {
             let Some(h) = self.find_edge(a, b) else {
@@ -226,7 +262,7 @@ fn intersection(p: [f64; 2], q: [f64; 2], r: [f64; 2], s: [f64; 2]) -> [f64; 2] 
 }
 
 /// Recovers every piece on `work` as an edge, splitting at crossings when allowed.
-fn recover(
+pub(crate) fn recover(
     b: &mut Builder,
     work: &mut VecDeque<(u32, u32, u32)>,
     options: &CdtOptions,
@@ -319,6 +355,23 @@ fn recover(
 /// Errors: `InvalidInput` for what [`Pslg::validate`] finds, for crossing segments when
 /// splitting is off (both named), for a hole or region seed outside the triangulation (named).
 pub fn triangulate_pslg(pslg: &Pslg, options: &CdtOptions) -> Result<Cdt> {
+    match build(pslg, options)? {
+        Built::Empty(cdt) => Ok(cdt),
+        Built::Ready(b, dup, steiner) => {
+            let labels = domain_labels(&b, pslg, options)?;
+            Ok(finish(b, &labels, pslg, dup, steiner))
+        }
+    }
+}
+
+/// The Delaunay triangulation with every segment recovered, or the triangle-less result of
+/// collinear input.
+pub(crate) enum Built {
+    Empty(Cdt),
+    Ready(Builder, Vec<u32>, usize),
+}
+
+pub(crate) fn build(pslg: &Pslg, options: &CdtOptions) -> Result<Built> {
     pslg.validate()?;
     let xy: Vec<f64> = pslg.points.iter().flatten().copied().collect();
     let d = crate::delaunay::delaunay(&xy, &Default::default())?;
@@ -331,7 +384,7 @@ pub fn triangulate_pslg(pslg: &Pslg, options: &CdtOptions) -> Result<Cdt> {
         }
     };
     if d.mesh.num_triangles() == 0 {
-        return Ok(Cdt {
+        return Ok(Built::Empty(Cdt {
             mesh: d.mesh,
             duplicate_of: dup,
             triangle_attribute: Vec::new(),
@@ -339,7 +392,7 @@ pub fn triangulate_pslg(pslg: &Pslg, options: &CdtOptions) -> Result<Cdt> {
             constrained_edges: Vec::new(),
             edge_segment: Vec::new(),
             num_steiner: 0,
-        });
+        }));
     }
     let twin = d.mesh.twins()?.to_vec();
     let (coords, tris) = {
@@ -388,8 +441,12 @@ pub fn triangulate_pslg(pslg: &Pslg, options: &CdtOptions) -> Result<Cdt> {
             .collect();
         b.restore_delaunay(all);
     }
+    Ok(Built::Ready(b, dup, steiner))
+}
 
-    // Keep what the flood fill says is domain.
+/// Per triangle: -1 outside the domain (exterior, holes), else 0, or 1 + the index of the last
+/// region seed whose flood reaches it.
+pub(crate) fn domain_labels(b: &Builder, pslg: &Pslg, options: &CdtOptions) -> Result<Vec<i32>> {
     let nt = b.t.tris.len();
     let crossing = |h: u32| b.is_constrained(h);
     let locate_seed = |q: [f64; 2], what: &str| -> Result<u32> {
@@ -466,8 +523,7 @@ pub fn triangulate_pslg(pslg: &Pslg, options: &CdtOptions) -> Result<Cdt> {
             std::mem::replace(&mut keep[t as usize], false)
         });
     }
-    let mut attribute = vec![0.0; nt];
-    let mut max_area = vec![0.0; nt];
+    let mut label: Vec<i32> = keep.iter().map(|&k| if k { 0 } else { -1 }).collect();
     for (k, r) in pslg.regions.iter().enumerate() {
         let seed = locate_seed(r.point, &format!("region {k}"))?;
         let mut seen = vec![false; nt];
@@ -475,19 +531,37 @@ pub fn triangulate_pslg(pslg: &Pslg, options: &CdtOptions) -> Result<Cdt> {
             if std::mem::replace(&mut seen[t as usize], true) {
                 return false;
             }
-            attribute[t as usize] = r.attribute;
-            max_area[t as usize] = r.max_area.max(0.0);
+            if label[t as usize] >= 0 {
+                label[t as usize] = k as i32 + 1;
+            }
             true
         });
     }
+    Ok(label)
+}
 
+/// The area bound of a triangle's region (0: none).
+pub(crate) fn region_max_area(pslg: &Pslg, label: i32) -> f64 {
+    if label > 0 {
+        pslg.regions[label as usize - 1].max_area.max(0.0)
+    } else {
+        0.0
+    }
+}
+
+/// The result: the domain's triangles, their attributes, the constrained edges.
+pub(crate) fn finish(b: Builder, label: &[i32], pslg: &Pslg, dup: Vec<u32>, steiner: usize) -> Cdt {
     let mut out_tris = Vec::new();
     let (mut attr, mut area) = (Vec::new(), Vec::new());
-    for t in 0..nt {
-        if keep[t] {
-            out_tris.push(b.t.tris[t]);
-            attr.push(attribute[t]);
-            area.push(max_area[t]);
+    for (tri, &l) in b.t.tris.iter().zip(label) {
+        if l >= 0 {
+            out_tris.push(*tri);
+            attr.push(if l > 0 {
+                pslg.regions[l as usize - 1].attribute
+            } else {
+                0.0
+            });
+            area.push(region_max_area(pslg, l));
         }
     }
     let mut edges: Vec<([u32; 2], u32)> = b
@@ -498,7 +572,7 @@ pub fn triangulate_pslg(pslg: &Pslg, options: &CdtOptions) -> Result<Cdt> {
     edges.sort_unstable();
     let mut duplicate_of = dup;
     duplicate_of.resize(b.t.pts.len() / 2, NONE);
-    Ok(Cdt {
+    Cdt {
         mesh: TriMesh::from_parts_unchecked(2, b.t.pts, out_tris),
         duplicate_of,
         triangle_attribute: attr,
@@ -506,5 +580,5 @@ pub fn triangulate_pslg(pslg: &Pslg, options: &CdtOptions) -> Result<Cdt> {
         constrained_edges: edges.iter().map(|e| e.0).collect(),
         edge_segment: edges.iter().map(|e| e.1).collect(),
         num_steiner: steiner,
-    })
+    }
 }

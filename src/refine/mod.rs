@@ -2,5 +2,6 @@
 
 pub mod cdt;
 pub mod pslg;
+pub mod quality;
 
 pub use pslg::{Pslg, Region};

@@ -1,0 +1,542 @@
+//! Quality refinement of a constrained Delaunay triangulation (Ruppert's algorithm, with
+//! Shewchuk's precedence of encroached segments and concentric-shell splitting): every triangle
+//! of the domain reaches a minimum angle and a maximum area, unless it sits in a small input
+//! angle that no point can fix, or the point budget runs out; both are reported.
+
+use super::cdt::{
+    Builder, Built, Cdt, CdtOptions, build, domain_labels, finish, key, recover, region_max_area,
+};
+use super::pslg::Pslg;
+use crate::delaunay::triangulation::{Location, next, prev};
+use crate::error::{Error, Result};
+use crate::geom::constructions::{angle_at, circumcentre};
+use crate::geom::predicates::{incircle, orient2d};
+use crate::mesh::NONE;
+use std::collections::VecDeque;
+
+/// What to refine to.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct QualityOptions {
+    /// Smallest angle allowed, degrees (0: none). Ruppert's algorithm provably ends up to about
+    /// 20.7 degrees for input angles of 60 degrees or more; in practice it goes to 33 or so.
+    pub min_angle_deg: f64,
+    /// Largest triangle area allowed everywhere (0: none); region seeds add their own.
+    pub max_area: f64,
+    /// How many points refinement may add (`None`: no limit).
+    pub max_steiner: Option<usize>,
+}
+
+/// Why refinement stopped.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Outcome {
+    /// Every triangle meets the bounds, but those in small input angles (counted apart).
+    Complete,
+    /// The point budget ran out.
+    Budget,
+}
+
+/// A refined triangulation.
+#[derive(Debug, Clone)]
+pub struct Refined {
+    /// The mesh and what comes with it.
+    pub cdt: Cdt,
+    /// Points added by refinement (beyond those where segments cross).
+    pub num_added: usize,
+    /// Why it stopped.
+    pub outcome: Outcome,
+    /// Domain triangles still below the angle bound or above the area bound.
+    pub num_bad: usize,
+    /// Of those, triangles in small input angles: their smallest angle lies between two
+    /// segments meeting at an input point, or their shortest edge joins points on two such
+    /// segments at equal distance from it, or it is below the size floor (the input's shortest
+    /// edge over 64) that keeps refinement finite; refinement leaves them.
+    pub num_small_input_angle: usize,
+}
+
+/// The segment index recorded for hull edges that bound a convex-hull domain.
+pub const HULL_EDGE: u32 = u32::MAX;
+
+struct Refiner<'a> {
+    b: Builder,
+    label: Vec<i32>,
+    pslg: &'a Pslg,
+    min_angle: f64,
+    max_area: f64,
+    /// Input points where two or more segments meet.
+    junction: Vec<bool>,
+    /// For each point added on a segment, the input segment; `NONE` for other points.
+    on_segment: Vec<u32>,
+    /// No triangle with a shorter edge is split and no shorter segment piece: the input's
+    /// shortest edge over 64. It bounds how fine refinement can go, so it always ends.
+    floor: f64,
+    added: usize,
+}
+
+impl Refiner<'_> {
+    fn p(&self, v: u32) -> [f64; 2] {
+        self.b.p(v)
+    }
+
+    fn area_bound(&self, t: u32) -> f64 {
+        let r = region_max_area(self.pslg, self.label[t as usize]);
+        match (r > 0.0, self.max_area > 0.0) {
+            (true, true) => r.min(self.max_area),
+            (true, false) => r,
+            (false, _) => self.max_area,
+        }
+    }
+
+    /// The smallest angle of triangle t and the corner it is at.
+    fn smallest(&self, t: u32) -> (f64, usize) {
+        let [a, b, c] = self.b.t.tris[t as usize].map(|v| self.p(v));
+        let angles = [angle_at(c, a, b), angle_at(a, b, c), angle_at(b, c, a)];
+        let k = (0..3)
+            .min_by(|&i, &j| angles[i].total_cmp(&angles[j]))
+            .unwrap();
+        (angles[k], k)
+    }
+
+    fn area(&self, t: u32) -> f64 {
+        let [a, b, c] = self.b.t.tris[t as usize].map(|v| self.p(v));
+        orient2d(a, b, c) / 2.0
+    }
+
+    fn is_bad(&self, t: u32) -> bool {
+        if self.label[t as usize] < 0 {
+            return false;
+        }
+        let bound = self.area_bound(t);
+        self.smallest(t).0 < self.min_angle || (bound > 0.0 && self.area(t) > bound)
+    }
+
+    /// A triangle whose smallest angle is between two segments at an input point.
+    fn in_small_input_angle(&self, t: u32) -> bool {
+        let (angle, k) = self.smallest(t);
+        if angle >= self.min_angle {
+            return false;
+        }
+        let tri = self.b.t.tris[t as usize];
+        let (v, a, c) = (tri[k], tri[(k + 1) % 3], tri[(k + 2) % 3]);
+        (v as usize) < self.junction.len()
+            && self.junction[v as usize]
+            && self.b.constrained.contains_key(&key(v, a))
+            && self.b.constrained.contains_key(&key(v, c))
+    }
+
+    /// Shewchuk's terminator: a skinny triangle whose shortest edge joins points on two
+    /// segments that meet at an input point, at about the same distance from it (the
+    /// concentric shells put them there), lies in a small input angle: splitting it would only
+    /// chase the angle down to the apex.
+    fn in_shell_of_small_angle(&self, t: u32) -> bool {
+        let tri = self.b.t.tris[t as usize];
+        let len = |a: u32, b: u32| {
+            let (p, q) = (self.p(a), self.p(b));
+            (p[0] - q[0]).hypot(p[1] - q[1])
+        };
+        let k = (0..3)
+            .min_by(|&i, &j| {
+                len(tri[i], tri[(i + 1) % 3]).total_cmp(&len(tri[j], tri[(j + 1) % 3]))
+            })
+            .unwrap();
+        let (u, w) = (tri[k], tri[(k + 1) % 3]);
+        let seg = |v: u32| self.on_segment.get(v as usize).copied().unwrap_or(NONE);
+        let (su, sw) = (seg(u), seg(w));
+        if su == NONE || sw == NONE || su == sw || su == HULL_EDGE || sw == HULL_EDGE {
+            return false;
+        }
+        let (a, b) = (
+            self.pslg.segments[su as usize],
+            self.pslg.segments[sw as usize],
+        );
+        let Some(apex) = a.iter().copied().find(|v| b.contains(v)) else {
+            return false;
+        };
+        let (du, dw) = (len(u, apex), len(w, apex));
+        (du - dw).abs() <= 0.05 * du.max(dw)
+    }
+
+    fn shortest_edge(&self, t: u32) -> f64 {
+        let [a, b, c] = self.b.t.tris[t as usize].map(|v| self.p(v));
+        let d = |p: [f64; 2], q: [f64; 2]| (p[0] - q[0]).hypot(p[1] - q[1]);
+        d(a, b).min(d(b, c)).min(d(c, a))
+    }
+
+    /// A bad triangle that refinement leaves alone.
+    fn unfixable(&self, t: u32) -> bool {
+        self.in_small_input_angle(t)
+            || self.in_shell_of_small_angle(t)
+            || self.shortest_edge(t) < self.floor
+    }
+
+    /// Whether the constrained edge of half-edge h has a vertex in its diametral circle
+    /// (an apex of its triangles strictly inside).
+    fn encroached(&self, h: u32) -> bool {
+        let (a, b) = (self.p(self.b.t.vert(h)), self.p(self.b.t.vert(next(h))));
+        let inside =
+            |q: [f64; 2]| (q[0] - a[0]) * (q[0] - b[0]) + (q[1] - a[1]) * (q[1] - b[1]) < 0.0;
+        let g = self.b.t.twin[h as usize];
+        inside(self.p(self.b.t.vert(prev(h))))
+            || (g != NONE && inside(self.p(self.b.t.vert(prev(g)))))
+    }
+
+    /// Keeps the labels right for triangles made by an insertion at `at`: the kernel appends
+    /// the new triangles, each split from the one at its location.
+    fn label_new(&mut self, at: Location, before: usize, twin_before: u32) {
+        let nt = self.b.t.tris.len();
+        let parents: Vec<i32> = match at {
+            Location::Inside(t) => vec![self.label[t as usize]; 2],
+            Location::OnEdge(h) => {
+                let mut v = vec![self.label[(h / 3) as usize]];
+                if twin_before != NONE {
+                    v.push(self.label[(twin_before / 3) as usize]);
+                }
+                v
+            }
+            _ => vec![-1; nt - before],
+        };
+        self.label.extend(parents.into_iter().take(nt - before));
+    }
+
+    /// Inserts a point; returns its vertex and the triangles around it to check.
+    fn insert(&mut self, q: [f64; 2], at: Location) -> u32 {
+        let i = (self.b.t.pts.len() / 2) as u32;
+        self.b.t.pts.extend_from_slice(&q);
+        let before = self.b.t.tris.len();
+        let twin_before = match at {
+            Location::OnEdge(h) => self.b.t.twin[h as usize],
+            _ => NONE,
+        };
+        let constrained = &self.b.constrained;
+        self.b
+            .t
+            .insert_at(i, at, |x, y| constrained.contains_key(&key(x, y)));
+        self.label_new(at, before, twin_before);
+        self.b
+            .vt
+            .push((before as u32).min(self.b.t.tris.len() as u32 - 1));
+        let t = self.b.triangle_of(i);
+        self.b.vt[i as usize] = t;
+        self.added += 1;
+        i
+    }
+
+    /// Splits the constrained edge of half-edge h, at its midpoint or, next to a junction of
+    /// segments, where a circle of power-of-two radius around the junction crosses it (so that
+    /// splits near a small angle meet on concentric circles instead of chasing each other).
+    fn split_segment(&mut self, h: u32) -> u32 {
+        let (a, b) = (self.b.t.vert(h), self.b.t.vert(next(h)));
+        let (pa, pb) = (self.p(a), self.p(b));
+        let len = (pb[0] - pa[0]).hypot(pb[1] - pa[1]);
+        let is_junction = |v: u32| (v as usize) < self.junction.len() && self.junction[v as usize];
+        let t = match (is_junction(a), is_junction(b)) {
+            (true, false) => shell(len) / len,
+            (false, true) => 1.0 - shell(len) / len,
+            _ => 0.5,
+        };
+        let q = [pa[0] + t * (pb[0] - pa[0]), pa[1] + t * (pb[1] - pa[1])];
+        let s = self
+            .b
+            .constrained
+            .remove(&key(a, b))
+            .expect("a constrained edge");
+        let m = self.insert(q, Location::OnEdge(h));
+        self.on_segment.resize(m as usize + 1, NONE);
+        self.on_segment[m as usize] = s;
+        self.b.constrained.insert(key(a, m), s);
+        self.b.constrained.insert(key(m, b), s);
+        m
+    }
+
+    /// The constrained edges whose diametral circles hold `c`, among those bounding the cavity
+    /// that inserting c at triangle `t` would open; and whether c lies in the domain.
+    fn encroached_by(&self, c: [f64; 2], t: u32) -> Vec<u32> {
+        let mut out = Vec::new();
+        let mut seen = std::collections::HashSet::from([t]);
+        let mut stack = vec![t];
+        while let Some(u) = stack.pop() {
+            for h in 3 * u..3 * u + 3 {
+                let (a, b) = (self.p(self.b.t.vert(h)), self.p(self.b.t.vert(next(h))));
+                if self.b.is_constrained(h) {
+                    if (c[0] - a[0]) * (c[0] - b[0]) + (c[1] - a[1]) * (c[1] - b[1]) < 0.0 {
+                        out.push(h);
+                    }
+                    continue;
+                }
+                let g = self.b.t.twin[h as usize];
+                if g == NONE || seen.contains(&(g / 3)) {
+                    continue;
+                }
+                let [x, y, z] = self.b.t.tris[(g / 3) as usize].map(|v| self.p(v));
+                if incircle(x, y, z, c) > 0.0 {
+                    seen.insert(g / 3);
+                    stack.push(g / 3);
+                }
+            }
+        }
+        out
+    }
+
+    /// The first constrained edge crossed walking from inside triangle t to point c, if any.
+    fn blocking_segment(&self, t: u32, c: [f64; 2]) -> Option<u32> {
+        let [a, b, d] = self.b.t.tris[t as usize].map(|v| self.p(v));
+        let start = [(a[0] + b[0] + d[0]) / 3.0, (a[1] + b[1] + d[1]) / 3.0];
+        let (mut u, mut came) = (t, NONE);
+        for _ in 0..self.b.t.tris.len() + 8 {
+            let mut exit = NONE;
+            for h in 3 * u..3 * u + 3 {
+                if h == came {
+                    continue;
+                }
+                let (p, q) = (self.p(self.b.t.vert(h)), self.p(self.b.t.vert(next(h))));
+                // The walk leaves through the edge that separates the triangle from c and that
+                // the line start->c crosses.
+                if orient2d(p, q, c) < 0.0 && orient2d(start, c, p) * orient2d(start, c, q) <= 0.0 {
+                    exit = h;
+                    break;
+                }
+            }
+            if exit == NONE {
+                return None;
+            }
+            if self.b.is_constrained(exit) || self.b.t.twin[exit as usize] == NONE {
+                return Some(exit);
+            }
+            came = self.b.t.twin[exit as usize];
+            u = came / 3;
+        }
+        None
+    }
+}
+
+fn seg_len(r: &Refiner, h: u32) -> f64 {
+    let (a, b) = (r.p(r.b.t.vert(h)), r.p(r.b.t.vert(next(h))));
+    (a[0] - b[0]).hypot(a[1] - b[1])
+}
+
+/// The power of two nearest to half of `len` (Ruppert's concentric shells).
+fn shell(len: f64) -> f64 {
+    let half = len / 2.0;
+    let p = 2f64.powi(half.log2().round() as i32);
+    // Stay strictly inside the segment, away from its ends.
+    p.clamp(len / 4.0, 3.0 * len / 4.0)
+}
+
+/// The constrained Delaunay triangulation of `pslg`, refined to the quality `q` asks.
+///
+/// Errors: as for [`super::cdt::triangulate_pslg`], and `InvalidArgument` for a minimum angle
+/// outside [0, 60) degrees or a negative or non-finite area bound.
+pub fn refine_pslg(pslg: &Pslg, options: &CdtOptions, q: &QualityOptions) -> Result<Refined> {
+    if !(0.0..60.0).contains(&q.min_angle_deg) {
+        return Err(Error::invalid_argument(format!(
+            "min_angle_deg is {}; it must be in [0, 60)",
+            q.min_angle_deg
+        )));
+    }
+    if !(q.max_area >= 0.0 && q.max_area.is_finite()) {
+        return Err(Error::invalid_argument(format!(
+            "max_area is {}; it must be finite and >= 0",
+            q.max_area
+        )));
+    }
+    let (b, dup, steiner) = match build(pslg, options)? {
+        Built::Empty(cdt) => {
+            return Ok(Refined {
+                cdt,
+                num_added: 0,
+                outcome: Outcome::Complete,
+                num_bad: 0,
+                num_small_input_angle: 0,
+            });
+        }
+        Built::Ready(b, dup, steiner) => (b, dup, steiner),
+    };
+    let label = domain_labels(&b, pslg, options)?;
+    let mut b = b;
+    if options.convex_hull {
+        // The hull bounds the domain: its edges are split when encroached, like segments
+        // (they belong to no input segment).
+        for h in 0..b.t.twin.len() as u32 {
+            if b.t.twin[h as usize] == NONE {
+                let (x, y) = (b.t.vert(h), b.t.vert(next(h)));
+                b.constrained.entry(key(x, y)).or_insert(HULL_EDGE);
+            }
+        }
+    }
+    let mut degree = vec![0u32; pslg.points.len()];
+    for s in &pslg.segments {
+        degree[s[0] as usize] += 1;
+        degree[s[1] as usize] += 1;
+    }
+    let shortest = (0..b.t.tris.len() as u32)
+        .flat_map(|t| {
+            let [x, y, z] = b.t.tris[t as usize].map(|v| b.p(v));
+            let d = |p: [f64; 2], q: [f64; 2]| (p[0] - q[0]).hypot(p[1] - q[1]);
+            [d(x, y), d(y, z), d(z, x)]
+        })
+        .fold(f64::INFINITY, f64::min);
+    let mut r = Refiner {
+        floor: shortest / 64.0,
+        b,
+        label,
+        pslg,
+        min_angle: q.min_angle_deg.to_radians(),
+        max_area: q.max_area,
+        junction: degree.iter().map(|&d| d >= 2).collect(),
+        on_segment: Vec::new(),
+        added: 0,
+    };
+    let budget = q.max_steiner.unwrap_or(usize::MAX);
+    let mut outcome = Outcome::Complete;
+    let mut segments: Vec<(u32, u32)> = r.b.constrained.keys().copied().collect();
+    segments.sort_unstable();
+    let mut bad: VecDeque<[u32; 3]> = (0..r.b.t.tris.len() as u32)
+        .filter(|&t| r.is_bad(t))
+        .map(|t| r.b.t.tris[t as usize])
+        .collect();
+    let around =
+        |r: &Refiner, v: u32| -> Vec<u32> { r.b.around(v).into_iter().map(|h| h / 3).collect() };
+    'refine: loop {
+        // Encroached segments first.
+        while let Some((a, c)) = segments.pop() {
+            if !r.b.constrained.contains_key(&key(a, c)) {
+                continue;
+            }
+            let Some(h) = r.b.find_edge(a, c).or_else(|| r.b.find_edge(c, a)) else {
+                continue;
+            };
+            if !r.encroached(h) || seg_len(&r, h) < 2.0 * r.floor {
+                continue;
+            }
+            if r.added >= budget {
+                outcome = Outcome::Budget;
+                break 'refine;
+            }
+            let (x, y) = (r.b.t.vert(h), r.b.t.vert(next(h)));
+            let m = r.split_segment(h);
+            segments.push((x.min(m), x.max(m)));
+            segments.push((m.min(y), m.max(y)));
+            for t in around(&r, m) {
+                if r.is_bad(t) {
+                    bad.push_back(r.b.t.tris[t as usize]);
+                }
+                for e in 3 * t..3 * t + 3 {
+                    if r.b.is_constrained(e) {
+                        let (u, w) = (r.b.t.vert(e), r.b.t.vert(next(e)));
+                        segments.push((u.min(w), u.max(w)));
+                    }
+                }
+            }
+        }
+        // Then one bad triangle.
+        let Some(tri) = bad.pop_front() else { break };
+        let Some(t) =
+            r.b.find_edge(tri[0], tri[1])
+                .map(|h| h / 3)
+                .filter(|&t| r.b.t.tris[t as usize].contains(&tri[2]))
+        else {
+            continue;
+        };
+        if !r.is_bad(t) || r.unfixable(t) {
+            continue;
+        }
+        if r.added >= budget {
+            outcome = Outcome::Budget;
+            break;
+        }
+        let [a, b2, c] = tri.map(|v| r.p(v));
+        let centre = circumcentre(a, b2, c);
+        if let Some(h) = r.blocking_segment(t, centre) {
+            if r.b.is_constrained(h) && seg_len(&r, h) >= 2.0 * r.floor {
+                let (u, w) = (r.b.t.vert(h), r.b.t.vert(next(h)));
+                segments.push((u.min(w), u.max(w)));
+                // Force the split: the centre lies beyond this segment.
+                let m = r.split_segment(h);
+                segments.push((u.min(m), u.max(m)));
+                segments.push((m.min(w), m.max(w)));
+                for t in around(&r, m) {
+                    if r.is_bad(t) {
+                        bad.push_back(r.b.t.tris[t as usize]);
+                    }
+                }
+                bad.push_back(tri);
+            }
+            continue;
+        }
+        let at = r.b.t.locate(centre, t);
+        let containing = match at {
+            Location::Inside(u) => u,
+            Location::OnEdge(h) => h / 3,
+            Location::Vertex(_) | Location::Outside(_) => continue,
+        };
+        let hit = r.encroached_by(centre, containing);
+        if !hit.is_empty() {
+            for h in hit {
+                let (u, w) = (r.b.t.vert(h), r.b.t.vert(next(h)));
+                segments.push((u.min(w), u.max(w)));
+            }
+            // Split them now (they are encroached by the centre, not necessarily by a vertex).
+            while let Some((u, w)) = segments.pop() {
+                let Some(h) = r.b.find_edge(u, w).or_else(|| r.b.find_edge(w, u)) else {
+                    continue;
+                };
+                if !r.b.is_constrained(h) {
+                    continue;
+                }
+                let (p, q2) = (r.p(u), r.p(w));
+                let inside = (centre[0] - p[0]) * (centre[0] - q2[0])
+                    + (centre[1] - p[1]) * (centre[1] - q2[1])
+                    < 0.0;
+                if (!inside && !r.encroached(h)) || seg_len(&r, h) < 2.0 * r.floor {
+                    continue;
+                }
+                if r.added >= budget {
+                    outcome = Outcome::Budget;
+                    break 'refine;
+                }
+                let m = r.split_segment(h);
+                for t in around(&r, m) {
+                    if r.is_bad(t) {
+                        bad.push_back(r.b.t.tris[t as usize]);
+                    }
+                }
+                segments.push((u.min(m), u.max(m)));
+                segments.push((m.min(w), m.max(w)));
+            }
+            bad.push_back(tri);
+            continue;
+        }
+        let v = r.insert(centre, at);
+        for t in around(&r, v) {
+            if r.is_bad(t) {
+                bad.push_back(r.b.t.tris[t as usize]);
+            }
+            for e in 3 * t..3 * t + 3 {
+                if r.b.is_constrained(e) {
+                    let (u, w) = (r.b.t.vert(e), r.b.t.vert(next(e)));
+                    segments.push((u.min(w), u.max(w)));
+                }
+            }
+        }
+    }
+    // Pieces whose split point rounding moved off the line are edges already (the split is
+    // topological); nothing is left to recover, but a final pass keeps the map honest.
+    let mut work = VecDeque::new();
+    let mut extra = steiner;
+    recover(&mut r.b, &mut work, options, &mut extra)?;
+    let num_bad = (0..r.b.t.tris.len() as u32)
+        .filter(|&t| r.is_bad(t))
+        .count();
+    let num_small = (0..r.b.t.tris.len() as u32)
+        .filter(|&t| r.is_bad(t) && r.unfixable(t))
+        .count();
+    let added = r.added;
+    let Refiner { b, label, .. } = r;
+    let cdt = finish(b, &label, pslg, dup, steiner);
+    Ok(Refined {
+        cdt,
+        num_added: added,
+        outcome,
+        num_bad,
+        num_small_input_angle: num_small,
+    })
+}

@@ -1,0 +1,108 @@
+//! Quality refinement of the shared PSLGs: every domain triangle meets the angle and area
+//! bounds (but those reported in small input angles), the constrained Delaunay property holds,
+//! every segment stays covered, and the area is the unrefined triangulation's.
+
+use std::path::Path;
+use umesh::delaunay::verify::check_delaunay_with;
+use umesh::geom::constructions::angle_at;
+use umesh::refine::cdt::{CdtOptions, triangulate_pslg};
+use umesh::refine::quality::{Outcome, QualityOptions, refine_pslg};
+
+fn area_and_min_angle(m: &umesh::TriMesh) -> (f64, f64, f64) {
+    let (mut area, mut min, mut max_area) = (0.0, f64::INFINITY, 0.0f64);
+    for t in m.triangles() {
+        let p = |v: u32| [m.point(v as usize)[0], m.point(v as usize)[1]];
+        let (a, b, c) = (p(t[0]), p(t[1]), p(t[2]));
+        let ar = ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])) / 2.0;
+        area += ar;
+        max_area = max_area.max(ar);
+        min = min
+            .min(angle_at(c, a, b))
+            .min(angle_at(a, b, c))
+            .min(angle_at(b, c, a));
+    }
+    (area, min.to_degrees(), max_area)
+}
+
+#[test]
+fn shared_pslgs_reach_the_bounds() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/data/pslg");
+    for (name, hull) in [
+        ("A.poly", false),
+        ("double_hex.poly", false),
+        ("double_hex2.poly", false),
+        ("square_circle_hole.poly", false),
+        ("box.poly", true),
+    ] {
+        let p = umesh::io::poly::read_poly(dir.join(name)).unwrap();
+        let o = CdtOptions {
+            convex_hull: hull,
+            ..Default::default()
+        };
+        let plain = triangulate_pslg(&p, &o).unwrap();
+        let (want_area, _, _) = area_and_min_angle(&plain.mesh);
+        for angle in [20.0, 30.0, 33.0] {
+            let q = QualityOptions {
+                min_angle_deg: angle,
+                max_area: 0.0,
+                max_steiner: Some(200_000),
+            };
+            let r = refine_pslg(&p, &o, &q).unwrap();
+            assert_eq!(r.outcome, Outcome::Complete, "{name} at {angle}");
+            assert_eq!(r.num_bad, r.num_small_input_angle, "{name} at {angle}");
+            let m = &r.cdt.mesh;
+            let (area, min, _) = area_and_min_angle(m);
+            assert!(
+                (area - want_area).abs() <= 1e-9 * want_area,
+                "{name} at {angle}: area {area} vs {want_area}"
+            );
+            if r.num_small_input_angle == 0 {
+                assert!(min >= angle - 1e-9, "{name} at {angle}: min angle {min}");
+            }
+            let cons: std::collections::HashSet<(u32, u32)> = r
+                .cdt
+                .constrained_edges
+                .iter()
+                .map(|e| (e[0], e[1]))
+                .collect();
+            let c = check_delaunay_with(m, |a, b| cons.contains(&(a.min(b), a.max(b)))).unwrap();
+            assert!(c.is_delaunay(), "{name} at {angle}: {c:?}");
+            eprintln!(
+                "{name} at {angle} deg: {} triangles, min angle {min:.2}, {} added",
+                m.num_triangles(),
+                r.num_added
+            );
+        }
+    }
+}
+
+#[test]
+fn area_bounds_and_budget() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/data/pslg");
+    let p = umesh::io::poly::read_poly(dir.join("A.poly")).unwrap();
+    let q = QualityOptions {
+        min_angle_deg: 25.0,
+        max_area: 0.001,
+        max_steiner: None,
+    };
+    let r = refine_pslg(&p, &CdtOptions::default(), &q).unwrap();
+    let (_, _, max_area) = area_and_min_angle(&r.cdt.mesh);
+    assert!(max_area <= 0.001, "{max_area}");
+    let small = QualityOptions {
+        max_steiner: Some(10),
+        ..q
+    };
+    let r = refine_pslg(&p, &CdtOptions::default(), &small).unwrap();
+    assert_eq!((r.outcome, r.num_added), (Outcome::Budget, 10));
+    assert!(
+        refine_pslg(
+            &p,
+            &CdtOptions::default(),
+            &QualityOptions {
+                min_angle_deg: 70.0,
+                ..q
+            }
+        )
+        .is_err()
+    );
+}
