@@ -106,3 +106,55 @@ fn area_bounds_and_budget() {
         .is_err()
     );
 }
+
+#[test]
+fn random_graphs_end_without_a_budget_and_report_what_they_leave() {
+    let mut s = 5u64;
+    let mut r = || {
+        s = s
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (s >> 11) as f64 / (1u64 << 53) as f64
+    };
+    for round in 0..12 {
+        let n = 10 + 5 * round;
+        let mut pts: Vec<[f64; 2]> = (0..n).map(|_| [r(), r()]).collect();
+        pts.sort_by(|a, b| a[0].total_cmp(&b[0]));
+        // An x-monotone chain: junctions with angles of every size, small ones included.
+        let segments = (0..n as u32 - 1).map(|i| [i, i + 1]).collect();
+        let p = umesh::refine::Pslg {
+            points: pts,
+            segments,
+            ..Default::default()
+        };
+        let o = CdtOptions {
+            convex_hull: true,
+            ..Default::default()
+        };
+        let q = QualityOptions {
+            min_angle_deg: 28.0,
+            max_area: 0.0,
+            max_steiner: None,
+        };
+        let res = refine_pslg(&p, &o, &q).unwrap();
+        assert_eq!(res.outcome, Outcome::Complete, "round {round}");
+        assert_eq!(
+            res.num_bad, res.num_small_input_angle,
+            "round {round}: every triangle left is accounted for"
+        );
+        let hull_area = area_and_min_angle(&triangulate_pslg(&p, &o).unwrap().mesh).0;
+        assert!(
+            (area_and_min_angle(&res.cdt.mesh).0 - hull_area).abs() < 1e-9,
+            "round {round}"
+        );
+        let cons: std::collections::HashSet<(u32, u32)> = res
+            .cdt
+            .constrained_edges
+            .iter()
+            .map(|e| (e[0], e[1]))
+            .collect();
+        let c = check_delaunay_with(&res.cdt.mesh, |a, b| cons.contains(&(a.min(b), a.max(b))))
+            .unwrap();
+        assert!(c.is_delaunay(), "round {round}: {c:?}");
+    }
+}

@@ -308,6 +308,12 @@ impl Refiner<'_> {
     }
 }
 
+/// A triangle's vertices rotated to start at the smallest (orientation kept).
+fn canonical(t: [u32; 3]) -> [u32; 3] {
+    let k = (0..3).min_by_key(|&k| t[k]).unwrap();
+    [t[k], t[(k + 1) % 3], t[(k + 2) % 3]]
+}
+
 fn seg_len(r: &Refiner, h: u32) -> f64 {
     let (a, b) = (r.p(r.b.t.vert(h)), r.p(r.b.t.vert(next(h))));
     (a[0] - b[0]).hypot(a[1] - b[1])
@@ -395,6 +401,8 @@ pub fn refine_pslg(pslg: &Pslg, options: &CdtOptions, q: &QualityOptions) -> Res
         .collect();
     let around =
         |r: &Refiner, v: u32| -> Vec<u32> { r.b.around(v).into_iter().map(|h| h / 3).collect() };
+    // Bad triangles whose centre would go where nothing can be done at the size floor.
+    let mut given_up: std::collections::HashSet<[u32; 3]> = std::collections::HashSet::new();
     'refine: loop {
         // Encroached segments first.
         while let Some((a, c)) = segments.pop() {
@@ -428,7 +436,22 @@ pub fn refine_pslg(pslg: &Pslg, options: &CdtOptions, q: &QualityOptions) -> Res
             }
         }
         // Then one bad triangle.
-        let Some(tri) = bad.pop_front() else { break };
+        let Some(tri) = bad.pop_front() else {
+            // A last sweep catches triangles that turned bad out of sight of the queue.
+            bad.extend(
+                (0..r.b.t.tris.len() as u32)
+                    .filter(|&t| {
+                        r.is_bad(t)
+                            && !r.unfixable(t)
+                            && !given_up.contains(&canonical(r.b.t.tris[t as usize]))
+                    })
+                    .map(|t| r.b.t.tris[t as usize]),
+            );
+            if bad.is_empty() {
+                break;
+            }
+            continue;
+        };
         let Some(t) =
             r.b.find_edge(tri[0], tri[1])
                 .map(|h| h / 3)
@@ -459,6 +482,8 @@ pub fn refine_pslg(pslg: &Pslg, options: &CdtOptions, q: &QualityOptions) -> Res
                     }
                 }
                 bad.push_back(tri);
+            } else {
+                given_up.insert(canonical(tri));
             }
             continue;
         }
@@ -466,7 +491,10 @@ pub fn refine_pslg(pslg: &Pslg, options: &CdtOptions, q: &QualityOptions) -> Res
         let containing = match at {
             Location::Inside(u) => u,
             Location::OnEdge(h) => h / 3,
-            Location::Vertex(_) | Location::Outside(_) => continue,
+            Location::Vertex(_) | Location::Outside(_) => {
+                given_up.insert(canonical(tri));
+                continue;
+            }
         };
         let hit = r.encroached_by(centre, containing);
         if !hit.is_empty() {
@@ -475,6 +503,7 @@ pub fn refine_pslg(pslg: &Pslg, options: &CdtOptions, q: &QualityOptions) -> Res
                 segments.push((u.min(w), u.max(w)));
             }
             // Split them now (they are encroached by the centre, not necessarily by a vertex).
+            let mut split_any = false;
             while let Some((u, w)) = segments.pop() {
                 let Some(h) = r.b.find_edge(u, w).or_else(|| r.b.find_edge(w, u)) else {
                     continue;
@@ -494,6 +523,7 @@ pub fn refine_pslg(pslg: &Pslg, options: &CdtOptions, q: &QualityOptions) -> Res
                     break 'refine;
                 }
                 let m = r.split_segment(h);
+                split_any = true;
                 for t in around(&r, m) {
                     if r.is_bad(t) {
                         bad.push_back(r.b.t.tris[t as usize]);
@@ -502,7 +532,12 @@ pub fn refine_pslg(pslg: &Pslg, options: &CdtOptions, q: &QualityOptions) -> Res
                 segments.push((u.min(m), u.max(m)));
                 segments.push((m.min(w), m.max(w)));
             }
-            bad.push_back(tri);
+            // Without a split (every encroached piece at the size floor) the triangle stays.
+            if split_any {
+                bad.push_back(tri);
+            } else {
+                given_up.insert(canonical(tri));
+            }
             continue;
         }
         let v = r.insert(centre, at);
@@ -527,7 +562,9 @@ pub fn refine_pslg(pslg: &Pslg, options: &CdtOptions, q: &QualityOptions) -> Res
         .filter(|&t| r.is_bad(t))
         .count();
     let num_small = (0..r.b.t.tris.len() as u32)
-        .filter(|&t| r.is_bad(t) && r.unfixable(t))
+        .filter(|&t| {
+            r.is_bad(t) && (r.unfixable(t) || given_up.contains(&canonical(r.b.t.tris[t as usize])))
+        })
         .count();
     let added = r.added;
     let Refiner { b, label, .. } = r;
