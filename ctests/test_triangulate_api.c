@@ -101,6 +101,43 @@ int main(int argc, char **argv) {
     CHECK_ERR(umesh_triangulate(&q, &o, &m), UMESH_ERR_INVALID_ARGUMENT, "auto_holes");
   }
   CHECK(umesh_mesh_num_constrained_edges(NULL) == 0 && umesh_mesh_triangle_attributes(NULL) == NULL);
+
+  /* Quality refinement: every triangle at 30 degrees or more, area kept, report complete. */
+  {
+    umesh_refinement rep;
+    int32_t t, k;
+    double worst = 180;
+    o = umesh_triangulate_options_default();
+    o.min_angle_deg = 30;
+    o.max_area = 0.05;
+    CHECK(umesh_triangulate(&p, &o, &m) == UMESH_OK);
+    CHECK(umesh_mesh_refinement(m, &rep) == UMESH_OK && rep.completed == 1 && rep.num_added > 0 && rep.num_bad == 0);
+    CHECK(fabs(area(m) - 12.0) < 1e-9);
+    for (t = 0; t < umesh_mesh_num_triangles(m); ++t) {
+      const int32_t *v = umesh_mesh_triangles(m) + 3 * t;
+      const double *c = umesh_mesh_coords(m);
+      for (k = 0; k < 3; ++k) {
+        const double *a = c + 2 * v[k], *b = c + 2 * v[(k + 1) % 3], *d = c + 2 * v[(k + 2) % 3];
+        double ux = b[0] - a[0], uy = b[1] - a[1], wx = d[0] - a[0], wy = d[1] - a[1];
+        double ang = atan2(fabs(ux * wy - uy * wx), ux * wx + uy * wy) * 180 / 3.141592653589793;
+        if (ang < worst) worst = ang;
+      }
+    }
+    CHECK(worst >= 30.0);
+    umesh_mesh_free(m);
+    /* A budget: UMESH_ERR_LIMIT, and the mesh so far is handed over. */
+    o.max_steiner_points = 5;
+    m = NULL;
+    CHECK_ERR(umesh_triangulate(&p, &o, &m), UMESH_ERR_LIMIT, "max_steiner_points");
+    CHECK(m != NULL && umesh_mesh_refinement(m, &rep) == UMESH_OK && rep.completed == 0 && rep.num_added == 5);
+    umesh_mesh_free(m);
+    o.max_steiner_points = -2;
+    CHECK_ERR(umesh_triangulate(&p, &o, &m), UMESH_ERR_INVALID_ARGUMENT, "max_steiner_points");
+    o.max_steiner_points = -1;
+    o.min_angle_deg = 75;
+    CHECK_ERR(umesh_triangulate(&p, &o, &m), UMESH_ERR_INVALID_ARGUMENT, "min_angle_deg");
+    CHECK_ERR(umesh_mesh_refinement(NULL, &rep), UMESH_ERR_INVALID_ARGUMENT, "mesh");
+  }
   printf("%d checks, %d failed\n", checks, failures);
   return failures == 0 ? 0 : 1;
 }

@@ -234,6 +234,21 @@ typedef struct umesh_topology {
  */
 typedef struct umesh_triangulate_options {
   /**
+   * Quality refinement: the smallest angle allowed, degrees, in [0, 60). 0 (default): none.
+   * Ruppert's refinement provably ends up to about 20.7 degrees and works in practice to
+   * about 33; triangles in small input angles are left and reported.
+   */
+  double min_angle_deg;
+  /**
+   * The largest triangle area allowed (0, default: none). Region seeds add their own.
+   */
+  double max_area;
+  /**
+   * How many points refinement may add; -1 (default): no limit. Reaching it returns
+   * UMESH_ERR_LIMIT with the valid mesh so far.
+   */
+  int32_t max_steiner_points;
+  /**
    * Non-zero (default): crossing segments are split at their intersection, a new point.
    * Zero: crossing segments are UMESH_ERR_INVALID_INPUT naming both.
    */
@@ -296,6 +311,28 @@ typedef struct umesh_pslg {
    */
   int32_t num_regions;
 } umesh_pslg;
+
+/**
+ * What quality refinement did, from umesh_mesh_refinement().
+ */
+typedef struct umesh_refinement {
+  /**
+   * 1 when refinement ran to the end, 0 when the point budget stopped it (or it did not run).
+   */
+  int32_t completed;
+  /**
+   * Points refinement added.
+   */
+  int32_t num_added;
+  /**
+   * Triangles still below the angle bound or above an area bound.
+   */
+  int32_t num_bad;
+  /**
+   * Of those, triangles in small input angles (or at the size floor) that no point fixes.
+   */
+  int32_t num_small_input_angle;
+} umesh_refinement;
 
 /**
  * Options of umesh_voronoi(); fill with umesh_voronoi_options_default().
@@ -753,8 +790,8 @@ enum umesh_status umesh_interpolate_natural(const struct umesh_mesh *mesh,
 enum umesh_status umesh_mesh_topology(const struct umesh_mesh *mesh, struct umesh_topology *out);
 
 /**
- * The default options: split crossings, remove the exterior, find holes from loop nesting
- * when no hole seeds are given. Never fails.
+ * The default options: no quality refinement, split crossings, remove the exterior, find
+ * holes from loop nesting when no hole seeds are given. Never fails.
  */
 struct umesh_triangulate_options umesh_triangulate_options_default(void);
 
@@ -769,15 +806,29 @@ struct umesh_triangulate_options umesh_triangulate_options_default(void);
  *      union of mesh edges (umesh_mesh_constrained_edges); every other edge is locally
  *      Delaunay with respect to the points it sees. umesh_mesh_triangle_attributes gives the
  *      region attributes.
+ * With min_angle_deg or max_area set, or a region seed with an area bound, the triangulation
+ * is refined (Ruppert) to those bounds; umesh_mesh_refinement tells how it ended.
  * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (input or out NULL, a NULL array with a
- * positive count, a negative count), UMESH_ERR_INVALID_INPUT (a non-finite coordinate, a
- * segment index out of range or negative, a zero-length segment, crossing segments with
- * splitting off, a hole or region seed outside the triangulation; each named).
- * Reentrant.
+ * positive count, a negative count, min_angle_deg outside [0, 60), a negative max_area or
+ * max_steiner_points below -1), UMESH_ERR_INVALID_INPUT (a non-finite coordinate, a segment
+ * index out of range or negative, a zero-length segment, crossing segments with splitting
+ * off, a hole or region seed outside the triangulation; each named), UMESH_ERR_LIMIT (the
+ * point budget was reached: unlike other failures, *out then holds the valid mesh so far,
+ * owned by the caller). Reentrant.
  */
 enum umesh_status umesh_triangulate(const struct umesh_pslg *input,
                                     const struct umesh_triangulate_options *options,
                                     struct umesh_mesh **out);
+
+/**
+ * How quality refinement of a mesh from umesh_triangulate ended.
+ *
+ * out: receives the report; all zero when the mesh was not refined (or is not from
+ * umesh_triangulate). Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (mesh or out NULL).
+ * Thread-safe: the mesh is only read.
+ */
+enum umesh_status umesh_mesh_refinement(const struct umesh_mesh *mesh,
+                                        struct umesh_refinement *out);
 
 /**
  * The number of constrained edges of a mesh from umesh_triangulate (0 for other meshes and

@@ -18,6 +18,7 @@ pub struct umesh_mesh {
 /// The constrained edges and region attributes of a triangulated planar straight-line graph,
 /// as the C views read them.
 pub(crate) struct Constrained {
+    pub(crate) report: Option<super::triangulate::umesh_refinement>,
     pub(crate) edges: Vec<i32>,
     pub(crate) segments: Vec<i32>,
     pub(crate) markers: Vec<i32>,

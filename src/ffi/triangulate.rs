@@ -5,6 +5,7 @@ use super::mesh::{Constrained, umesh_mesh};
 use super::status::umesh_status;
 use crate::error::{Error, Result};
 use crate::refine::cdt::{CdtOptions, triangulate_pslg};
+use crate::refine::quality::{Outcome, QualityOptions, refine_pslg};
 use crate::refine::{Pslg, Region};
 use std::ffi::{CStr, c_char};
 
@@ -39,6 +40,15 @@ pub struct umesh_pslg {
 #[repr(C)]
 #[derive(Debug, Clone, Copy)]
 pub struct umesh_triangulate_options {
+    /// Quality refinement: the smallest angle allowed, degrees, in [0, 60). 0 (default): none.
+    /// Ruppert's refinement provably ends up to about 20.7 degrees and works in practice to
+    /// about 33; triangles in small input angles are left and reported.
+    pub min_angle_deg: f64,
+    /// The largest triangle area allowed (0, default: none). Region seeds add their own.
+    pub max_area: f64,
+    /// How many points refinement may add; -1 (default): no limit. Reaching it returns
+    /// UMESH_ERR_LIMIT with the valid mesh so far.
+    pub max_steiner_points: i32,
     /// Non-zero (default): crossing segments are split at their intersection, a new point.
     /// Zero: crossing segments are UMESH_ERR_INVALID_INPUT naming both.
     pub split_crossing: i32,
@@ -51,13 +61,30 @@ pub struct umesh_triangulate_options {
 }
 
 const DEFAULT_OPTIONS: umesh_triangulate_options = umesh_triangulate_options {
+    min_angle_deg: 0.0,
+    max_area: 0.0,
+    max_steiner_points: -1,
     split_crossing: 1,
     convex_hull: 0,
     auto_holes: -1,
 };
 
-/// The default options: split crossings, remove the exterior, find holes from loop nesting
-/// when no hole seeds are given. Never fails.
+/// What quality refinement did, from umesh_mesh_refinement().
+#[repr(C)]
+#[derive(Debug, Clone, Copy, Default)]
+pub struct umesh_refinement {
+    /// 1 when refinement ran to the end, 0 when the point budget stopped it (or it did not run).
+    pub completed: i32,
+    /// Points refinement added.
+    pub num_added: i32,
+    /// Triangles still below the angle bound or above an area bound.
+    pub num_bad: i32,
+    /// Of those, triangles in small input angles (or at the size floor) that no point fixes.
+    pub num_small_input_angle: i32,
+}
+
+/// The default options: no quality refinement, split crossings, remove the exterior, find
+/// holes from loop nesting when no hole seeds are given. Never fails.
 #[unsafe(no_mangle)]
 pub extern "C" fn umesh_triangulate_options_default() -> umesh_triangulate_options {
     ffi_guard_value(DEFAULT_OPTIONS, || DEFAULT_OPTIONS)
@@ -117,11 +144,15 @@ unsafe fn read_pslg(p: &umesh_pslg) -> Result<Pslg> {
 ///      union of mesh edges (umesh_mesh_constrained_edges); every other edge is locally
 ///      Delaunay with respect to the points it sees. umesh_mesh_triangle_attributes gives the
 ///      region attributes.
+/// With min_angle_deg or max_area set, or a region seed with an area bound, the triangulation
+/// is refined (Ruppert) to those bounds; umesh_mesh_refinement tells how it ended.
 /// Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (input or out NULL, a NULL array with a
-/// positive count, a negative count), UMESH_ERR_INVALID_INPUT (a non-finite coordinate, a
-/// segment index out of range or negative, a zero-length segment, crossing segments with
-/// splitting off, a hole or region seed outside the triangulation; each named).
-/// Reentrant.
+/// positive count, a negative count, min_angle_deg outside [0, 60), a negative max_area or
+/// max_steiner_points below -1), UMESH_ERR_INVALID_INPUT (a non-finite coordinate, a segment
+/// index out of range or negative, a zero-length segment, crossing segments with splitting
+/// off, a hole or region seed outside the triangulation; each named), UMESH_ERR_LIMIT (the
+/// point budget was reached: unlike other failures, *out then holds the valid mesh so far,
+/// owned by the caller). Reentrant.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umesh_triangulate(
     input: *const umesh_pslg,
@@ -147,20 +178,47 @@ pub unsafe extern "C" fn umesh_triangulate(
                     )));
                 }
             };
-            let cdt = triangulate_pslg(
-                &p,
-                &CdtOptions {
-                    split_crossing: o.split_crossing != 0,
-                    convex_hull: o.convex_hull != 0,
-                    auto_holes,
-                },
-            )?;
+            let cdt_options = CdtOptions {
+                split_crossing: o.split_crossing != 0,
+                convex_hull: o.convex_hull != 0,
+                auto_holes,
+            };
+            let refine = o.min_angle_deg != 0.0
+                || o.max_area != 0.0
+                || p.regions.iter().any(|r| r.max_area > 0.0);
+            let (cdt, report) = if refine {
+                let max_steiner = match o.max_steiner_points {
+                    -1 => None,
+                    k if k >= 0 => Some(k as usize),
+                    k => {
+                        return Err(Error::invalid_argument(format!(
+                            "options->max_steiner_points is {k}; it must be -1 or >= 0"
+                        )));
+                    }
+                };
+                let q = QualityOptions {
+                    min_angle_deg: o.min_angle_deg,
+                    max_area: o.max_area,
+                    max_steiner,
+                };
+                let r = refine_pslg(&p, &cdt_options, &q)?;
+                let report = umesh_refinement {
+                    completed: (r.outcome == Outcome::Complete) as i32,
+                    num_added: r.num_added as i32,
+                    num_bad: r.num_bad as i32,
+                    num_small_input_angle: r.num_small_input_angle as i32,
+                };
+                (r.cdt, Some(report))
+            } else {
+                (triangulate_pslg(&p, &cdt_options)?, None)
+            };
             let markers = cdt
                 .edge_segment
                 .iter()
                 .map(|&s| p.segment_markers.get(s as usize).copied().unwrap_or(0))
                 .collect();
             let extra = Constrained {
+                report,
                 edges: cdt
                     .constrained_edges
                     .iter()
@@ -174,11 +232,17 @@ pub unsafe extern "C" fn umesh_triangulate(
         })();
         match r {
             Ok((mesh, dup, extra)) => {
+                let budget_hit = extra.report.is_some_and(|r| r.completed == 0);
                 let h = umesh_mesh::with_duplicates(mesh, dup);
                 // SAFETY: h was just made; `out` is non-NULL.
                 unsafe {
                     (*h).constrained = Some(extra);
                     out.write(h);
+                }
+                if budget_hit {
+                    return Err(Error::limit(
+                        "refinement reached options->max_steiner_points; the mesh so far is in *out",
+                    ));
                 }
                 Ok(())
             }
@@ -187,6 +251,30 @@ pub unsafe extern "C" fn umesh_triangulate(
                 Err(e)
             }
         }
+    })
+}
+
+/// How quality refinement of a mesh from umesh_triangulate ended.
+///
+/// out: receives the report; all zero when the mesh was not refined (or is not from
+/// umesh_triangulate). Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (mesh or out NULL).
+/// Thread-safe: the mesh is only read.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn umesh_mesh_refinement(
+    mesh: *const umesh_mesh,
+    out: *mut umesh_refinement,
+) -> umesh_status {
+    ffi_guard(|| {
+        non_null(out, "out")?;
+        // SAFETY: NULL or a live handle; `out` is non-NULL.
+        let h = unsafe { super::mesh::handle_ref(mesh, "mesh") }?;
+        let r = h
+            .constrained
+            .as_ref()
+            .and_then(|c| c.report)
+            .unwrap_or_default();
+        unsafe { out.write_unaligned(r) };
+        Ok(())
     })
 }
 
