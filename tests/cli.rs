@@ -104,6 +104,40 @@ fn info_convert_delaunay_voronoi() {
             == 29
     );
 
+    let out = umesh(&[
+        "mesh",
+        &data("pslg/A.poly"),
+        "--min-angle",
+        "30",
+        "-o",
+        dir.join("a.off").to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(text.contains("refinement complete"), "{text}");
+    let out = umesh(&["demo", "-o", dir.to_str().unwrap()]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(
+        text.contains("refinement complete: 0 triangles off the bounds"),
+        "{text}"
+    );
+    let vtk = std::fs::read_to_string(dir.join("demo.vtk")).unwrap();
+    assert!(vtk.starts_with("# vtk DataFile") && vtk.contains("SCALARS min_angle_deg"));
+    assert!(
+        std::fs::read_to_string(dir.join("demo.svg"))
+            .unwrap()
+            .contains("<svg")
+    );
+
     let fsvg = dir.join("farthest.svg");
     let out = umesh(&[
         "farthest",

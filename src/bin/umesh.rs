@@ -75,6 +75,21 @@ enum Command {
         /// Reject crossing segments instead of splitting them where they cross.
         #[arg(long)]
         no_split_crossing: bool,
+        /// Refine until every triangle has this smallest angle (degrees).
+        #[arg(long, default_value_t = 0.0)]
+        min_angle: f64,
+        /// Refine until no triangle is larger than this.
+        #[arg(long, default_value_t = 0.0)]
+        max_area: f64,
+        /// At most this many points added by refinement.
+        #[arg(long)]
+        max_steiner: Option<usize>,
+    },
+    /// Mesh the built-in plate with three holes at 30 degrees; write demo.vtk and demo.svg.
+    Demo {
+        /// The folder to write into.
+        #[arg(short, long, default_value = ".")]
+        output: PathBuf,
     },
     /// Delaunay and farthest-point Delaunay triangulations of a point file side by side, the
     /// latter with its farthest-point Voronoi diagram.
@@ -236,6 +251,9 @@ fn run(cli: Cli) -> Result<(), Error> {
             svg,
             convex_hull,
             no_split_crossing,
+            min_angle,
+            max_area,
+            max_steiner,
         } => {
             let pslg = umesh::io::poly::read_poly(&poly)?;
             let options = umesh::refine::cdt::CdtOptions {
@@ -243,42 +261,79 @@ fn run(cli: Cli) -> Result<(), Error> {
                 convex_hull,
                 ..Default::default()
             };
-            let c = umesh::refine::cdt::triangulate_pslg(&pslg, &options)?;
+            let q = umesh::refine::quality::QualityOptions {
+                min_angle_deg: min_angle,
+                max_area,
+                max_steiner,
+            };
+            let r = umesh::refine::quality::refine_pslg(&pslg, &options, &q)?;
             println!(
-                "{} points, {} segments, {} holes: {} triangles, {} constrained edges, {} crossing points",
+                "{} points, {} segments, {} holes: {} triangles, {} constrained edges, {} crossing points, {} refinement points",
                 pslg.points.len(),
                 pslg.segments.len(),
                 pslg.holes.len(),
-                c.mesh.num_triangles(),
-                c.constrained_edges.len(),
-                c.num_steiner
+                r.cdt.mesh.num_triangles(),
+                r.cdt.constrained_edges.len(),
+                r.cdt.num_steiner,
+                r.num_added
             );
+            report_quality(&r);
             if let Some(out) = output {
-                umesh::io::write(&c.mesh, &out)?;
+                umesh::io::write(&r.cdt.mesh, &out)?;
                 println!("wrote {}", out.display());
             }
             if let Some(file) = svg {
-                let segments = c
-                    .constrained_edges
-                    .iter()
-                    .map(|e| {
-                        [e[0], e[1]].map(|v| {
-                            let p = c.mesh.point(v as usize);
-                            [p[0], p[1]]
-                        })
-                    })
-                    .collect();
-                write_svg(
-                    &file,
-                    &umesh::io::svg::render(
-                        &c.mesh,
-                        &SvgOptions {
-                            segments,
-                            ..Default::default()
-                        },
-                    ),
-                )?;
+                write_svg(&file, &mesh_picture(&r.cdt))?;
             }
+        }
+        Command::Demo { output } => {
+            let pslg = umesh::refine::demo::plate_with_holes();
+            let q = umesh::refine::quality::QualityOptions {
+                min_angle_deg: 30.0,
+                max_area: 0.004,
+                max_steiner: None,
+            };
+            let start = std::time::Instant::now();
+            let r = umesh::refine::quality::refine_pslg(&pslg, &Default::default(), &q)?;
+            println!(
+                "plate with three holes at 30 degrees: {} vertices, {} triangles in {:.3} s",
+                r.cdt.mesh.num_vertices()
+                    - r.cdt
+                        .duplicate_of
+                        .iter()
+                        .filter(|&&d| d != u32::MAX)
+                        .count(),
+                r.cdt.mesh.num_triangles(),
+                start.elapsed().as_secs_f64()
+            );
+            report_quality(&r);
+            std::fs::create_dir_all(&output).map_err(|e| {
+                Error::new(
+                    umesh::ErrorKind::Io,
+                    format!("cannot create '{}': {e}", output.display()),
+                )
+            })?;
+            let vtk = output.join("demo.vtk");
+            let m = &r.cdt.mesh;
+            let angles: Vec<f64> = m
+                .triangles()
+                .iter()
+                .map(|t| {
+                    let p = |v: u32| [m.point(v as usize)[0], m.point(v as usize)[1]];
+                    umesh::io::svg::min_angle_deg(p(t[0]), p(t[1]), p(t[2]))
+                })
+                .collect();
+            let mut text = Vec::new();
+            umesh::io::vtk::write(m, Some(("min_angle_deg", &angles)), &mut text)
+                .and_then(|_| std::fs::write(&vtk, &text))
+                .map_err(|e| {
+                    Error::new(
+                        umesh::ErrorKind::Io,
+                        format!("cannot write '{}': {e}", vtk.display()),
+                    )
+                })?;
+            println!("wrote {}", vtk.display());
+            write_svg(&output.join("demo.svg"), &mesh_picture(&r.cdt))?;
         }
         Command::Farthest { points, svg } => {
             let xy = umesh::io::points::read_points(&points)?;
@@ -333,6 +388,54 @@ fn run(cli: Cli) -> Result<(), Error> {
         }
     }
     Ok(())
+}
+
+fn report_quality(r: &umesh::refine::quality::Refined) {
+    let m = &r.cdt.mesh;
+    let angles: Vec<f64> = m
+        .triangles()
+        .iter()
+        .map(|t| {
+            let p = |v: u32| [m.point(v as usize)[0], m.point(v as usize)[1]];
+            umesh::io::svg::min_angle_deg(p(t[0]), p(t[1]), p(t[2]))
+        })
+        .collect();
+    if angles.is_empty() {
+        return;
+    }
+    let min = angles.iter().copied().fold(f64::INFINITY, f64::min);
+    let mean = angles.iter().sum::<f64>() / angles.len() as f64;
+    println!("smallest angle {min:.2} deg, mean smallest angle {mean:.2} deg");
+    println!(
+        "refinement {}: {} triangles off the bounds ({} in small input angles)",
+        if r.outcome == umesh::refine::quality::Outcome::Complete {
+            "complete"
+        } else {
+            "stopped by the point budget"
+        },
+        r.num_bad,
+        r.num_small_input_angle
+    );
+}
+
+fn mesh_picture(c: &umesh::refine::cdt::Cdt) -> String {
+    let segments = c
+        .constrained_edges
+        .iter()
+        .map(|e| {
+            [e[0], e[1]].map(|v| {
+                let p = c.mesh.point(v as usize);
+                [p[0], p[1]]
+            })
+        })
+        .collect();
+    umesh::io::svg::render(
+        &c.mesh,
+        &SvgOptions {
+            segments,
+            ..Default::default()
+        },
+    )
 }
 
 fn write_svg(path: &std::path::Path, text: &str) -> Result<(), Error> {

@@ -7,6 +7,7 @@ pub mod points;
 pub mod poly;
 pub mod svg;
 pub mod text;
+pub mod vtk;
 
 use crate::error::{Error, ErrorKind, Result};
 use crate::mesh::TriMesh;

@@ -1,6 +1,7 @@
 //! Constrained Delaunay triangulation of planar straight-line graphs.
 
 pub mod cdt;
+pub mod demo;
 pub mod pslg;
 pub mod quality;
 

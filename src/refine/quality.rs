@@ -344,6 +344,18 @@ pub fn refine_pslg(pslg: &Pslg, options: &CdtOptions, q: &QualityOptions) -> Res
             q.max_area
         )));
     }
+    if q.min_angle_deg == 0.0 && q.max_area == 0.0 && pslg.regions.iter().all(|r| r.max_area <= 0.0)
+    {
+        // Nothing to refine to: the constrained triangulation itself.
+        let cdt = super::cdt::triangulate_pslg(pslg, options)?;
+        return Ok(Refined {
+            cdt,
+            num_added: 0,
+            outcome: Outcome::Complete,
+            num_bad: 0,
+            num_small_input_angle: 0,
+        });
+    }
     let (b, dup, steiner) = match build(pslg, options)? {
         Built::Empty(cdt) => {
             return Ok(Refined {
