@@ -12,7 +12,8 @@ use crate::error::{Error, Result};
 use crate::geom::constructions::{angle_at, circumcentre};
 use crate::geom::predicates::{incircle, orient2d};
 use crate::mesh::NONE;
-use std::collections::VecDeque;
+use std::cmp::Reverse;
+use std::collections::{BinaryHeap, VecDeque};
 
 /// What to refine to.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -152,7 +153,9 @@ impl Refiner<'_> {
             return false;
         };
         let (du, dw) = (len(u, apex), len(w, apex));
-        (du - dw).abs() <= 0.05 * du.max(dw)
+        // Only a small angle (under 60 degrees) traps refinement.
+        let small = angle_at(self.p(u), self.p(apex), self.p(w)) < std::f64::consts::FRAC_PI_3;
+        small && (du - dw).abs() <= 0.05 * du.max(dw)
     }
 
     fn shortest_edge(&self, t: u32) -> f64 {
@@ -166,6 +169,33 @@ impl Refiner<'_> {
         self.in_small_input_angle(t)
             || self.in_shell_of_small_angle(t)
             || self.shortest_edge(t) < self.floor
+    }
+
+    /// Where a bad triangle's point goes: its circumcentre, or, when that is farther from the
+    /// triangle's shortest edge than needed, Üngör's off-centre: the point on the edge's
+    /// bisector that sees it under just over the angle bound, which makes the new triangle on
+    /// that edge good at once and refines with fewer points.
+    fn steiner_point(&self, a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> [f64; 2] {
+        let centre = circumcentre(a, b, c);
+        if self.min_angle <= 0.0 {
+            return centre;
+        }
+        let d2 = |p: [f64; 2], q: [f64; 2]| (p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2);
+        let (p, q) = [(a, b), (b, c), (c, a)]
+            .into_iter()
+            .min_by(|x, y| d2(x.0, x.1).total_cmp(&d2(y.0, y.1)))
+            .unwrap();
+        let m = [(p[0] + q[0]) / 2.0, (p[1] + q[1]) / 2.0];
+        let half = d2(p, q).sqrt() / 2.0;
+        // Seen from this distance, the edge subtends the bound (a little more: 0.95).
+        let reach = 0.95 * half / (self.min_angle / 2.0).tan();
+        let (dx, dy) = (centre[0] - m[0], centre[1] - m[1]);
+        let dist = dx.hypot(dy);
+        if dist > reach && dist > 0.0 {
+            [m[0] + dx * reach / dist, m[1] + dy * reach / dist]
+        } else {
+            centre
+        }
     }
 
     /// Whether the constrained edge of half-edge h has a vertex in its diametral circle
@@ -407,10 +437,24 @@ pub fn refine_pslg(pslg: &Pslg, options: &CdtOptions, q: &QualityOptions) -> Res
     let mut outcome = Outcome::Complete;
     let mut segments: Vec<(u32, u32)> = r.b.constrained.keys().copied().collect();
     segments.sort_unstable();
-    let mut bad: VecDeque<[u32; 3]> = (0..r.b.t.tris.len() as u32)
-        .filter(|&t| r.is_bad(t))
-        .map(|t| r.b.t.tris[t as usize])
-        .collect();
+    // Worst first: the smallest angle leads (as Triangle does), ties in insertion order.
+    let mut bad: BinaryHeap<(Reverse<u64>, Reverse<u64>, [u32; 3])> = BinaryHeap::new();
+    let mut seq = 0u64;
+    let mut push = |r: &Refiner,
+                    bad: &mut BinaryHeap<(Reverse<u64>, Reverse<u64>, [u32; 3])>,
+                    tri: [u32; 3]| {
+        let [a, b, c] = tri.map(|v| r.p(v));
+        let angle = angle_at(c, a, b)
+            .min(angle_at(a, b, c))
+            .min(angle_at(b, c, a));
+        seq += 1;
+        bad.push((Reverse(angle.to_bits()), Reverse(seq), tri));
+    };
+    for t in 0..r.b.t.tris.len() as u32 {
+        if r.is_bad(t) {
+            push(&r, &mut bad, r.b.t.tris[t as usize]);
+        }
+    }
     let around =
         |r: &Refiner, v: u32| -> Vec<u32> { r.b.around(v).into_iter().map(|h| h / 3).collect() };
     // Bad triangles whose centre would go where nothing can be done at the size floor.
@@ -437,7 +481,7 @@ pub fn refine_pslg(pslg: &Pslg, options: &CdtOptions, q: &QualityOptions) -> Res
             segments.push((m.min(y), m.max(y)));
             for t in around(&r, m) {
                 if r.is_bad(t) {
-                    bad.push_back(r.b.t.tris[t as usize]);
+                    push(&r, &mut bad, r.b.t.tris[t as usize]);
                 }
                 for e in 3 * t..3 * t + 3 {
                     if r.b.is_constrained(e) {
@@ -448,17 +492,16 @@ pub fn refine_pslg(pslg: &Pslg, options: &CdtOptions, q: &QualityOptions) -> Res
             }
         }
         // Then one bad triangle.
-        let Some(tri) = bad.pop_front() else {
+        let Some((_, _, tri)) = bad.pop() else {
             // A last sweep catches triangles that turned bad out of sight of the queue.
-            bad.extend(
-                (0..r.b.t.tris.len() as u32)
-                    .filter(|&t| {
-                        r.is_bad(t)
-                            && !r.unfixable(t)
-                            && !given_up.contains(&canonical(r.b.t.tris[t as usize]))
-                    })
-                    .map(|t| r.b.t.tris[t as usize]),
-            );
+            for t in 0..r.b.t.tris.len() as u32 {
+                if r.is_bad(t)
+                    && !r.unfixable(t)
+                    && !given_up.contains(&canonical(r.b.t.tris[t as usize]))
+                {
+                    push(&r, &mut bad, r.b.t.tris[t as usize]);
+                }
+            }
             if bad.is_empty() {
                 break;
             }
@@ -479,7 +522,7 @@ pub fn refine_pslg(pslg: &Pslg, options: &CdtOptions, q: &QualityOptions) -> Res
             break;
         }
         let [a, b2, c] = tri.map(|v| r.p(v));
-        let centre = circumcentre(a, b2, c);
+        let centre = r.steiner_point(a, b2, c);
         if let Some(h) = r.blocking_segment(t, centre) {
             if r.b.is_constrained(h) && seg_len(&r, h) >= 2.0 * r.floor {
                 let (u, w) = (r.b.t.vert(h), r.b.t.vert(next(h)));
@@ -490,10 +533,10 @@ pub fn refine_pslg(pslg: &Pslg, options: &CdtOptions, q: &QualityOptions) -> Res
                 segments.push((m.min(w), m.max(w)));
                 for t in around(&r, m) {
                     if r.is_bad(t) {
-                        bad.push_back(r.b.t.tris[t as usize]);
+                        push(&r, &mut bad, r.b.t.tris[t as usize]);
                     }
                 }
-                bad.push_back(tri);
+                push(&r, &mut bad, tri);
             } else {
                 given_up.insert(canonical(tri));
             }
@@ -538,7 +581,7 @@ pub fn refine_pslg(pslg: &Pslg, options: &CdtOptions, q: &QualityOptions) -> Res
                 split_any = true;
                 for t in around(&r, m) {
                     if r.is_bad(t) {
-                        bad.push_back(r.b.t.tris[t as usize]);
+                        push(&r, &mut bad, r.b.t.tris[t as usize]);
                     }
                 }
                 segments.push((u.min(m), u.max(m)));
@@ -546,7 +589,7 @@ pub fn refine_pslg(pslg: &Pslg, options: &CdtOptions, q: &QualityOptions) -> Res
             }
             // Without a split (every encroached piece at the size floor) the triangle stays.
             if split_any {
-                bad.push_back(tri);
+                push(&r, &mut bad, tri);
             } else {
                 given_up.insert(canonical(tri));
             }
@@ -555,7 +598,7 @@ pub fn refine_pslg(pslg: &Pslg, options: &CdtOptions, q: &QualityOptions) -> Res
         let v = r.insert(centre, at);
         for t in around(&r, v) {
             if r.is_bad(t) {
-                bad.push_back(r.b.t.tris[t as usize]);
+                push(&r, &mut bad, r.b.t.tris[t as usize]);
             }
             for e in 3 * t..3 * t + 3 {
                 if r.b.is_constrained(e) {
