@@ -138,6 +138,31 @@ fn info_convert_delaunay_voronoi() {
             .contains("<svg")
     );
 
+    let out = umesh(&[
+        "airfoil",
+        &data("airfoils/naca2412.dat"),
+        "--size-near",
+        "0.01",
+        "--growth",
+        "1.25",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(
+        text.contains("refinement complete: 0 triangles off the bounds"),
+        "{text}"
+    );
+    assert_eq!(
+        umesh(&["airfoil", &data("airfoils/naca2412.dat"), "--growth", "0.5"])
+            .status
+            .code(),
+        Some(1)
+    );
+
     let fsvg = dir.join("farthest.svg");
     let out = umesh(&[
         "farthest",

@@ -158,3 +158,63 @@ fn random_graphs_end_without_a_budget_and_report_what_they_leave() {
         assert!(c.is_delaunay(), "round {round}: {c:?}");
     }
 }
+
+#[test]
+fn airfoils_in_a_box_graded() {
+    use umesh::io::airfoil::{airfoil_in_box, distance_to_polygon, read_selig};
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/data/airfoils");
+    for name in ["naca0012", "naca2412", "clarky", "e387", "rae2822"] {
+        let (_, air) = read_selig(dir.join(format!("{name}.dat"))).unwrap();
+        let p = airfoil_in_box(&air, 20.0).unwrap();
+        let size = |q: [f64; 2]| 0.01 + 0.2 * distance_to_polygon(q, &air);
+        let q = QualityOptions {
+            min_angle_deg: 28.0,
+            max_area: 0.0,
+            max_steiner: Some(500_000),
+        };
+        let r =
+            umesh::refine::quality::refine_pslg_sized(&p, &CdtOptions::default(), &q, Some(&size))
+                .unwrap();
+        assert_eq!(r.outcome, Outcome::Complete, "{name}");
+        assert_eq!(r.num_bad, r.num_small_input_angle, "{name}");
+        let m = &r.cdt.mesh;
+        // The domain: the box less the airfoil, from their polygons alone.
+        let poly_area = |pts: &[[f64; 2]]| {
+            (0..pts.len())
+                .map(|i| {
+                    pts[i][0] * pts[(i + 1) % pts.len()][1]
+                        - pts[i][1] * pts[(i + 1) % pts.len()][0]
+                })
+                .sum::<f64>()
+                .abs()
+                / 2.0
+        };
+        let (lo, hi) = air
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), q| {
+                (a.min(q[0]), b.max(q[0]))
+            });
+        let want = (40.0 * (hi - lo)).powi(2) - poly_area(&air);
+        let (area, min, _) = area_and_min_angle(m);
+        assert!(
+            (area - want).abs() <= 1e-9 * want,
+            "{name}: {area} vs {want}"
+        );
+        if r.num_small_input_angle == 0 {
+            assert!(min >= 28.0 - 1e-9, "{name}: {min}");
+        }
+        // Graded: no triangle bigger than the equilateral one of the size at its centroid.
+        for t in m.triangles() {
+            let pt = |v: u32| [m.point(v as usize)[0], m.point(v as usize)[1]];
+            let (a, b, c) = (pt(t[0]), pt(t[1]), pt(t[2]));
+            let ar = ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])) / 2.0;
+            let h = size([(a[0] + b[0] + c[0]) / 3.0, (a[1] + b[1] + c[1]) / 3.0]);
+            assert!(ar <= h * h * 3f64.sqrt() / 4.0 * (1.0 + 1e-12), "{name}");
+        }
+        eprintln!(
+            "{name}: {} triangles, min angle {min:.2}, {} small-angle triangles",
+            m.num_triangles(),
+            r.num_small_input_angle
+        );
+    }
+}

@@ -85,6 +85,29 @@ enum Command {
         #[arg(long)]
         max_steiner: Option<usize>,
     },
+    /// Mesh an airfoil (Selig .dat) as a hole in a far-field box, graded away from it.
+    Airfoil {
+        /// The airfoil coordinates.
+        file: PathBuf,
+        /// Half-size of the far-field box, in chords.
+        #[arg(long, default_value_t = 20.0)]
+        farfield: f64,
+        /// Edge length wanted at the airfoil.
+        #[arg(long, default_value_t = 0.005)]
+        size_near: f64,
+        /// Growth of the edge length per its own length away from the airfoil (1.2: 20%).
+        #[arg(long, default_value_t = 1.2)]
+        growth: f64,
+        /// Smallest angle, degrees.
+        #[arg(long, default_value_t = 30.0)]
+        min_angle: f64,
+        /// The mesh file to write (.off, .obj).
+        #[arg(short, long)]
+        output: Option<PathBuf>,
+        /// An SVG picture of the whole mesh.
+        #[arg(long)]
+        svg: Option<PathBuf>,
+    },
     /// Mesh the built-in plate with three holes at 30 degrees; write demo.vtk and demo.svg.
     Demo {
         /// The folder to write into.
@@ -276,6 +299,52 @@ fn run(cli: Cli) -> Result<(), Error> {
                 r.cdt.constrained_edges.len(),
                 r.cdt.num_steiner,
                 r.num_added
+            );
+            report_quality(&r);
+            if let Some(out) = output {
+                umesh::io::write(&r.cdt.mesh, &out)?;
+                println!("wrote {}", out.display());
+            }
+            if let Some(file) = svg {
+                write_svg(&file, &mesh_picture(&r.cdt))?;
+            }
+        }
+        Command::Airfoil {
+            file,
+            farfield,
+            size_near,
+            growth,
+            min_angle,
+            output,
+            svg,
+        } => {
+            if !(size_near > 0.0 && size_near.is_finite() && growth >= 1.0 && growth.is_finite()) {
+                return Err(Error::invalid_argument(format!(
+                    "--size-near {size_near} must be positive and --growth {growth} at least 1"
+                )));
+            }
+            let (name, air) = umesh::io::airfoil::read_selig(&file)?;
+            let pslg = umesh::io::airfoil::airfoil_in_box(&air, farfield)?;
+            let size = |q: [f64; 2]| {
+                size_near + (growth - 1.0) * umesh::io::airfoil::distance_to_polygon(q, &air)
+            };
+            let q = umesh::refine::quality::QualityOptions {
+                min_angle_deg: min_angle,
+                max_area: 0.0,
+                max_steiner: None,
+            };
+            let start = std::time::Instant::now();
+            let r = umesh::refine::quality::refine_pslg_sized(
+                &pslg,
+                &Default::default(),
+                &q,
+                Some(&size),
+            )?;
+            println!(
+                "{name}: {} points on the airfoil, far field {farfield} chords: {} triangles in {:.3} s",
+                air.len(),
+                r.cdt.mesh.num_triangles(),
+                start.elapsed().as_secs_f64()
             );
             report_quality(&r);
             if let Some(out) = output {

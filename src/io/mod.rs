@@ -1,5 +1,6 @@
 //! Mesh files: one module per format, chosen by file extension or by name.
 
+pub mod airfoil;
 pub mod faces;
 pub mod obj;
 pub mod off;

@@ -58,6 +58,9 @@ pub struct Refined {
 pub const HULL_EDGE: u32 = u32::MAX;
 
 struct Refiner<'a> {
+    /// The edge length wanted at a point; triangles with more area than the equilateral one
+    /// of that edge are refined.
+    size: Option<&'a dyn Fn([f64; 2]) -> f64>,
     b: Builder,
     label: Vec<i32>,
     pslg: &'a Pslg,
@@ -107,7 +110,14 @@ impl Refiner<'_> {
             return false;
         }
         let bound = self.area_bound(t);
-        self.smallest(t).0 < self.min_angle || (bound > 0.0 && self.area(t) > bound)
+        if self.smallest(t).0 < self.min_angle || (bound > 0.0 && self.area(t) > bound) {
+            return true;
+        }
+        self.size.is_some_and(|f| {
+            let [a, b, c] = self.b.t.tris[t as usize].map(|v| self.p(v));
+            let h = f([(a[0] + b[0] + c[0]) / 3.0, (a[1] + b[1] + c[1]) / 3.0]);
+            h > 0.0 && self.area(t) > h * h * 3f64.sqrt() / 4.0
+        })
     }
 
     /// A triangle whose smallest angle is between two segments at an input point.
@@ -362,6 +372,19 @@ fn shell(len: f64) -> f64 {
 /// Errors: as for [`super::cdt::triangulate_pslg`], and `InvalidArgument` for a minimum angle
 /// outside [0, 60) degrees or a negative or non-finite area bound.
 pub fn refine_pslg(pslg: &Pslg, options: &CdtOptions, q: &QualityOptions) -> Result<Refined> {
+    refine_pslg_sized(pslg, options, q, None)
+}
+
+/// [`refine_pslg`] with a sizing function: the edge length wanted at a point (≤ 0 or not
+/// finite: no bound there); a triangle with more area than the equilateral triangle of the
+/// size at its centroid is refined. Graded meshes come from sizes that grow away from a
+/// feature.
+pub fn refine_pslg_sized(
+    pslg: &Pslg,
+    options: &CdtOptions,
+    q: &QualityOptions,
+    size: Option<&dyn Fn([f64; 2]) -> f64>,
+) -> Result<Refined> {
     if !(0.0..60.0).contains(&q.min_angle_deg) {
         return Err(Error::invalid_argument(format!(
             "min_angle_deg is {}; it must be in [0, 60)",
@@ -423,6 +446,7 @@ pub fn refine_pslg(pslg: &Pslg, options: &CdtOptions, q: &QualityOptions) -> Res
         })
         .fold(f64::INFINITY, f64::min);
     let mut r = Refiner {
+        size,
         floor: shortest / 64.0,
         b,
         label,
