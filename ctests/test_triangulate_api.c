@@ -17,6 +17,13 @@ static double area(const umesh_mesh *m) {
   return a;
 }
 
+/* A graded size: fine on the left, coarse on the right; counts its calls. */
+static double grade(void *user, double x, double y) {
+  (void)y;
+  ++*(int *)user;
+  return 0.05 + 0.2 * x;
+}
+
 int main(int argc, char **argv) {
   const double pts[] = {0, 0, 4, 0, 4, 4, 0, 4, 1, 1, 3, 1, 3, 3, 1, 3};
   int32_t seg[] = {0, 1, 1, 2, 2, 3, 3, 0, 4, 5, 5, 6, 6, 7, 7, 4};
@@ -137,6 +144,27 @@ int main(int argc, char **argv) {
     o.min_angle_deg = 75;
     CHECK_ERR(umesh_triangulate(&p, &o, &m), UMESH_ERR_INVALID_ARGUMENT, "min_angle_deg");
     CHECK_ERR(umesh_mesh_refinement(NULL, &rep), UMESH_ERR_INVALID_ARGUMENT, "mesh");
+  }
+  /* A sizing function: every triangle within the equilateral area of the size at its centroid. */
+  {
+    int calls = 0;
+    int32_t t;
+    int ok = 1;
+    o = umesh_triangulate_options_default();
+    o.min_angle_deg = 25;
+    o.size = grade;
+    o.size_user = &calls;
+    CHECK(umesh_triangulate(&p, &o, &m) == UMESH_OK && calls > 0);
+    for (t = 0; t < umesh_mesh_num_triangles(m); ++t) {
+      const int32_t *v = umesh_mesh_triangles(m) + 3 * t;
+      const double *c = umesh_mesh_coords(m);
+      double cx = (c[2 * v[0]] + c[2 * v[1]] + c[2 * v[2]]) / 3, h = 0.05 + 0.2 * cx;
+      double a = ((c[2 * v[1]] - c[2 * v[0]]) * (c[2 * v[2] + 1] - c[2 * v[0] + 1]) -
+                  (c[2 * v[1] + 1] - c[2 * v[0] + 1]) * (c[2 * v[2]] - c[2 * v[0]])) / 2;
+      if (a > h * h * sqrt(3.0) / 4 * (1 + 1e-12)) ok = 0;
+    }
+    CHECK(ok && fabs(area(m) - 12.0) < 1e-9);
+    umesh_mesh_free(m);
   }
   printf("%d checks, %d failed\n", checks, failures);
   return failures == 0 ? 0 : 1;

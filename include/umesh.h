@@ -249,6 +249,17 @@ typedef struct umesh_triangulate_options {
    */
   int32_t max_steiner_points;
   /**
+   * A sizing function for graded meshes, or NULL (default): the edge length wanted at
+   * (x, y); a triangle with more area than the equilateral one of that edge length at its
+   * centroid is refined (a value <= 0 or not finite means no bound there). Called from the
+   * calling thread during umesh_triangulate only, with size_user as its first argument.
+   */
+  double (*size)(void *user, double x, double y);
+  /**
+   * Passed to size as is.
+   */
+  void *size_user;
+  /**
    * Non-zero (default): crossing segments are split at their intersection, a new point.
    * Zero: crossing segments are UMESH_ERR_INVALID_INPUT naming both.
    */
@@ -806,8 +817,8 @@ struct umesh_triangulate_options umesh_triangulate_options_default(void);
  *      union of mesh edges (umesh_mesh_constrained_edges); every other edge is locally
  *      Delaunay with respect to the points it sees. umesh_mesh_triangle_attributes gives the
  *      region attributes.
- * With min_angle_deg or max_area set, or a region seed with an area bound, the triangulation
- * is refined (Ruppert) to those bounds; umesh_mesh_refinement tells how it ended.
+ * With min_angle_deg, max_area or size set, or a region seed with an area bound, the
+ * triangulation is refined (Ruppert) to those bounds; umesh_mesh_refinement tells how it ended.
  * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (input or out NULL, a NULL array with a
  * positive count, a negative count, min_angle_deg outside [0, 60), a negative max_area or
  * max_steiner_points below -1), UMESH_ERR_INVALID_INPUT (a non-finite coordinate, a segment

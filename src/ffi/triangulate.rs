@@ -5,7 +5,7 @@ use super::mesh::{Constrained, umesh_mesh};
 use super::status::umesh_status;
 use crate::error::{Error, Result};
 use crate::refine::cdt::{CdtOptions, triangulate_pslg};
-use crate::refine::quality::{Outcome, QualityOptions, refine_pslg};
+use crate::refine::quality::{Outcome, QualityOptions, refine_pslg_sized};
 use crate::refine::{Pslg, Region};
 use std::ffi::{CStr, c_char};
 
@@ -49,6 +49,13 @@ pub struct umesh_triangulate_options {
     /// How many points refinement may add; -1 (default): no limit. Reaching it returns
     /// UMESH_ERR_LIMIT with the valid mesh so far.
     pub max_steiner_points: i32,
+    /// A sizing function for graded meshes, or NULL (default): the edge length wanted at
+    /// (x, y); a triangle with more area than the equilateral one of that edge length at its
+    /// centroid is refined (a value <= 0 or not finite means no bound there). Called from the
+    /// calling thread during umesh_triangulate only, with size_user as its first argument.
+    pub size: Option<unsafe extern "C" fn(user: *mut std::ffi::c_void, x: f64, y: f64) -> f64>,
+    /// Passed to size as is.
+    pub size_user: *mut std::ffi::c_void,
     /// Non-zero (default): crossing segments are split at their intersection, a new point.
     /// Zero: crossing segments are UMESH_ERR_INVALID_INPUT naming both.
     pub split_crossing: i32,
@@ -64,6 +71,8 @@ const DEFAULT_OPTIONS: umesh_triangulate_options = umesh_triangulate_options {
     min_angle_deg: 0.0,
     max_area: 0.0,
     max_steiner_points: -1,
+    size: None,
+    size_user: std::ptr::null_mut(),
     split_crossing: 1,
     convex_hull: 0,
     auto_holes: -1,
@@ -144,8 +153,8 @@ unsafe fn read_pslg(p: &umesh_pslg) -> Result<Pslg> {
 ///      union of mesh edges (umesh_mesh_constrained_edges); every other edge is locally
 ///      Delaunay with respect to the points it sees. umesh_mesh_triangle_attributes gives the
 ///      region attributes.
-/// With min_angle_deg or max_area set, or a region seed with an area bound, the triangulation
-/// is refined (Ruppert) to those bounds; umesh_mesh_refinement tells how it ended.
+/// With min_angle_deg, max_area or size set, or a region seed with an area bound, the
+/// triangulation is refined (Ruppert) to those bounds; umesh_mesh_refinement tells how it ended.
 /// Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (input or out NULL, a NULL array with a
 /// positive count, a negative count, min_angle_deg outside [0, 60), a negative max_area or
 /// max_steiner_points below -1), UMESH_ERR_INVALID_INPUT (a non-finite coordinate, a segment
@@ -185,6 +194,7 @@ pub unsafe extern "C" fn umesh_triangulate(
             };
             let refine = o.min_angle_deg != 0.0
                 || o.max_area != 0.0
+                || o.size.is_some()
                 || p.regions.iter().any(|r| r.max_area > 0.0);
             let (cdt, report) = if refine {
                 let max_steiner = match o.max_steiner_points {
@@ -201,7 +211,14 @@ pub unsafe extern "C" fn umesh_triangulate(
                     max_area: o.max_area,
                     max_steiner,
                 };
-                let r = refine_pslg(&p, &cdt_options, &q)?;
+                let sizing = o.size.map(|f| {
+                    let user = o.size_user;
+                    // SAFETY: the caller's function, called as its contract says.
+                    move |q: [f64; 2]| unsafe { f(user, q[0], q[1]) }
+                });
+                let sized: Option<&dyn Fn([f64; 2]) -> f64> =
+                    sizing.as_ref().map(|f| f as &dyn Fn([f64; 2]) -> f64);
+                let r = refine_pslg_sized(&p, &cdt_options, &q, sized)?;
                 let report = umesh_refinement {
                     completed: (r.outcome == Outcome::Complete) as i32,
                     num_added: r.num_added as i32,
