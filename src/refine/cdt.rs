@@ -262,7 +262,7 @@ fn intersection(p: [f64; 2], q: [f64; 2], r: [f64; 2], s: [f64; 2]) -> [f64; 2] 
 }
 
 /// Recovers every piece on `work` as an edge, splitting at crossings when allowed.
-pub(crate) fn recover(
+fn recover(
     b: &mut Builder,
     work: &mut VecDeque<(u32, u32, u32)>,
     options: &CdtOptions,

@@ -4,7 +4,7 @@
 //! angle that no point can fix, or the point budget runs out; both are reported.
 
 use super::cdt::{
-    Builder, Built, Cdt, CdtOptions, build, domain_labels, finish, key, recover, region_max_area,
+    Builder, Built, Cdt, CdtOptions, build, domain_labels, finish, key, region_max_area,
 };
 use super::pslg::Pslg;
 use crate::delaunay::triangulation::{Location, next, prev};
@@ -13,7 +13,7 @@ use crate::geom::constructions::{angle_at, circumcentre};
 use crate::geom::predicates::{incircle, orient2d};
 use crate::mesh::NONE;
 use std::cmp::Reverse;
-use std::collections::{BinaryHeap, VecDeque};
+use std::collections::BinaryHeap;
 
 /// What to refine to.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -632,11 +632,6 @@ pub fn refine_pslg_sized(
             }
         }
     }
-    // Pieces whose split point rounding moved off the line are edges already (the split is
-    // topological); nothing is left to recover, but a final pass keeps the map honest.
-    let mut work = VecDeque::new();
-    let mut extra = steiner;
-    recover(&mut r.b, &mut work, options, &mut extra)?;
     let num_bad = (0..r.b.t.tris.len() as u32)
         .filter(|&t| r.is_bad(t))
         .count();
