@@ -23,6 +23,8 @@ pub mod graph;
 pub mod io;
 pub mod mesh;
 pub mod refine;
+#[cfg(test)]
+mod test_rng;
 
 pub use error::{Error, ErrorKind, Result};
 pub use mesh::{Topology, TriMesh, topology};

@@ -11,6 +11,17 @@ fn umesh(args: &[&str]) -> std::process::Output {
         .expect("the umesh binary runs")
 }
 
+/// Runs a subcommand that must succeed; its standard output.
+fn ok(args: &[&str]) -> String {
+    let out = umesh(args);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8(out.stdout).unwrap()
+}
+
 fn data(rel: &str) -> String {
     Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("../shared/data")
@@ -23,9 +34,7 @@ fn data(rel: &str) -> String {
 fn info_convert_delaunay_voronoi() {
     let dir = std::env::temp_dir().join(format!("umesh-cli-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    let out = umesh(&["info", &data("meshes/rocker-arm.obj")]);
-    assert!(out.status.success());
-    let text = String::from_utf8(out.stdout).unwrap();
+    let text = ok(&["info", &data("meshes/rocker-arm.obj")]);
     assert!(
         text.contains("genus                 1") && text.contains("triangles             20088"),
         "{text}"
@@ -45,7 +54,7 @@ fn info_convert_delaunay_voronoi() {
 
     let mesh = dir.join("dots.obj");
     let svg = dir.join("dots.svg");
-    let out = umesh(&[
+    let _ = ok(&[
         "delaunay",
         &data("pslg/dots.node"),
         "-o",
@@ -53,18 +62,13 @@ fn info_convert_delaunay_voronoi() {
         "--svg",
         svg.to_str().unwrap(),
     ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
     let m = umesh::io::read(&mesh).unwrap();
     assert_eq!(m.num_vertices(), 100);
     let picture = std::fs::read_to_string(&svg).unwrap();
     assert_eq!(picture.matches("<polygon").count(), m.num_triangles());
 
     let vsvg = dir.join("voronoi.svg");
-    let out = umesh(&[
+    let _ = ok(&[
         "voronoi",
         &data("pslg/spiral.node"),
         "--svg",
@@ -72,30 +76,16 @@ fn info_convert_delaunay_voronoi() {
         "--clip",
         "box",
     ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
     assert!(std::fs::read_to_string(&vsvg).unwrap().contains("<svg"));
 
     let msvg = dir.join("a.svg");
-    let out = umesh(&[
+    let text = ok(&[
         "mesh",
         &data("pslg/A.poly"),
         "--svg",
         msvg.to_str().unwrap(),
     ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    assert!(
-        String::from_utf8(out.stdout)
-            .unwrap()
-            .contains("29 constrained edges")
-    );
+    assert!(text.contains("29 constrained edges"));
     assert!(
         std::fs::read_to_string(&msvg)
             .unwrap()
@@ -104,7 +94,7 @@ fn info_convert_delaunay_voronoi() {
             == 29
     );
 
-    let out = umesh(&[
+    let text = ok(&[
         "mesh",
         &data("pslg/A.poly"),
         "--min-angle",
@@ -112,20 +102,8 @@ fn info_convert_delaunay_voronoi() {
         "-o",
         dir.join("a.off").to_str().unwrap(),
     ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let text = String::from_utf8(out.stdout).unwrap();
     assert!(text.contains("refinement complete"), "{text}");
-    let out = umesh(&["demo", "-o", dir.to_str().unwrap()]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let text = String::from_utf8(out.stdout).unwrap();
+    let text = ok(&["demo", "-o", dir.to_str().unwrap()]);
     assert!(
         text.contains("refinement complete: 0 triangles off the bounds"),
         "{text}"
@@ -138,7 +116,7 @@ fn info_convert_delaunay_voronoi() {
             .contains("<svg")
     );
 
-    let out = umesh(&[
+    let text = ok(&[
         "airfoil",
         &data("airfoils/naca2412.dat"),
         "--size-near",
@@ -146,12 +124,6 @@ fn info_convert_delaunay_voronoi() {
         "--growth",
         "1.25",
     ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let text = String::from_utf8(out.stdout).unwrap();
     assert!(
         text.contains("refinement complete: 0 triangles off the bounds"),
         "{text}"
@@ -164,18 +136,12 @@ fn info_convert_delaunay_voronoi() {
     );
 
     let fsvg = dir.join("farthest.svg");
-    let out = umesh(&[
+    let text = ok(&[
         "farthest",
         &data("pslg/dots.node"),
         "--svg",
         fsvg.to_str().unwrap(),
     ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let text = String::from_utf8(out.stdout).unwrap();
     assert!(
         text.contains("farthest-point Delaunay 9 triangles on 11 hull vertices"),
         "{text}"

@@ -236,13 +236,7 @@ fn run(cli: Cli) -> Result<(), Error> {
             let clip = match clip {
                 ClipArg::Hull => Clip::Hull,
                 ClipArg::Box => {
-                    let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
-                    for p in xy.chunks_exact(2) {
-                        for a in 0..2 {
-                            lo[a] = lo[a].min(p[a]);
-                            hi[a] = hi[a].max(p[a]);
-                        }
-                    }
+                    let (lo, hi) = bounds(&xy);
                     let pad = 0.1 * (hi[0] - lo[0]).max(hi[1] - lo[1]);
                     Clip::Box([lo[0] - pad, lo[1] - pad, hi[0] + pad, hi[1] + pad])
                 }
@@ -384,14 +378,7 @@ fn run(cli: Cli) -> Result<(), Error> {
             })?;
             let vtk = output.join("demo.vtk");
             let m = &r.cdt.mesh;
-            let angles: Vec<f64> = m
-                .triangles()
-                .iter()
-                .map(|t| {
-                    let p = |v: u32| [m.point(v as usize)[0], m.point(v as usize)[1]];
-                    umesh::io::svg::min_angle_deg(p(t[0]), p(t[1]), p(t[2]))
-                })
-                .collect();
+            let angles = min_angles(m);
             let mut text = Vec::new();
             umesh::io::vtk::write(m, Some(("min_angle_deg", &angles)), &mut text)
                 .and_then(|_| std::fs::write(&vtk, &text))
@@ -409,13 +396,7 @@ fn run(cli: Cli) -> Result<(), Error> {
             let d = umesh::delaunay::delaunay(&xy, &DelaunayOptions::default())?;
             let v = umesh::delaunay::farthest::farthest_voronoi(&xy)?;
             let fd = &v.triangulation;
-            let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
-            for p in xy.chunks_exact(2) {
-                for a in 0..2 {
-                    lo[a] = lo[a].min(p[a]);
-                    hi[a] = hi[a].max(p[a]);
-                }
-            }
+            let (lo, hi) = bounds(&xy);
             let reach = (hi[0] - lo[0]).hypot(hi[1] - lo[1]);
             let mut segments: Vec<[[f64; 2]; 2]> = Vec::new();
             let mut ray = vec![None; v.edges.len()];
@@ -459,16 +440,30 @@ fn run(cli: Cli) -> Result<(), Error> {
     Ok(())
 }
 
+/// The smallest angle of each triangle of a 2D mesh, degrees.
+fn min_angles(m: &TriMesh) -> Vec<f64> {
+    let p = |v: u32| [m.point(v as usize)[0], m.point(v as usize)[1]];
+    m.triangles()
+        .iter()
+        .map(|t| umesh::io::svg::min_angle_deg(p(t[0]), p(t[1]), p(t[2])))
+        .collect()
+}
+
+/// The bounding box (low and high corners) of x y pairs.
+fn bounds(xy: &[f64]) -> ([f64; 2], [f64; 2]) {
+    let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+    for p in xy.chunks_exact(2) {
+        for a in 0..2 {
+            lo[a] = lo[a].min(p[a]);
+            hi[a] = hi[a].max(p[a]);
+        }
+    }
+    (lo, hi)
+}
+
 fn report_quality(r: &umesh::refine::quality::Refined) {
     let m = &r.cdt.mesh;
-    let angles: Vec<f64> = m
-        .triangles()
-        .iter()
-        .map(|t| {
-            let p = |v: u32| [m.point(v as usize)[0], m.point(v as usize)[1]];
-            umesh::io::svg::min_angle_deg(p(t[0]), p(t[1]), p(t[2]))
-        })
-        .collect();
+    let angles = min_angles(m);
     if angles.is_empty() {
         return;
     }

@@ -315,12 +315,7 @@ pub fn farthest_voronoi(xy: &[f64]) -> Result<FarthestVoronoi> {
 mod tests {
     use super::*;
 
-    fn lcg(s: &mut u64) -> f64 {
-        *s = s
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (*s >> 11) as f64 / (1u64 << 53) as f64
-    }
+    use crate::test_rng::lcg;
 
     #[test]
     fn farthest_delaunay_circles_hold_every_point() {

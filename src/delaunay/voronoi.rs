@@ -404,12 +404,7 @@ mod tests {
     use super::*;
     use crate::geom::predicates::orient2d;
 
-    fn lcg(s: &mut u64) -> f64 {
-        *s = s
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (*s >> 11) as f64 / (1u64 << 53) as f64
-    }
+    use crate::test_rng::lcg;
 
     fn cell(v: &Voronoi, i: usize) -> Vec<[f64; 2]> {
         v.cell_vertices[v.cell_offsets[i] as usize..v.cell_offsets[i + 1] as usize]

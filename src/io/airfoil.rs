@@ -3,7 +3,7 @@
 //! airfoil-in-a-box domain built from them.
 
 use super::text::{Lines, parse_f64, tokens};
-use crate::error::{Error, ErrorKind, Result};
+use crate::error::{Error, Result};
 use crate::refine::Pslg;
 use std::path::Path;
 
@@ -14,12 +14,7 @@ use std::path::Path;
 /// when fewer than 3 distinct points remain.
 pub fn read_selig(path: impl AsRef<Path>) -> Result<(String, Vec<[f64; 2]>)> {
     let path = path.as_ref();
-    let bytes = std::fs::read(path).map_err(|e| {
-        Error::new(
-            ErrorKind::Io,
-            format!("cannot read '{}': {e}", path.display()),
-        )
-    })?;
+    let bytes = super::read_bytes(path)?;
     parse_selig(&bytes).map_err(|e| e.context(format!("'{}'", path.display())))
 }
 

@@ -78,13 +78,18 @@ pub fn read(path: impl AsRef<Path>) -> Result<TriMesh> {
 /// Reads the mesh file at `path` in `format`, whatever its extension.
 pub fn read_format(path: impl AsRef<Path>, format: Format) -> Result<TriMesh> {
     let path = path.as_ref();
-    let bytes = std::fs::read(path).map_err(|e| {
+    let bytes = read_bytes(path)?;
+    parse(&bytes, format).map_err(|e| e.context(format!("'{}'", path.display())))
+}
+
+/// A whole file's bytes; `Io` naming the path when it cannot be read.
+pub fn read_bytes(path: &Path) -> Result<Vec<u8>> {
+    std::fs::read(path).map_err(|e| {
         Error::new(
             ErrorKind::Io,
             format!("cannot read '{}': {e}", path.display()),
         )
-    })?;
-    parse(&bytes, format).map_err(|e| e.context(format!("'{}'", path.display())))
+    })
 }
 
 /// Writes `mesh` to `path`, its format chosen by extension. Errors: `InvalidArgument` for an

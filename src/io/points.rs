@@ -2,7 +2,7 @@
 //! x y pairs, little-endian).
 
 use super::text::{Lines, parse_count, parse_f64, parse_i64, tokens};
-use crate::error::{Error, ErrorKind, Result};
+use crate::error::{Error, Result};
 use std::path::Path;
 
 /// Reads a point file: `.node` by extension, binary when the first eight bytes give a count
@@ -12,12 +12,7 @@ use std::path::Path;
 /// malformed, truncated or holds a non-finite coordinate.
 pub fn read_points(path: impl AsRef<Path>) -> Result<Vec<f64>> {
     let path = path.as_ref();
-    let bytes = std::fs::read(path).map_err(|e| {
-        Error::new(
-            ErrorKind::Io,
-            format!("cannot read '{}': {e}", path.display()),
-        )
-    })?;
+    let bytes = super::read_bytes(path)?;
     let node = path
         .extension()
         .is_some_and(|e| e.eq_ignore_ascii_case("node"));

@@ -2,7 +2,7 @@
 //! holes, and optional regions.
 
 use super::text::{Lines, parse_count, parse_f64, parse_i64, tokens};
-use crate::error::{Error, ErrorKind, Result};
+use crate::error::{Error, Result};
 use crate::refine::{Pslg, Region};
 use std::path::Path;
 
@@ -13,13 +13,10 @@ use std::path::Path;
 /// content or an index out of range.
 pub fn read_poly(path: impl AsRef<Path>) -> Result<Pslg> {
     let path = path.as_ref();
-    let read = |p: &Path| {
-        std::fs::read(p)
-            .map_err(|e| Error::new(ErrorKind::Io, format!("cannot read '{}': {e}", p.display())))
-    };
-    let bytes = read(path)?;
+    let bytes = super::read_bytes(path)?;
     let node = path.with_extension("node");
-    parse_poly(&bytes, || read(&node)).map_err(|e| e.context(format!("'{}'", path.display())))
+    parse_poly(&bytes, || super::read_bytes(&node))
+        .map_err(|e| e.context(format!("'{}'", path.display())))
 }
 
 struct Rows<'a> {

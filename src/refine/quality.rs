@@ -348,6 +348,54 @@ impl Refiner<'_> {
     }
 }
 
+/// Bad triangles, worst first: the smallest angle leads (as Triangle does), ties in the order
+/// they came.
+#[derive(Default)]
+struct BadQueue {
+    heap: BinaryHeap<(Reverse<u64>, Reverse<u64>, [u32; 3])>,
+    seq: u64,
+}
+
+impl BadQueue {
+    fn push(&mut self, r: &Refiner, tri: [u32; 3]) {
+        let [a, b, c] = tri.map(|v| r.p(v));
+        let angle = angle_at(c, a, b)
+            .min(angle_at(a, b, c))
+            .min(angle_at(b, c, a));
+        self.seq += 1;
+        self.heap
+            .push((Reverse(angle.to_bits()), Reverse(self.seq), tri));
+    }
+
+    fn pop(&mut self) -> Option<[u32; 3]> {
+        self.heap.pop().map(|e| e.2)
+    }
+
+    fn is_empty(&self) -> bool {
+        self.heap.is_empty()
+    }
+}
+
+/// After a point `v` went in: its bad triangles to the queue and, when asked, the
+/// constrained edges around it to be checked for encroachment.
+fn revisit(r: &Refiner, v: u32, bad: &mut BadQueue, segments: Option<&mut Vec<(u32, u32)>>) {
+    let mut segments = segments;
+    for h in r.b.around(v) {
+        let t = h / 3;
+        if r.is_bad(t) {
+            bad.push(r, r.b.t.tris[t as usize]);
+        }
+        if let Some(segs) = segments.as_deref_mut() {
+            for e in 3 * t..3 * t + 3 {
+                if r.b.is_constrained(e) {
+                    let (u, w) = (r.b.t.vert(e), r.b.t.vert(next(e)));
+                    segs.push((u.min(w), u.max(w)));
+                }
+            }
+        }
+    }
+}
+
 /// A triangle's vertices rotated to start at the smallest (orientation kept).
 fn canonical(t: [u32; 3]) -> [u32; 3] {
     let k = (0..3).min_by_key(|&k| t[k]).unwrap();
@@ -461,26 +509,12 @@ pub fn refine_pslg_sized(
     let mut outcome = Outcome::Complete;
     let mut segments: Vec<(u32, u32)> = r.b.constrained.keys().copied().collect();
     segments.sort_unstable();
-    // Worst first: the smallest angle leads (as Triangle does), ties in insertion order.
-    let mut bad: BinaryHeap<(Reverse<u64>, Reverse<u64>, [u32; 3])> = BinaryHeap::new();
-    let mut seq = 0u64;
-    let mut push = |r: &Refiner,
-                    bad: &mut BinaryHeap<(Reverse<u64>, Reverse<u64>, [u32; 3])>,
-                    tri: [u32; 3]| {
-        let [a, b, c] = tri.map(|v| r.p(v));
-        let angle = angle_at(c, a, b)
-            .min(angle_at(a, b, c))
-            .min(angle_at(b, c, a));
-        seq += 1;
-        bad.push((Reverse(angle.to_bits()), Reverse(seq), tri));
-    };
+    let mut bad = BadQueue::default();
     for t in 0..r.b.t.tris.len() as u32 {
         if r.is_bad(t) {
-            push(&r, &mut bad, r.b.t.tris[t as usize]);
+            bad.push(&r, r.b.t.tris[t as usize]);
         }
     }
-    let around =
-        |r: &Refiner, v: u32| -> Vec<u32> { r.b.around(v).into_iter().map(|h| h / 3).collect() };
     // Bad triangles whose centre would go where nothing can be done at the size floor.
     let mut given_up: std::collections::HashSet<[u32; 3]> = std::collections::HashSet::new();
     'refine: loop {
@@ -503,27 +537,17 @@ pub fn refine_pslg_sized(
             let m = r.split_segment(h);
             segments.push((x.min(m), x.max(m)));
             segments.push((m.min(y), m.max(y)));
-            for t in around(&r, m) {
-                if r.is_bad(t) {
-                    push(&r, &mut bad, r.b.t.tris[t as usize]);
-                }
-                for e in 3 * t..3 * t + 3 {
-                    if r.b.is_constrained(e) {
-                        let (u, w) = (r.b.t.vert(e), r.b.t.vert(next(e)));
-                        segments.push((u.min(w), u.max(w)));
-                    }
-                }
-            }
+            revisit(&r, m, &mut bad, Some(&mut segments));
         }
         // Then one bad triangle.
-        let Some((_, _, tri)) = bad.pop() else {
+        let Some(tri) = bad.pop() else {
             // A last sweep catches triangles that turned bad out of sight of the queue.
             for t in 0..r.b.t.tris.len() as u32 {
                 if r.is_bad(t)
                     && !r.unfixable(t)
                     && !given_up.contains(&canonical(r.b.t.tris[t as usize]))
                 {
-                    push(&r, &mut bad, r.b.t.tris[t as usize]);
+                    bad.push(&r, r.b.t.tris[t as usize]);
                 }
             }
             if bad.is_empty() {
@@ -555,12 +579,8 @@ pub fn refine_pslg_sized(
                 let m = r.split_segment(h);
                 segments.push((u.min(m), u.max(m)));
                 segments.push((m.min(w), m.max(w)));
-                for t in around(&r, m) {
-                    if r.is_bad(t) {
-                        push(&r, &mut bad, r.b.t.tris[t as usize]);
-                    }
-                }
-                push(&r, &mut bad, tri);
+                revisit(&r, m, &mut bad, None);
+                bad.push(&r, tri);
             } else {
                 given_up.insert(canonical(tri));
             }
@@ -603,34 +623,20 @@ pub fn refine_pslg_sized(
                 }
                 let m = r.split_segment(h);
                 split_any = true;
-                for t in around(&r, m) {
-                    if r.is_bad(t) {
-                        push(&r, &mut bad, r.b.t.tris[t as usize]);
-                    }
-                }
+                revisit(&r, m, &mut bad, None);
                 segments.push((u.min(m), u.max(m)));
                 segments.push((m.min(w), m.max(w)));
             }
             // Without a split (every encroached piece at the size floor) the triangle stays.
             if split_any {
-                push(&r, &mut bad, tri);
+                bad.push(&r, tri);
             } else {
                 given_up.insert(canonical(tri));
             }
             continue;
         }
         let v = r.insert(centre, at);
-        for t in around(&r, v) {
-            if r.is_bad(t) {
-                push(&r, &mut bad, r.b.t.tris[t as usize]);
-            }
-            for e in 3 * t..3 * t + 3 {
-                if r.b.is_constrained(e) {
-                    let (u, w) = (r.b.t.vert(e), r.b.t.vert(next(e)));
-                    segments.push((u.min(w), u.max(w)));
-                }
-            }
-        }
+        revisit(&r, v, &mut bad, Some(&mut segments));
     }
     let num_bad = (0..r.b.t.tris.len() as u32)
         .filter(|&t| r.is_bad(t))
