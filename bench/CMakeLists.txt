@@ -1,4 +1,4 @@
-# The C++ anchors of the benchmarks (run by bench/run_delaunay.sh).
+# The C++ anchors of the benchmarks (run by bench/run_*.sh).
 cmake_minimum_required(VERSION 3.16)
 project(umesh_bench_anchors CXX)
 if(NOT CMAKE_BUILD_TYPE)
@@ -12,3 +12,6 @@ add_executable(cgal_voronoi cgal_voronoi.cpp)
 target_link_libraries(cgal_voronoi PRIVATE CGAL::CGAL)
 add_executable(cgal_farthest cgal_farthest.cpp)
 target_link_libraries(cgal_farthest PRIVATE CGAL::CGAL)
+# Ordering and partitioning anchors (bench/run_graph.sh): Boost.Graph, METIS, Scotch.
+add_executable(graph_anchors graph_anchors.cpp)
+target_link_libraries(graph_anchors PRIVATE metis scotch scotcherr)

@@ -74,6 +74,75 @@ pub fn hilbert_keys(pts: &[[f64; 2]]) -> Vec<u64> {
         .collect()
 }
 
+/// The index of cell `(x, y, z)` (21 bits per axis) along a 3D Hilbert curve, by Skilling's
+/// transposition ("Programming the Hilbert curve", 2004): undo the excess work of the Gray
+/// code axis by axis, then interleave the bits.
+pub fn hilbert_index_3d(mut x: [u32; 3]) -> u64 {
+    const BITS: u32 = 21;
+    let m = 1u32 << (BITS - 1);
+    let mut q = m;
+    while q > 1 {
+        let p = q - 1;
+        for i in 0..3 {
+            if x[i] & q != 0 {
+                x[0] ^= p;
+            } else {
+                let t = (x[0] ^ x[i]) & p;
+                x[0] ^= t;
+                x[i] ^= t;
+            }
+        }
+        q >>= 1;
+    }
+    for i in 1..3 {
+        x[i] ^= x[i - 1];
+    }
+    let mut t = 0;
+    q = m;
+    while q > 1 {
+        if x[2] & q != 0 {
+            t ^= q - 1;
+        }
+        q >>= 1;
+    }
+    for v in &mut x {
+        *v ^= t;
+    }
+    let mut d = 0u64;
+    for b in (0..BITS).rev() {
+        for v in x {
+            d = (d << 1) | ((v >> b) & 1) as u64;
+        }
+    }
+    d
+}
+
+/// Hilbert keys of points with `dim` (2 or 3) interleaved coordinates, scaled to their
+/// bounding box.
+pub fn hilbert_keys_nd(coords: &[f64], dim: usize) -> Vec<u64> {
+    if dim == 2 {
+        let pts: Vec<[f64; 2]> = coords.chunks_exact(2).map(|c| [c[0], c[1]]).collect();
+        return hilbert_keys(&pts);
+    }
+    let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
+    for p in coords.chunks_exact(3) {
+        for a in 0..3 {
+            lo[a] = lo[a].min(p[a]);
+            hi[a] = hi[a].max(p[a]);
+        }
+    }
+    let side = (0..3).map(|a| hi[a] - lo[a]).fold(0.0, f64::max);
+    let max = ((1u64 << 21) - 1) as f64;
+    let scale = if side > 0.0 { max / side } else { 0.0 };
+    coords
+        .chunks_exact(3)
+        .map(|p| {
+            let q = |a: usize| (((p[a] - lo[a]) * scale).clamp(0.0, max)) as u32;
+            hilbert_index_3d([q(0), q(1), q(2)])
+        })
+        .collect()
+}
+
 /// A cheap, fixed pseudo-random hash of an index (SplitMix64's finaliser).
 #[inline]
 fn mix(i: u64) -> u64 {
@@ -213,6 +282,25 @@ mod tests {
             if d != u32::MAX {
                 assert!(d < i as u32 && pts[d as usize] == pts[i]);
             }
+        }
+    }
+
+    #[test]
+    fn hilbert_3d_visits_neighbouring_cells() {
+        // Along the curve over an 8^3 block, consecutive cells are face neighbours.
+        let mut cells: Vec<(u64, [u32; 3])> = Vec::new();
+        for x in 0..8 {
+            for y in 0..8 {
+                for z in 0..8 {
+                    let c = [x << 18, y << 18, z << 18];
+                    cells.push((hilbert_index_3d(c), [x, y, z]));
+                }
+            }
+        }
+        cells.sort_unstable();
+        for w in cells.windows(2) {
+            let d: u32 = (0..3).map(|a| w[0].1[a].abs_diff(w[1].1[a])).sum();
+            assert_eq!(d, 1, "{:?} -> {:?}", w[0], w[1]);
         }
     }
 }
