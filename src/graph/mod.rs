@@ -2,9 +2,13 @@
 //! and locality, partitions, communication schedules, halos and bounded orientations.
 
 pub mod bandwidth;
+pub mod colouring;
 pub mod csr;
+pub mod halo;
 pub mod ordering;
+pub mod orientation;
 pub mod partition;
+pub mod schedule;
 pub mod union_find;
 
 pub use bandwidth::{OrderingMetrics, bandwidth, ordering_metrics};
@@ -15,3 +19,7 @@ pub use partition::{
     Cells, PartitionMethod, PartitionMetrics, PartitionOptions, partition_graph, partition_mesh,
     partition_metrics,
 };
+pub use colouring::{EdgeColouring, colour_edges};
+pub use halo::{ItemHalo, Neighbour, PartHalo, graph_halo, mesh_halo, part_mesh};
+pub use orientation::{Orientation, orient};
+pub use schedule::{Exchange, Schedule, schedule};

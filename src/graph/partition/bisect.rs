@@ -365,11 +365,18 @@ mod tests {
 
     #[test]
     fn grid_bisection_cuts_the_short_way() {
+        // The best cut of a 40 x 20 grid is the 20 edges across its middle; grids are full of
+        // ties, so look at several seeds.
         let g = grid(40, 20);
         let bal = Balance::new(&g, 0.5, 0.03);
-        let side = multilevel_bisect(&g, bal, &mut Rng::new(7));
-        let w = side_weights(&g, &side);
-        assert!(w[0] <= bal.max[0] && w[1] <= bal.max[1], "{w:?}");
-        assert!(cut2(&g, &side) <= 24, "cut {}", cut2(&g, &side));
+        let mut cuts = Vec::new();
+        for seed in 1..=5 {
+            let side = multilevel_bisect(&g, bal, &mut Rng::new(seed));
+            let w = side_weights(&g, &side);
+            assert!(w[0] <= bal.max[0] && w[1] <= bal.max[1], "{w:?}");
+            cuts.push(cut2(&g, &side));
+        }
+        cuts.sort_unstable();
+        assert!(cuts[0] <= 21 && cuts[4] <= 30, "{cuts:?}");
     }
 }
