@@ -47,6 +47,16 @@
 #define UMESH_ANGLE_LEX_MIN 1
 
 /**
+ * umesh_mesh_graph kind: vertices joined by the mesh's edges.
+ */
+#define UMESH_GRAPH_VERTEX 0
+
+/**
+ * umesh_mesh_graph kind: triangles joined across shared edges (the dual graph).
+ */
+#define UMESH_GRAPH_DUAL 1
+
+/**
  * Major version of the header; the shared library's SONAME carries it.
  */
 #define UMESH_VERSION_MAJOR 0
@@ -133,14 +143,36 @@ typedef enum umesh_status {
 } umesh_status;
 
 /**
+ * An owned graph made by umesh (umesh_mesh_graph); read it through umesh_graph_view.
+ */
+typedef struct umesh_graph umesh_graph;
+
+/**
+ * The halos of a partitioned mesh.
+ */
+typedef struct umesh_halo umesh_halo;
+
+/**
  * An opaque mesh handle owned by the caller once returned.
  */
 typedef struct umesh_mesh umesh_mesh;
 
 /**
+ * An orientation of a graph's edges with the smallest maximum out-degree (3 or less on planar
+ * graphs): a compact adjacency store where each vertex keeps only its out-neighbours.
+ */
+typedef struct umesh_orientation umesh_orientation;
+
+/**
  * A planar straight-line graph read from a file, owned by the library.
  */
 typedef struct umesh_pslg_file umesh_pslg_file;
+
+/**
+ * The communication schedule of a partition: which parts exchange, how much, and rounds in
+ * which every part exchanges with at most one other.
+ */
+typedef struct umesh_schedule umesh_schedule;
 
 /**
  * An opaque Voronoi diagram owned by the caller; release with umesh_voronoi_free.
@@ -157,6 +189,164 @@ typedef struct umesh_delaunay_options {
    */
   int32_t algorithm;
 } umesh_delaunay_options;
+
+/**
+ * A caller's graph in compressed sparse row form, as METIS takes it: the neighbours of
+ * vertex v are adjncy[xadj[v] .. xadj[v+1]-1], every edge listed from both ends, no
+ * self-loops, no repeated neighbours. The arrays are read, never retained.
+ */
+typedef struct umesh_csr {
+  /**
+   * The number of vertices (>= 0).
+   */
+  int32_t num_vertices;
+  /**
+   * num_vertices + 1 offsets, starting at 0.
+   */
+  const int32_t *xadj;
+  /**
+   * xadj[num_vertices] neighbour indices.
+   */
+  const int32_t *adjncy;
+  /**
+   * num_vertices weights >= 0, or NULL for unit weights.
+   */
+  const int32_t *vertex_weights;
+  /**
+   * One weight >= 0 per adjncy entry (equal for the two entries of an edge), or NULL.
+   */
+  const int32_t *edge_weights;
+} umesh_csr;
+
+/**
+ * A vertex ordering method (one of the UMESH_ORDERING_* values).
+ */
+typedef int32_t umesh_ordering;
+
+/**
+ * How far an ordering spreads a graph's matrix from its diagonal.
+ */
+typedef struct umesh_ordering_metrics {
+  /**
+   * The largest |new(u) - new(v)| over the edges.
+   */
+  int32_t bandwidth;
+  /**
+   * The envelope: the sum over rows of the distance from the diagonal to the row's first
+   * entry (what a skyline solver stores below the diagonal).
+   */
+  int64_t profile;
+  /**
+   * The edges farther than the band asked for from the diagonal.
+   */
+  int64_t edges_outside_band;
+} umesh_ordering_metrics;
+
+/**
+ * A partitioning method (one of the UMESH_PARTITION_* values).
+ */
+typedef int32_t umesh_partition_method;
+
+/**
+ * Options of umesh_partition() and umesh_graph_partition(); fill with
+ * umesh_partition_options_default().
+ */
+typedef struct umesh_partition_options {
+  /**
+   * A UMESH_PARTITION_* value (default UMESH_PARTITION_MULTILEVEL).
+   */
+  umesh_partition_method method;
+  /**
+   * How much heavier than the average a part may be, relative (default 0.03).
+   */
+  double imbalance;
+  /**
+   * The seed of the random choices (default 1): equal seeds give equal partitions.
+   */
+  uint64_t seed;
+  /**
+   * umesh_partition only: 0 (default) partitions the triangles, 1 the vertices.
+   * umesh_graph_partition requires 0.
+   */
+  int32_t vertices;
+} umesh_partition_options;
+
+/**
+ * What a partition costs a parallel run.
+ */
+typedef struct umesh_partition_metrics {
+  /**
+   * The total weight of the edges between different parts.
+   */
+  int64_t edge_cut;
+  /**
+   * The sum over vertices of the number of other parts among their neighbours.
+   */
+  int64_t communication_volume;
+  /**
+   * The heaviest part over the average part, minus 1 (0 is perfect balance).
+   */
+  double imbalance;
+  /**
+   * The most other parts adjacent to one part.
+   */
+  int32_t max_neighbour_parts;
+  /**
+   * Parts that are not connected.
+   */
+  int32_t num_disconnected_parts;
+  /**
+   * Parts without a vertex.
+   */
+  int32_t num_empty_parts;
+} umesh_partition_metrics;
+
+/**
+ * One part's items (triangles or vertices) and exchanges, as borrowed arrays ready for MPI.
+ * Local item i is global item items[i]; items 0..num_owned-1 are owned (by increasing global
+ * number), the rest are ghosts grouped by owning part. For neighbour j (part
+ * neighbour_parts[j]), send[send_offsets[j] .. send_offsets[j+1]-1] are the local numbers
+ * of the owned items it needs, in exactly the order of its own recv list from this part, and
+ * recv[recv_offsets[j] .. recv_offsets[j+1]-1] the local numbers of the ghosts it owns.
+ */
+typedef struct umesh_halo_lists {
+  /**
+   * num_items global numbers.
+   */
+  const int32_t *items;
+  /**
+   * Owned and ghost items.
+   */
+  int32_t num_items;
+  /**
+   * Owned items (they come first).
+   */
+  int32_t num_owned;
+  /**
+   * Neighbouring parts.
+   */
+  int32_t num_neighbours;
+  /**
+   * num_neighbours part numbers, increasing.
+   */
+  const int32_t *neighbour_parts;
+  /**
+   * num_neighbours + 1 offsets into send.
+   */
+  const int32_t *send_offsets;
+  /**
+   * Local numbers of owned items to send.
+   */
+  const int32_t *send;
+  /**
+   * num_neighbours + 1 offsets into recv.
+   */
+  const int32_t *recv_offsets;
+  /**
+   * Local numbers of ghosts to receive.
+   */
+  const int32_t *recv;
+} umesh_halo_lists;
 
 /**
  * The combinatorial topology of a mesh, as umesh_mesh_topology() reports it. Counts are of
@@ -367,6 +557,57 @@ typedef struct umesh_voronoi_options {
    */
   int32_t polygon_count;
 } umesh_voronoi_options;
+
+/**
+ * Cuthill-McKee from pseudo-peripheral vertices, neighbours by increasing degree.
+ */
+#define UMESH_ORDERING_CUTHILL_MCKEE 0
+
+/**
+ * Reverse Cuthill-McKee: the Cuthill-McKee band with a smaller profile.
+ */
+#define UMESH_ORDERING_REVERSE_CUTHILL_MCKEE 1
+
+/**
+ * Reverse Cuthill-McKee followed by Rosen's exchange pass (never a wider band).
+ */
+#define UMESH_ORDERING_ROSEN 2
+
+/**
+ * Sloan's profile-reducing ordering.
+ */
+#define UMESH_ORDERING_SLOAN 3
+
+/**
+ * The Hilbert curve through the coordinates, for cache locality.
+ */
+#define UMESH_ORDERING_HILBERT 4
+
+/**
+ * Multilevel k-way (default): heavy-edge coarsening, recursive multilevel bisection of the
+ * coarsest graph, greedy and Fiduccia-Mattheyses k-way refinement at every level.
+ */
+#define UMESH_PARTITION_MULTILEVEL 0
+
+/**
+ * Recursive coordinate bisection (centroids or vertex positions).
+ */
+#define UMESH_PARTITION_COORDINATE_BISECTION 1
+
+/**
+ * Recursive inertial bisection across the principal axis.
+ */
+#define UMESH_PARTITION_INERTIAL_BISECTION 2
+
+/**
+ * Cuthill-McKee level sets cut at the weighted quantiles.
+ */
+#define UMESH_PARTITION_LEVEL_SET 3
+
+/**
+ * Recursive spectral bisection (Fiedler vector by Lanczos).
+ */
+#define UMESH_PARTITION_SPECTRAL 4
 
 #ifdef __cplusplus
 extern "C" {
@@ -610,6 +851,170 @@ enum umesh_status umesh_compare_angle_sequences(const double *a,
                                                 int32_t *result);
 
 /**
+ * Builds the vertex graph (kind UMESH_GRAPH_VERTEX) or the dual graph (UMESH_GRAPH_DUAL:
+ * triangles adjacent across an edge; all pairs around a non-manifold edge) of a mesh, in
+ * linear time. Rows are sorted.
+ *
+ * mesh: read, not retained. out: receives a new graph, owned by the caller (umesh_graph_free);
+ * NULL on failure.
+ * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (mesh or out NULL, an unknown kind).
+ * Thread-safe: the mesh is only read.
+ */
+enum umesh_status umesh_mesh_graph(const struct umesh_mesh *mesh,
+                                   int32_t kind,
+                                   struct umesh_graph **out);
+
+/**
+ * A borrowed CSR view of a graph from umesh_mesh_graph (unit weights: the weight pointers are
+ * NULL), usable wherever a umesh_csr is taken, or by METIS directly.
+ *
+ * view: receives pointers into the graph, valid until umesh_graph_free.
+ * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (graph or view NULL). Thread-safe.
+ */
+enum umesh_status umesh_graph_view(const struct umesh_graph *graph, struct umesh_csr *view);
+
+/**
+ * Releases a graph from umesh_mesh_graph; its views become invalid. NULL is a no-op.
+ * Never fails.
+ */
+void umesh_graph_free(struct umesh_graph *graph);
+
+/**
+ * Orders the vertices of a caller's graph.
+ *
+ * graph: read, not retained; checked (UMESH_ERR_INVALID_INPUT names a bad offset, an
+ *        out-of-range, repeated or self neighbour, an edge listed one way only, or a
+ *        negative weight).
+ * method: a UMESH_ORDERING_* value. coords/dim: dim (2 or 3) doubles per vertex, needed
+ *         by UMESH_ORDERING_HILBERT only (NULL otherwise).
+ * perm: num_vertices ints receiving new->old: new vertex i is old vertex perm[i] (its
+ *       inverse, old->new, is iperm[perm[i]] = i). Untouched on failure.
+ * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (graph or perm NULL, an unknown method,
+ * Hilbert without coordinates, dim not 2 or 3), UMESH_ERR_INVALID_INPUT. Thread-safe.
+ */
+enum umesh_status umesh_graph_order(const struct umesh_csr *graph,
+                                    umesh_ordering method,
+                                    const double *coords,
+                                    int32_t dim,
+                                    int32_t *perm);
+
+/**
+ * Improves an ordering by Rosen's exchanges; the bandwidth never increases.
+ *
+ * perm: in and out, num_vertices ints, new->old; must be a permutation
+ *       (UMESH_ERR_INVALID_INPUT names the first bad entry; then perm is unchanged).
+ * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (NULL arguments), UMESH_ERR_INVALID_INPUT.
+ * Thread-safe.
+ */
+enum umesh_status umesh_graph_rosen(const struct umesh_csr *graph, int32_t *perm);
+
+/**
+ * The bandwidth, profile and edges outside a band of a graph numbered by perm.
+ *
+ * perm: new->old (num_vertices ints), or NULL for the graph's own numbering.
+ * band: the half-width whose outside edges are counted (>= 0).
+ * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (graph or metrics NULL, band < 0),
+ * UMESH_ERR_INVALID_INPUT (a bad graph, perm not a permutation). Thread-safe.
+ */
+enum umesh_status umesh_graph_ordering_metrics(const struct umesh_csr *graph,
+                                               const int32_t *perm,
+                                               int32_t band,
+                                               struct umesh_ordering_metrics *metrics);
+
+/**
+ * The bandwidth of a graph numbered by perm (new->old, or NULL for its own numbering).
+ * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (graph or bandwidth NULL),
+ * UMESH_ERR_INVALID_INPUT (a bad graph, perm not a permutation). Thread-safe.
+ */
+enum umesh_status umesh_graph_bandwidth(const struct umesh_csr *graph,
+                                        const int32_t *perm,
+                                        int32_t *bandwidth);
+
+/**
+ * Renumbers a mesh's vertices by an ordering of its vertex graph (Hilbert: of its
+ * coordinates), and its triangles by their lowest new vertex; every triangle keeps its
+ * orientation, so geometry and topology are unchanged. Per-vertex and per-triangle data the
+ * mesh carries (duplicate map, constrained edges, region attributes) follow.
+ *
+ * vertex_permutation: NULL, or num_vertices ints receiving new->old (new vertex i was old
+ *                     vertex vertex_permutation[i]).
+ * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (mesh NULL, an unknown method). The mesh is
+ * unchanged on failure; borrowed views of it are invalid after a success. Not thread-safe for
+ * the same mesh.
+ */
+enum umesh_status umesh_reorder(struct umesh_mesh *mesh,
+                                umesh_ordering method,
+                                int32_t *vertex_permutation);
+
+/**
+ * umesh_reorder, also reporting the triangle renumbering.
+ *
+ * triangle_permutation: NULL, or num_triangles ints receiving new->old.
+ * Errors and thread safety as umesh_reorder.
+ */
+enum umesh_status umesh_reorder_with_triangles(struct umesh_mesh *mesh,
+                                               umesh_ordering method,
+                                               int32_t *vertex_permutation,
+                                               int32_t *triangle_permutation);
+
+/**
+ * Orients a caller's graph so that the largest out-degree is as small as possible (the
+ * pseudo-arboricity, computed exactly): linear-time Chrobak-Eppstein reduction, then path
+ * reversal, which proves the optimum.
+ *
+ * out: receives a new orientation owned by the caller (umesh_orientation_free); NULL on
+ * failure. Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (NULL arguments),
+ * UMESH_ERR_INVALID_INPUT (a bad graph). Thread-safe.
+ */
+enum umesh_status umesh_graph_orient(const struct umesh_csr *graph, struct umesh_orientation **out);
+
+/**
+ * Orients a mesh's vertex graph (the reduction starts from the boundary vertices): at most
+ * 3 out-edges per vertex on planar meshes, the exact optimum on others.
+ *
+ * out: as umesh_graph_orient. Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (NULL
+ * arguments). Thread-safe: the mesh is only read.
+ */
+enum umesh_status umesh_mesh_orient(const struct umesh_mesh *mesh, struct umesh_orientation **out);
+
+/**
+ * Releases an orientation; NULL is a no-op. Never fails.
+ */
+void umesh_orientation_free(struct umesh_orientation *orientation);
+
+/**
+ * The largest out-degree of an orientation (0 for NULL). Leaves the last error unchanged.
+ */
+int32_t umesh_orientation_max_out_degree(const struct umesh_orientation *orientation);
+
+/**
+ * 1 when the linear-time planar reduction oriented the whole graph by itself, 0 when path
+ * reversal had to finish (or for NULL). Leaves the last error unchanged.
+ */
+int32_t umesh_orientation_reduction_completed(const struct umesh_orientation *orientation);
+
+/**
+ * A borrowed view of a vertex's out-neighbours.
+ *
+ * heads: receives a pointer to *count ints, valid until the orientation is freed.
+ * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (NULL arguments, vertex out of range).
+ * Thread-safe.
+ */
+enum umesh_status umesh_orientation_out(const struct umesh_orientation *orientation,
+                                        int32_t vertex,
+                                        const int32_t **heads,
+                                        int32_t *count);
+
+/**
+ * Whether u and v are adjacent, answered from the out-lists alone in O(max out-degree):
+ * 1 or 0, or -1 when orientation is NULL or u or v is out of range. Leaves the last error
+ * unchanged. Thread-safe.
+ */
+int32_t umesh_orientation_adjacent(const struct umesh_orientation *orientation,
+                                   int32_t u,
+                                   int32_t v);
+
+/**
  * Reads a mesh file; the format comes from the extension (.off, .obj).
  *
  * path: NUL-terminated file name; read, not retained.
@@ -731,6 +1136,175 @@ enum umesh_status umesh_mesh_copy_triangles(const struct umesh_mesh *mesh,
                                             int32_t *buffer,
                                             int64_t capacity,
                                             int64_t *needed);
+
+/**
+ * The default options: multilevel, 3% imbalance, seed 1, triangles. Never fails.
+ */
+struct umesh_partition_options umesh_partition_options_default(void);
+
+/**
+ * Partitions a mesh's triangles (or, with options->vertices = 1, its vertices) into
+ * num_parts parts of about equal size with few edges between them; every part non-empty.
+ *
+ * options: NULL for umesh_partition_options_default().
+ * triangle_part: num_triangles ints (num_vertices with options->vertices) receiving each
+ *                cell's part in 0..num_parts-1; untouched on failure.
+ * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (mesh or triangle_part NULL, num_parts < 1
+ * or more than the cells, an unknown method, an imbalance that is negative or not finite).
+ * Deterministic for a given seed. Thread-safe: the mesh is only read.
+ */
+enum umesh_status umesh_partition(const struct umesh_mesh *mesh,
+                                  int32_t num_parts,
+                                  const struct umesh_partition_options *options,
+                                  int32_t *triangle_part);
+
+/**
+ * Partitions a caller's graph into num_parts parts of about equal vertex weight with a
+ * small edge cut; every part non-empty.
+ *
+ * graph: read, not retained; checked as umesh_graph_order does. coords/dim: dim (2 or 3)
+ *        doubles per vertex for the coordinate and inertial methods, else NULL.
+ * options: NULL for the defaults; options->vertices must be 0.
+ * part: num_vertices ints receiving each vertex's part; untouched on failure.
+ * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (NULL arguments, num_parts < 1 or more
+ * than the vertices, a bad option, a geometric method without coordinates),
+ * UMESH_ERR_INVALID_INPUT (a bad graph, non-finite coordinates). Thread-safe.
+ */
+enum umesh_status umesh_graph_partition(const struct umesh_csr *graph,
+                                        int32_t num_parts,
+                                        const struct umesh_partition_options *options,
+                                        const double *coords,
+                                        int32_t dim,
+                                        int32_t *part);
+
+/**
+ * The metrics of a partition of a graph's vertices.
+ *
+ * part: num_vertices ints in 0..num_parts-1. Returns UMESH_OK, or
+ * UMESH_ERR_INVALID_ARGUMENT (NULL arguments, num_parts < 1), UMESH_ERR_INVALID_INPUT (a bad
+ * graph, a part out of range, naming the vertex). Thread-safe.
+ */
+enum umesh_status umesh_graph_partition_metrics(const struct umesh_csr *graph,
+                                                int32_t num_parts,
+                                                const int32_t *part,
+                                                struct umesh_partition_metrics *metrics);
+
+/**
+ * Builds the communication graph of a partition of a graph's vertices (parts adjacent when
+ * an edge crosses between them) and a proper edge colouring of it with at most Δ+1 colours
+ * (Misra-Gries), improved to Δ, the optimum, wherever Kempe-chain recolouring finds it; each
+ * colour is a round.
+ *
+ * part: num_vertices ints in 0..num_parts-1. out: receives a new schedule owned by the caller
+ * (umesh_schedule_free), NULL on failure.
+ * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (NULL arguments, num_parts < 1),
+ * UMESH_ERR_INVALID_INPUT (a bad graph or part). Thread-safe.
+ */
+enum umesh_status umesh_schedule_new(const struct umesh_csr *graph,
+                                     int32_t num_parts,
+                                     const int32_t *part,
+                                     struct umesh_schedule **out);
+
+/**
+ * Releases a schedule; NULL is a no-op. Never fails.
+ */
+void umesh_schedule_free(struct umesh_schedule *schedule);
+
+/**
+ * The number of rounds (0 for NULL). Leaves the last error unchanged.
+ */
+int32_t umesh_schedule_num_rounds(const struct umesh_schedule *schedule);
+
+/**
+ * The largest number of parts one part exchanges with, Δ: the fewest rounds possible is Δ
+ * or Δ+1 (0 for NULL). Leaves the last error unchanged.
+ */
+int32_t umesh_schedule_max_degree(const struct umesh_schedule *schedule);
+
+/**
+ * The number of exchanges, pairs of parts that share an edge (0 for NULL). Leaves the last
+ * error unchanged.
+ */
+int32_t umesh_schedule_num_exchanges(const struct umesh_schedule *schedule);
+
+/**
+ * Exchange i: parts a < b, and the cells each sends the other (cells with a neighbour in
+ * the other part).
+ * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (NULL arguments, i out of range).
+ */
+enum umesh_status umesh_schedule_exchange(const struct umesh_schedule *schedule,
+                                          int32_t i,
+                                          int32_t *a,
+                                          int32_t *b,
+                                          int32_t *a_to_b,
+                                          int32_t *b_to_a);
+
+/**
+ * The part that `part` exchanges with in `round`, or -1 when it rests that round (or for a
+ * NULL schedule, a round or part out of range). Leaves the last error unchanged. Thread-safe.
+ */
+int32_t umesh_schedule_partner(const struct umesh_schedule *schedule, int32_t round, int32_t part);
+
+/**
+ * The estimated time of one halo exchange: the sum over rounds of latency +
+ * inverse_bandwidth * (the largest message of the round, in cells). 0 for NULL. Leaves the
+ * last error unchanged.
+ */
+double umesh_schedule_exchange_time(const struct umesh_schedule *schedule,
+                                    double latency,
+                                    double inverse_bandwidth);
+
+/**
+ * Builds every part's halo from a partition of a mesh's triangles: owned triangles, the
+ * ghost triangles up to `layers` edge adjacencies away, the vertices of both (a vertex is
+ * owned by the lowest part among its triangles), and the send and receive lists of each.
+ *
+ * triangle_part: num_triangles ints in 0..num_parts-1 (from umesh_partition, say).
+ * out: receives a new halo set owned by the caller (umesh_halo_free), NULL on failure.
+ * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (NULL arguments, num_parts < 1, layers
+ * < 1), UMESH_ERR_INVALID_INPUT (a part out of range, naming the triangle). Thread-safe: the
+ * mesh is only read.
+ */
+enum umesh_status umesh_halo_new(const struct umesh_mesh *mesh,
+                                 int32_t num_parts,
+                                 const int32_t *triangle_part,
+                                 int32_t layers,
+                                 struct umesh_halo **out);
+
+/**
+ * Releases a halo set; its views become invalid. NULL is a no-op. Never fails.
+ */
+void umesh_halo_free(struct umesh_halo *halo);
+
+/**
+ * A part's triangle lists (borrowed, valid until umesh_halo_free).
+ * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (NULL arguments, part out of range).
+ */
+enum umesh_status umesh_halo_triangles(const struct umesh_halo *halo,
+                                       int32_t part,
+                                       struct umesh_halo_lists *out);
+
+/**
+ * A part's vertex lists (borrowed, valid until umesh_halo_free).
+ * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (NULL arguments, part out of range).
+ */
+enum umesh_status umesh_halo_vertices(const struct umesh_halo *halo,
+                                      int32_t part,
+                                      struct umesh_halo_lists *out);
+
+/**
+ * A part as a mesh of its own: local vertex i is global umesh_halo_vertices(...).items[i],
+ * local triangle j is global umesh_halo_triangles(...).items[j] (owned first, then ghosts).
+ *
+ * mesh: the mesh the halo was built from (its counts are checked).
+ * out: receives a new mesh owned by the caller (umesh_mesh_free), NULL on failure.
+ * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (NULL arguments, part out of range, a mesh
+ * of other counts). Thread-safe.
+ */
+enum umesh_status umesh_halo_part_mesh(const struct umesh_halo *halo,
+                                       const struct umesh_mesh *mesh,
+                                       int32_t part,
+                                       struct umesh_mesh **out);
 
 /**
  * The nearest other point of every vertex of a Delaunay triangulation (always a Delaunay

@@ -13,9 +13,11 @@
 
 pub mod delaunay;
 pub mod farthest;
+pub mod graph;
 mod guard;
 pub mod io;
 pub mod mesh;
+pub mod partition;
 pub mod queries;
 pub mod status;
 pub mod topology;

@@ -104,6 +104,19 @@ impl EdgeGroups {
     }
 }
 
+/// Marks the vertices on a boundary edge (an edge with one triangle).
+pub fn boundary_vertices(mesh: &TriMesh) -> Vec<bool> {
+    let tris = mesh.triangles();
+    let mut on = vec![false; mesh.num_vertices()];
+    for g in EdgeGroups::new(mesh).iter() {
+        if g.len() == 1 {
+            on[origin(tris, g[0]) as usize] = true;
+            on[target(tris, g[0]) as usize] = true;
+        }
+    }
+    on
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

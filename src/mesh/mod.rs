@@ -4,5 +4,6 @@ pub mod edges;
 pub mod topology;
 pub mod trimesh;
 
+pub use edges::boundary_vertices;
 pub use topology::{Topology, topology};
 pub use trimesh::{MAX_COUNT, NONE, TriMesh};
