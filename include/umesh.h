@@ -969,7 +969,8 @@ enum umesh_status umesh_reorder_with_triangles(struct umesh_mesh *mesh,
 enum umesh_status umesh_graph_orient(const struct umesh_csr *graph, struct umesh_orientation **out);
 
 /**
- * Orients a mesh's vertex graph (the reduction starts from the boundary vertices): at most
+ * Orients a mesh's vertex graph (the reduction starts from one boundary loop per component):
+ * at most
  * 3 out-edges per vertex on planar meshes, the exact optimum on others.
  *
  * out: as umesh_graph_orient. Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (NULL

@@ -123,6 +123,82 @@ enum Command {
         #[arg(long)]
         svg: PathBuf,
     },
+    /// Renumber a mesh's vertices (and triangles) for a narrow band or for locality.
+    Reorder {
+        /// The input mesh file.
+        input: PathBuf,
+        /// The renumbered mesh file.
+        output: PathBuf,
+        /// The ordering.
+        #[arg(long, value_enum, default_value = "rcm")]
+        method: OrderingArg,
+    },
+    /// Partition a mesh's triangles (or vertices) for a parallel run; print the metrics and
+    /// the communication rounds.
+    Partition {
+        /// The mesh file.
+        input: PathBuf,
+        /// The number of parts.
+        #[arg(short = 'k', long, default_value_t = 8)]
+        parts: i32,
+        /// The method.
+        #[arg(long, value_enum, default_value = "multilevel")]
+        method: PartitionArg,
+        /// Partition the vertices instead of the triangles.
+        #[arg(long)]
+        vertices: bool,
+        /// How much heavier than the average a part may be (0.03 = 3%).
+        #[arg(long, default_value_t = 0.03)]
+        imbalance: f64,
+        /// The seed of the random choices.
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// Write each cell's part, one per line.
+        #[arg(short, long)]
+        output: Option<PathBuf>,
+        /// Draw the (2D) mesh coloured by part.
+        #[arg(long)]
+        svg: Option<PathBuf>,
+        /// Message latency, for the estimated exchange time (seconds).
+        #[arg(long, default_value_t = 1e-6)]
+        latency: f64,
+        /// Seconds per cell sent, for the estimated exchange time.
+        #[arg(long, default_value_t = 1e-9)]
+        inverse_bandwidth: f64,
+    },
+    /// Orient a mesh's edges with the fewest out-edges per vertex (3 on planar meshes).
+    Orient {
+        /// The mesh file.
+        input: PathBuf,
+    },
+}
+
+#[derive(Clone, Copy, clap::ValueEnum)]
+enum OrderingArg {
+    /// Cuthill-McKee.
+    Cm,
+    /// Reverse Cuthill-McKee.
+    Rcm,
+    /// Reverse Cuthill-McKee, then Rosen's exchanges.
+    Rosen,
+    /// Sloan's profile reduction.
+    Sloan,
+    /// Hilbert curve of the coordinates.
+    Hilbert,
+}
+
+#[derive(Clone, Copy, clap::ValueEnum)]
+enum PartitionArg {
+    /// Multilevel k-way.
+    Multilevel,
+    /// Recursive coordinate bisection.
+    Rcb,
+    /// Recursive inertial bisection.
+    Inertial,
+    /// Cuthill-McKee level sets.
+    Levelset,
+    /// Recursive spectral bisection.
+    Spectral,
 }
 
 #[derive(Clone, Copy, clap::ValueEnum)]
@@ -185,6 +261,57 @@ fn run(cli: Cli) -> Result<(), Error> {
         Command::Info { file } => {
             let m = umesh::io::read(&file)?;
             print_info(&file, &m, &umesh::topology(&m));
+        }
+        Command::Reorder {
+            input,
+            output,
+            method,
+        } => reorder(&input, &output, method)?,
+        Command::Partition {
+            input,
+            parts,
+            method,
+            vertices,
+            imbalance,
+            seed,
+            output,
+            svg,
+            latency,
+            inverse_bandwidth,
+        } => partition(
+            &input,
+            PartitionRun {
+                k: parts,
+                method,
+                vertices,
+                imbalance,
+                seed,
+                output,
+                svg,
+                latency,
+                inverse_bandwidth,
+            },
+        )?,
+        Command::Orient { input } => {
+            let m = umesh::io::read(&input)?;
+            let g = umesh::graph::Graph::of_mesh(&m, umesh::graph::MeshGraph::Vertex);
+            let start = std::time::Instant::now();
+            let o = umesh::graph::orient_mesh(&m);
+            println!(
+                "{} vertices, {} edges: at most {} out-edges per vertex (the optimum){}, in {:.3} s; \
+                 {} bytes against {} for the CSR graph",
+                g.num_vertices(),
+                g.num_edges(),
+                o.max_out_degree(),
+                if o.reduction_completed {
+                    ", by the linear-time planar reduction"
+                } else {
+                    ", the planar reduction finished by path reversal"
+                },
+                start.elapsed().as_secs_f64(),
+                o.bytes(),
+                4 * (g.xadj().len() + g.adjncy().len())
+            );
         }
         Command::Convert { input, output } => {
             let m = umesh::io::read(&input)?;
@@ -500,6 +627,132 @@ fn mesh_picture(c: &umesh::refine::cdt::Cdt) -> String {
             ..Default::default()
         },
     )
+}
+
+fn reorder(
+    input: &std::path::Path,
+    output: &std::path::Path,
+    method: OrderingArg,
+) -> Result<(), Error> {
+    use umesh::graph::{Graph, MeshGraph, Ordering, ordering_metrics};
+    let m = umesh::io::read(input)?;
+    let method = match method {
+        OrderingArg::Cm => Ordering::CuthillMcKee,
+        OrderingArg::Rcm => Ordering::ReverseCuthillMcKee,
+        OrderingArg::Rosen => Ordering::Rosen,
+        OrderingArg::Sloan => Ordering::Sloan,
+        OrderingArg::Hilbert => Ordering::Hilbert,
+    };
+    let before = ordering_metrics(&Graph::of_mesh(&m, MeshGraph::Vertex), None, 0);
+    let start = std::time::Instant::now();
+    let r = umesh::graph::ordering::reorder_mesh(&m, method)?;
+    let seconds = start.elapsed().as_secs_f64();
+    let after = ordering_metrics(&Graph::of_mesh(&r.mesh, MeshGraph::Vertex), None, 0);
+    println!(
+        "bandwidth {} -> {}, profile {} -> {}, in {seconds:.3} s",
+        before.bandwidth, after.bandwidth, before.profile, after.profile
+    );
+    umesh::io::write(&r.mesh, output)?;
+    println!("wrote {}", output.display());
+    Ok(())
+}
+
+struct PartitionRun {
+    k: i32,
+    method: PartitionArg,
+    vertices: bool,
+    imbalance: f64,
+    seed: u64,
+    output: Option<PathBuf>,
+    svg: Option<PathBuf>,
+    latency: f64,
+    inverse_bandwidth: f64,
+}
+
+fn partition(input: &std::path::Path, p: PartitionRun) -> Result<(), Error> {
+    use umesh::graph::{
+        Cells, Graph, MeshGraph, PartitionMethod, PartitionOptions, partition_mesh,
+        partition_metrics, schedule,
+    };
+    let m = umesh::io::read(input)?;
+    let options = PartitionOptions {
+        method: match p.method {
+            PartitionArg::Multilevel => PartitionMethod::Multilevel,
+            PartitionArg::Rcb => PartitionMethod::CoordinateBisection,
+            PartitionArg::Inertial => PartitionMethod::InertialBisection,
+            PartitionArg::Levelset => PartitionMethod::LevelSet,
+            PartitionArg::Spectral => PartitionMethod::Spectral,
+        },
+        imbalance: p.imbalance,
+        seed: p.seed,
+    };
+    let (cells, kind) = if p.vertices {
+        (Cells::Vertices, MeshGraph::Vertex)
+    } else {
+        (Cells::Triangles, MeshGraph::Dual)
+    };
+    let k = usize::try_from(p.k)
+        .map_err(|_| Error::invalid_argument(format!("-k is {}; it must be >= 1", p.k)))?;
+    let start = std::time::Instant::now();
+    let part = partition_mesh(&m, k, &options, cells)?;
+    let seconds = start.elapsed().as_secs_f64();
+    let g = Graph::of_mesh(&m, kind);
+    let pm = partition_metrics(&g, k, &part)?;
+    let s = schedule(&g, k, &part)?;
+    println!(
+        "{k} parts of {} {} in {seconds:.3} s: edge cut {}, communication volume {}, imbalance {:.2}%, \
+         at most {} neighbouring parts, {} parts not connected",
+        part.len(),
+        if p.vertices { "vertices" } else { "triangles" },
+        pm.edge_cut,
+        pm.communication_volume,
+        100.0 * pm.imbalance,
+        pm.max_neighbour_parts,
+        pm.num_disconnected_parts
+    );
+    println!(
+        "schedule: {} exchanges in {} rounds (maximum degree {}), estimated exchange time {:.3e} s",
+        s.exchanges.len(),
+        s.rounds.len(),
+        s.max_degree,
+        s.exchange_time(p.latency, p.inverse_bandwidth)
+    );
+    for (r, round) in s.rounds.iter().enumerate() {
+        let pairs: Vec<String> = round
+            .iter()
+            .map(|&x| {
+                format!(
+                    "{}-{}",
+                    s.exchanges[x as usize].a, s.exchanges[x as usize].b
+                )
+            })
+            .collect();
+        println!("  round {r}: {}", pairs.join(" "));
+    }
+    if let Some(out) = p.output {
+        let text: String = part.iter().map(|q| format!("{q}\n")).collect();
+        std::fs::write(&out, text).map_err(|e| {
+            Error::new(
+                umesh::ErrorKind::Io,
+                format!("cannot write '{}': {e}", out.display()),
+            )
+        })?;
+        println!("wrote {}", out.display());
+    }
+    if let Some(file) = p.svg {
+        let groups = if p.vertices {
+            // A triangle takes the part of its first vertex.
+            m.triangles().iter().map(|t| part[t[0] as usize]).collect()
+        } else {
+            part.clone()
+        };
+        let options = SvgOptions {
+            triangle_groups: groups,
+            ..Default::default()
+        };
+        write_svg(&file, &umesh::io::svg::render(&m, &options))?;
+    }
+    Ok(())
 }
 
 fn write_svg(path: &std::path::Path, text: &str) -> Result<(), Error> {

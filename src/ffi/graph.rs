@@ -70,9 +70,8 @@ fn non_negative(values: &[i32], name: &str) -> Result<Vec<u32>> {
         .iter()
         .enumerate()
         .map(|(i, &x)| {
-            u32::try_from(x).map_err(|_| {
-                Error::invalid_input(format!("{name}[{i}] is {x}; it must be >= 0"))
-            })
+            u32::try_from(x)
+                .map_err(|_| Error::invalid_input(format!("{name}[{i}] is {x}; it must be >= 0")))
         })
         .collect()
 }
@@ -255,7 +254,10 @@ pub unsafe extern "C" fn umesh_graph_order(
 /// Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (NULL arguments), UMESH_ERR_INVALID_INPUT.
 /// Thread-safe.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn umesh_graph_rosen(graph: *const umesh_csr, perm: *mut i32) -> umesh_status {
+pub unsafe extern "C" fn umesh_graph_rosen(
+    graph: *const umesh_csr,
+    perm: *mut i32,
+) -> umesh_status {
     ffi_guard(|| {
         let g = unsafe { read_csr(graph, "graph") }?;
         non_null(perm, "perm")?;
@@ -467,7 +469,8 @@ pub unsafe extern "C" fn umesh_graph_orient(
     })
 }
 
-/// Orients a mesh's vertex graph (the reduction starts from the boundary vertices): at most
+/// Orients a mesh's vertex graph (the reduction starts from one boundary loop per component):
+/// at most
 /// 3 out-edges per vertex on planar meshes, the exact optimum on others.
 ///
 /// out: as umesh_graph_orient. Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (NULL
@@ -481,9 +484,7 @@ pub unsafe extern "C" fn umesh_mesh_orient(
         non_null(out, "out")?;
         unsafe { out.write(std::ptr::null_mut()) };
         let m = unsafe { mesh_ref(mesh, "mesh") }?;
-        let g = Graph::of_mesh(m, MeshGraph::Vertex);
-        let boundary = crate::mesh::boundary_vertices(m);
-        unsafe { out.write(orientation_handle(graph::orient(&g, Some(&boundary)))) };
+        unsafe { out.write(orientation_handle(graph::orient_mesh(m))) };
         Ok(())
     })
 }

@@ -90,7 +90,9 @@ fn parts_arg(num_parts: i32) -> Result<usize> {
         .ok()
         .filter(|&k| k >= 1)
         .ok_or_else(|| {
-            Error::invalid_argument(format!("argument 'num_parts' is {num_parts}; it must be >= 1"))
+            Error::invalid_argument(format!(
+                "argument 'num_parts' is {num_parts}; it must be >= 1"
+            ))
         })
 }
 
@@ -277,14 +279,18 @@ pub unsafe extern "C" fn umesh_schedule_free(schedule: *mut umesh_schedule) {
 /// The number of rounds (0 for NULL). Leaves the last error unchanged.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umesh_schedule_num_rounds(schedule: *const umesh_schedule) -> i32 {
-    ffi_guard_value(0, || unsafe { schedule.as_ref() }.map_or(0, |s| s.inner.rounds.len() as i32))
+    ffi_guard_value(0, || {
+        unsafe { schedule.as_ref() }.map_or(0, |s| s.inner.rounds.len() as i32)
+    })
 }
 
 /// The largest number of parts one part exchanges with, Δ: the fewest rounds possible is Δ
 /// or Δ+1 (0 for NULL). Leaves the last error unchanged.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umesh_schedule_max_degree(schedule: *const umesh_schedule) -> i32 {
-    ffi_guard_value(0, || unsafe { schedule.as_ref() }.map_or(0, |s| s.inner.max_degree as i32))
+    ffi_guard_value(0, || {
+        unsafe { schedule.as_ref() }.map_or(0, |s| s.inner.max_degree as i32)
+    })
 }
 
 /// The number of exchanges, pairs of parts that share an edge (0 for NULL). Leaves the last
@@ -365,7 +371,8 @@ pub unsafe extern "C" fn umesh_schedule_exchange_time(
     inverse_bandwidth: f64,
 ) -> f64 {
     ffi_guard_value(0.0, || {
-        unsafe { schedule.as_ref() }.map_or(0.0, |s| s.inner.exchange_time(latency, inverse_bandwidth))
+        unsafe { schedule.as_ref() }
+            .map_or(0.0, |s| s.inner.exchange_time(latency, inverse_bandwidth))
     })
 }
 
@@ -460,9 +467,12 @@ pub unsafe extern "C" fn umesh_halo_new(
         unsafe { out.write(std::ptr::null_mut()) };
         let m = unsafe { mesh_ref(mesh, "mesh") }?;
         let k = parts_arg(num_parts)?;
-        let layers = usize::try_from(layers).ok().filter(|&l| l >= 1).ok_or_else(|| {
-            Error::invalid_argument(format!("argument 'layers' is {layers}; it must be >= 1"))
-        })?;
+        let layers = usize::try_from(layers)
+            .ok()
+            .filter(|&l| l >= 1)
+            .ok_or_else(|| {
+                Error::invalid_argument(format!("argument 'layers' is {layers}; it must be >= 1"))
+            })?;
         let p = unsafe { read_part(triangle_part, m.num_triangles(), k) }?;
         let parts = graph::mesh_halo(m, k, &p, layers)?;
         let views = parts
@@ -491,7 +501,12 @@ pub unsafe extern "C" fn umesh_halo_free(halo: *mut umesh_halo) {
     })
 }
 
-unsafe fn lists(halo: *const umesh_halo, part: i32, kind: usize, out: *mut umesh_halo_lists) -> Result<()> {
+unsafe fn lists(
+    halo: *const umesh_halo,
+    part: i32,
+    kind: usize,
+    out: *mut umesh_halo_lists,
+) -> Result<()> {
     non_null(halo, "halo")?;
     non_null(out, "out")?;
     let h = unsafe { &*halo };

@@ -114,7 +114,9 @@ impl State<'_> {
                 break;
             }
         }
-        let c = self.free(x, limit).expect("x has a free colour among Δ + 1");
+        let c = self
+            .free(x, limit)
+            .expect("x has a free colour among Δ + 1");
         let d = self
             .free(*fan.last().unwrap(), limit)
             .expect("a vertex has a free colour among Δ + 1");

@@ -417,7 +417,11 @@ mod tests {
     #[test]
     fn rejects_bad_csr() {
         let e = |x: Vec<u32>, a: Vec<u32>| Graph::new(x, a, None, None).unwrap_err();
-        assert!(e(vec![0, 1, 1], vec![1]).message().contains("not symmetric"));
+        assert!(
+            e(vec![0, 1, 1], vec![1])
+                .message()
+                .contains("not symmetric")
+        );
         assert!(e(vec![0, 1, 2], vec![5, 0]).message().contains("adjncy[0]"));
         assert!(e(vec![0, 1, 2], vec![0, 0]).message().contains("self-loop"));
         assert!(e(vec![0, 2, 2], vec![1, 1]).message().contains("twice"));

@@ -206,7 +206,12 @@ pub fn part_mesh(mesh: &TriMesh, halo: &PartHalo) -> TriMesh {
         .map(|(l, &g)| (g, l as u32))
         .collect();
     order.sort_unstable();
-    let local = |g: u32| order[order.binary_search_by_key(&g, |p| p.0).expect("a part vertex")].1;
+    let local = |g: u32| {
+        order[order
+            .binary_search_by_key(&g, |p| p.0)
+            .expect("a part vertex")]
+        .1
+    };
     let mut coords = Vec::with_capacity(globals.len() * dim);
     for &g in globals {
         coords.extend_from_slice(mesh.point(g as usize));

@@ -12,14 +12,14 @@ pub mod schedule;
 pub mod union_find;
 
 pub use bandwidth::{OrderingMetrics, bandwidth, ordering_metrics};
+pub use colouring::{EdgeColouring, colour_edges};
 pub use csr::{Graph, MeshGraph, check_permutation, inverse_permutation};
+pub use halo::{ItemHalo, Neighbour, PartHalo, graph_halo, mesh_halo, part_mesh};
 pub use ordering::{Ordering, order};
-pub use union_find::UnionFind;
+pub use orientation::{Orientation, orient, orient_mesh};
 pub use partition::{
     Cells, PartitionMethod, PartitionMetrics, PartitionOptions, partition_graph, partition_mesh,
     partition_metrics,
 };
-pub use colouring::{EdgeColouring, colour_edges};
-pub use halo::{ItemHalo, Neighbour, PartHalo, graph_halo, mesh_halo, part_mesh};
-pub use orientation::{Orientation, orient};
 pub use schedule::{Exchange, Schedule, schedule};
+pub use union_find::UnionFind;

@@ -82,6 +82,44 @@ pub fn orient(g: &Graph, boundary: Option<&[bool]>) -> Orientation {
     }
 }
 
+/// [`orient`] on a mesh's vertex graph, the reduction starting in each component from one
+/// boundary loop (or, for a closed component, one vertex). Holes are then faces of the
+/// remaining graph like any other, so on every mesh of genus 0 the linear-time reduction
+/// finishes by itself.
+pub fn orient_mesh(mesh: &crate::TriMesh) -> Orientation {
+    use crate::graph::{MeshGraph, UnionFind};
+    use crate::mesh::edges::{EdgeGroups, origin, target};
+    let g = Graph::of_mesh(mesh, MeshGraph::Vertex);
+    let n = mesh.num_vertices();
+    let tris = mesh.triangles();
+    let mut component = UnionFind::new(n);
+    let mut loops = UnionFind::new(n);
+    let mut on_boundary = vec![false; n];
+    for grp in EdgeGroups::new(mesh).iter() {
+        let (a, b) = (origin(tris, grp[0]), target(tris, grp[0]));
+        component.union(a, b);
+        if grp.len() == 1 {
+            loops.union(a, b);
+            on_boundary[a as usize] = true;
+            on_boundary[b as usize] = true;
+        }
+    }
+    // The loop of each component's lowest boundary vertex.
+    let mut chosen = vec![u32::MAX; n];
+    for v in 0..n as u32 {
+        if on_boundary[v as usize] {
+            let c = component.find(v) as usize;
+            if chosen[c] == u32::MAX {
+                chosen[c] = loops.find(v);
+            }
+        }
+    }
+    let start: Vec<bool> = (0..n as u32)
+        .map(|v| on_boundary[v as usize] && chosen[component.find(v) as usize] == loops.find(v))
+        .collect();
+    orient(&g, Some(&start))
+}
+
 /// The position of `v` in `u`'s neighbour list.
 fn entry(g: &Graph, u: usize, v: u32) -> usize {
     let start = g.xadj()[u] as usize;
@@ -226,7 +264,10 @@ fn improve(g: &Graph, outgoing: &mut [bool]) {
         .collect();
     // A lower bound: ceil(m / n) over each component would be sharper, but the search itself
     // proves every step, so the whole graph's bound suffices to start.
-    let mut d = g.num_edges().div_ceil(n).max(if g.num_edges() > 0 { 1 } else { 0 });
+    let mut d = g
+        .num_edges()
+        .div_ceil(n)
+        .max(if g.num_edges() > 0 { 1 } else { 0 });
     let mut parent = vec![u32::MAX; n];
     let mut seen = vec![0u32; n];
     let mut epoch = 0u32;

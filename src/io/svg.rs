@@ -15,6 +15,28 @@ pub struct SvgOptions {
     pub segments: Vec<[[f64; 2]; 2]>,
     /// Width of the picture in pixels (the height follows); 0 means 800.
     pub width: u32,
+    /// A group per triangle (a partition's parts, say): triangles are then coloured by group
+    /// instead of by their smallest angle. Empty: by angle.
+    pub triangle_groups: Vec<u32>,
+}
+
+/// A distinct colour for group `g`: hues a golden angle apart, so neighbouring numbers differ.
+fn group_colour(g: u32) -> String {
+    let h = (g as f64 * 137.507_764) % 360.0;
+    let (s, l) = (0.62, if g % 2 == 0 { 0.62 } else { 0.50 });
+    let c = (1.0 - (2.0 * l - 1.0_f64).abs()) * s;
+    let x = c * (1.0 - ((h / 60.0) % 2.0 - 1.0).abs());
+    let (r, gr, b) = match (h / 60.0) as u32 {
+        0 => (c, x, 0.0),
+        1 => (x, c, 0.0),
+        2 => (0.0, c, x),
+        3 => (0.0, x, c),
+        4 => (x, 0.0, c),
+        _ => (c, 0.0, x),
+    };
+    let m = l - c / 2.0;
+    let to = |v: f64| ((v + m) * 255.0).round().clamp(0.0, 255.0) as u8;
+    format!("#{:02x}{:02x}{:02x}", to(r), to(gr), to(b))
 }
 
 /// Smallest angle of a triangle, in degrees.
@@ -79,13 +101,16 @@ pub fn render(mesh: &TriMesh, options: &SvgOptions) -> String {
         s,
         r##"<g stroke="#203040" stroke-width="0.6" stroke-linejoin="round">"##
     );
-    for t in mesh.triangles() {
+    for (i, t) in mesh.triangles().iter().enumerate() {
         let [a, b, c] = t.map(|v| p(v as usize));
         let ((x0, y0), (x1, y1), (x2, y2)) = (xy(a), xy(b), xy(c));
+        let fill = match options.triangle_groups.get(i) {
+            Some(&g) => group_colour(g),
+            None => angle_colour(min_angle_deg(a, b, c)),
+        };
         let _ = writeln!(
             s,
-            r#"<polygon points="{x0:.2},{y0:.2} {x1:.2},{y1:.2} {x2:.2},{y2:.2}" fill="{}"/>"#,
-            angle_colour(min_angle_deg(a, b, c))
+            r#"<polygon points="{x0:.2},{y0:.2} {x1:.2},{y1:.2} {x2:.2},{y2:.2}" fill="{fill}"/>"#
         );
     }
     let _ = writeln!(s, "</g>");

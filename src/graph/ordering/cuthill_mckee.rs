@@ -242,7 +242,11 @@ mod tests {
         let shuffled = g.permuted(&perm);
         let rcm = reverse_cuthill_mckee(&shuffled);
         crate::graph::csr::check_permutation(&rcm, 210).unwrap();
-        assert!(bandwidth(&shuffled, Some(&rcm)) <= 7, "{}", bandwidth(&shuffled, Some(&rcm)));
+        assert!(
+            bandwidth(&shuffled, Some(&rcm)) <= 7,
+            "{}",
+            bandwidth(&shuffled, Some(&rcm))
+        );
         assert!(bandwidth(&shuffled, None) > 50);
     }
 

@@ -54,10 +54,7 @@ pub(crate) fn multilevel_bisect(g: &WGraph, bal: Balance, rng: &mut Rng) -> Vec<
         fm_refine(coarsest, &mut side, cb, FM_PASSES);
         let w = side_weights(coarsest, &side);
         let key = (cb.excess(w), cut2(coarsest, &side));
-        if best
-            .as_ref()
-            .is_none_or(|(e, c, _)| key < (*e, *c))
-        {
+        if best.as_ref().is_none_or(|(e, c, _)| key < (*e, *c)) {
             best = Some((key.0, key.1, side));
         }
     }
@@ -213,7 +210,10 @@ pub(crate) fn fm_refine(g: &WGraph, side: &mut [u8], bal: Balance, passes: usize
                     (Some((g0, v0)), Some((g1, v1))) => {
                         match (feasible(0, v0), feasible(1, v1)) {
                             (true, true) => {
-                                if g0 > g1 || (g0 == g1 && w[0] - bal.target0 > w[1] - (bal.total - bal.target0)) {
+                                if g0 > g1
+                                    || (g0 == g1
+                                        && w[0] - bal.target0 > w[1] - (bal.total - bal.target0))
+                                {
                                     0
                                 } else {
                                     1

@@ -22,9 +22,11 @@ pub(crate) fn bisection(pts: &[f64], dim: usize, w: &[i64], k: usize, inertial: 
         } else {
             let mut best = (f64::NEG_INFINITY, 0);
             for a in 0..dim {
-                let (lo, hi) = idx.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &i| {
-                    (l.min(at(i, a)), h.max(at(i, a)))
-                });
+                let (lo, hi) = idx
+                    .iter()
+                    .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &i| {
+                        (l.min(at(i, a)), h.max(at(i, a)))
+                    });
                 if hi - lo > best.0 {
                     best = (hi - lo, a);
                 }
@@ -150,7 +152,9 @@ mod tests {
     #[test]
     fn inertial_axis_of_a_tilted_line() {
         // Points along (1, 1): the principal axis is the diagonal.
-        let pts: Vec<f64> = (0..20).flat_map(|i| [i as f64, i as f64 + 0.1 * (i % 2) as f64]).collect();
+        let pts: Vec<f64> = (0..20)
+            .flat_map(|i| [i as f64, i as f64 + 0.1 * (i % 2) as f64])
+            .collect();
         let idx: Vec<u32> = (0..20).collect();
         let d = principal_axis(&idx, &pts, 2, &[1; 20]);
         assert!((d[0].abs() - d[1].abs()).abs() < 0.01, "{d:?}");
