@@ -172,6 +172,10 @@ pub fn cuthill_mckee(g: &Graph) -> Vec<u32> {
         let mut last: Vec<u32> = lv.last().to_vec();
         last.sort_unstable_by_key(|&v| (g.degree(v as usize), v));
         candidates.extend(last.iter().take(3));
+        // And the component's vertex of least degree, where the common single-root codes
+        // start.
+        candidates.push(least_degree(g, &lv.order));
+        candidates.sort_unstable();
         candidates.dedup();
         let base = out.len();
         let mut best: Option<(u32, Vec<u32>)> = None;

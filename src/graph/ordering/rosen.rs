@@ -12,15 +12,20 @@ use crate::graph::csr::inverse_permutation;
 /// How many exchange partners are tried for one critical edge: enough to find the partners
 /// that exist in mesh graphs, and a bound on the work when none does.
 const TRIES_PER_EDGE: usize = 256;
+/// Band reductions per call. Each costs a pass over the edges; from a good ordering (Cuthill–
+/// McKee's) Rosen's method stops long before, while from a poor one a bandwidth method should
+/// come first. Calling again continues.
+const MAX_ROUNDS: usize = 64;
 
-/// Improves `order` (new→old) in place; the bandwidth never increases.
+/// Improves `order` (new→old) in place; the bandwidth never increases. At most 64 band
+/// reductions are made per call.
 pub fn rosen(g: &Graph, order: &mut [u32]) {
     let n = g.num_vertices();
     if n < 3 {
         return;
     }
     let mut pos = inverse_permutation(order);
-    loop {
+    for _ in 0..MAX_ROUNDS {
         let band = (0..n)
             .flat_map(|v| g.neighbours(v).iter().map(move |&u| (v, u)))
             .map(|(v, u)| pos[v].abs_diff(pos[u as usize]))
