@@ -10,6 +10,10 @@ endif()
 find_package(umesh 0.1 CONFIG REQUIRED)
 find_package(OpenMesh CONFIG REQUIRED)
 find_package(CGAL CONFIG REQUIRED)
+find_package(Boost REQUIRED)
+find_package(MPI REQUIRED COMPONENTS C)
+find_library(METIS_LIBRARY metis REQUIRED)
+find_path(METIS_INCLUDE_DIR metis.h REQUIRED)
 enable_testing()
 
 get_filename_component(UMESH_PREFIX "${umesh_DIR}/../../.." ABSOLUTE)
@@ -72,6 +76,29 @@ add_executable(test_triangulate_api test_triangulate_api.c)
 target_compile_options(test_triangulate_api PRIVATE ${STRICT_C})
 target_link_libraries(test_triangulate_api PRIVATE umesh::umesh m)
 add_test(NAME triangulate_api COMMAND test_triangulate_api "${UMESH_DATA}")
+
+# The graph API from C: orderings, partitions, schedules, halos, orientations, bad inputs.
+add_executable(test_graph_api test_graph_api.c)
+target_compile_options(test_graph_api PRIVATE ${STRICT_C})
+target_link_libraries(test_graph_api PRIVATE umesh::umesh m)
+add_test(NAME graph_api COMMAND test_graph_api)
+
+# Partitions against METIS, reverse Cuthill-McKee against Boost.Graph, one translation unit.
+add_executable(graph_crosscheck graph_crosscheck.cpp)
+target_include_directories(graph_crosscheck PRIVATE ${METIS_INCLUDE_DIR})
+target_link_libraries(graph_crosscheck PRIVATE umesh::umesh Boost::boost ${METIS_LIBRARY})
+add_test(NAME graph_crosscheck COMMAND graph_crosscheck "${UMESH_DATA}")
+
+# A distributed run on this machine: 4 ranks, halos exchanged in the computed rounds, the
+# result equal to the serial one bit for bit. Open MPI wants leave to run as root and to put
+# 4 ranks on fewer cores; MPICH ignores these variables.
+add_executable(mpi_halo_jacobi ../examples/mpi_halo_jacobi.c)
+target_link_libraries(mpi_halo_jacobi PRIVATE umesh::umesh MPI::MPI_C m)
+add_test(NAME mpi_halo_jacobi
+  COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 4 ${MPIEXEC_PREFLAGS} $<TARGET_FILE:mpi_halo_jacobi> 25 ${MPIEXEC_POSTFLAGS})
+set_tests_properties(mpi_halo_jacobi PROPERTIES ENVIRONMENT
+  "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1"
+  PROCESSORS 2)
 
 # Exported symbols equal the header's functions.
 add_test(NAME exported_symbols

@@ -12,7 +12,8 @@ cd "$root"
 step() { printf '\n==> %s\n' "$*"; }
 
 step "system packages"
-packages=(cmake g++ gfortran pkg-config binutils valgrind libcgal-dev libopenmesh-dev libmetis-dev)
+packages=(cmake g++ gfortran pkg-config binutils valgrind libcgal-dev libopenmesh-dev libmetis-dev
+          libboost-dev mpich libmpich-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

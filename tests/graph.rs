@@ -86,10 +86,16 @@ fn rcm_is_no_wider_than_scipy_and_rosen_never_widens() {
             check_permutation(&rcm, g.num_vertices()).unwrap();
             let ours = band(&g, &rcm);
             let theirs = band(&g, &scipy_rcm(&g));
-            assert!(ours <= theirs, "{name} {kind:?}: RCM band {ours}, SciPy's {theirs}");
+            assert!(
+                ours <= theirs,
+                "{name} {kind:?}: RCM band {ours}, SciPy's {theirs}"
+            );
             let rosen = order(&g, Ordering::Rosen, None).unwrap();
             check_permutation(&rosen, g.num_vertices()).unwrap();
-            assert!(band(&g, &rosen) <= ours, "{name} {kind:?}: Rosen widened the band");
+            assert!(
+                band(&g, &rosen) <= ours,
+                "{name} {kind:?}: Rosen widened the band"
+            );
             // Rosen as a post-pass on the numbering as it is never widens it either.
             let mut id: Vec<u32> = (0..g.num_vertices() as u32).collect();
             let before = band(&g, &id);
@@ -112,7 +118,11 @@ fn rcm_is_no_wider_than_scipy_and_rosen_never_widens() {
 fn renumbered_meshes_keep_geometry_and_topology() {
     for name in ["stanford-bunny", "suzanne", "cow"] {
         let m = mesh(name);
-        for method in [Ordering::ReverseCuthillMcKee, Ordering::Sloan, Ordering::Hilbert] {
+        for method in [
+            Ordering::ReverseCuthillMcKee,
+            Ordering::Sloan,
+            Ordering::Hilbert,
+        ] {
             let r = umesh::graph::ordering::reorder_mesh(&m, method).unwrap();
             assert_eq!(umesh::topology(&r.mesh), umesh::topology(&m), "{name}");
             for (t, &old) in r.triangle_perm.iter().enumerate() {
@@ -165,7 +175,10 @@ fn partitions_of_the_shared_meshes() {
                 for &p in &part {
                     size[p as usize] += 1;
                 }
-                assert!(size.iter().all(|&s| s > 0), "{name} {method:?} {k}: empty part");
+                assert!(
+                    size.iter().all(|&s| s > 0),
+                    "{name} {method:?} {k}: empty part"
+                );
                 let max = *size.iter().max().unwrap() as f64;
                 let avg = part.len() as f64 / k as f64;
                 assert!(max <= avg * 1.03 + 1.0, "{name} {method:?} {k}: {size:?}");
@@ -183,7 +196,8 @@ fn schedules_are_proper_and_use_the_fewest_rounds() {
         let m = mesh(name);
         let g = Graph::of_mesh(&m, MeshGraph::Dual);
         for k in [4, 8, 16, 64] {
-            let part = partition_mesh(&m, k, &PartitionOptions::default(), Cells::Triangles).unwrap();
+            let part =
+                partition_mesh(&m, k, &PartitionOptions::default(), Cells::Triangles).unwrap();
             let s = schedule(&g, k, &part).unwrap();
             // Exchanges are exactly the pairs of parts joined by an edge.
             let mut pairs: Vec<(u32, u32)> = Vec::new();
@@ -253,7 +267,11 @@ fn halos_match_between_neighbours() {
                 .iter()
                 .find(|b| b.part == p as u32)
                 .unwrap();
-            let sent: Vec<u32> = n.send.iter().map(|&l| h.triangles.items[l as usize]).collect();
+            let sent: Vec<u32> = n
+                .send
+                .iter()
+                .map(|&l| h.triangles.items[l as usize])
+                .collect();
             let got: Vec<u32> = back
                 .recv
                 .iter()
@@ -284,7 +302,10 @@ fn orientations_are_bounded_and_answer_adjacency() {
         assert_eq!(o.max_out_degree(), 3, "{name}");
         let t = umesh::topology(&m);
         if t.genus == Some(0) && t.is_manifold {
-            assert!(o.reduction_completed, "{name}: the planar reduction stalled");
+            assert!(
+                o.reduction_completed,
+                "{name}: the planar reduction stalled"
+            );
         }
     }
 }

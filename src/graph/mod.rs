@@ -1,6 +1,9 @@
 //! Graph algorithms on meshes and on callers' own graphs: CSR graphs, orderings for bandwidth
 //! and locality, partitions, communication schedules, halos and bounded orientations.
 
+// Graph code walks several arrays indexed by the same vertex; an index loop says that best.
+#![allow(clippy::needless_range_loop)]
+
 pub mod bandwidth;
 pub mod colouring;
 pub mod csr;

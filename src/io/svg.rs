@@ -208,8 +208,12 @@ mod tests {
                 overlay: vec![vec![[0.0, 0.0], [1.0, 0.0], [0.5, 0.5]]],
                 segments: vec![[[0.0, 0.0], [1.0, 1.0]]],
                 width: 400,
+                triangle_groups: vec![3, 4],
             },
         );
+        // Coloured by group, not by angle: two distinct fills.
+        assert!(svg.contains(&format!("fill=\"{}\"", group_colour(3))));
+        assert_ne!(group_colour(3), group_colour(4));
         assert_eq!(svg.matches("<line").count(), 1);
         let both = side_by_side(&svg, &svg);
         assert!(both.contains(r#"width="800""#) && both.matches("<svg").count() == 3);

@@ -493,9 +493,19 @@ pub fn refine_pslg_sized(
             [d(x, y), d(y, z), d(z, x)]
         })
         .fold(f64::INFINITY, f64::min);
+    // The floor stops quality refinement where it cannot end (near small angles), but it must
+    // stay well below the sizes the area bounds ask for, or it would stop them too.
+    let smallest_bound = pslg
+        .regions
+        .iter()
+        .map(|r| r.max_area)
+        .chain([q.max_area])
+        .filter(|&a| a > 0.0)
+        .fold(f64::INFINITY, f64::min);
+    let floor = (shortest / 64.0).min(smallest_bound.sqrt() / 16.0);
     let mut r = Refiner {
         size,
-        floor: shortest / 64.0,
+        floor,
         b,
         label,
         pslg,

@@ -9,6 +9,10 @@
 
 use crate::graph::Graph;
 
+/// Roots tried from the last level of the pseudo-peripheral root's level structure, by
+/// increasing degree.
+const LAST_LEVEL_ROOTS: usize = 6;
+
 /// Marks that are reset in O(1) by moving to a new epoch.
 pub(crate) struct Marks {
     stamp: Vec<u32>,
@@ -98,13 +102,33 @@ fn least_degree(g: &Graph, vs: &[u32]) -> u32 {
         .expect("a level is never empty")
 }
 
+/// The first vertex of least degree in `vs`'s own order.
+fn first_least_degree(g: &Graph, vs: &[u32]) -> u32 {
+    let mut best = vs[0];
+    for &v in vs {
+        if g.degree(v as usize) < g.degree(best as usize) {
+            best = v;
+        }
+    }
+    best
+}
+
 /// A pseudo-peripheral vertex of `start`'s component and the far end of its pseudo-diameter,
 /// with the far end's level structure's last level.
 pub(crate) fn pseudo_peripheral(g: &Graph, start: u32, marks: &mut Marks) -> (u32, Levels) {
+    pseudo_peripheral_by(g, start, marks, least_degree)
+}
+
+fn pseudo_peripheral_by(
+    g: &Graph,
+    start: u32,
+    marks: &mut Marks,
+    pick: fn(&Graph, &[u32]) -> u32,
+) -> (u32, Levels) {
     let mut root = start;
     let mut lv = levels(g, root, marks);
     loop {
-        let x = least_degree(g, lv.last());
+        let x = pick(g, lv.last());
         let lx = levels(g, x, marks);
         if lx.eccentricity() > lv.eccentricity() {
             root = x;
@@ -171,10 +195,16 @@ pub fn cuthill_mckee(g: &Graph) -> Vec<u32> {
         let mut candidates = vec![root];
         let mut last: Vec<u32> = lv.last().to_vec();
         last.sort_unstable_by_key(|&v| (g.degree(v as usize), v));
-        candidates.extend(last.iter().take(3));
+        candidates.extend(last.iter().take(LAST_LEVEL_ROOTS));
         // And the component's vertex of least degree, where the common single-root codes
         // start.
         candidates.push(least_degree(g, &lv.order));
+        // And the roots the same iteration reaches when ties in degree go to the first
+        // vertex of the level, from this start and from the least-degree vertex.
+        let least = least_degree(g, &lv.order);
+        for from in [s, least] {
+            candidates.push(pseudo_peripheral_by(g, from, &mut marks, first_least_degree).0);
+        }
         candidates.sort_unstable();
         candidates.dedup();
         let base = out.len();

@@ -291,6 +291,10 @@ pub(crate) fn fm_refine(g: &WGraph, side: &mut [u8], bal: Balance, passes: usize
     }
 }
 
+/// A bisector: the induced subgraph, its vertices' numbers in the whole graph, the weight
+/// fraction of side 0 and the tolerance; returns the side of every vertex.
+pub(crate) type Bisector<'a> = dyn FnMut(&WGraph, &[u32], f64, f64) -> Vec<u8> + 'a;
+
 /// Recursive bisection into `k` parts: each step splits its vertex set in the ratio of the
 /// parts on each side, with the tolerance spread over the levels so that the whole stays
 /// within `tol`. `bisect` gets the induced subgraph, the weight fraction of side 0 and the
@@ -299,7 +303,7 @@ pub(crate) fn recursive_bisection(
     g: &WGraph,
     k: usize,
     tol: f64,
-    bisect: &mut dyn FnMut(&WGraph, &[u32], f64, f64) -> Vec<u8>,
+    bisect: &mut Bisector<'_>,
 ) -> Vec<u32> {
     let n = g.n();
     let mut part = vec![0u32; n];
