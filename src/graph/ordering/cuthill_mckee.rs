@@ -11,7 +11,7 @@ use crate::graph::Graph;
 
 /// Roots tried from the last level of the pseudo-peripheral root's level structure, by
 /// increasing degree.
-const LAST_LEVEL_ROOTS: usize = 6;
+const LAST_LEVEL_ROOTS: usize = 2;
 
 /// Marks that are reset in O(1) by moving to a new epoch.
 pub(crate) struct Marks {
@@ -47,7 +47,6 @@ impl Marks {
     }
 
     #[inline]
-    #[allow(dead_code)]
     pub(crate) fn is_set(&self, v: u32) -> bool {
         self.stamp[v as usize] == self.epoch
     }
@@ -73,10 +72,23 @@ impl Levels {
 
 /// The level structure rooted at `root` within its component.
 pub(crate) fn levels(g: &Graph, root: u32, marks: &mut Marks) -> Levels {
+    let mut lv = Levels {
+        order: Vec::new(),
+        starts: Vec::new(),
+    };
+    levels_into(g, root, marks, &mut lv);
+    lv
+}
+
+/// [`levels`] into `lv`'s buffers, which searches repeated on one component reuse.
+fn levels_into(g: &Graph, root: u32, marks: &mut Marks, lv: &mut Levels) {
     marks.clear();
     marks.set(root);
-    let mut order = vec![root];
-    let mut starts = vec![0, 1];
+    let (order, starts) = (&mut lv.order, &mut lv.starts);
+    order.clear();
+    starts.clear();
+    order.push(root);
+    starts.extend([0, 1]);
     let mut head = 0;
     while head < order.len() {
         let end = order.len();
@@ -93,135 +105,186 @@ pub(crate) fn levels(g: &Graph, root: u32, marks: &mut Marks) -> Levels {
             starts.push(order.len());
         }
     }
-    Levels { order, starts }
 }
 
-fn least_degree(g: &Graph, vs: &[u32]) -> u32 {
+fn least_degree(g: &Graph, vs: &[u32], id: &[u32]) -> u32 {
     *vs.iter()
-        .min_by_key(|&&v| (g.degree(v as usize), v))
+        .min_by_key(|&&v| (g.degree(v as usize), id[v as usize]))
         .expect("a level is never empty")
-}
-
-/// The first vertex of least degree in `vs`'s own order.
-fn first_least_degree(g: &Graph, vs: &[u32]) -> u32 {
-    let mut best = vs[0];
-    for &v in vs {
-        if g.degree(v as usize) < g.degree(best as usize) {
-            best = v;
-        }
-    }
-    best
 }
 
 /// A pseudo-peripheral vertex of `start`'s component and the far end of its pseudo-diameter,
 /// with the far end's level structure's last level.
-pub(crate) fn pseudo_peripheral(g: &Graph, start: u32, marks: &mut Marks) -> (u32, Levels) {
-    pseudo_peripheral_by(g, start, marks, least_degree)
-}
-
-fn pseudo_peripheral_by(
+/// Ties in degree go to the vertex of smaller `id`.
+pub(crate) fn pseudo_peripheral(
     g: &Graph,
     start: u32,
     marks: &mut Marks,
-    pick: fn(&Graph, &[u32]) -> u32,
+    id: &[u32],
 ) -> (u32, Levels) {
     let mut root = start;
     let mut lv = levels(g, root, marks);
+    let mut lx = Levels {
+        order: Vec::with_capacity(lv.order.len()),
+        starts: Vec::new(),
+    };
     loop {
-        let x = pick(g, lv.last());
-        let lx = levels(g, x, marks);
+        let x = least_degree(g, lv.last(), id);
+        levels_into(g, x, marks, &mut lx);
         if lx.eccentricity() > lv.eccentricity() {
             root = x;
-            lv = lx;
+            std::mem::swap(&mut lv, &mut lx);
         } else {
             return (root, lv);
         }
     }
 }
 
-/// Cuthill–McKee numbering of `root`'s component, appended to `out`; returns its bandwidth.
-/// `pos` receives each numbered vertex's position in `out`.
+/// Cuthill–McKee numbering of `root`'s component into `out`, with its bandwidth; `None` as
+/// soon as the band reaches `limit` (a root as good is already known). `pos` receives each
+/// numbered vertex's position in `out`.
+///
+/// The band is measured during the search: when a vertex is taken from the queue at position
+/// h, each neighbour already numbered spans |h - pos| and each new one its new position - h,
+/// which covers every edge, so a hopeless root costs only the part of the search it needs.
 fn number_component(
     g: &Graph,
     root: u32,
     marks: &mut Marks,
     pos: &mut [u32],
     out: &mut Vec<u32>,
-) -> u32 {
-    let base = out.len();
+    limit: u32,
+    id: &[u32],
+) -> Option<u32> {
+    out.clear();
     marks.clear();
     marks.set(root);
+    pos[root as usize] = 0;
     out.push(root);
-    let mut head = base;
+    let mut head = 0usize;
+    let mut band = 0u32;
     let mut fresh: Vec<u32> = Vec::new();
     while head < out.len() {
         let v = out[head] as usize;
+        let h = head as u32;
         head += 1;
         fresh.clear();
         for &u in g.neighbours(v) {
             if marks.set(u) {
                 fresh.push(u);
+            } else {
+                band = band.max(h.abs_diff(pos[u as usize]));
             }
         }
-        fresh.sort_unstable_by_key(|&u| (g.degree(u as usize), u));
-        out.extend_from_slice(&fresh);
-    }
-    for (i, &v) in out[base..].iter().enumerate() {
-        pos[v as usize] = (base + i) as u32;
-    }
-    let mut band = 0;
-    for &v in &out[base..] {
-        let pv = pos[v as usize];
-        for &u in g.neighbours(v as usize) {
-            band = band.max(pv.abs_diff(pos[u as usize]));
+        fresh.sort_unstable_by_key(|&u| (g.degree(u as usize), id[u as usize]));
+        for &u in &fresh {
+            pos[u as usize] = out.len() as u32;
+            out.push(u);
+        }
+        if let Some(&last) = fresh.last() {
+            band = band.max(pos[last as usize] - h);
+        }
+        if band >= limit {
+            return None;
         }
     }
-    band
+    Some(band)
 }
 
 /// The Cuthill–McKee order of every component (new→old), components by their lowest vertex.
 pub fn cuthill_mckee(g: &Graph) -> Vec<u32> {
+    with_locality(g, cuthill_mckee_in_place)
+}
+
+/// Runs an ordering `f(graph, id)` (ties broken by `id`, the caller's vertex numbers) on `g`.
+///
+/// The orderings search the graph a dozen times; on a large, badly numbered graph each search
+/// is a cache miss per edge. One search to renumber the graph breadth-first makes the others
+/// walk memory nearly in order, and since ties still go by the caller's numbers the order is
+/// the one the original numbering gives, only found faster.
+pub(crate) fn with_locality(g: &Graph, f: fn(&Graph, &[u32]) -> Vec<u32>) -> Vec<u32> {
+    if g.num_vertices() > 20_000 && spread(g) > 0.01 {
+        let mut marks = Marks::new(g.num_vertices());
+        marks.clear();
+        let mut bfs = Vec::with_capacity(g.num_vertices());
+        for s in 0..g.num_vertices() as u32 {
+            if !marks.is_set(s) {
+                let start = bfs.len();
+                marks.set(s);
+                bfs.push(s);
+                let mut head = start;
+                while head < bfs.len() {
+                    let v = bfs[head] as usize;
+                    head += 1;
+                    for &u in g.neighbours(v) {
+                        if marks.set(u) {
+                            bfs.push(u);
+                        }
+                    }
+                }
+            }
+        }
+        let local = g.permuted(&bfs);
+        return f(&local, &bfs)
+            .into_iter()
+            .map(|v| bfs[v as usize])
+            .collect();
+    }
+    let id: Vec<u32> = (0..g.num_vertices() as u32).collect();
+    f(g, &id)
+}
+
+/// The mean |u - v| over the edges, relative to the vertex count: small when neighbours have
+/// near numbers, about 1/3 for a random numbering.
+fn spread(g: &Graph) -> f64 {
+    let n = g.num_vertices().max(1) as f64;
+    let total: f64 = (0..g.num_vertices())
+        .flat_map(|v| {
+            g.neighbours(v)
+                .iter()
+                .map(move |&u| (u as f64 - v as f64).abs())
+        })
+        .sum();
+    total / g.adjncy().len().max(1) as f64 / n
+}
+
+/// Cuthill–McKee with ties broken by `id` (a vertex's number in the caller's numbering).
+fn cuthill_mckee_in_place(g: &Graph, id: &[u32]) -> Vec<u32> {
     let n = g.num_vertices();
     let mut marks = Marks::new(n);
     let mut done = vec![false; n];
     let mut pos = vec![0u32; n];
     let mut out = Vec::with_capacity(n);
     let mut trial = Vec::new();
+    let mut best_order = Vec::new();
     for s in 0..n as u32 {
         if done[s as usize] {
             continue;
         }
-        let (root, lv) = pseudo_peripheral(g, s, &mut marks);
+        let (root, lv) = pseudo_peripheral(g, s, &mut marks, id);
         let mut candidates = vec![root];
         let mut last: Vec<u32> = lv.last().to_vec();
-        last.sort_unstable_by_key(|&v| (g.degree(v as usize), v));
+        last.sort_unstable_by_key(|&v| (g.degree(v as usize), id[v as usize]));
         candidates.extend(last.iter().take(LAST_LEVEL_ROOTS));
         // And the component's vertex of least degree, where the common single-root codes
         // start.
-        candidates.push(least_degree(g, &lv.order));
-        // And the roots the same iteration reaches when ties in degree go to the first
-        // vertex of the level, from this start and from the least-degree vertex.
-        let least = least_degree(g, &lv.order);
-        for from in [s, least] {
-            candidates.push(pseudo_peripheral_by(g, from, &mut marks, first_least_degree).0);
-        }
-        candidates.sort_unstable();
+        candidates.push(least_degree(g, &lv.order, id));
+        candidates.sort_unstable_by_key(|&c| id[c as usize]);
         candidates.dedup();
-        let base = out.len();
-        let mut best: Option<(u32, Vec<u32>)> = None;
+        let mut best = u32::MAX;
         for &c in &candidates {
-            trial.clear();
-            let band = number_component(g, c, &mut marks, &mut pos, &mut trial);
-            if best.as_ref().is_none_or(|(b, _)| band < *b) {
-                best = Some((band, trial.clone()));
+            // Equal bands keep the earlier root: stop a trial once it is wider.
+            if let Some(band) = number_component(g, c, &mut marks, &mut pos, &mut trial, best, id) {
+                if band < best {
+                    best = band;
+                    std::mem::swap(&mut best_order, &mut trial);
+                }
             }
         }
-        let (_, order) = best.expect("at least one candidate");
-        for &v in &order {
+        for &v in &best_order {
             done[v as usize] = true;
         }
-        out.extend_from_slice(&order);
-        debug_assert!(out.len() > base);
+        out.extend_from_slice(&best_order);
     }
     out
 }

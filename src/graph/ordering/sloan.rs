@@ -2,14 +2,55 @@
 //!
 //! Vertices are numbered from one end of a pseudo-diameter towards the other; the next vertex
 //! is the eligible one of highest priority `w2 * dist(v, end) - w1 * incr(v)`, where `incr` is
-//! how much numbering `v` would grow the current front. The priorities live in a binary heap
-//! with lazy deletion, so a run costs O(m log n). Two weight pairs are tried (Sloan's own
-//! (2, 1) and the distance-heavy (1, 2)) and the smaller profile kept, since neither wins on
-//! every mesh.
+//! how much numbering `v` would grow the current front. The priorities are small integers that
+//! only grow, so they live in a bucket queue with lazy deletion and a run costs O(m) plus the
+//! priority range. Two weight pairs (Sloan's own (2, 1) and
+//! the distance-heavy (1, 2)), each from both ends of the pseudo-diameter, are tried and the
+//! smallest profile kept, since no one of them wins on every mesh.
 
-use super::cuthill_mckee::{Marks, levels, pseudo_peripheral};
+use super::cuthill_mckee::{Marks, levels, pseudo_peripheral, with_locality};
 use crate::graph::Graph;
-use std::collections::BinaryHeap;
+
+/// A bucket priority queue for Sloan's integer priorities, which only grow: O(1) pushes,
+/// pops amortised over the range. Stale entries are skipped by the caller; equal priorities
+/// come out last in, first out.
+struct Buckets {
+    offset: i64,
+    buckets: Vec<Vec<u32>>,
+    top: usize,
+}
+
+impl Buckets {
+    /// A queue for priorities of at least `lowest`.
+    fn new(lowest: i64) -> Self {
+        Buckets {
+            offset: lowest,
+            buckets: Vec::new(),
+            top: 0,
+        }
+    }
+
+    fn push(&mut self, priority: i64, v: u32) {
+        let i = (priority - self.offset) as usize;
+        if i >= self.buckets.len() {
+            self.buckets.resize_with(i + 1, Vec::new);
+        }
+        self.buckets[i].push(v);
+        self.top = self.top.max(i);
+    }
+
+    fn pop(&mut self) -> Option<(i64, u32)> {
+        loop {
+            if let Some(v) = self.buckets.get_mut(self.top).and_then(|b| b.pop()) {
+                return Some((self.top as i64 + self.offset, v));
+            }
+            if self.top == 0 {
+                return None;
+            }
+            self.top -= 1;
+        }
+    }
+}
 
 #[derive(Clone, Copy, PartialEq, Eq)]
 enum State {
@@ -21,9 +62,13 @@ enum State {
 
 /// Sloan's order (new→old) of every component, components by their lowest vertex.
 pub fn sloan(g: &Graph) -> Vec<u32> {
+    with_locality(g, sloan_in_place)
+}
+
+fn sloan_in_place(g: &Graph, id: &[u32]) -> Vec<u32> {
     let mut best: Option<(u64, Vec<u32>)> = None;
-    for (w1, w2) in [(2, 1), (1, 2)] {
-        let order = sloan_weighted(g, w1, w2);
+    for (w1, w2, swap) in [(2, 1, false), (1, 2, false), (2, 1, true), (1, 2, true)] {
+        let order = sloan_from(g, w1, w2, swap, id);
         let profile = crate::graph::bandwidth::ordering_metrics(g, Some(&order), u32::MAX).profile;
         if best.as_ref().is_none_or(|(p, _)| profile < *p) {
             best = Some((profile, order));
@@ -34,22 +79,31 @@ pub fn sloan(g: &Graph) -> Vec<u32> {
 
 /// Sloan's order with the weights `w1` (front growth) and `w2` (distance to the end).
 pub fn sloan_weighted(g: &Graph, w1: i64, w2: i64) -> Vec<u32> {
+    let id: Vec<u32> = (0..g.num_vertices() as u32).collect();
+    sloan_from(g, w1, w2, false, &id)
+}
+
+/// Sloan's order, numbering each component from the far end of its pseudo-diameter instead
+/// when `swap` is set.
+fn sloan_from(g: &Graph, w1: i64, w2: i64, swap: bool, id: &[u32]) -> Vec<u32> {
     let n = g.num_vertices();
     let mut marks = Marks::new(n);
     let mut state = vec![State::Inactive; n];
     let mut prio = vec![0i64; n];
     let mut out = Vec::with_capacity(n);
-    let mut heap: BinaryHeap<(i64, std::cmp::Reverse<u32>)> = BinaryHeap::new();
+    let max_degree = (0..n).map(|v| g.degree(v)).max().unwrap_or(0) as i64;
+    let mut heap = Buckets::new(-w1 * (max_degree + 1));
     for s in 0..n as u32 {
         if state[s as usize] != State::Inactive {
             continue;
         }
-        let (start, lv) = pseudo_peripheral(g, s, &mut marks);
+        let (start, lv) = pseudo_peripheral(g, s, &mut marks, id);
         let end = *lv
             .last()
             .iter()
-            .min_by_key(|&&v| (g.degree(v as usize), v))
+            .min_by_key(|&&v| (g.degree(v as usize), id[v as usize]))
             .expect("a level is never empty");
+        let (start, end) = if swap { (end, start) } else { (start, end) };
         let dl = levels(g, end, &mut marks);
         for (l, w) in dl.starts.windows(2).enumerate() {
             for &v in &dl.order[w[0]..w[1]] {
@@ -57,9 +111,8 @@ pub fn sloan_weighted(g: &Graph, w1: i64, w2: i64) -> Vec<u32> {
             }
         }
         state[start as usize] = State::Preactive;
-        heap.clear();
-        heap.push((prio[start as usize], std::cmp::Reverse(start)));
-        while let Some((p, std::cmp::Reverse(v))) = heap.pop() {
+        heap.push(prio[start as usize], start);
+        while let Some((p, v)) = heap.pop() {
             let vi = v as usize;
             if state[vi] == State::Numbered || p != prio[vi] {
                 continue;
@@ -74,7 +127,7 @@ pub fn sloan_weighted(g: &Graph, w1: i64, w2: i64) -> Vec<u32> {
                     if state[ui] == State::Inactive {
                         state[ui] = State::Preactive;
                     }
-                    heap.push((prio[ui], std::cmp::Reverse(u)));
+                    heap.push(prio[ui], u);
                 }
             }
             state[vi] = State::Numbered;
@@ -86,7 +139,7 @@ pub fn sloan_weighted(g: &Graph, w1: i64, w2: i64) -> Vec<u32> {
                 }
                 state[ui] = State::Active;
                 prio[ui] += w1;
-                heap.push((prio[ui], std::cmp::Reverse(u)));
+                heap.push(prio[ui], u);
                 for &x in g.neighbours(ui) {
                     let xi = x as usize;
                     if state[xi] == State::Numbered {
@@ -96,7 +149,7 @@ pub fn sloan_weighted(g: &Graph, w1: i64, w2: i64) -> Vec<u32> {
                     if state[xi] == State::Inactive {
                         state[xi] = State::Preactive;
                     }
-                    heap.push((prio[xi], std::cmp::Reverse(x)));
+                    heap.push(prio[xi], x);
                 }
             }
         }
