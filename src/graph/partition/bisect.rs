@@ -6,7 +6,7 @@ use super::wgraph::{Rng, WGraph, coarsen};
 use std::collections::BinaryHeap;
 
 /// Seeds tried by the greedy region growing on the coarsest graph.
-const GROWING_TRIES: usize = 8;
+const GROWING_TRIES: usize = 4;
 /// Fiduccia–Mattheyses stops a pass after this many moves without a better cut.
 const FM_PATIENCE: usize = 60;
 /// Fiduccia–Mattheyses passes per level.

@@ -1,11 +1,12 @@
 //! Multilevel k-way partitioning (Karypis and Kumar, 1998): coarsen by heavy-edge matching to
 //! a few dozen vertices per part, split the coarsest graph by recursive multilevel bisection,
 //! then project back level by level, refining at each with a greedy boundary k-way pass
-//! (Kernighan–Lin moves of positive gain, balance kept) and rebalancing where a level's
-//! heavier vertices left a part over its bound.
+//! (Kernighan–Lin moves of positive gain, balance kept) and Fiduccia–Mattheyses passes, and
+//! rebalancing where a level's heavier vertices left a part over its bound; then one more
+//! V-cycle that coarsens within the parts and refines again.
 
 use super::bisect::{Balance, multilevel_bisect, recursive_bisection};
-use super::wgraph::{Rng, WGraph, coarsen};
+use super::wgraph::{Rng, WGraph, coarsen, coarsen_within};
 use std::collections::BinaryHeap;
 
 /// Initial partitions tried on the coarsest graph.
@@ -62,6 +63,25 @@ pub(crate) fn multilevel_kway(g: &WGraph, k: usize, tol: f64, seed: u64) -> Vec<
         part = (0..finer.n()).map(|v| part[cmap[v] as usize]).collect();
         refine(finer, &mut part, k, bound, &mut rng);
         fm(finer, &mut part, k, bound, &mut rng);
+    }
+    // A second V-cycle: coarsen again without merging across parts, so the coarse graphs
+    // carry the partition, and refine on the way down; moves of whole clusters at the coarse
+    // levels find cuts that single-vertex moves at the fine level cannot reach.
+    let (levels, parts) = coarsen_within(g, target, &mut rng, Some(&part));
+    if let Some(mut p) = parts.last().cloned() {
+        let coarsest = &levels[levels.len() - 1].graph;
+        refine(coarsest, &mut p, k, bound, &mut rng);
+        fm(coarsest, &mut p, k, bound, &mut rng);
+        for i in (0..levels.len()).rev() {
+            let finer = if i == 0 { g } else { &levels[i - 1].graph };
+            let cmap = &levels[i].cmap;
+            p = (0..finer.n()).map(|v| p[cmap[v] as usize]).collect();
+            refine(finer, &mut p, k, bound, &mut rng);
+            fm(finer, &mut p, k, bound, &mut rng);
+        }
+        if g.cut(&p) <= g.cut(&part) {
+            part = p;
+        }
     }
     part
 }

@@ -174,13 +174,18 @@ pub(crate) struct Level {
 }
 
 /// Heavy-edge matching: each vertex, in a randomised order, is matched with its unmatched
-/// neighbour across the heaviest edge, unless the pair would outweigh `max_vw`. Returns the
-/// fine→coarse map and the coarse vertex count.
+/// neighbour across the heaviest edge, unless the pair would outweigh `max_vw` or (given
+/// `part`) lie in different parts. Returns the fine→coarse map and the coarse vertex count.
 ///
 /// The visiting order is shuffled only within blocks of consecutive vertices: a global shuffle
 /// would make every access a cache miss, while a local one keeps the randomness that stops
 /// matchings from lining up the same way at every level.
-pub(crate) fn heavy_edge_matching(g: &WGraph, max_vw: i64, rng: &mut Rng) -> (Vec<u32>, usize) {
+pub(crate) fn heavy_edge_matching(
+    g: &WGraph,
+    max_vw: i64,
+    rng: &mut Rng,
+    part: Option<&[u32]>,
+) -> (Vec<u32>, usize) {
     const BLOCK: usize = 4096;
     let n = g.n();
     let mut sorted: Vec<u32> = (0..n as u32).collect();
@@ -197,7 +202,11 @@ pub(crate) fn heavy_edge_matching(g: &WGraph, max_vw: i64, rng: &mut Rng) -> (Ve
         let mut best_w = -1;
         for i in g.range(v) {
             let u = g.adj[i] as usize;
-            if mate[u] == u32::MAX && g.ew[i] > best_w && g.vw[u] + g.vw[v] <= max_vw {
+            if mate[u] == u32::MAX
+                && g.ew[i] > best_w
+                && g.vw[u] + g.vw[v] <= max_vw
+                && part.is_none_or(|p| p[u] == p[v])
+            {
                 best = u as u32;
                 best_w = g.ew[i];
             }
@@ -274,7 +283,19 @@ pub(crate) fn contract(g: &WGraph, cmap: &[u32], nc: usize) -> WGraph {
 /// Coarsens `g` until it has at most `target` vertices or matching stops paying (fewer than
 /// 5% of the vertices merge). Returns the levels, coarsest last.
 pub(crate) fn coarsen(g: &WGraph, target: usize, rng: &mut Rng) -> Vec<Level> {
+    coarsen_within(g, target, rng, None).0
+}
+
+/// [`coarsen`], matching only inside the parts of `part` when given; returns the levels and
+/// each level's partition (the coarse vertices inherit their part).
+pub(crate) fn coarsen_within(
+    g: &WGraph,
+    target: usize,
+    rng: &mut Rng,
+    part: Option<&[u32]>,
+) -> (Vec<Level>, Vec<Vec<u32>>) {
     let mut levels: Vec<Level> = Vec::new();
+    let mut parts: Vec<Vec<u32>> = Vec::new();
     let total = g.total_weight();
     let max_vw = (total as f64 * 1.5 / target.max(1) as f64).ceil() as i64;
     loop {
@@ -282,14 +303,22 @@ pub(crate) fn coarsen(g: &WGraph, target: usize, rng: &mut Rng) -> Vec<Level> {
         if cur.n() <= target {
             break;
         }
-        let (cmap, nc) = heavy_edge_matching(cur, max_vw.max(2), rng);
+        let cur_part = parts.last().map(|p| p.as_slice()).or(part);
+        let (cmap, nc) = heavy_edge_matching(cur, max_vw.max(2), rng, cur_part);
         if nc as f64 > 0.95 * cur.n() as f64 {
             break;
         }
         let graph = contract(cur, &cmap, nc);
+        if let Some(p) = cur_part {
+            let mut coarse = vec![0u32; nc];
+            for (v, &c) in cmap.iter().enumerate() {
+                coarse[c as usize] = p[v];
+            }
+            parts.push(coarse);
+        }
         levels.push(Level { graph, cmap });
     }
-    levels
+    (levels, parts)
 }
 
 #[cfg(test)]
@@ -310,7 +339,7 @@ mod tests {
         assert_eq!(c.adj, vec![1, 0]);
         assert_eq!(c.ew, vec![2, 2]);
         let mut rng = Rng::new(1);
-        let (cmap, nc) = heavy_edge_matching(&g, 10, &mut rng);
+        let (cmap, nc) = heavy_edge_matching(&g, 10, &mut rng, None);
         assert_eq!(nc, 2);
         assert_eq!(contract(&g, &cmap, nc).total_weight(), 4);
     }
