@@ -49,7 +49,7 @@ for g in graphs:
           f"  {int(us[3]) / int(bs[3]):9.3f}  {float(bs[4]) / max(float(us[4]), 1e-9):7.1f}x")
 prow = [l.split() for l in open(sys.argv[2]) if l.strip()]
 print("\nPartitions: edge cut (seconds); ratios umesh multilevel / anchor")
-print(f"{'graph':34} {'k':>3} {'umesh':>14} {'rcb':>7} {'metis-kway':>16} {'metis-rb':>16} {'scotch':>16}  cut/metis  cut/scotch  time/metis")
+print(f"{'graph':34} {'k':>3} {'umesh':>14} {'rcb':>7} {'metis-kway':>16} {'metis-rb':>16} {'scotch':>16}  cut/metis  cut/scotch  time/metis  rounds/Δ")
 for g in dict.fromkeys(r[1] for r in prow):
     for k in ("8", "64"):
         by = {r[0]: r for r in prow if r[1] == g and r[2] == k}
@@ -58,5 +58,5 @@ for g in dict.fromkeys(r[1] for r in prow):
         u, c, mk, mr, sc = by["umesh-multilevel"], by["umesh-rcb"], by["metis-kway"], by["metis-rb"], by["scotch"]
         print(f"{g:34} {k:>3} {u[3]:>6} {float(u[6]):6.3f}s {c[3]:>7} {mk[3]:>7} {float(mk[6]):7.3f}s {mr[3]:>7} {float(mr[6]):7.3f}s"
               f" {sc[3]:>7} {float(sc[6]):7.3f}s  {int(u[3]) / max(int(mk[3]), 1):8.3f}  {int(u[3]) / max(int(sc[3]), 1):9.3f}"
-              f"  {float(u[6]) / float(mk[6]):9.2f}")
+              f"  {float(u[6]) / float(mk[6]):9.2f}  {u[7]:>4}/{u[8]}")
 PY

@@ -16,8 +16,10 @@ pub struct BenchGraph {
 
 pub fn write(path: &std::path::Path, g: &BenchGraph) {
     let mut f = std::io::BufWriter::new(std::fs::File::create(path).expect("create graph file"));
-    f.write_all(&(g.graph.num_vertices() as u64).to_le_bytes()).unwrap();
-    f.write_all(&(g.graph.adjncy().len() as u64).to_le_bytes()).unwrap();
+    f.write_all(&(g.graph.num_vertices() as u64).to_le_bytes())
+        .unwrap();
+    f.write_all(&(g.graph.adjncy().len() as u64).to_le_bytes())
+        .unwrap();
     for &x in g.graph.xadj() {
         f.write_all(&x.to_le_bytes()).unwrap();
     }

@@ -1,3 +1,3 @@
 //! Shared pieces of the benchmark programs.
-pub mod points;
 pub mod graphs;
+pub mod points;

@@ -9,7 +9,10 @@ pub struct Lcg(pub u64);
 impl Lcg {
     /// A uniform double in [0, 1).
     pub fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
         (self.0 >> 11) as f64 / (1u64 << 53) as f64
     }
 
@@ -45,7 +48,9 @@ pub fn generate(name: &str) -> Vec<f64> {
                 [1.05 * a.cos(), a.sin()]
             })
             .collect(),
-        "grid-1000" => (0..1000).flat_map(|i| (0..1000).flat_map(move |j| [i as f64, j as f64])).collect(),
+        "grid-1000" => (0..1000)
+            .flat_map(|i| (0..1000).flat_map(move |j| [i as f64, j as f64]))
+            .collect(),
         "duplicates-1e6" => {
             let base: Vec<f64> = (0..1_800_000).map(|_| r.next()).collect();
             let mut xy = base.clone();
@@ -60,8 +65,15 @@ pub fn generate(name: &str) -> Vec<f64> {
 }
 
 /// Every point set, in the order of the table.
-pub const SETS: [&str; 7] =
-    ["uniform-1e5", "uniform-1e6", "uniform-4e6", "clusters-1e6", "grid-1000", "duplicates-1e6", "circle-1e6"];
+pub const SETS: [&str; 7] = [
+    "uniform-1e5",
+    "uniform-1e6",
+    "uniform-4e6",
+    "clusters-1e6",
+    "grid-1000",
+    "duplicates-1e6",
+    "circle-1e6",
+];
 
 /// A strictly convex polygon of `n` vertices in order on an ellipse, at angles jittered by up
 /// to a tenth of their spacing (so consecutive vertices stay far above rounding).
@@ -90,7 +102,10 @@ pub fn read(path: &std::path::Path) -> std::io::Result<Vec<f64>> {
     let mut bytes = Vec::new();
     std::fs::File::open(path)?.read_to_end(&mut bytes)?;
     let n = u64::from_le_bytes(bytes[..8].try_into().unwrap()) as usize;
-    Ok(bytes[8..8 + 16 * n].chunks_exact(8).map(|c| f64::from_le_bytes(c.try_into().unwrap())).collect())
+    Ok(bytes[8..8 + 16 * n]
+        .chunks_exact(8)
+        .map(|c| f64::from_le_bytes(c.try_into().unwrap()))
+        .collect())
 }
 
 /// Peak resident memory of this process so far, in MiB (VmHWM).

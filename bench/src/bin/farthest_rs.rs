@@ -12,11 +12,18 @@ fn main() {
             let mut tris = 0;
             for _ in 0..reps {
                 let t = std::time::Instant::now();
-                tris = umesh::delaunay::farthest::farthest_delaunay(&xy).unwrap().mesh.num_triangles();
+                tris = umesh::delaunay::farthest::farthest_delaunay(&xy)
+                    .unwrap()
+                    .mesh
+                    .num_triangles();
                 times.push(t.elapsed().as_secs_f64());
             }
             let set = file.file_stem().unwrap().to_string_lossy();
-            println!("umesh {set} {:.4} {:.1} {tris}", umesh_bench::points::median(times), umesh_bench::points::peak_rss_mib());
+            println!(
+                "umesh {set} {:.4} {:.1} {tris}",
+                umesh_bench::points::median(times),
+                umesh_bench::points::peak_rss_mib()
+            );
         }
         "sharpest" => {
             let n: usize = a[2].parse().unwrap();
@@ -27,7 +34,11 @@ fn main() {
                 angle = umesh::delaunay::farthest::sharpest_angle(&xy).unwrap().3;
                 times.push(t.elapsed().as_secs_f64());
             }
-            println!("sharpest {} {:.4} {angle:.6e}", xy.len() / 2, umesh_bench::points::median(times));
+            println!(
+                "sharpest {} {:.4} {angle:.6e}",
+                xy.len() / 2,
+                umesh_bench::points::median(times)
+            );
         }
         _ => panic!("unknown mode"),
     }

@@ -4,7 +4,8 @@
 //! triangles and shared surface meshes; vertex and dual graphs; generator and shuffled
 //! numbering) to DIR, reading the surfaces from DATA (`../shared/data/meshes`).
 //! `graph_rs order FILE METHOD REPS`: prints `umesh-METHOD GRAPH bandwidth profile seconds`.
-//! `graph_rs part FILE K METHOD REPS`: prints `umesh-METHOD GRAPH K cut volume imbalance seconds`.
+//! `graph_rs part FILE K METHOD REPS`: prints `umesh-METHOD GRAPH K cut volume imbalance seconds
+//! rounds max_degree` (the communication rounds of the partition and their lower bound Δ).
 //! Times are medians of REPS in-process runs.
 use umesh::graph::{
     Graph, MeshGraph, Ordering, PartitionMethod, PartitionOptions, order, ordering_metrics,
@@ -18,7 +19,11 @@ fn of_mesh(m: &umesh::TriMesh, kind: MeshGraph) -> BenchGraph {
         MeshGraph::Vertex => m.coords().to_vec(),
         MeshGraph::Dual => umesh::graph::partition::centroids(m),
     };
-    BenchGraph { graph: Graph::of_mesh(m, kind), coords, dim: m.dim() }
+    BenchGraph {
+        graph: Graph::of_mesh(m, kind),
+        coords,
+        dim: m.dim(),
+    }
 }
 
 fn generate(dir: &str, data: &str) {
@@ -28,20 +33,30 @@ fn generate(dir: &str, data: &str) {
         ("plate-1e6".into(), quality_mesh(1_000_000)),
     ];
     for s in ["stanford-bunny", "rocker-arm", "fandisk", "cheburashka"] {
-        meshes.push((s.into(), umesh::io::read(format!("{data}/{s}.obj")).unwrap()));
+        meshes.push((
+            s.into(),
+            umesh::io::read(format!("{data}/{s}.obj")).unwrap(),
+        ));
     }
     for (name, m) in &meshes {
         for (kind, tag) in [(MeshGraph::Dual, "dual"), (MeshGraph::Vertex, "vertex")] {
             let g = of_mesh(m, kind);
             write(std::path::Path::new(&format!("{dir}/{name}-{tag}.g")), &g);
-            write(std::path::Path::new(&format!("{dir}/{name}-{tag}-shuffled.g")), &shuffled(&g, 7));
+            write(
+                std::path::Path::new(&format!("{dir}/{name}-{tag}-shuffled.g")),
+                &shuffled(&g, 7),
+            );
         }
         eprintln!("{name}: {} triangles", m.num_triangles());
     }
 }
 
 fn stem(file: &str) -> String {
-    std::path::Path::new(file).file_stem().unwrap().to_string_lossy().into_owned()
+    std::path::Path::new(file)
+        .file_stem()
+        .unwrap()
+        .to_string_lossy()
+        .into_owned()
 }
 
 fn main() {
@@ -67,7 +82,14 @@ fn main() {
                 times.push(t.elapsed().as_secs_f64());
             }
             let m = ordering_metrics(&g.graph, Some(&perm), 0);
-            println!("umesh-{} {} {} {} {:.4}", a[3], stem(&a[2]), m.bandwidth, m.profile, median(times));
+            println!(
+                "umesh-{} {} {} {} {:.4}",
+                a[3],
+                stem(&a[2]),
+                m.bandwidth,
+                m.profile,
+                median(times)
+            );
         }
         "part" => {
             let g = read(&a[2]);
@@ -81,7 +103,10 @@ fn main() {
                 m => panic!("unknown method {m}"),
             };
             let reps: usize = a[5].parse().unwrap();
-            let o = PartitionOptions { method, ..Default::default() };
+            let o = PartitionOptions {
+                method,
+                ..Default::default()
+            };
             let mut times = Vec::new();
             let mut part = Vec::new();
             for _ in 0..reps {
@@ -90,14 +115,17 @@ fn main() {
                 times.push(t.elapsed().as_secs_f64());
             }
             let m = partition_metrics(&g.graph, k, &part).unwrap();
+            let s = umesh::graph::schedule(&g.graph, k, &part).unwrap();
             println!(
-                "umesh-{} {} {k} {} {} {:.4} {:.4}",
+                "umesh-{} {} {k} {} {} {:.4} {:.4} {} {}",
                 a[4],
                 stem(&a[2]),
                 m.edge_cut,
                 m.communication_volume,
                 m.imbalance,
-                median(times)
+                median(times),
+                s.rounds.len(),
+                s.max_degree
             );
         }
         c => panic!("unknown command {c}"),

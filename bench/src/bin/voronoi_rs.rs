@@ -8,10 +8,15 @@ fn main() {
     let mut nv = 0;
     for _ in 0..reps {
         let t = std::time::Instant::now();
-        let v = umesh::delaunay::voronoi::voronoi(&xy, &umesh::delaunay::voronoi::Clip::None).unwrap();
+        let v =
+            umesh::delaunay::voronoi::voronoi(&xy, &umesh::delaunay::voronoi::Clip::None).unwrap();
         nv = v.vertices.len();
         times.push(t.elapsed().as_secs_f64());
     }
     let set = file.file_stem().unwrap().to_string_lossy();
-    println!("umesh {set} {:.4} {:.1} {nv}", umesh_bench::points::median(times), umesh_bench::points::peak_rss_mib());
+    println!(
+        "umesh {set} {:.4} {:.1} {nv}",
+        umesh_bench::points::median(times),
+        umesh_bench::points::peak_rss_mib()
+    );
 }
