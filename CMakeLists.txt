@@ -41,7 +41,8 @@ install(FILES
   "${UMESH_CARGO_OUT}/libumesh.a"
   DESTINATION "${CMAKE_INSTALL_LIBDIR}")
 install(PROGRAMS "${UMESH_CARGO_OUT}/umesh" DESTINATION "${CMAKE_INSTALL_BINDIR}")
-install(FILES include/umesh.h include/umesh.hpp DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
+install(FILES include/umesh.h include/umesh.hpp include/umesh_c.f90 include/umesh.f90
+        DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
 
 set(UMESH_CMAKE_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/umesh")
 configure_package_config_file(cmake/umeshConfig.cmake.in

@@ -2,7 +2,7 @@
 #   cmake -S ctests -B build/ctests -DCMAKE_PREFIX_PATH=<prefix> && cmake --build build/ctests
 #   ctest --test-dir build/ctests --output-on-failure
 cmake_minimum_required(VERSION 3.16)
-project(umesh_ctests C CXX)
+project(umesh_ctests C CXX Fortran)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
@@ -99,6 +99,21 @@ add_test(NAME mpi_halo_jacobi
 set_tests_properties(mpi_halo_jacobi PROPERTIES ENVIRONMENT
   "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1"
   PROCESSORS 2)
+
+# The examples, built as a user would: the C one, and the Fortran one through
+# umesh::umesh_fortran compiled as Fortran 2008 with warnings as errors; both mesh the same
+# plate and must print the same counts and bandwidths.
+add_executable(c_plate_rcm ../examples/c_plate_rcm.c)
+target_compile_options(c_plate_rcm PRIVATE ${STRICT_C})
+target_link_libraries(c_plate_rcm PRIVATE umesh::umesh)
+add_executable(fortran_plate_rcm ../examples/fortran_plate_rcm.f90)
+target_link_libraries(fortran_plate_rcm PRIVATE umesh::umesh_fortran)
+target_compile_options(umesh_fortran_modules PRIVATE -std=f2008 -Wall -Werror)
+target_compile_options(fortran_plate_rcm PRIVATE -std=f2008 -Wall -Werror)
+add_test(NAME example_c_plate_rcm COMMAND c_plate_rcm "${CMAKE_CURRENT_BINARY_DIR}/scratch/plate.off")
+add_test(NAME example_fortran_matches_c
+  COMMAND "${CMAKE_COMMAND}" "-DA=$<TARGET_FILE:c_plate_rcm>" "-DB=$<TARGET_FILE:fortran_plate_rcm>"
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/same_output.cmake")
 
 # Exported symbols equal the header's functions.
 add_test(NAME exported_symbols

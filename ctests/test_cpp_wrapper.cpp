@@ -88,6 +88,32 @@ int main(int argc, char **argv) {
         msg.find("vertex 2") != std::string::npos);
   CHECK(status_of([&] { umesh::triangulate(umesh::Pslg{{0, 0, 1, 0, 0, 1}, {0, 7}, {}, {}, {}, {}}); }) == UMESH_ERR_INVALID_INPUT);
   CHECK(umesh::version() == umesh_version_string());
+  // Graphs: renumbering, partitions, schedules; errors as umesh::Error with the status.
+  {
+    umesh::Mesh bunny = umesh::read(std::string(argv[1]) + "/meshes/stanford-bunny.obj");
+    umesh::Graph before(bunny, UMESH_GRAPH_VERTEX);
+    int32_t band0 = umesh::ordering_metrics(before.view()).bandwidth;
+    std::vector<int32_t> perm = umesh::reorder(bunny);
+    CHECK(perm.size() == static_cast<std::size_t>(bunny.num_vertices()));
+    umesh::Graph after(bunny, UMESH_GRAPH_VERTEX);
+    CHECK(umesh::ordering_metrics(after.view()).bandwidth * 10 < band0);
+    umesh::Graph dual(bunny, UMESH_GRAPH_DUAL);
+    std::vector<int32_t> part = umesh::partition(bunny, 8);
+    umesh_partition_metrics pm = umesh::partition_metrics(dual.view(), 8, part);
+    CHECK(pm.num_empty_parts == 0 && pm.imbalance <= 0.03 + 1e-12 && pm.edge_cut > 0);
+    std::vector<int32_t> gpart = umesh::partition(dual.view(), 8);
+    CHECK(gpart == part);
+    umesh::Schedule schedule(dual.view(), 8, part);
+    CHECK(schedule.num_rounds() == schedule.max_degree() || schedule.num_rounds() == schedule.max_degree() + 1);
+    std::vector<int32_t> rcm = umesh::order(dual.view(), UMESH_ORDERING_REVERSE_CUTHILL_MCKEE);
+    CHECK(umesh::ordering_metrics(dual.view(), rcm).bandwidth < umesh::ordering_metrics(dual.view()).bandwidth);
+    std::string message;
+    CHECK(status_of([&] { umesh::partition(bunny, 0); }, &message) == UMESH_ERR_INVALID_ARGUMENT);
+    CHECK(message.find("num_parts") != std::string::npos);
+    CHECK(status_of([&] { umesh::reorder(bunny, 42); }) == UMESH_ERR_INVALID_ARGUMENT);
+    CHECK(status_of([&] { umesh::order(dual.view(), UMESH_ORDERING_HILBERT); }) == UMESH_ERR_INVALID_ARGUMENT);
+  }
+
   std::printf("%d checks, %d failed\n", checks, failures);
   return failures == 0 ? 0 : 1;
 }

@@ -344,6 +344,112 @@ inline VoronoiDiagram farthest_voronoi(const std::vector<double> &xy) {
   return VoronoiDiagram(h);
 }
 
+/// The vertex or dual graph of a mesh (UMESH_GRAPH_VERTEX / UMESH_GRAPH_DUAL), owning its
+/// handle; view() is a umesh_csr for the graph functions (or METIS).
+class Graph {
+ public:
+  Graph(const Mesh &mesh, int kind) { detail::check(umesh_mesh_graph(mesh.get(), kind, &h_)); }
+  Graph(const Graph &) = delete;
+  Graph &operator=(const Graph &) = delete;
+  Graph(Graph &&o) noexcept : h_(std::exchange(o.h_, nullptr)) {}
+  Graph &operator=(Graph &&o) noexcept {
+    if (this != &o) {
+      umesh_graph_free(h_);
+      h_ = std::exchange(o.h_, nullptr);
+    }
+    return *this;
+  }
+  ~Graph() { umesh_graph_free(h_); }
+  umesh_csr view() const {
+    umesh_csr c{};
+    detail::check(umesh_graph_view(h_, &c));
+    return c;
+  }
+  int num_vertices() const { return view().num_vertices; }
+
+ private:
+  umesh_graph *h_ = nullptr;
+};
+
+/// Renumbers a mesh's vertices (and triangles) by a UMESH_ORDERING_* method; returns the
+/// vertex permutation, new->old.
+inline std::vector<int32_t> reorder(Mesh &mesh, umesh_ordering method = UMESH_ORDERING_REVERSE_CUTHILL_MCKEE) {
+  std::vector<int32_t> perm(static_cast<std::size_t>(mesh.num_vertices()));
+  detail::check(umesh_reorder(mesh.get(), method, perm.data()));
+  return perm;
+}
+
+/// An ordering (new->old) of a caller's graph; coords (dim per vertex) for Hilbert only.
+inline std::vector<int32_t> order(const umesh_csr &graph, umesh_ordering method, const std::vector<double> &coords = {},
+                                  int dim = 0) {
+  std::vector<int32_t> perm(static_cast<std::size_t>(graph.num_vertices > 0 ? graph.num_vertices : 0));
+  detail::check(umesh_graph_order(&graph, method, coords.empty() ? nullptr : coords.data(), dim, perm.data()));
+  return perm;
+}
+
+/// Bandwidth, profile and the edges outside `band` of a graph numbered by perm (empty: as is).
+inline umesh_ordering_metrics ordering_metrics(const umesh_csr &graph, const std::vector<int32_t> &perm = {},
+                                               int32_t band = 0) {
+  umesh_ordering_metrics m{};
+  detail::check(umesh_graph_ordering_metrics(&graph, perm.empty() ? nullptr : perm.data(), band, &m));
+  return m;
+}
+
+/// Each triangle's part (or each vertex's, with options.vertices = 1), 0..num_parts-1.
+inline std::vector<int32_t> partition(const Mesh &mesh, int num_parts,
+                                      const umesh_partition_options &options = umesh_partition_options_default()) {
+  std::size_t n = static_cast<std::size_t>(options.vertices ? mesh.num_vertices() : mesh.num_triangles());
+  std::vector<int32_t> part(n);
+  detail::check(umesh_partition(mesh.get(), num_parts, &options, part.data()));
+  return part;
+}
+
+/// Each vertex's part of a caller's graph; coords (dim per vertex) for the geometric methods.
+inline std::vector<int32_t> partition(const umesh_csr &graph, int num_parts,
+                                      const umesh_partition_options &options = umesh_partition_options_default(),
+                                      const std::vector<double> &coords = {}, int dim = 0) {
+  std::vector<int32_t> part(static_cast<std::size_t>(graph.num_vertices > 0 ? graph.num_vertices : 0));
+  detail::check(umesh_graph_partition(&graph, num_parts, &options, coords.empty() ? nullptr : coords.data(), dim,
+                                      part.data()));
+  return part;
+}
+
+/// Cut, communication volume, balance and connectivity of a partition of a graph.
+inline umesh_partition_metrics partition_metrics(const umesh_csr &graph, int num_parts, const std::vector<int32_t> &part) {
+  umesh_partition_metrics m{};
+  detail::check(umesh_graph_partition_metrics(&graph, num_parts, part.data(), &m));
+  return m;
+}
+
+/// The communication rounds of a partition, owning its handle.
+class Schedule {
+ public:
+  Schedule(const umesh_csr &graph, int num_parts, const std::vector<int32_t> &part) {
+    detail::check(umesh_schedule_new(&graph, num_parts, part.data(), &h_));
+  }
+  Schedule(const Schedule &) = delete;
+  Schedule &operator=(const Schedule &) = delete;
+  Schedule(Schedule &&o) noexcept : h_(std::exchange(o.h_, nullptr)) {}
+  Schedule &operator=(Schedule &&o) noexcept {
+    if (this != &o) {
+      umesh_schedule_free(h_);
+      h_ = std::exchange(o.h_, nullptr);
+    }
+    return *this;
+  }
+  ~Schedule() { umesh_schedule_free(h_); }
+  int num_rounds() const noexcept { return umesh_schedule_num_rounds(h_); }
+  int max_degree() const noexcept { return umesh_schedule_max_degree(h_); }
+  /// The part `part` exchanges with in `round`, or -1.
+  int partner(int round, int part) const noexcept { return umesh_schedule_partner(h_, round, part); }
+  double exchange_time(double latency, double inverse_bandwidth) const noexcept {
+    return umesh_schedule_exchange_time(h_, latency, inverse_bandwidth);
+  }
+
+ private:
+  umesh_schedule *h_ = nullptr;
+};
+
 /// The library's version, "MAJOR.MINOR.PATCH".
 inline std::string version() { return umesh_version_string(); }
 

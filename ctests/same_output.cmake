@@ -1,0 +1,13 @@
+# Runs programs A and B; fails unless both succeed and print the same text.
+execute_process(COMMAND "${A}" RESULT_VARIABLE ra OUTPUT_VARIABLE oa ERROR_VARIABLE ea)
+execute_process(COMMAND "${B}" RESULT_VARIABLE rb OUTPUT_VARIABLE ob ERROR_VARIABLE eb)
+string(STRIP "${oa}" oa)
+string(STRIP "${ob}" ob)
+message(STATUS "${A}: ${oa}")
+message(STATUS "${B}: ${ob}")
+if(NOT ra EQUAL 0 OR NOT rb EQUAL 0)
+  message(FATAL_ERROR "exit codes ${ra} and ${rb}: ${ea} ${eb}")
+endif()
+if(NOT oa STREQUAL ob)
+  message(FATAL_ERROR "outputs differ")
+endif()
