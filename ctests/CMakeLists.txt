@@ -127,7 +127,7 @@ add_test(NAME openmesh_topology COMMAND test_openmesh_topology "${UMESH_DATA}/me
 
 # Consumers: a separate project configured against the prefix, shared and static, by CMake
 # and by pkg-config.
-foreach(mode cmake-shared cmake-static pkgconfig-shared pkgconfig-static)
+foreach(mode cmake-shared cmake-static cmake-cxx cmake-fortran pkgconfig-shared pkgconfig-static)
   add_test(NAME consumer_${mode}
     COMMAND "${CMAKE_COMMAND}" "-DMODE=${mode}" "-DPREFIX=${UMESH_PREFIX}"
             "-DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer" "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer-${mode}"

@@ -1,5 +1,5 @@
 # Builds and runs the consumer project against the installed prefix, the way a user would.
-#   cmake -DMODE=cmake-shared|cmake-static|pkgconfig-shared|pkgconfig-static
+#   cmake -DMODE=cmake-shared|cmake-static|cmake-cxx|cmake-fortran|pkgconfig-shared|pkgconfig-static
 #         -DPREFIX=<install prefix> -DSOURCE=<consumer dir> -DWORK=<scratch dir> -P run_consumer.cmake
 foreach(v MODE PREFIX SOURCE WORK)
   if(NOT DEFINED ${v})
@@ -22,7 +22,17 @@ if(MODE MATCHES "^cmake-")
   if(MODE STREQUAL "cmake-static")
     set(static ON)
   endif()
-  run("${CMAKE_COMMAND}" -S "${SOURCE}" -B "${WORK}" "-DCMAKE_PREFIX_PATH=${PREFIX}" "-DUMESH_CONSUMER_STATIC=${static}")
+  set(source "${SOURCE}")
+  set(extra "")
+  if(MODE STREQUAL "cmake-cxx")
+    set(source "${SOURCE}_cxx")
+    file(STRINGS "${PREFIX}/lib/cmake/umesh/umeshConfigVersion.cmake" version_line REGEX "PACKAGE_VERSION \"")
+    string(REGEX MATCH "[0-9]+\\.[0-9]+\\.[0-9]+" version "${version_line}")
+    set(extra "-DCMAKE_CXX_FLAGS=-DUMESH_CONSUMER_VERSION=\\\"${version}\\\"")
+  elseif(MODE STREQUAL "cmake-fortran")
+    set(source "${SOURCE}_fortran")
+  endif()
+  run("${CMAKE_COMMAND}" -S "${source}" -B "${WORK}" "-DCMAKE_PREFIX_PATH=${PREFIX}" "-DUMESH_CONSUMER_STATIC=${static}" ${extra})
   run("${CMAKE_COMMAND}" --build "${WORK}")
   set(exe "${WORK}/consumer")
 elseif(MODE MATCHES "^pkgconfig-")
