@@ -111,6 +111,10 @@ target_link_libraries(fortran_plate_rcm PRIVATE umesh::umesh_fortran)
 target_compile_options(umesh_fortran_modules PRIVATE -std=f2008 -Wall -Werror)
 target_compile_options(fortran_plate_rcm PRIVATE -std=f2008 -Wall -Werror)
 add_test(NAME example_c_plate_rcm COMMAND c_plate_rcm "${CMAKE_CURRENT_BINARY_DIR}/scratch/plate.off")
+add_executable(cpp_simplify_partition ../examples/cpp_simplify_partition.cpp)
+target_compile_options(cpp_simplify_partition PRIVATE ${STRICT_CXX})
+target_link_libraries(cpp_simplify_partition PRIVATE umesh::umesh)
+add_test(NAME example_cpp_simplify_partition COMMAND cpp_simplify_partition "${UMESH_DATA}/meshes/fandisk.obj")
 add_test(NAME example_fortran_matches_c
   COMMAND "${CMAKE_COMMAND}" "-DA=$<TARGET_FILE:c_plate_rcm>" "-DB=$<TARGET_FILE:fortran_plate_rcm>"
           -P "${CMAKE_CURRENT_SOURCE_DIR}/same_output.cmake")

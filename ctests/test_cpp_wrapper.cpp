@@ -114,6 +114,37 @@ int main(int argc, char **argv) {
     CHECK(status_of([&] { umesh::order(dual.view(), UMESH_ORDERING_HILBERT); }) == UMESH_ERR_INVALID_ARGUMENT);
   }
 
+  // Simplification: the options are checked, the result reports its error and origins.
+  {
+    umesh::Mesh spot = umesh::read(std::string(argv[1]) + "/meshes/spot.obj");
+    umesh_simplify_options so = umesh_simplify_options_default();
+    std::string message;
+    CHECK(status_of([&] { umesh::simplify(spot, so); }, &message) == UMESH_ERR_INVALID_ARGUMENT);
+    CHECK(message.find("stop criterion") != std::string::npos);
+    so.target_triangles = 1000;
+    so.collapse = UMESH_SIMPLIFY_HALF_EDGE_COLLAPSE;
+    umesh::Mesh coarse = umesh::simplify(spot, so);
+    CHECK(coarse.num_triangles() <= 1050 && coarse.num_triangles() > 900);
+    CHECK(umesh_mesh_simplification_error(coarse.get()) > 0 && umesh_mesh_simplification_error(spot.get()) == -1);
+    const int32_t *origin = umesh_mesh_vertex_origin(coarse.get());
+    CHECK(origin != nullptr);
+    bool same = true;
+    for (int v = 0; origin && v < coarse.num_vertices(); ++v)
+      for (int a = 0; a < 3; ++a) same = same && coarse.coords()[3 * v + a] == spot.coords()[3 * origin[v] + a];
+    CHECK(same);
+    so.collapse = 7;
+    CHECK(status_of([&] { umesh::simplify(spot, so); }) == UMESH_ERR_INVALID_ARGUMENT);
+    so.collapse = UMESH_SIMPLIFY_EDGE_COLLAPSE;
+    int32_t far = 1 << 30;
+    so.locked_vertices = &far;
+    so.num_locked_vertices = 1;
+    CHECK(status_of([&] { umesh::simplify(spot, so); }, &message) == UMESH_ERR_INVALID_ARGUMENT);
+    CHECK(message.find("locked vertex") != std::string::npos);
+    so.num_locked_vertices = -1;
+    CHECK(status_of([&] { umesh::simplify(spot, so); }) == UMESH_ERR_INVALID_ARGUMENT);
+    CHECK(umesh_simplify(spot.get(), nullptr, nullptr) == UMESH_ERR_INVALID_ARGUMENT);
+  }
+
   std::printf("%d checks, %d failed\n", checks, failures);
   return failures == 0 ? 0 : 1;
 }

@@ -57,6 +57,17 @@
 #define UMESH_GRAPH_DUAL 1
 
 /**
+ * umesh_simplify_options.collapse: both ends merge at the point of least quadric error.
+ */
+#define UMESH_SIMPLIFY_EDGE_COLLAPSE 0
+
+/**
+ * umesh_simplify_options.collapse: one end moves onto the other; the output's vertices are
+ * input vertices at their input positions.
+ */
+#define UMESH_SIMPLIFY_HALF_EDGE_COLLAPSE 1
+
+/**
  * Major version of the header; the shared library's SONAME carries it.
  */
 #define UMESH_VERSION_MAJOR 0
@@ -347,6 +358,61 @@ typedef struct umesh_halo_lists {
    */
   const int32_t *recv;
 } umesh_halo_lists;
+
+/**
+ * Options of umesh_simplify(); fill with umesh_simplify_options_default(). At least one of
+ * target_triangles, target_ratio and max_error must be set; the first reached stops.
+ */
+typedef struct umesh_simplify_options {
+  /**
+   * Stop at this many triangles (0: unused).
+   */
+  int32_t target_triangles;
+  /**
+   * Stop at this fraction of the input's triangles, in [0, 1] (0: unused).
+   */
+  double target_ratio;
+  /**
+   * Stop before a collapse whose error exceeds this, relative to the bounding-box diagonal
+   * (0: unused).
+   */
+  double max_error;
+  /**
+   * UMESH_SIMPLIFY_EDGE_COLLAPSE (default) or UMESH_SIMPLIFY_HALF_EDGE_COLLAPSE.
+   */
+  int32_t collapse;
+  /**
+   * Non-zero: weight each triangle's plane by its area in the priority. Default 0.
+   */
+  int32_t area_weighted;
+  /**
+   * Non-zero: boundary vertices never move. 0 (default): they slide along the boundary,
+   * held by boundary quadrics; boundary loops are kept either way.
+   */
+  int32_t lock_boundary;
+  /**
+   * Edges whose triangles meet at more than this dihedral angle (degrees) are kept like
+   * the boundary (0, the default: no features).
+   */
+  double feature_angle_deg;
+  /**
+   * No triangle's normal may turn by more than this, degrees, in (0, 180]. Default 60.
+   */
+  double max_normal_deviation_deg;
+  /**
+   * No collapse may make a smallest angle fall below this, degrees, in [0, 60), unless it
+   * already was (0, the default: no shape constraint).
+   */
+  double min_angle_deg;
+  /**
+   * Vertices that must not move, or NULL.
+   */
+  const int32_t *locked_vertices;
+  /**
+   * The number of locked_vertices.
+   */
+  int32_t num_locked_vertices;
+} umesh_simplify_options;
 
 /**
  * The combinatorial topology of a mesh, as umesh_mesh_topology() reports it. Counts are of
@@ -1364,6 +1430,45 @@ enum umesh_status umesh_interpolate_natural(const struct umesh_mesh *mesh,
                                             const double *queries,
                                             int32_t num_queries,
                                             double *out);
+
+/**
+ * The default options (no stop criterion yet: set one). Never fails.
+ */
+struct umesh_simplify_options umesh_simplify_options_default(void);
+
+/**
+ * Simplifies a mesh by quadric-error edge collapses until the target count, ratio or error
+ * is reached. Every collapse keeps the mesh valid: the link condition (the graph stays simple
+ * and manifold), no fold-over beyond max_normal_deviation_deg, no degenerate triangle, genus
+ * and boundary loops unchanged; boundary, feature and locked vertices are kept as the options
+ * say. Vertices of non-manifold edges and pinch vertices are never moved.
+ *
+ * input: read, not changed. options: must not be NULL (a stop criterion is needed).
+ * out: receives a new mesh owned by the caller (umesh_mesh_free), NULL on failure; its
+ *      vertices are the surviving input vertices in input order (umesh_mesh_vertex_origin),
+ *      and umesh_mesh_simplification_error gives the error reached.
+ * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (NULL arguments, no stop criterion, a ratio
+ * outside [0, 1], a negative or non-finite error or angle, an unknown collapse, a locked
+ * vertex out of range). Thread-safe: the input is only read.
+ */
+enum umesh_status umesh_simplify(const struct umesh_mesh *input,
+                                 const struct umesh_simplify_options *options,
+                                 struct umesh_mesh **out);
+
+/**
+ * The error a mesh from umesh_simplify reached, relative to the input's bounding-box
+ * diagonal (the largest over its collapses); -1 for other meshes or NULL. Leaves the last
+ * error unchanged.
+ */
+double umesh_mesh_simplification_error(const struct umesh_mesh *mesh);
+
+/**
+ * A borrowed view of the input vertex each vertex of a mesh from umesh_simplify comes from
+ * (num_vertices ints; -1 for a vertex added since by umesh_delaunay_insert), valid until the
+ * mesh is changed or freed; NULL for other meshes.
+ * Leaves the last error unchanged.
+ */
+const int32_t *umesh_mesh_vertex_origin(const struct umesh_mesh *mesh);
 
 /**
  * Computes the topology of a mesh in time linear in its size.

@@ -344,6 +344,13 @@ inline VoronoiDiagram farthest_voronoi(const std::vector<double> &xy) {
   return VoronoiDiagram(h);
 }
 
+/// A simplified copy of a mesh (see umesh_simplify_options; a stop criterion is needed).
+inline Mesh simplify(const Mesh &mesh, const umesh_simplify_options &options) {
+  umesh_mesh *out = nullptr;
+  detail::check(umesh_simplify(mesh.get(), &options, &out));
+  return Mesh(out);
+}
+
 /// The vertex or dual graph of a mesh (UMESH_GRAPH_VERTEX / UMESH_GRAPH_DUAL), owning its
 /// handle; view() is a umesh_csr for the graph functions (or METIS).
 class Graph {

@@ -28,6 +28,11 @@ module umesh_c
   integer(c_int32_t), parameter :: UMESH_GRAPH_VERTEX = 0
   ! umesh_mesh_graph kind: triangles joined across shared edges (the dual graph).
   integer(c_int32_t), parameter :: UMESH_GRAPH_DUAL = 1
+  ! umesh_simplify_options.collapse: both ends merge at the point of least quadric error.
+  integer(c_int32_t), parameter :: UMESH_SIMPLIFY_EDGE_COLLAPSE = 0
+  ! umesh_simplify_options.collapse: one end moves onto the other; the output's vertices are
+  ! input vertices at their input positions.
+  integer(c_int32_t), parameter :: UMESH_SIMPLIFY_HALF_EDGE_COLLAPSE = 1
   ! Major version of the header; the shared library's SONAME carries it.
   integer(c_int32_t), parameter :: UMESH_VERSION_MAJOR = 0
   ! Minor version of the header.
@@ -178,6 +183,37 @@ module umesh_c
     ! Local numbers of ghosts to receive.
     type(c_ptr) :: recv
   end type umesh_halo_lists
+
+  ! Options of umesh_simplify(); fill with umesh_simplify_options_default(). At least one of
+  ! target_triangles, target_ratio and max_error must be set; the first reached stops.
+  type, bind(C) :: umesh_simplify_options
+    ! Stop at this many triangles (0: unused).
+    integer(c_int32_t) :: target_triangles
+    ! Stop at this fraction of the input's triangles, in [0, 1] (0: unused).
+    real(c_double) :: target_ratio
+    ! Stop before a collapse whose error exceeds this, relative to the bounding-box diagonal
+    ! (0: unused).
+    real(c_double) :: max_error
+    ! UMESH_SIMPLIFY_EDGE_COLLAPSE (default) or UMESH_SIMPLIFY_HALF_EDGE_COLLAPSE.
+    integer(c_int32_t) :: collapse
+    ! Non-zero: weight each triangle's plane by its area in the priority. Default 0.
+    integer(c_int32_t) :: area_weighted
+    ! Non-zero: boundary vertices never move. 0 (default): they slide along the boundary,
+    ! held by boundary quadrics; boundary loops are kept either way.
+    integer(c_int32_t) :: lock_boundary
+    ! Edges whose triangles meet at more than this dihedral angle (degrees) are kept like
+    ! the boundary (0, the default: no features).
+    real(c_double) :: feature_angle_deg
+    ! No triangle's normal may turn by more than this, degrees, in (0, 180]. Default 60.
+    real(c_double) :: max_normal_deviation_deg
+    ! No collapse may make a smallest angle fall below this, degrees, in [0, 60), unless it
+    ! already was (0, the default: no shape constraint).
+    real(c_double) :: min_angle_deg
+    ! Vertices that must not move, or NULL.
+    type(c_ptr) :: locked_vertices
+    ! The number of locked_vertices.
+    integer(c_int32_t) :: num_locked_vertices
+  end type umesh_simplify_options
 
   ! The combinatorial topology of a mesh, as umesh_mesh_topology() reports it. Counts are of
   ! the mesh as stored: no vertex is welded by position.
@@ -938,6 +974,39 @@ module umesh_c
       type(c_ptr), value :: out
       integer(c_int) :: umesh_interpolate_natural
     end function umesh_interpolate_natural
+
+    ! C: struct umesh_simplify_options umesh_simplify_options_default(void);
+    function umesh_simplify_options_default() bind(C, name="umesh_simplify_options_default")
+      import
+      implicit none
+      type(umesh_simplify_options) :: umesh_simplify_options_default
+    end function umesh_simplify_options_default
+
+    ! C: enum umesh_status umesh_simplify(const struct umesh_mesh *input, const struct umesh_simplify_options *options, struct umesh_mesh **out);
+    function umesh_simplify(input, options, out) bind(C, name="umesh_simplify")
+      import
+      implicit none
+      type(c_ptr), value :: input
+      type(c_ptr), value :: options
+      type(c_ptr), value :: out
+      integer(c_int) :: umesh_simplify
+    end function umesh_simplify
+
+    ! C: double umesh_mesh_simplification_error(const struct umesh_mesh *mesh);
+    function umesh_mesh_simplification_error(mesh) bind(C, name="umesh_mesh_simplification_error")
+      import
+      implicit none
+      type(c_ptr), value :: mesh
+      real(c_double) :: umesh_mesh_simplification_error
+    end function umesh_mesh_simplification_error
+
+    ! C: const int32_t *umesh_mesh_vertex_origin(const struct umesh_mesh *mesh);
+    function umesh_mesh_vertex_origin(mesh) bind(C, name="umesh_mesh_vertex_origin")
+      import
+      implicit none
+      type(c_ptr), value :: mesh
+      type(c_ptr) :: umesh_mesh_vertex_origin
+    end function umesh_mesh_vertex_origin
 
     ! C: enum umesh_status umesh_mesh_topology(const struct umesh_mesh *mesh, struct umesh_topology *out);
     function umesh_mesh_topology(mesh, out) bind(C, name="umesh_mesh_topology")

@@ -2,8 +2,9 @@
 //!
 //! The Rust API is the core: [`TriMesh`] holds a mesh, [`io`] reads and writes files,
 //! [`mesh::topology()`] reports its combinatorial topology, [`delaunay`] builds Delaunay,
-//! farthest-point Delaunay and Voronoi diagrams and answers the queries that rest on them, and
-//! [`refine`] triangulates planar straight-line graphs. The C ABI in `src/ffi` (header
+//! farthest-point Delaunay and Voronoi diagrams and answers the queries that rest on them,
+//! [`refine`] triangulates planar straight-line graphs, [`simplify`] reduces meshes by edge
+//! collapse, and [`graph`] orders and partitions them for solvers. The C ABI in `src/ffi` (header
 //! `include/umesh.h`) is a thin translation of this API.
 //!
 //! ```
@@ -23,6 +24,7 @@ pub mod graph;
 pub mod io;
 pub mod mesh;
 pub mod refine;
+pub mod simplify;
 #[cfg(test)]
 mod test_rng;
 

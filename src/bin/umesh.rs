@@ -166,11 +166,47 @@ enum Command {
         #[arg(long, default_value_t = 1e-9)]
         inverse_bandwidth: f64,
     },
+    /// Simplify a mesh by quadric-error edge collapses, keeping its topology.
+    Simplify {
+        /// The input mesh file.
+        input: PathBuf,
+        /// The simplified mesh file.
+        output: PathBuf,
+        /// Keep this fraction of the triangles.
+        #[arg(long)]
+        ratio: Option<f64>,
+        /// Keep this many triangles.
+        #[arg(long)]
+        triangles: Option<i32>,
+        /// Stop before an error above this, relative to the bounding-box diagonal.
+        #[arg(long)]
+        max_error: Option<f64>,
+        /// The collapse operator.
+        #[arg(long, value_enum, default_value = "edge")]
+        operator: CollapseArg,
+        /// Boundary vertices never move.
+        #[arg(long)]
+        keep_boundary: bool,
+        /// Keep edges sharper than this dihedral angle (degrees) as features.
+        #[arg(long, default_value_t = 0.0)]
+        feature_angle: f64,
+        /// Refuse collapses that make a smallest angle fall below this (degrees).
+        #[arg(long, default_value_t = 0.0)]
+        min_angle: f64,
+    },
     /// Orient a mesh's edges with the fewest out-edges per vertex (3 on planar meshes).
     Orient {
         /// The mesh file.
         input: PathBuf,
     },
+}
+
+#[derive(Clone, Copy, clap::ValueEnum)]
+enum CollapseArg {
+    /// Both ends merge at the point of least error.
+    Edge,
+    /// One end moves onto the other (vertices stay input vertices).
+    HalfEdge,
 }
 
 #[derive(Clone, Copy, clap::ValueEnum)]
@@ -292,6 +328,51 @@ fn run(cli: Cli) -> Result<(), Error> {
                 inverse_bandwidth,
             },
         )?,
+        Command::Simplify {
+            input,
+            output,
+            ratio,
+            triangles,
+            max_error,
+            operator,
+            keep_boundary,
+            feature_angle,
+            min_angle,
+        } => {
+            use umesh::simplify::{Operator, SimplifyOptions, simplify};
+            let m = umesh::io::read(&input)?;
+            let target_triangles = match triangles {
+                Some(t) => usize::try_from(t).map_err(|_| {
+                    Error::invalid_argument(format!("--triangles is {t}; it must be >= 0"))
+                })?,
+                None => 0,
+            };
+            let o = SimplifyOptions {
+                target_triangles,
+                target_ratio: ratio.unwrap_or(0.0),
+                max_error: max_error.unwrap_or(0.0),
+                operator: match operator {
+                    CollapseArg::Edge => Operator::EdgeCollapse,
+                    CollapseArg::HalfEdge => Operator::HalfEdgeCollapse,
+                },
+                lock_boundary: keep_boundary,
+                feature_angle_deg: feature_angle,
+                min_angle_deg: min_angle,
+                ..Default::default()
+            };
+            let start = std::time::Instant::now();
+            let s = simplify(&m, &o)?;
+            println!(
+                "{} -> {} triangles by {} collapses in {:.3} s, error {:.3e} of the diagonal",
+                m.num_triangles(),
+                s.mesh.num_triangles(),
+                s.num_collapses,
+                start.elapsed().as_secs_f64(),
+                s.error
+            );
+            umesh::io::write(&s.mesh, &output)?;
+            println!("wrote {}", output.display());
+        }
         Command::Orient { input } => {
             let m = umesh::io::read(&input)?;
             let g = umesh::graph::Graph::of_mesh(&m, umesh::graph::MeshGraph::Vertex);

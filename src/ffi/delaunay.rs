@@ -252,6 +252,9 @@ pub unsafe extern "C" fn umesh_delaunay_insert(
                 if !h.duplicate_of.is_empty() {
                     h.duplicate_of.resize(h.mesh.num_vertices(), NONE);
                 }
+                if let Some((_, origin)) = h.simplified.as_mut() {
+                    origin.push(-1);
+                }
                 v
             }
             delaunay::edit::Inserted::Existing(v) => v,

@@ -415,6 +415,13 @@ unsafe fn reorder(
                 .collect();
         }
     }
+    if let Some((_, origin)) = h.simplified.as_mut() {
+        *origin = r
+            .vertex_perm
+            .iter()
+            .map(|&old| origin[old as usize])
+            .collect();
+    }
     h.mesh = r.mesh;
     if !vperm.is_null() {
         unsafe { write_u32s(vperm, &r.vertex_perm) };

@@ -13,6 +13,8 @@ pub struct umesh_mesh {
     pub(crate) duplicate_of: Vec<u32>,
     /// For meshes of planar straight-line graphs: what the triangulation knows beyond the mesh.
     pub(crate) constrained: Option<Constrained>,
+    /// For meshes from umesh_simplify: the achieved error and each vertex's input vertex.
+    pub(crate) simplified: Option<(f64, Vec<i32>)>,
 }
 
 /// The constrained edges and region attributes of a triangulated planar straight-line graph,
@@ -37,6 +39,7 @@ impl umesh_mesh {
             mesh,
             duplicate_of,
             constrained: None,
+            simplified: None,
         }))
     }
 }

@@ -19,6 +19,7 @@ pub mod io;
 pub mod mesh;
 pub mod partition;
 pub mod queries;
+pub mod simplify;
 pub mod status;
 pub mod topology;
 pub mod triangulate;

@@ -1,0 +1,166 @@
+//! Simplification through C.
+
+use super::guard::{count_arg, ffi_guard, ffi_guard_value, input_slice, non_null};
+use super::mesh::{handle_ref, umesh_mesh};
+use super::status::umesh_status;
+use crate::error::{Error, Result};
+use crate::simplify::{Operator, SimplifyOptions, simplify};
+
+/// umesh_simplify_options.collapse: both ends merge at the point of least quadric error.
+pub const UMESH_SIMPLIFY_EDGE_COLLAPSE: i32 = 0;
+/// umesh_simplify_options.collapse: one end moves onto the other; the output's vertices are
+/// input vertices at their input positions.
+pub const UMESH_SIMPLIFY_HALF_EDGE_COLLAPSE: i32 = 1;
+
+/// Options of umesh_simplify(); fill with umesh_simplify_options_default(). At least one of
+/// target_triangles, target_ratio and max_error must be set; the first reached stops.
+#[repr(C)]
+#[derive(Debug, Clone, Copy)]
+pub struct umesh_simplify_options {
+    /// Stop at this many triangles (0: unused).
+    pub target_triangles: i32,
+    /// Stop at this fraction of the input's triangles, in [0, 1] (0: unused).
+    pub target_ratio: f64,
+    /// Stop before a collapse whose error exceeds this, relative to the bounding-box diagonal
+    /// (0: unused).
+    pub max_error: f64,
+    /// UMESH_SIMPLIFY_EDGE_COLLAPSE (default) or UMESH_SIMPLIFY_HALF_EDGE_COLLAPSE.
+    pub collapse: i32,
+    /// Non-zero: weight each triangle's plane by its area in the priority. Default 0.
+    pub area_weighted: i32,
+    /// Non-zero: boundary vertices never move. 0 (default): they slide along the boundary,
+    /// held by boundary quadrics; boundary loops are kept either way.
+    pub lock_boundary: i32,
+    /// Edges whose triangles meet at more than this dihedral angle (degrees) are kept like
+    /// the boundary (0, the default: no features).
+    pub feature_angle_deg: f64,
+    /// No triangle's normal may turn by more than this, degrees, in (0, 180]. Default 60.
+    pub max_normal_deviation_deg: f64,
+    /// No collapse may make a smallest angle fall below this, degrees, in [0, 60), unless it
+    /// already was (0, the default: no shape constraint).
+    pub min_angle_deg: f64,
+    /// Vertices that must not move, or NULL.
+    pub locked_vertices: *const i32,
+    /// The number of locked_vertices.
+    pub num_locked_vertices: i32,
+}
+
+const DEFAULT_SIMPLIFY: umesh_simplify_options = umesh_simplify_options {
+    target_triangles: 0,
+    target_ratio: 0.0,
+    max_error: 0.0,
+    collapse: UMESH_SIMPLIFY_EDGE_COLLAPSE,
+    area_weighted: 0,
+    lock_boundary: 0,
+    feature_angle_deg: 0.0,
+    max_normal_deviation_deg: 60.0,
+    min_angle_deg: 0.0,
+    locked_vertices: std::ptr::null(),
+    num_locked_vertices: 0,
+};
+
+/// The default options (no stop criterion yet: set one). Never fails.
+#[unsafe(no_mangle)]
+pub extern "C" fn umesh_simplify_options_default() -> umesh_simplify_options {
+    ffi_guard_value(DEFAULT_SIMPLIFY, || DEFAULT_SIMPLIFY)
+}
+
+fn read(o: &umesh_simplify_options) -> Result<SimplifyOptions> {
+    let operator = match o.collapse {
+        UMESH_SIMPLIFY_EDGE_COLLAPSE => Operator::EdgeCollapse,
+        UMESH_SIMPLIFY_HALF_EDGE_COLLAPSE => Operator::HalfEdgeCollapse,
+        c => {
+            return Err(Error::invalid_argument(format!(
+                "options->collapse is {c}, not a UMESH_SIMPLIFY_* value"
+            )));
+        }
+    };
+    let target = count_arg(o.target_triangles, "options->target_triangles")?;
+    let n = count_arg(o.num_locked_vertices, "options->num_locked_vertices")?;
+    // SAFETY: the caller promises num_locked_vertices ints.
+    let locked = unsafe { input_slice(o.locked_vertices, n, "options->locked_vertices") }?;
+    let locked = locked
+        .iter()
+        .enumerate()
+        .map(|(i, &v)| {
+            u32::try_from(v).map_err(|_| {
+                Error::invalid_argument(format!("options->locked_vertices[{i}] is {v}"))
+            })
+        })
+        .collect::<Result<Vec<u32>>>()?;
+    Ok(SimplifyOptions {
+        target_triangles: target,
+        target_ratio: o.target_ratio,
+        max_error: o.max_error,
+        operator,
+        area_weighted: o.area_weighted != 0,
+        lock_boundary: o.lock_boundary != 0,
+        feature_angle_deg: o.feature_angle_deg,
+        max_normal_deviation_deg: o.max_normal_deviation_deg,
+        min_angle_deg: o.min_angle_deg,
+        locked,
+    })
+}
+
+/// Simplifies a mesh by quadric-error edge collapses until the target count, ratio or error
+/// is reached. Every collapse keeps the mesh valid: the link condition (the graph stays simple
+/// and manifold), no fold-over beyond max_normal_deviation_deg, no degenerate triangle, genus
+/// and boundary loops unchanged; boundary, feature and locked vertices are kept as the options
+/// say. Vertices of non-manifold edges and pinch vertices are never moved.
+///
+/// input: read, not changed. options: must not be NULL (a stop criterion is needed).
+/// out: receives a new mesh owned by the caller (umesh_mesh_free), NULL on failure; its
+///      vertices are the surviving input vertices in input order (umesh_mesh_vertex_origin),
+///      and umesh_mesh_simplification_error gives the error reached.
+/// Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (NULL arguments, no stop criterion, a ratio
+/// outside [0, 1], a negative or non-finite error or angle, an unknown collapse, a locked
+/// vertex out of range). Thread-safe: the input is only read.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn umesh_simplify(
+    input: *const umesh_mesh,
+    options: *const umesh_simplify_options,
+    out: *mut *mut umesh_mesh,
+) -> umesh_status {
+    ffi_guard(|| {
+        non_null(out, "out")?;
+        unsafe { out.write(std::ptr::null_mut()) };
+        // SAFETY: NULL or a live handle.
+        let h = unsafe { handle_ref(input, "input") }?;
+        non_null(options, "options")?;
+        let o = read(&unsafe { options.read_unaligned() })?;
+        let s = simplify(&h.mesh, &o)?;
+        let raw = umesh_mesh::into_raw(s.mesh);
+        // SAFETY: just made.
+        unsafe {
+            (*raw).simplified =
+                Some((s.error, s.vertex_origin.iter().map(|&v| v as i32).collect()));
+            out.write(raw);
+        }
+        Ok(())
+    })
+}
+
+/// The error a mesh from umesh_simplify reached, relative to the input's bounding-box
+/// diagonal (the largest over its collapses); -1 for other meshes or NULL. Leaves the last
+/// error unchanged.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn umesh_mesh_simplification_error(mesh: *const umesh_mesh) -> f64 {
+    ffi_guard_value(-1.0, || {
+        unsafe { mesh.as_ref() }
+            .and_then(|h| h.simplified.as_ref())
+            .map_or(-1.0, |s| s.0)
+    })
+}
+
+/// A borrowed view of the input vertex each vertex of a mesh from umesh_simplify comes from
+/// (num_vertices ints; -1 for a vertex added since by umesh_delaunay_insert), valid until the
+/// mesh is changed or freed; NULL for other meshes.
+/// Leaves the last error unchanged.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn umesh_mesh_vertex_origin(mesh: *const umesh_mesh) -> *const i32 {
+    ffi_guard_value(std::ptr::null(), || {
+        unsafe { mesh.as_ref() }
+            .and_then(|h| h.simplified.as_ref())
+            .map_or(std::ptr::null(), |s| s.1.as_ptr())
+    })
+}

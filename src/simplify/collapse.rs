@@ -1,0 +1,828 @@
+//! Mesh simplification by edge collapse with quadric error (Garland and Heckbert, 1997).
+//!
+//! Every edge gets the cost of collapsing it: the error quadric of its two ends, evaluated at
+//! the best position (the quadric's minimiser, or the better end or midpoint when that is
+//! ill-conditioned), or at the kept end for half-edge collapses. A binary heap holds the costs;
+//! an entry is stale when either end has changed since it was pushed (a version stamp per
+//! vertex), and after a collapse only the edges of the kept vertex are priced again, so the
+//! whole run costs O(N log N).
+//!
+//! A collapse happens only when it keeps the mesh valid: the link condition (the two ends
+//! share exactly the neighbours opposite the edge, so the graph stays simple and manifold), no
+//! duplicate triangle, no triangle whose normal turns by more than the bound or that becomes
+//! degenerate (in 2D, exact orientation tests), no boundary loop shrinking to a triangle, and
+//! the constraints: boundary and feature vertices stay on their lines (or never move when
+//! locked), two constrained vertices are joined only along a constrained edge, corners and
+//! the caller's locked vertices never move. Genus and boundary loops are therefore kept.
+
+use super::quadric::Quadric;
+use crate::error::{Error, Result};
+use crate::geom::predicates::orient2d;
+use crate::graph::UnionFind;
+use crate::mesh::TriMesh;
+use crate::mesh::edges::{EdgeGroups, origin, target};
+use std::collections::{BinaryHeap, HashSet};
+
+/// How an edge is collapsed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Operator {
+    /// Both ends merge at the position of least quadric error.
+    #[default]
+    EdgeCollapse,
+    /// One end moves onto the other: the output's vertices are input vertices, unmoved.
+    HalfEdgeCollapse,
+}
+
+/// What to simplify to and what to keep.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SimplifyOptions {
+    /// Stop at this many triangles (0: unused).
+    pub target_triangles: usize,
+    /// Stop at this fraction of the input's triangles (0: unused).
+    pub target_ratio: f64,
+    /// Stop before a collapse whose error exceeds this, relative to the bounding-box diagonal
+    /// (0: unused). The error is the root of the collapse's quadric error with unit weights:
+    /// at least the largest distance of the new vertex to the planes of the merged triangles.
+    pub max_error: f64,
+    /// The collapse operator.
+    pub operator: Operator,
+    /// Weight each triangle's plane by its area in the priority (the error bound stays
+    /// unweighted).
+    pub area_weighted: bool,
+    /// Boundary vertices never move (true), or slide along the boundary held by boundary
+    /// quadrics (false).
+    pub lock_boundary: bool,
+    /// Edges whose two triangles meet at more than this dihedral angle, degrees, are features
+    /// kept like the boundary (0: no features).
+    pub feature_angle_deg: f64,
+    /// No triangle's normal may turn by more than this, degrees (default 60).
+    pub max_normal_deviation_deg: f64,
+    /// No collapse may make a triangle's smallest angle fall below this, degrees, unless it was
+    /// already smaller (0: no shape constraint).
+    pub min_angle_deg: f64,
+    /// Vertices that must stay exactly where they are.
+    pub locked: Vec<u32>,
+}
+
+impl Default for SimplifyOptions {
+    fn default() -> Self {
+        SimplifyOptions {
+            target_triangles: 0,
+            target_ratio: 0.0,
+            max_error: 0.0,
+            operator: Operator::EdgeCollapse,
+            area_weighted: false,
+            lock_boundary: false,
+            feature_angle_deg: 0.0,
+            max_normal_deviation_deg: 60.0,
+            min_angle_deg: 0.0,
+            locked: Vec::new(),
+        }
+    }
+}
+
+/// A simplified mesh.
+#[derive(Debug, Clone)]
+pub struct Simplified {
+    /// The mesh; its vertices are the surviving input vertices in input order.
+    pub mesh: TriMesh,
+    /// The input vertex each output vertex comes from.
+    pub vertex_origin: Vec<u32>,
+    /// The largest error of a collapse made, relative to the bounding-box diagonal.
+    pub error: f64,
+    /// Collapses made.
+    pub num_collapses: usize,
+}
+
+fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+fn norm(a: [f64; 3]) -> f64 {
+    dot(a, a).sqrt()
+}
+
+fn min_angle(p: [[f64; 3]; 3]) -> f64 {
+    let mut m = f64::INFINITY;
+    for i in 0..3 {
+        let (a, b) = (sub(p[(i + 1) % 3], p[i]), sub(p[(i + 2) % 3], p[i]));
+        let c = dot(a, b) / (norm(a) * norm(b));
+        m = m.min(c.clamp(-1.0, 1.0).acos().to_degrees());
+    }
+    m
+}
+
+/// A heap entry: cost, then the edge and the version stamps of its ends when priced.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Entry {
+    cost: f64,
+    a: u32,
+    b: u32,
+    sa: u32,
+    sb: u32,
+}
+impl Eq for Entry {}
+impl Ord for Entry {
+    fn cmp(&self, o: &Self) -> std::cmp::Ordering {
+        // Least cost first; ties by edge for determinism.
+        o.cost
+            .total_cmp(&self.cost)
+            .then((o.a, o.b).cmp(&(self.a, self.b)))
+    }
+}
+impl PartialOrd for Entry {
+    fn partial_cmp(&self, o: &Self) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(o))
+    }
+}
+
+/// A priced collapse: `remove` merges into `keep`, which goes to `pos`.
+#[derive(Debug, Clone, Copy)]
+struct Plan {
+    keep: u32,
+    remove: u32,
+    pos: [f64; 3],
+    cost: f64,
+    error: f64,
+}
+
+struct State<'a> {
+    o: &'a SimplifyOptions,
+    planar: bool,
+    pos: Vec<[f64; 3]>,
+    tris: Vec<[u32; 3]>,
+    alive: Vec<bool>,
+    vt: Vec<Vec<u32>>,
+    q: Vec<Quadric>,
+    qe: Vec<Quadric>,
+    stamp: Vec<u32>,
+    removed: Vec<bool>,
+    locked: Vec<bool>,
+    /// On the boundary or on a feature line.
+    constrained: Vec<bool>,
+    /// Boundary and feature edges, (low, high).
+    lines: HashSet<(u32, u32)>,
+    cos_dev: f64,
+}
+
+fn key(a: u32, b: u32) -> (u32, u32) {
+    (a.min(b), a.max(b))
+}
+
+impl State<'_> {
+    fn neighbours(&self, v: u32) -> Vec<u32> {
+        let mut n: Vec<u32> = Vec::new();
+        for &t in &self.vt[v as usize] {
+            for &x in &self.tris[t as usize] {
+                if x != v && !n.contains(&x) {
+                    n.push(x);
+                }
+            }
+        }
+        n
+    }
+
+    /// The triangles holding both `a` and `b`.
+    fn shared(&self, a: u32, b: u32) -> Vec<u32> {
+        self.vt[a as usize]
+            .iter()
+            .copied()
+            .filter(|&t| self.tris[t as usize].contains(&b))
+            .collect()
+    }
+
+    fn normal(&self, t: [u32; 3], moved: u32, to: [f64; 3], gone: u32) -> [f64; 3] {
+        let p = |v: u32| {
+            if v == moved || v == gone {
+                to
+            } else {
+                self.pos[v as usize]
+            }
+        };
+        cross(sub(p(t[1]), p(t[0])), sub(p(t[2]), p(t[0])))
+    }
+
+    fn plan(&self, a: u32, b: u32) -> Option<Plan> {
+        let (ai, bi) = (a as usize, b as usize);
+        let line = self.lines.contains(&key(a, b));
+        let (ca, cb) = (self.constrained[ai], self.constrained[bi]);
+        if ca && cb && !line {
+            return None; // would join two constrained lines, or pinch the boundary
+        }
+        let q = self.q[ai].add(&self.q[bi]);
+        let qe = self.qe[ai].add(&self.qe[bi]);
+        let mut best: Option<Plan> = None;
+        let mut consider = |keep: u32, remove: u32, p: [f64; 3]| {
+            let cost = q.eval(p);
+            if best.is_none_or(|b| cost < b.cost) {
+                best = Some(Plan {
+                    keep,
+                    remove,
+                    pos: p,
+                    cost,
+                    error: qe.eval(p).sqrt(),
+                });
+            }
+        };
+        let (pa, pb) = (self.pos[ai], self.pos[bi]);
+        // Which end may be removed, and which may move.
+        let fixed_a = self.locked[ai] || (ca && !cb);
+        let fixed_b = self.locked[bi] || (cb && !ca);
+        if self.locked[ai] && self.locked[bi] {
+            return None;
+        }
+        match self.o.operator {
+            Operator::HalfEdgeCollapse => {
+                if !self.locked[bi] && !(cb && !ca) {
+                    consider(a, b, pa);
+                }
+                if !self.locked[ai] && !(ca && !cb) {
+                    consider(b, a, pb);
+                }
+            }
+            Operator::EdgeCollapse => {
+                if fixed_a && fixed_b {
+                    return None;
+                }
+                if fixed_a {
+                    consider(a, b, pa);
+                } else if fixed_b {
+                    consider(b, a, pb);
+                } else {
+                    if let Some(p) = q.minimiser() {
+                        consider(a, b, p);
+                    }
+                    let mid = [
+                        0.5 * (pa[0] + pb[0]),
+                        0.5 * (pa[1] + pb[1]),
+                        0.5 * (pa[2] + pb[2]),
+                    ];
+                    consider(a, b, pa);
+                    consider(a, b, pb);
+                    consider(a, b, mid);
+                }
+            }
+        }
+        best
+    }
+
+    fn valid(&self, p: &Plan) -> bool {
+        let (k, r) = (p.keep, p.remove);
+        let shared = self.shared(k, r);
+        if shared.is_empty() || shared.len() > 2 {
+            return false;
+        }
+        // Link condition: the common neighbours are exactly the vertices opposite the edge.
+        let nk = self.neighbours(k);
+        let common = self
+            .neighbours(r)
+            .into_iter()
+            .filter(|x| nk.contains(x))
+            .count();
+        if common != shared.len() {
+            return false;
+        }
+        // A boundary loop of three edges would vanish.
+        if shared.len() == 1 {
+            let t = self.tris[shared[0] as usize];
+            let w = *t.iter().find(|&&x| x != k && x != r).unwrap();
+            if self.shared(k, w).len() == 1 && self.shared(r, w).len() == 1 {
+                return false;
+            }
+        }
+        // The triangles that stay: no duplicate, no fold-over, no degeneracy, shape kept.
+        let mut after: Vec<[u32; 3]> = Vec::new();
+        for &t in self.vt[k as usize].iter().chain(&self.vt[r as usize]) {
+            let tri = self.tris[t as usize];
+            if tri.contains(&k) && tri.contains(&r) {
+                continue;
+            }
+            let new_tri = tri.map(|v| if v == r { k } else { v });
+            let mut sorted = new_tri;
+            sorted.sort_unstable();
+            if after.contains(&sorted) {
+                return false;
+            }
+            after.push(sorted);
+            let old = self.normal(tri, u32::MAX, [0.0; 3], u32::MAX);
+            if self.planar {
+                let q = |v: u32| {
+                    if v == k || v == r {
+                        [p.pos[0], p.pos[1]]
+                    } else {
+                        [self.pos[v as usize][0], self.pos[v as usize][1]]
+                    }
+                };
+                let o = orient2d(q(new_tri[0]), q(new_tri[1]), q(new_tri[2]));
+                if o == 0.0 || (o > 0.0) != (old[2] > 0.0) {
+                    return false;
+                }
+            } else {
+                let new = self.normal(new_tri, k, p.pos, r);
+                let (ln, lo) = (norm(new), norm(old));
+                if !(ln > 0.0) || dot(new, old) <= self.cos_dev * ln * lo {
+                    return false;
+                }
+            }
+            if self.o.min_angle_deg > 0.0 {
+                let pts = |t: [u32; 3], moved: bool| {
+                    t.map(|v| {
+                        if moved && (v == k || v == r) {
+                            p.pos
+                        } else {
+                            self.pos[v as usize]
+                        }
+                    })
+                };
+                let before = min_angle(pts(tri, false));
+                let now = min_angle(pts(new_tri, true));
+                if now < self.o.min_angle_deg && now < before {
+                    return false;
+                }
+            }
+        }
+        true
+    }
+
+    fn apply(&mut self, p: &Plan) -> usize {
+        let (k, r) = (p.keep, p.remove);
+        let mut died = 0;
+        let moved: Vec<u32> = self.vt[r as usize].clone();
+        for t in moved {
+            let tri = &mut self.tris[t as usize];
+            if tri.contains(&k) {
+                if self.alive[t as usize] {
+                    self.alive[t as usize] = false;
+                    died += 1;
+                }
+            } else {
+                for v in tri.iter_mut() {
+                    if *v == r {
+                        *v = k;
+                    }
+                }
+                self.vt[k as usize].push(t);
+            }
+        }
+        let alive = &self.alive;
+        for x in self.neighbours_of_removed(r) {
+            self.vt[x as usize].retain(|&t| alive[t as usize]);
+        }
+        self.vt[k as usize].retain(|&t| alive[t as usize]);
+        self.vt[r as usize].clear();
+        // Constrained edges of the removed vertex now run from the kept one.
+        let carried: Vec<u32> = self
+            .lines
+            .iter()
+            .filter(|e| e.0 == r || e.1 == r)
+            .map(|e| if e.0 == r { e.1 } else { e.0 })
+            .collect();
+        for x in carried {
+            self.lines.remove(&key(r, x));
+            if x != k {
+                self.lines.insert(key(k, x));
+            }
+        }
+        self.pos[k as usize] = p.pos;
+        self.q[k as usize] = self.q[k as usize].add(&self.q[r as usize]);
+        self.qe[k as usize] = self.qe[k as usize].add(&self.qe[r as usize]);
+        self.constrained[k as usize] |= self.constrained[r as usize];
+        self.removed[r as usize] = true;
+        self.stamp[k as usize] += 1;
+        self.stamp[r as usize] += 1;
+        died
+    }
+
+    /// The vertices of the triangles that held the removed vertex (their lists lose the dead
+    /// triangles).
+    fn neighbours_of_removed(&self, r: u32) -> Vec<u32> {
+        let mut n = Vec::new();
+        for &t in &self.vt[r as usize] {
+            for &x in &self.tris[t as usize] {
+                if x != r && !n.contains(&x) {
+                    n.push(x);
+                }
+            }
+        }
+        n
+    }
+}
+
+/// Simplifies `mesh` (2D or 3D) by edge collapses until the target triangle count, ratio or
+/// error is reached, whichever comes first.
+///
+/// Errors: `InvalidArgument` for no stop criterion, a ratio outside [0, 1], a negative or
+/// non-finite error or angle, a normal deviation outside (0, 180], a locked vertex out of range.
+pub fn simplify(mesh: &TriMesh, o: &SimplifyOptions) -> Result<Simplified> {
+    check_options(mesh, o)?;
+    let nv = mesh.num_vertices();
+    let nt = mesh.num_triangles();
+    let dim = mesh.dim();
+    let pos: Vec<[f64; 3]> = (0..nv).map(|v| mesh.point3(v)).collect();
+    let planar = dim == 2;
+    let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
+    for p in &pos {
+        for a in 0..3 {
+            lo[a] = lo[a].min(p[a]);
+            hi[a] = hi[a].max(p[a]);
+        }
+    }
+    let diag = if nv > 0 { norm(sub(hi, lo)) } else { 0.0 };
+    let tris: Vec<[u32; 3]> = mesh.triangles().to_vec();
+    let mut vt: Vec<Vec<u32>> = vec![Vec::new(); nv];
+    for (t, tri) in tris.iter().enumerate() {
+        for &v in tri {
+            vt[v as usize].push(t as u32);
+        }
+    }
+    // Per-vertex quadrics of the triangles' planes.
+    let mut q = vec![Quadric::default(); nv];
+    let mut qe = vec![Quadric::default(); nv];
+    let normals: Vec<[f64; 3]> = tris
+        .iter()
+        .map(|t| {
+            cross(
+                sub(pos[t[1] as usize], pos[t[0] as usize]),
+                sub(pos[t[2] as usize], pos[t[0] as usize]),
+            )
+        })
+        .collect();
+    for (t, tri) in tris.iter().enumerate() {
+        let n = normals[t];
+        let l = norm(n);
+        if l == 0.0 {
+            continue;
+        }
+        let unit = [n[0] / l, n[1] / l, n[2] / l];
+        let plane = Quadric::plane(unit, pos[tri[0] as usize], 1.0);
+        let weighted = if o.area_weighted {
+            Quadric::plane(unit, pos[tri[0] as usize], 0.5 * l)
+        } else {
+            plane
+        };
+        for &v in tri {
+            q[v as usize] = q[v as usize].add(&weighted);
+            qe[v as usize] = qe[v as usize].add(&plane);
+        }
+    }
+    // Boundary, feature and non-manifold edges.
+    let mut locked = vec![false; nv];
+    for &v in &o.locked {
+        locked[v as usize] = true;
+    }
+    let mut constrained = vec![false; nv];
+    let mut lines: HashSet<(u32, u32)> = HashSet::new();
+    let mut line_count = vec![0u32; nv];
+    let mut on_boundary = vec![false; nv];
+    let cos_feature = o.feature_angle_deg.to_radians().cos();
+    for g in EdgeGroups::new(mesh).iter() {
+        let (a, b) = (origin(&tris, g[0]), target(&tris, g[0]));
+        let is_line = match g.len() {
+            1 => {
+                on_boundary[a as usize] = true;
+                on_boundary[b as usize] = true;
+                true
+            }
+            2 => {
+                let (n1, n2) = (normals[(g[0] / 3) as usize], normals[(g[1] / 3) as usize]);
+                let (l1, l2) = (norm(n1), norm(n2));
+                o.feature_angle_deg > 0.0
+                    && l1 > 0.0
+                    && l2 > 0.0
+                    && dot(n1, n2) < cos_feature * l1 * l2
+            }
+            _ => {
+                locked[a as usize] = true;
+                locked[b as usize] = true;
+                false
+            }
+        };
+        if is_line {
+            lines.insert(key(a, b));
+            constrained[a as usize] = true;
+            constrained[b as usize] = true;
+            line_count[a as usize] += 1;
+            line_count[b as usize] += 1;
+            // Planes through the edge, across its triangle(s), hold the line.
+            let e = sub(pos[b as usize], pos[a as usize]);
+            for &h in g {
+                let n = normals[(h / 3) as usize];
+                let across = cross(e, n);
+                let l = norm(across);
+                if l > 0.0 {
+                    let unit = [across[0] / l, across[1] / l, across[2] / l];
+                    let w = if o.area_weighted { dot(e, e) } else { 1.0 };
+                    let c = Quadric::plane(unit, pos[a as usize], w);
+                    let ce = Quadric::plane(unit, pos[a as usize], 1.0);
+                    for v in [a, b] {
+                        q[v as usize] = q[v as usize].add(&c);
+                        qe[v as usize] = qe[v as usize].add(&ce);
+                    }
+                }
+            }
+        }
+    }
+    for v in 0..nv {
+        // Corners of feature lines, and ends of open ones, stay.
+        if constrained[v] && line_count[v] != 2 {
+            locked[v] = true;
+        }
+        if o.lock_boundary && on_boundary[v] {
+            locked[v] = true;
+        }
+    }
+    lock_pinched(&tris, &vt, &mut locked);
+
+    let goal = {
+        let mut t = 0usize;
+        if o.target_triangles > 0 {
+            t = t.max(o.target_triangles);
+        }
+        if o.target_ratio > 0.0 {
+            t = t.max((o.target_ratio * nt as f64).ceil() as usize);
+        }
+        t
+    };
+    let max_error = if o.max_error > 0.0 {
+        o.max_error * diag
+    } else {
+        f64::INFINITY
+    };
+    let mut s = State {
+        o,
+        planar,
+        pos,
+        tris,
+        alive: vec![true; nt],
+        vt,
+        q,
+        qe,
+        stamp: vec![0; nv],
+        removed: vec![false; nv],
+        locked,
+        constrained,
+        lines,
+        cos_dev: o.max_normal_deviation_deg.to_radians().cos(),
+    };
+    let mut heap: BinaryHeap<Entry> = BinaryHeap::new();
+    let push = |s: &State, heap: &mut BinaryHeap<Entry>, a: u32, b: u32| {
+        let (a, b) = key(a, b);
+        if let Some(p) = s.plan(a, b) {
+            heap.push(Entry {
+                cost: p.cost,
+                a,
+                b,
+                sa: s.stamp[a as usize],
+                sb: s.stamp[b as usize],
+            });
+        }
+    };
+    for g in EdgeGroups::new(mesh).iter() {
+        let (a, b) = (origin(&s.tris, g[0]), target(&s.tris, g[0]));
+        push(&s, &mut heap, a, b);
+    }
+    let mut count = nt;
+    let mut error = 0.0f64;
+    let mut collapses = 0;
+    while count > goal {
+        let Some(e) = heap.pop() else { break };
+        if s.removed[e.a as usize]
+            || s.removed[e.b as usize]
+            || s.stamp[e.a as usize] != e.sa
+            || s.stamp[e.b as usize] != e.sb
+        {
+            continue;
+        }
+        let Some(plan) = s.plan(e.a, e.b) else {
+            continue;
+        };
+        if plan.error > max_error {
+            // The errors grow along the heap only roughly (costs may be weighted): skip this
+            // one and keep looking.
+            continue;
+        }
+        if !s.valid(&plan) {
+            continue;
+        }
+        count -= s.apply(&plan);
+        collapses += 1;
+        error = error.max(plan.error);
+        let k = plan.keep;
+        for x in s.neighbours(k) {
+            push(&s, &mut heap, k, x);
+        }
+    }
+    // The surviving vertices in input order, and the live triangles.
+    let mut map = vec![u32::MAX; nv];
+    let mut origin_of = Vec::new();
+    let mut coords = Vec::new();
+    for v in 0..nv {
+        if !s.removed[v] && !s.vt[v].is_empty() {
+            map[v] = origin_of.len() as u32;
+            origin_of.push(v as u32);
+            coords.extend_from_slice(&s.pos[v][..dim]);
+        }
+    }
+    let out_tris: Vec<[u32; 3]> = (0..nt)
+        .filter(|&t| s.alive[t])
+        .map(|t| s.tris[t].map(|v| map[v as usize]))
+        .collect();
+    Ok(Simplified {
+        mesh: TriMesh::from_parts_unchecked(dim, coords, out_tris),
+        vertex_origin: origin_of,
+        error: if diag > 0.0 { error / diag } else { 0.0 },
+        num_collapses: collapses,
+    })
+}
+
+/// Locks the vertices whose triangles form more than one fan (pinch points): the link
+/// condition assumes a disk or half-disk around each vertex.
+fn lock_pinched(tris: &[[u32; 3]], vt: &[Vec<u32>], locked: &mut [bool]) {
+    for (v, ts) in vt.iter().enumerate() {
+        if ts.len() < 2 || locked[v] {
+            continue;
+        }
+        let mut uf = UnionFind::new(ts.len());
+        for i in 0..ts.len() {
+            for j in i + 1..ts.len() {
+                let (a, b) = (tris[ts[i] as usize], tris[ts[j] as usize]);
+                let share = a
+                    .iter()
+                    .filter(|&&x| x != v as u32 && b.contains(&x))
+                    .count();
+                if share > 0 {
+                    uf.union(i as u32, j as u32);
+                }
+            }
+        }
+        let root = uf.find(0);
+        if (1..ts.len() as u32).any(|i| uf.find(i) != root) {
+            locked[v] = true;
+        }
+    }
+}
+
+fn check_options(mesh: &TriMesh, o: &SimplifyOptions) -> Result<()> {
+    if o.target_triangles == 0 && o.target_ratio == 0.0 && o.max_error == 0.0 {
+        return Err(Error::invalid_argument(
+            "no stop criterion: set target_triangles, target_ratio or max_error",
+        ));
+    }
+    if !(0.0..=1.0).contains(&o.target_ratio) {
+        return Err(Error::invalid_argument(format!(
+            "target_ratio is {}; it must be in [0, 1]",
+            o.target_ratio
+        )));
+    }
+    for (name, v) in [
+        ("max_error", o.max_error),
+        ("feature_angle_deg", o.feature_angle_deg),
+        ("min_angle_deg", o.min_angle_deg),
+    ] {
+        if !(v.is_finite() && v >= 0.0) {
+            return Err(Error::invalid_argument(format!(
+                "{name} is {v}; it must be finite and >= 0"
+            )));
+        }
+    }
+    if !(o.max_normal_deviation_deg > 0.0 && o.max_normal_deviation_deg <= 180.0) {
+        return Err(Error::invalid_argument(format!(
+            "max_normal_deviation_deg is {}; it must be in (0, 180]",
+            o.max_normal_deviation_deg
+        )));
+    }
+    if o.min_angle_deg >= 60.0 {
+        return Err(Error::invalid_argument(format!(
+            "min_angle_deg is {}; it must be below 60",
+            o.min_angle_deg
+        )));
+    }
+    if let Some(&v) = o
+        .locked
+        .iter()
+        .find(|&&v| v as usize >= mesh.num_vertices())
+    {
+        return Err(Error::invalid_argument(format!(
+            "locked vertex {v} is out of range (the mesh has {} vertices)",
+            mesh.num_vertices()
+        )));
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn grid(w: usize, h: usize, bump: f64) -> TriMesh {
+        let mut c = Vec::new();
+        for j in 0..=h {
+            for i in 0..=w {
+                let (x, y) = (i as f64 / w as f64, j as f64 / h as f64);
+                c.extend([x, y, bump * (x * 3.0).sin() * (y * 2.0).cos()]);
+            }
+        }
+        let mut t = Vec::new();
+        for j in 0..h as u32 {
+            for i in 0..w as u32 {
+                let a = j * (w as u32 + 1) + i;
+                let (b, cc, d) = (a + 1, a + w as u32 + 2, a + w as u32 + 1);
+                t.push([a, b, cc]);
+                t.push([a, cc, d]);
+            }
+        }
+        TriMesh::new(3, c, t).unwrap()
+    }
+
+    #[test]
+    fn flat_grid_simplifies_without_error() {
+        let m = grid(20, 20, 0.0);
+        let o = SimplifyOptions {
+            target_triangles: 50,
+            ..Default::default()
+        };
+        let s = simplify(&m, &o).unwrap();
+        assert!(s.mesh.num_triangles() <= 60, "{}", s.mesh.num_triangles());
+        assert!(s.error < 1e-12);
+        let t0 = crate::topology(&m);
+        let t1 = crate::topology(&s.mesh);
+        assert_eq!(
+            (t1.num_boundary_loops, t1.genus, t1.is_manifold),
+            (t0.num_boundary_loops, t0.genus, t0.is_manifold)
+        );
+        // The square's corners survive (they are ends of boundary lines meeting at an angle
+        // only through the quadrics; with the boundary locked they stay exactly).
+        let locked = SimplifyOptions {
+            lock_boundary: true,
+            ..o
+        };
+        let s = simplify(&m, &locked).unwrap();
+        let b0: usize = crate::mesh::boundary_vertices(&m)
+            .iter()
+            .filter(|&&b| b)
+            .count();
+        let b1: usize = crate::mesh::boundary_vertices(&s.mesh)
+            .iter()
+            .filter(|&&b| b)
+            .count();
+        assert_eq!(b0, b1);
+    }
+
+    #[test]
+    fn half_edge_collapse_keeps_input_positions() {
+        let m = grid(15, 12, 0.2);
+        let o = SimplifyOptions {
+            target_ratio: 0.3,
+            operator: Operator::HalfEdgeCollapse,
+            ..Default::default()
+        };
+        let s = simplify(&m, &o).unwrap();
+        for (v, &orig) in s.vertex_origin.iter().enumerate() {
+            assert_eq!(s.mesh.point(v), m.point(orig as usize));
+        }
+        assert!(s.mesh.num_triangles() as f64 <= 0.3 * m.num_triangles() as f64 + 4.0);
+    }
+
+    #[test]
+    fn error_bound_stops_early_and_bad_options_fail() {
+        let m = grid(20, 20, 0.3);
+        let o = SimplifyOptions {
+            max_error: 1e-4,
+            ..Default::default()
+        };
+        let s = simplify(&m, &o).unwrap();
+        assert!(s.error <= 1e-4);
+        assert!(s.mesh.num_triangles() > 100);
+        assert!(simplify(&m, &SimplifyOptions::default()).is_err());
+        let bad = SimplifyOptions {
+            target_ratio: 1.5,
+            ..Default::default()
+        };
+        assert!(
+            simplify(&m, &bad)
+                .unwrap_err()
+                .message()
+                .contains("target_ratio")
+        );
+        let bad = SimplifyOptions {
+            target_ratio: 0.5,
+            locked: vec![100_000],
+            ..Default::default()
+        };
+        assert!(
+            simplify(&m, &bad)
+                .unwrap_err()
+                .message()
+                .contains("locked vertex")
+        );
+    }
+}

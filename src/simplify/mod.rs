@@ -1,0 +1,8 @@
+//! Mesh simplification: quadric error edge collapse and half-edge collapse, with validity and
+//! feature constraints.
+
+pub mod collapse;
+pub mod quadric;
+
+pub use collapse::{Operator, Simplified, SimplifyOptions, simplify};
+pub use quadric::Quadric;

@@ -1,0 +1,148 @@
+//! Simplification of the shared meshes: targets reached, topology kept, constraints held.
+
+use std::path::Path;
+use umesh::simplify::{Operator, SimplifyOptions, simplify};
+
+fn mesh(name: &str) -> umesh::TriMesh {
+    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("../shared/data/meshes/{name}.obj"));
+    umesh::io::read(p).unwrap()
+}
+
+#[test]
+fn shared_meshes_keep_their_topology() {
+    for name in [
+        "stanford-bunny",
+        "fandisk",
+        "rocker-arm",
+        "cheburashka",
+        "spot",
+    ] {
+        let m = mesh(name);
+        for operator in [Operator::EdgeCollapse, Operator::HalfEdgeCollapse] {
+            let o = SimplifyOptions {
+                target_ratio: 0.1,
+                operator,
+                ..Default::default()
+            };
+            let s = simplify(&m, &o).unwrap();
+            let target = (0.1 * m.num_triangles() as f64).ceil() as usize;
+            assert!(
+                s.mesh.num_triangles() <= target + target / 20,
+                "{name} {operator:?}: {} triangles for {target}",
+                s.mesh.num_triangles()
+            );
+            let (t0, t1) = (umesh::topology(&m), umesh::topology(&s.mesh));
+            assert_eq!(t1.genus, t0.genus, "{name} {operator:?}");
+            assert_eq!(
+                t1.num_boundary_loops, t0.num_boundary_loops,
+                "{name} {operator:?}"
+            );
+            assert_eq!(t1.num_components, t0.num_components, "{name} {operator:?}");
+            assert!(t1.is_manifold, "{name} {operator:?}");
+            assert!(s.error < 0.05, "{name}: error {}", s.error);
+        }
+    }
+}
+
+#[test]
+fn locked_vertices_and_features_stay() {
+    let m = mesh("fandisk");
+    let locked: Vec<u32> = (0..m.num_vertices() as u32).step_by(97).collect();
+    let o = SimplifyOptions {
+        target_ratio: 0.2,
+        feature_angle_deg: 40.0,
+        locked: locked.clone(),
+        ..Default::default()
+    };
+    let s = simplify(&m, &o).unwrap();
+    for &v in &locked {
+        let out = s
+            .vertex_origin
+            .iter()
+            .position(|&x| x == v)
+            .expect("a locked vertex survives");
+        assert_eq!(s.mesh.point(out), m.point(v as usize));
+    }
+    // fandisk's creases: the feature edges of the result are still sharp, and there are about
+    // as many crease vertices relative to the mesh as at the start.
+    let creases = |mesh: &umesh::TriMesh| {
+        let g = umesh::graph::Graph::of_mesh(mesh, umesh::graph::MeshGraph::Dual);
+        let n = |t: usize| {
+            let [a, b, c] = mesh.triangles()[t].map(|v| mesh.point3(v as usize));
+            let (u, w) = (
+                [b[0] - a[0], b[1] - a[1], b[2] - a[2]],
+                [c[0] - a[0], c[1] - a[1], c[2] - a[2]],
+            );
+            let x = [
+                u[1] * w[2] - u[2] * w[1],
+                u[2] * w[0] - u[0] * w[2],
+                u[0] * w[1] - u[1] * w[0],
+            ];
+            let l = (x[0] * x[0] + x[1] * x[1] + x[2] * x[2]).sqrt();
+            [x[0] / l, x[1] / l, x[2] / l]
+        };
+        let mut sharp = 0;
+        for t in 0..g.num_vertices() {
+            for &u in g.neighbours(t) {
+                let (a, b) = (n(t), n(u as usize));
+                if (u as usize) > t
+                    && a[0] * b[0] + a[1] * b[1] + a[2] * b[2] < 40f64.to_radians().cos()
+                {
+                    sharp += 1;
+                }
+            }
+        }
+        sharp
+    };
+    let (before, after) = (creases(&m), creases(&s.mesh));
+    // Creases are kept as lines: their edges coarsen along them (about sqrt of the ratio).
+    assert!(after * 4 >= before, "sharp edges {before} -> {after}");
+}
+
+#[test]
+fn planar_meshes_never_fold() {
+    let mut pts = Vec::new();
+    let mut s = 7u64;
+    for _ in 0..3000 {
+        s = s
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        let x = (s >> 11) as f64 / (1u64 << 53) as f64;
+        s = s
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        let y = (s >> 11) as f64 / (1u64 << 53) as f64;
+        pts.extend([x, y]);
+    }
+    let d = umesh::delaunay::delaunay(&pts, &Default::default()).unwrap();
+    let o = SimplifyOptions {
+        target_ratio: 0.1,
+        min_angle_deg: 15.0,
+        ..Default::default()
+    };
+    let r = simplify(&d.mesh, &o).unwrap();
+    assert!(
+        r.mesh.first_non_ccw_triangle().is_none(),
+        "a triangle turned over or degenerated"
+    );
+    // With the boundary locked, the domain is exactly the same.
+    let o = SimplifyOptions {
+        lock_boundary: true,
+        ..o
+    };
+    let r = simplify(&d.mesh, &o).unwrap();
+    assert!(r.mesh.first_non_ccw_triangle().is_none());
+    let area = |m: &umesh::TriMesh| -> f64 {
+        m.triangles()
+            .iter()
+            .map(|t| {
+                let [a, b, c] = t.map(|v| m.point(v as usize).to_vec());
+                0.5 * ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]))
+            })
+            .sum()
+    };
+    assert!(
+        (area(&r.mesh) - area(&d.mesh)).abs() < 1e-9,
+        "the domain changed"
+    );
+}
