@@ -129,6 +129,12 @@ add_executable(test_openmesh_topology test_openmesh_topology.cpp)
 target_link_libraries(test_openmesh_topology PRIVATE umesh::umesh OpenMeshCore)
 add_test(NAME openmesh_topology COMMAND test_openmesh_topology "${UMESH_DATA}/meshes")
 
+# OpenMesh's quadric decimater against umesh_simplify, by a sampled Hausdorff and RMS metric;
+# OpenMesh reads umesh's results back.
+add_executable(openmesh_decimate openmesh_decimate.cpp)
+target_link_libraries(openmesh_decimate PRIVATE umesh::umesh OpenMeshTools OpenMeshCore)
+add_test(NAME openmesh_decimate COMMAND openmesh_decimate "${UMESH_DATA}" "${CMAKE_CURRENT_BINARY_DIR}/scratch")
+
 # Consumers: a separate project configured against the prefix, shared and static, by CMake
 # and by pkg-config.
 foreach(mode cmake-shared cmake-static cmake-cxx cmake-fortran pkgconfig-shared pkgconfig-static)

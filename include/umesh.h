@@ -412,6 +412,15 @@ typedef struct umesh_simplify_options {
    * The number of locked_vertices.
    */
   int32_t num_locked_vertices;
+  /**
+   * Called about a hundred times with the fraction done, on the calling thread, with
+   * progress_user; returning 0 cancels (UMESH_ERR_CANCELLED, no mesh). NULL: not called.
+   */
+  int32_t (*progress)(void *user, double fraction);
+  /**
+   * Passed to progress as is.
+   */
+  void *progress_user;
 } umesh_simplify_options;
 
 /**
@@ -1449,7 +1458,8 @@ struct umesh_simplify_options umesh_simplify_options_default(void);
  *      and umesh_mesh_simplification_error gives the error reached.
  * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (NULL arguments, no stop criterion, a ratio
  * outside [0, 1], a negative or non-finite error or angle, an unknown collapse, a locked
- * vertex out of range). Thread-safe: the input is only read.
+ * vertex out of range), UMESH_ERR_CANCELLED (the progress callback returned 0). Thread-safe:
+ * the input is only read.
  */
 enum umesh_status umesh_simplify(const struct umesh_mesh *input,
                                  const struct umesh_simplify_options *options,

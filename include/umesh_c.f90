@@ -213,6 +213,11 @@ module umesh_c
     type(c_ptr) :: locked_vertices
     ! The number of locked_vertices.
     integer(c_int32_t) :: num_locked_vertices
+    ! Called about a hundred times with the fraction done, on the calling thread, with
+    ! progress_user; returning 0 cancels (UMESH_ERR_CANCELLED, no mesh). NULL: not called.
+    type(c_funptr) :: progress
+    ! Passed to progress as is.
+    type(c_ptr) :: progress_user
   end type umesh_simplify_options
 
   ! The combinatorial topology of a mesh, as umesh_mesh_topology() reports it. Counts are of

@@ -4,7 +4,7 @@ use super::guard::{count_arg, ffi_guard, ffi_guard_value, input_slice, non_null}
 use super::mesh::{handle_ref, umesh_mesh};
 use super::status::umesh_status;
 use crate::error::{Error, Result};
-use crate::simplify::{Operator, SimplifyOptions, simplify};
+use crate::simplify::{Operator, SimplifyOptions, simplify, simplify_with_progress};
 
 /// umesh_simplify_options.collapse: both ends merge at the point of least quadric error.
 pub const UMESH_SIMPLIFY_EDGE_COLLAPSE: i32 = 0;
@@ -43,6 +43,11 @@ pub struct umesh_simplify_options {
     pub locked_vertices: *const i32,
     /// The number of locked_vertices.
     pub num_locked_vertices: i32,
+    /// Called about a hundred times with the fraction done, on the calling thread, with
+    /// progress_user; returning 0 cancels (UMESH_ERR_CANCELLED, no mesh). NULL: not called.
+    pub progress: Option<unsafe extern "C" fn(user: *mut std::ffi::c_void, fraction: f64) -> i32>,
+    /// Passed to progress as is.
+    pub progress_user: *mut std::ffi::c_void,
 }
 
 const DEFAULT_SIMPLIFY: umesh_simplify_options = umesh_simplify_options {
@@ -57,6 +62,8 @@ const DEFAULT_SIMPLIFY: umesh_simplify_options = umesh_simplify_options {
     min_angle_deg: 0.0,
     locked_vertices: std::ptr::null(),
     num_locked_vertices: 0,
+    progress: None,
+    progress_user: std::ptr::null_mut(),
 };
 
 /// The default options (no stop criterion yet: set one). Never fails.
@@ -114,7 +121,8 @@ fn read(o: &umesh_simplify_options) -> Result<SimplifyOptions> {
 ///      and umesh_mesh_simplification_error gives the error reached.
 /// Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (NULL arguments, no stop criterion, a ratio
 /// outside [0, 1], a negative or non-finite error or angle, an unknown collapse, a locked
-/// vertex out of range). Thread-safe: the input is only read.
+/// vertex out of range), UMESH_ERR_CANCELLED (the progress callback returned 0). Thread-safe:
+/// the input is only read.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umesh_simplify(
     input: *const umesh_mesh,
@@ -127,8 +135,15 @@ pub unsafe extern "C" fn umesh_simplify(
         // SAFETY: NULL or a live handle.
         let h = unsafe { handle_ref(input, "input") }?;
         non_null(options, "options")?;
-        let o = read(&unsafe { options.read_unaligned() })?;
-        let s = simplify(&h.mesh, &o)?;
+        let raw_options = unsafe { options.read_unaligned() };
+        let o = read(&raw_options)?;
+        let s = match raw_options.progress {
+            // SAFETY: the caller's callback, called as its documentation says.
+            Some(f) => simplify_with_progress(&h.mesh, &o, &mut |x| unsafe {
+                f(raw_options.progress_user, x) != 0
+            })?,
+            None => simplify(&h.mesh, &o)?,
+        };
         let raw = umesh_mesh::into_raw(s.mesh);
         // SAFETY: just made.
         unsafe {

@@ -15,6 +15,9 @@
 //! locked), two constrained vertices are joined only along a constrained edge, corners and
 //! the caller's locked vertices never move. Genus and boundary loops are therefore kept.
 
+// Several arrays indexed by the same vertex are walked together.
+#![allow(clippy::needless_range_loop)]
+
 use super::quadric::Quadric;
 use crate::error::{Error, Result};
 use crate::geom::predicates::orient2d;
@@ -242,10 +245,10 @@ impl State<'_> {
         }
         match self.o.operator {
             Operator::HalfEdgeCollapse => {
-                if !self.locked[bi] && !(cb && !ca) {
+                if !self.locked[bi] && (!cb || ca) {
                     consider(a, b, pa);
                 }
-                if !self.locked[ai] && !(ca && !cb) {
+                if !self.locked[ai] && (!ca || cb) {
                     consider(b, a, pb);
                 }
             }
@@ -329,7 +332,7 @@ impl State<'_> {
             } else {
                 let new = self.normal(new_tri, k, p.pos, r);
                 let (ln, lo) = (norm(new), norm(old));
-                if !(ln > 0.0) || dot(new, old) <= self.cos_dev * ln * lo {
+                if ln.is_nan() || ln == 0.0 || dot(new, old) <= self.cos_dev * ln * lo {
                     return false;
                 }
             }
@@ -423,6 +426,17 @@ impl State<'_> {
 /// Errors: `InvalidArgument` for no stop criterion, a ratio outside [0, 1], a negative or
 /// non-finite error or angle, a normal deviation outside (0, 180], a locked vertex out of range.
 pub fn simplify(mesh: &TriMesh, o: &SimplifyOptions) -> Result<Simplified> {
+    simplify_with_progress(mesh, o, &mut |_| true)
+}
+
+/// [`simplify`], calling `progress` with the fraction done (by triangles removed towards the
+/// target) about a hundred times; when it returns false the run stops with `Cancelled` and no
+/// result.
+pub fn simplify_with_progress(
+    mesh: &TriMesh,
+    o: &SimplifyOptions,
+    progress: &mut dyn FnMut(f64) -> bool,
+) -> Result<Simplified> {
     check_options(mesh, o)?;
     let nv = mesh.num_vertices();
     let nt = mesh.num_triangles();
@@ -593,7 +607,19 @@ pub fn simplify(mesh: &TriMesh, o: &SimplifyOptions) -> Result<Simplified> {
     let mut count = nt;
     let mut error = 0.0f64;
     let mut collapses = 0;
+    let span = nt.saturating_sub(goal).max(1);
+    let step = (span / 100).max(1);
+    let mut next_report = nt.saturating_sub(step);
     while count > goal {
+        if count <= next_report {
+            next_report = count.saturating_sub(step);
+            if !progress((nt - count) as f64 / span as f64) {
+                return Err(Error::new(
+                    crate::ErrorKind::Cancelled,
+                    "the progress callback cancelled the simplification",
+                ));
+            }
+        }
         let Some(e) = heap.pop() else { break };
         if s.removed[e.a as usize]
             || s.removed[e.b as usize]

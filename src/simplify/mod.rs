@@ -4,5 +4,5 @@
 pub mod collapse;
 pub mod quadric;
 
-pub use collapse::{Operator, Simplified, SimplifyOptions, simplify};
+pub use collapse::{Operator, Simplified, SimplifyOptions, simplify, simplify_with_progress};
 pub use quadric::Quadric;

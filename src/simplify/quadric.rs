@@ -65,7 +65,7 @@ impl Quadric {
         let c02 = a01 * a12 - a02 * a11;
         let det = a00 * c00 + a01 * c01 + a02 * c02;
         let scale = (a00.abs() + a11.abs() + a22.abs()).powi(3);
-        if !(det.abs() > 1e-9 * scale) || scale == 0.0 {
+        if det.is_nan() || det.abs() <= 1e-9 * scale || scale == 0.0 {
             return None;
         }
         let c11 = a00 * a22 - a02 * a02;
