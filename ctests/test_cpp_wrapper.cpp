@@ -132,6 +132,19 @@ int main(int argc, char **argv) {
     for (int v = 0; origin && v < coarse.num_vertices(); ++v)
       for (int a = 0; a < 3; ++a) same = same && coarse.coords()[3 * v + a] == spot.coords()[3 * origin[v] + a];
     CHECK(same);
+    const int32_t *tri_origin = umesh_mesh_triangle_origin(coarse.get());
+    CHECK(tri_origin != nullptr && umesh_mesh_triangle_origin(spot.get()) == nullptr);
+    bool in_range = true;
+    for (int t = 0; tri_origin && t < coarse.num_triangles(); ++t)
+      in_range = in_range && tri_origin[t] >= 0 && tri_origin[t] < spot.num_triangles();
+    CHECK(in_range);
+    // Cancelling from the progress callback.
+    int calls = 0;
+    so.progress = [](void *user, double) -> int32_t { return ++*static_cast<int *>(user) < 5; };
+    so.progress_user = &calls;
+    CHECK(status_of([&] { umesh::simplify(spot, so); }) == UMESH_ERR_CANCELLED);
+    CHECK(calls == 5);
+    so.progress = nullptr;
     so.collapse = 7;
     CHECK(status_of([&] { umesh::simplify(spot, so); }) == UMESH_ERR_INVALID_ARGUMENT);
     so.collapse = UMESH_SIMPLIFY_EDGE_COLLAPSE;

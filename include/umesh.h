@@ -1481,6 +1481,14 @@ double umesh_mesh_simplification_error(const struct umesh_mesh *mesh);
 const int32_t *umesh_mesh_vertex_origin(const struct umesh_mesh *mesh);
 
 /**
+ * A borrowed view of the input triangle each triangle of a mesh from umesh_simplify descends
+ * from (num_triangles ints: it kept that triangle's place and orientation, so per-triangle
+ * data carries over), valid until the mesh is changed or freed; NULL for other meshes and
+ * after umesh_delaunay_insert or a umesh_make_delaunay that flipped. Leaves the last error unchanged.
+ */
+const int32_t *umesh_mesh_triangle_origin(const struct umesh_mesh *mesh);
+
+/**
  * Computes the topology of a mesh in time linear in its size.
  *
  * mesh: read, not changed. out: receives the report; untouched on failure.

@@ -1013,6 +1013,14 @@ module umesh_c
       type(c_ptr) :: umesh_mesh_vertex_origin
     end function umesh_mesh_vertex_origin
 
+    ! C: const int32_t *umesh_mesh_triangle_origin(const struct umesh_mesh *mesh);
+    function umesh_mesh_triangle_origin(mesh) bind(C, name="umesh_mesh_triangle_origin")
+      import
+      implicit none
+      type(c_ptr), value :: mesh
+      type(c_ptr) :: umesh_mesh_triangle_origin
+    end function umesh_mesh_triangle_origin
+
     ! C: enum umesh_status umesh_mesh_topology(const struct umesh_mesh *mesh, struct umesh_topology *out);
     function umesh_mesh_topology(mesh, out) bind(C, name="umesh_mesh_topology")
       import

@@ -44,6 +44,71 @@ fn shared_meshes_keep_their_topology() {
     }
 }
 
+fn normal(m: &umesh::TriMesh, t: usize) -> [f64; 3] {
+    let [a, b, c] = m.triangles()[t].map(|v| m.point3(v as usize));
+    let (u, w) = (
+        [b[0] - a[0], b[1] - a[1], b[2] - a[2]],
+        [c[0] - a[0], c[1] - a[1], c[2] - a[2]],
+    );
+    [
+        u[1] * w[2] - u[2] * w[1],
+        u[2] * w[0] - u[0] * w[2],
+        u[0] * w[1] - u[1] * w[0],
+    ]
+}
+
+#[test]
+fn every_shared_mesh_at_three_ratios() {
+    let names = [
+        "beetle",
+        "cheburashka",
+        "cow",
+        "fandisk",
+        "rocker-arm",
+        "spot",
+        "stanford-bunny",
+        "suzanne",
+        "teapot",
+    ];
+    for name in names {
+        let m = mesh(name);
+        let t0 = umesh::topology(&m);
+        for ratio in [0.5, 0.1, 0.01] {
+            let o = SimplifyOptions {
+                target_ratio: ratio,
+                ..Default::default()
+            };
+            let s = simplify(&m, &o).unwrap();
+            let t1 = umesh::topology(&s.mesh);
+            assert_eq!(t1.genus, t0.genus, "{name} {ratio}");
+            assert_eq!(
+                t1.num_boundary_loops, t0.num_boundary_loops,
+                "{name} {ratio}"
+            );
+            assert_eq!(t1.num_components, t0.num_components, "{name} {ratio}");
+            assert!(
+                t1.num_nonmanifold_edges <= t0.num_nonmanifold_edges,
+                "{name} {ratio}"
+            );
+            if t0.is_manifold {
+                assert!(t1.is_manifold, "{name} {ratio}");
+            }
+            for t in 0..s.mesh.num_triangles() {
+                let n = normal(&s.mesh, t);
+                let len = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
+                assert!(len > 0.0, "{name} {ratio}: triangle {t} has no area");
+                // Against the input's normal where it lies: the input triangle it descends from.
+                let local = normal(&m, s.triangle_origin[t] as usize);
+                let d = n[0] * local[0] + n[1] * local[1] + n[2] * local[2];
+                assert!(
+                    d > 0.0,
+                    "{name} {ratio}: triangle {t} is flipped against the input"
+                );
+            }
+        }
+    }
+}
+
 #[test]
 fn locked_vertices_and_features_stay() {
     let m = mesh("fandisk");

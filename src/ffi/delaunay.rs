@@ -216,6 +216,12 @@ pub unsafe extern "C" fn umesh_make_delaunay(
         // SAFETY: NULL or a live handle.
         let h = unsafe { handle_mut(mesh, "mesh") }?;
         let flips = delaunay::edit::make_delaunay(&mut h.mesh, |_, _| false)?;
+        if flips > 0 {
+            if let Some(o) = h.simplified.as_mut() {
+                // Flipped triangles descend from two input triangles: the map no longer holds.
+                o.triangles.clear();
+            }
+        }
         if !num_flips.is_null() {
             unsafe { num_flips.write_unaligned(flips as i64) };
         }
@@ -252,8 +258,10 @@ pub unsafe extern "C" fn umesh_delaunay_insert(
                 if !h.duplicate_of.is_empty() {
                     h.duplicate_of.resize(h.mesh.num_vertices(), NONE);
                 }
-                if let Some((_, origin)) = h.simplified.as_mut() {
-                    origin.push(-1);
+                if let Some(o) = h.simplified.as_mut() {
+                    // Triangles are renumbered by the insertion: their origins no longer hold.
+                    o.vertices.push(-1);
+                    o.triangles.clear();
                 }
                 v
             }

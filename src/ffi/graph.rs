@@ -415,12 +415,19 @@ unsafe fn reorder(
                 .collect();
         }
     }
-    if let Some((_, origin)) = h.simplified.as_mut() {
-        *origin = r
+    if let Some(o) = h.simplified.as_mut() {
+        o.vertices = r
             .vertex_perm
             .iter()
-            .map(|&old| origin[old as usize])
+            .map(|&old| o.vertices[old as usize])
             .collect();
+        if o.triangles.len() == r.triangle_perm.len() {
+            o.triangles = r
+                .triangle_perm
+                .iter()
+                .map(|&old| o.triangles[old as usize])
+                .collect();
+        }
     }
     h.mesh = r.mesh;
     if !vperm.is_null() {

@@ -13,8 +13,16 @@ pub struct umesh_mesh {
     pub(crate) duplicate_of: Vec<u32>,
     /// For meshes of planar straight-line graphs: what the triangulation knows beyond the mesh.
     pub(crate) constrained: Option<Constrained>,
-    /// For meshes from umesh_simplify: the achieved error and each vertex's input vertex.
-    pub(crate) simplified: Option<(f64, Vec<i32>)>,
+    /// For meshes from umesh_simplify: the achieved error and where each vertex and triangle
+    /// comes from.
+    pub(crate) simplified: Option<Origins>,
+}
+
+/// What umesh_simplify reports beside the mesh.
+pub(crate) struct Origins {
+    pub(crate) error: f64,
+    pub(crate) vertices: Vec<i32>,
+    pub(crate) triangles: Vec<i32>,
 }
 
 /// The constrained edges and region attributes of a triangulated planar straight-line graph,

@@ -1,7 +1,7 @@
 //! Simplification through C.
 
 use super::guard::{count_arg, ffi_guard, ffi_guard_value, input_slice, non_null};
-use super::mesh::{handle_ref, umesh_mesh};
+use super::mesh::{Origins, handle_ref, umesh_mesh};
 use super::status::umesh_status;
 use crate::error::{Error, Result};
 use crate::simplify::{Operator, SimplifyOptions, simplify, simplify_with_progress};
@@ -147,8 +147,11 @@ pub unsafe extern "C" fn umesh_simplify(
         let raw = umesh_mesh::into_raw(s.mesh);
         // SAFETY: just made.
         unsafe {
-            (*raw).simplified =
-                Some((s.error, s.vertex_origin.iter().map(|&v| v as i32).collect()));
+            (*raw).simplified = Some(Origins {
+                error: s.error,
+                vertices: s.vertex_origin.iter().map(|&v| v as i32).collect(),
+                triangles: s.triangle_origin.iter().map(|&t| t as i32).collect(),
+            });
             out.write(raw);
         }
         Ok(())
@@ -163,7 +166,7 @@ pub unsafe extern "C" fn umesh_mesh_simplification_error(mesh: *const umesh_mesh
     ffi_guard_value(-1.0, || {
         unsafe { mesh.as_ref() }
             .and_then(|h| h.simplified.as_ref())
-            .map_or(-1.0, |s| s.0)
+            .map_or(-1.0, |s| s.error)
     })
 }
 
@@ -176,6 +179,23 @@ pub unsafe extern "C" fn umesh_mesh_vertex_origin(mesh: *const umesh_mesh) -> *c
     ffi_guard_value(std::ptr::null(), || {
         unsafe { mesh.as_ref() }
             .and_then(|h| h.simplified.as_ref())
-            .map_or(std::ptr::null(), |s| s.1.as_ptr())
+            .map_or(std::ptr::null(), |s| s.vertices.as_ptr())
+    })
+}
+
+/// A borrowed view of the input triangle each triangle of a mesh from umesh_simplify descends
+/// from (num_triangles ints: it kept that triangle's place and orientation, so per-triangle
+/// data carries over), valid until the mesh is changed or freed; NULL for other meshes and
+/// after umesh_delaunay_insert or a umesh_make_delaunay that flipped. Leaves the last error unchanged.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn umesh_mesh_triangle_origin(mesh: *const umesh_mesh) -> *const i32 {
+    ffi_guard_value(std::ptr::null(), || {
+        unsafe { mesh.as_ref() }
+            .and_then(|h| {
+                h.simplified
+                    .as_ref()
+                    .filter(|s| s.triangles.len() == h.mesh.num_triangles())
+            })
+            .map_or(std::ptr::null(), |s| s.triangles.as_ptr())
     })
 }

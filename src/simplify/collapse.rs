@@ -91,6 +91,9 @@ pub struct Simplified {
     pub mesh: TriMesh,
     /// The input vertex each output vertex comes from.
     pub vertex_origin: Vec<u32>,
+    /// The input triangle each output triangle descends from (it kept that triangle's place and
+    /// orientation through the collapses): per-triangle data such as region markers carry over.
+    pub triangle_origin: Vec<u32>,
     /// The largest error of a collapse made, relative to the bounding-box diagonal.
     pub error: f64,
     /// Collapses made.
@@ -175,6 +178,9 @@ struct State<'a> {
     /// Boundary and feature edges, (low, high).
     lines: HashSet<(u32, u32)>,
     cos_dev: f64,
+    /// The input normal of each triangle slot: a triangle keeps its slot through collapses, so
+    /// this is the input surface's orientation where it lies.
+    input_normal: Vec<[f64; 3]>,
 }
 
 fn key(a: u32, b: u32) -> (u32, u32) {
@@ -294,6 +300,16 @@ impl State<'_> {
         if common != shared.len() {
             return false;
         }
+        // A dying triangle on a non-manifold edge would change how the sheets there join.
+        for &t in &shared {
+            let tri = self.tris[t as usize];
+            for i in 0..3 {
+                let (a, b) = (tri[i], tri[(i + 1) % 3]);
+                if key(a, b) != key(k, r) && self.shared(a, b).len() > 2 {
+                    return false;
+                }
+            }
+        }
         // A boundary loop of three edges would vanish.
         if shared.len() == 1 {
             let t = self.tris[shared[0] as usize];
@@ -333,6 +349,10 @@ impl State<'_> {
                 let new = self.normal(new_tri, k, p.pos, r);
                 let (ln, lo) = (norm(new), norm(old));
                 if ln.is_nan() || ln == 0.0 || dot(new, old) <= self.cos_dev * ln * lo {
+                    return false;
+                }
+                // Small turns add up: never past a right angle from the input either.
+                if dot(new, self.input_normal[t as usize]) <= 0.0 {
                     return false;
                 }
             }
@@ -586,6 +606,7 @@ pub fn simplify_with_progress(
         constrained,
         lines,
         cos_dev: o.max_normal_deviation_deg.to_radians().cos(),
+        input_normal: normals,
     };
     let mut heap: BinaryHeap<Entry> = BinaryHeap::new();
     let push = |s: &State, heap: &mut BinaryHeap<Entry>, a: u32, b: u32| {
@@ -658,13 +679,15 @@ pub fn simplify_with_progress(
             coords.extend_from_slice(&s.pos[v][..dim]);
         }
     }
-    let out_tris: Vec<[u32; 3]> = (0..nt)
-        .filter(|&t| s.alive[t])
-        .map(|t| s.tris[t].map(|v| map[v as usize]))
+    let triangle_origin: Vec<u32> = (0..nt as u32).filter(|&t| s.alive[t as usize]).collect();
+    let out_tris: Vec<[u32; 3]> = triangle_origin
+        .iter()
+        .map(|&t| s.tris[t as usize].map(|v| map[v as usize]))
         .collect();
     Ok(Simplified {
         mesh: TriMesh::from_parts_unchecked(dim, coords, out_tris),
         vertex_origin: origin_of,
+        triangle_origin,
         error: if diag > 0.0 { error / diag } else { 0.0 },
         num_collapses: collapses,
     })
