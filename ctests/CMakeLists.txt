@@ -129,6 +129,12 @@ add_executable(test_openmesh_topology test_openmesh_topology.cpp)
 target_link_libraries(test_openmesh_topology PRIVATE umesh::umesh OpenMeshCore)
 add_test(NAME openmesh_topology COMMAND test_openmesh_topology "${UMESH_DATA}/meshes")
 
+# Simplification and optimisation from C, with every bad input.
+add_executable(test_process_api test_process_api.c)
+target_compile_options(test_process_api PRIVATE ${STRICT_C})
+target_link_libraries(test_process_api PRIVATE umesh::umesh)
+add_test(NAME process_api COMMAND test_process_api "${UMESH_DATA}")
+
 # OpenMesh's quadric decimater against umesh_simplify, by a sampled Hausdorff and RMS metric;
 # OpenMesh reads umesh's results back.
 add_executable(openmesh_decimate openmesh_decimate.cpp)

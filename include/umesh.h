@@ -57,6 +57,51 @@
 #define UMESH_GRAPH_DUAL 1
 
 /**
+ * umesh_optimize_options.swap: no edge swaps.
+ */
+#define UMESH_SWAP_NONE 0
+
+/**
+ * umesh_optimize_options.swap: planar meshes, the in-circle test (to Delaunay).
+ */
+#define UMESH_SWAP_DELAUNAY 1
+
+/**
+ * umesh_optimize_options.swap: the smaller smallest angle of the two triangles must grow.
+ */
+#define UMESH_SWAP_MAX_MIN_ANGLE 2
+
+/**
+ * umesh_optimize_options.swap: the angle between the two normals must shrink.
+ */
+#define UMESH_SWAP_DIHEDRAL 3
+
+/**
+ * umesh_optimize_options.swap: the valences' deviation from 6 (4 on the boundary) must shrink.
+ */
+#define UMESH_SWAP_VALENCE 4
+
+/**
+ * umesh_optimize_options.smoothing: none.
+ */
+#define UMESH_SMOOTH_NONE 0
+
+/**
+ * umesh_optimize_options.smoothing: Laplacian (half a step to the neighbours' mean).
+ */
+#define UMESH_SMOOTH_LAPLACIAN 1
+
+/**
+ * umesh_optimize_options.smoothing: Taubin's shrink-free lambda|mu steps.
+ */
+#define UMESH_SMOOTH_TAUBIN 2
+
+/**
+ * umesh_optimize_options.smoothing: tangential steps projected back onto the input surface.
+ */
+#define UMESH_SMOOTH_TANGENTIAL 3
+
+/**
  * umesh_simplify_options.collapse: both ends merge at the point of least quadric error.
  */
 #define UMESH_SIMPLIFY_EDGE_COLLAPSE 0
@@ -252,6 +297,41 @@ typedef struct umesh_ordering_metrics {
    */
   int64_t edges_outside_band;
 } umesh_ordering_metrics;
+
+/**
+ * Options of umesh_optimize(); fill with umesh_optimize_options_default().
+ */
+typedef struct umesh_optimize_options {
+  /**
+   * A UMESH_SWAP_* value (default UMESH_SWAP_MAX_MIN_ANGLE).
+   */
+  int32_t swap;
+  /**
+   * A UMESH_SMOOTH_* value (default UMESH_SMOOTH_NONE).
+   */
+  int32_t smoothing;
+  /**
+   * Smoothing rounds (default 0).
+   */
+  int32_t smoothing_iterations;
+  /**
+   * Edges sharper than this dihedral angle (degrees) are kept and their vertices fixed
+   * (default 0: no features). Boundary vertices never move.
+   */
+  double feature_angle_deg;
+  /**
+   * No swap may turn a triangle's normal by more than this, degrees (default 60).
+   */
+  double max_normal_deviation_deg;
+  /**
+   * Vertices smoothing must not move, or NULL.
+   */
+  const int32_t *locked_vertices;
+  /**
+   * The number of locked_vertices.
+   */
+  int32_t num_locked_vertices;
+} umesh_optimize_options;
 
 /**
  * A partitioning method (one of the UMESH_PARTITION_* values).
@@ -1212,6 +1292,29 @@ enum umesh_status umesh_mesh_copy_triangles(const struct umesh_mesh *mesh,
                                             int32_t *buffer,
                                             int64_t capacity,
                                             int64_t *needed);
+
+/**
+ * The default options: max-min-angle swaps, no smoothing. Never fails.
+ */
+struct umesh_optimize_options umesh_optimize_options_default(void);
+
+/**
+ * Improves a mesh in place: edge swaps that lower the chosen cost until none does (never one
+ * that makes the graph non-simple, folds a triangle over or swaps a boundary, feature or
+ * constrained segment edge), then smoothing with the boundary and features fixed (on planar
+ * meshes no move turns a triangle over). Vertex numbering is kept; triangles are rewritten.
+ *
+ * mesh: changed in place. options: NULL for umesh_optimize_options_default().
+ * num_swaps: if not NULL, receives the number of swaps.
+ * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (mesh NULL, an unknown option value, a
+ * negative count, Delaunay swaps on a 3D mesh, a deviation outside (0, 180], a locked vertex
+ * out of range), UMESH_ERR_TOPOLOGY (a non-manifold or inconsistently oriented mesh, with the
+ * edge named). The mesh is unchanged on failure; borrowed views of it are invalid after a
+ * success. Not thread-safe for the same mesh.
+ */
+enum umesh_status umesh_optimize(struct umesh_mesh *mesh,
+                                 const struct umesh_optimize_options *options,
+                                 int64_t *num_swaps);
 
 /**
  * The default options: multilevel, 3% imbalance, seed 1, triangles. Never fails.

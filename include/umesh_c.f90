@@ -28,6 +28,24 @@ module umesh_c
   integer(c_int32_t), parameter :: UMESH_GRAPH_VERTEX = 0
   ! umesh_mesh_graph kind: triangles joined across shared edges (the dual graph).
   integer(c_int32_t), parameter :: UMESH_GRAPH_DUAL = 1
+  ! umesh_optimize_options.swap: no edge swaps.
+  integer(c_int32_t), parameter :: UMESH_SWAP_NONE = 0
+  ! umesh_optimize_options.swap: planar meshes, the in-circle test (to Delaunay).
+  integer(c_int32_t), parameter :: UMESH_SWAP_DELAUNAY = 1
+  ! umesh_optimize_options.swap: the smaller smallest angle of the two triangles must grow.
+  integer(c_int32_t), parameter :: UMESH_SWAP_MAX_MIN_ANGLE = 2
+  ! umesh_optimize_options.swap: the angle between the two normals must shrink.
+  integer(c_int32_t), parameter :: UMESH_SWAP_DIHEDRAL = 3
+  ! umesh_optimize_options.swap: the valences' deviation from 6 (4 on the boundary) must shrink.
+  integer(c_int32_t), parameter :: UMESH_SWAP_VALENCE = 4
+  ! umesh_optimize_options.smoothing: none.
+  integer(c_int32_t), parameter :: UMESH_SMOOTH_NONE = 0
+  ! umesh_optimize_options.smoothing: Laplacian (half a step to the neighbours' mean).
+  integer(c_int32_t), parameter :: UMESH_SMOOTH_LAPLACIAN = 1
+  ! umesh_optimize_options.smoothing: Taubin's shrink-free lambda|mu steps.
+  integer(c_int32_t), parameter :: UMESH_SMOOTH_TAUBIN = 2
+  ! umesh_optimize_options.smoothing: tangential steps projected back onto the input surface.
+  integer(c_int32_t), parameter :: UMESH_SMOOTH_TANGENTIAL = 3
   ! umesh_simplify_options.collapse: both ends merge at the point of least quadric error.
   integer(c_int32_t), parameter :: UMESH_SIMPLIFY_EDGE_COLLAPSE = 0
   ! umesh_simplify_options.collapse: one end moves onto the other; the output's vertices are
@@ -126,6 +144,25 @@ module umesh_c
     ! The edges farther than the band asked for from the diagonal.
     integer(c_int64_t) :: edges_outside_band
   end type umesh_ordering_metrics
+
+  ! Options of umesh_optimize(); fill with umesh_optimize_options_default().
+  type, bind(C) :: umesh_optimize_options
+    ! A UMESH_SWAP_* value (default UMESH_SWAP_MAX_MIN_ANGLE).
+    integer(c_int32_t) :: swap
+    ! A UMESH_SMOOTH_* value (default UMESH_SMOOTH_NONE).
+    integer(c_int32_t) :: smoothing
+    ! Smoothing rounds (default 0).
+    integer(c_int32_t) :: smoothing_iterations
+    ! Edges sharper than this dihedral angle (degrees) are kept and their vertices fixed
+    ! (default 0: no features). Boundary vertices never move.
+    real(c_double) :: feature_angle_deg
+    ! No swap may turn a triangle's normal by more than this, degrees (default 60).
+    real(c_double) :: max_normal_deviation_deg
+    ! Vertices smoothing must not move, or NULL.
+    type(c_ptr) :: locked_vertices
+    ! The number of locked_vertices.
+    integer(c_int32_t) :: num_locked_vertices
+  end type umesh_optimize_options
 
   ! Options of umesh_partition() and umesh_graph_partition(); fill with
   ! umesh_partition_options_default().
@@ -761,6 +798,23 @@ module umesh_c
       type(c_ptr), value :: needed
       integer(c_int) :: umesh_mesh_copy_triangles
     end function umesh_mesh_copy_triangles
+
+    ! C: struct umesh_optimize_options umesh_optimize_options_default(void);
+    function umesh_optimize_options_default() bind(C, name="umesh_optimize_options_default")
+      import
+      implicit none
+      type(umesh_optimize_options) :: umesh_optimize_options_default
+    end function umesh_optimize_options_default
+
+    ! C: enum umesh_status umesh_optimize(struct umesh_mesh *mesh, const struct umesh_optimize_options *options, int64_t *num_swaps);
+    function umesh_optimize(mesh, options, num_swaps) bind(C, name="umesh_optimize")
+      import
+      implicit none
+      type(c_ptr), value :: mesh
+      type(c_ptr), value :: options
+      type(c_ptr), value :: num_swaps
+      integer(c_int) :: umesh_optimize
+    end function umesh_optimize
 
     ! C: struct umesh_partition_options umesh_partition_options_default(void);
     function umesh_partition_options_default() bind(C, name="umesh_partition_options_default")

@@ -23,6 +23,7 @@ pub mod geom;
 pub mod graph;
 pub mod io;
 pub mod mesh;
+pub mod optimize;
 pub mod refine;
 pub mod simplify;
 #[cfg(test)]

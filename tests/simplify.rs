@@ -211,3 +211,105 @@ fn planar_meshes_never_fold() {
         "the domain changed"
     );
 }
+
+#[test]
+fn optimizing_a_simplified_surface_keeps_it() {
+    use umesh::optimize::{OptimizeOptions, Smoothing, SwapCriterion, optimize};
+    let m = mesh("fandisk");
+    let s = simplify(
+        &m,
+        &SimplifyOptions {
+            target_ratio: 0.2,
+            feature_angle_deg: 40.0,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    let before = umesh::topology(&s.mesh);
+    for swap in [
+        SwapCriterion::MaxMinAngle,
+        SwapCriterion::DihedralSmoothness,
+        SwapCriterion::Valence,
+    ] {
+        let mut swapped = s.mesh.clone();
+        let o = OptimizeOptions {
+            swap: Some(swap),
+            feature_angle_deg: 40.0,
+            ..Default::default()
+        };
+        optimize(&mut swapped, &o, &|_, _| false).unwrap();
+        let mut work = swapped.clone();
+        let o = OptimizeOptions {
+            swap: None,
+            smoothing: Some(Smoothing::Tangential),
+            smoothing_iterations: 3,
+            feature_angle_deg: 40.0,
+            ..Default::default()
+        };
+        optimize(&mut work, &o, &|_, _| false).unwrap();
+        let after = umesh::topology(&work);
+        assert_eq!(
+            (
+                after.num_triangles,
+                after.num_edges,
+                after.genus,
+                after.is_manifold
+            ),
+            (
+                before.num_triangles,
+                before.num_edges,
+                before.genus,
+                before.is_manifold
+            ),
+            "{swap:?}"
+        );
+        // Tangential smoothing keeps every vertex on the surface it smoothed: each one's
+        // distance to the triangles it started from is rounding error.
+        let far = (0..work.num_vertices())
+            .map(|v| {
+                let p = work.point3(v);
+                swapped
+                    .triangles()
+                    .iter()
+                    .map(|t| point_triangle_distance(p, t.map(|x| swapped.point3(x as usize))))
+                    .fold(f64::INFINITY, f64::min)
+            })
+            .fold(0.0, f64::max);
+        assert!(far < 1e-9, "{swap:?}: a vertex left the surface by {far}");
+    }
+    // Non-manifold input where a manifold is required.
+    let mut beetle = mesh("beetle");
+    let e = optimize(&mut beetle, &OptimizeOptions::default(), &|_, _| false).unwrap_err();
+    assert_eq!(e.kind(), umesh::ErrorKind::Topology);
+}
+
+/// The distance from p to triangle t, by projecting onto its plane and, outside it, onto its
+/// edges.
+fn point_triangle_distance(p: [f64; 3], t: [[f64; 3]; 3]) -> f64 {
+    let sub = |a: [f64; 3], b: [f64; 3]| [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
+    let dot = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    let cross = |a: [f64; 3], b: [f64; 3]| {
+        [
+            a[1] * b[2] - a[2] * b[1],
+            a[2] * b[0] - a[0] * b[2],
+            a[0] * b[1] - a[1] * b[0],
+        ]
+    };
+    let n = cross(sub(t[1], t[0]), sub(t[2], t[0]));
+    let nn = dot(n, n);
+    let h = dot(sub(p, t[0]), n) / nn;
+    let q = [p[0] - h * n[0], p[1] - h * n[1], p[2] - h * n[2]];
+    let inside = (0..3).all(|i| dot(cross(sub(t[(i + 1) % 3], t[i]), sub(q, t[i])), n) >= 0.0);
+    if inside {
+        return (h * h * nn).sqrt();
+    }
+    (0..3)
+        .map(|i| {
+            let (a, b) = (t[i], t[(i + 1) % 3]);
+            let ab = sub(b, a);
+            let s = (dot(sub(p, a), ab) / dot(ab, ab)).clamp(0.0, 1.0);
+            let c = [a[0] + s * ab[0], a[1] + s * ab[1], a[2] + s * ab[2]];
+            dot(sub(p, c), sub(p, c)).sqrt()
+        })
+        .fold(f64::INFINITY, f64::min)
+}

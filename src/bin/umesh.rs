@@ -194,11 +194,56 @@ enum Command {
         #[arg(long, default_value_t = 0.0)]
         min_angle: f64,
     },
+    /// Improve a mesh in place: edge swaps for a cost, then smoothing.
+    Optimize {
+        /// The input mesh file.
+        input: PathBuf,
+        /// The improved mesh file.
+        output: PathBuf,
+        /// The swap cost.
+        #[arg(long, value_enum, default_value = "max-min-angle")]
+        swap: SwapArg,
+        /// The smoothing.
+        #[arg(long, value_enum, default_value = "none")]
+        smooth: SmoothArg,
+        /// Smoothing rounds.
+        #[arg(long, default_value_t = 5)]
+        iterations: usize,
+        /// Keep edges sharper than this dihedral angle (degrees) and fix their vertices.
+        #[arg(long, default_value_t = 0.0)]
+        feature_angle: f64,
+    },
     /// Orient a mesh's edges with the fewest out-edges per vertex (3 on planar meshes).
     Orient {
         /// The mesh file.
         input: PathBuf,
     },
+}
+
+#[derive(Clone, Copy, clap::ValueEnum)]
+enum SwapArg {
+    /// No swaps.
+    None,
+    /// In-circle (planar meshes).
+    Delaunay,
+    /// Raise the smallest angle.
+    MaxMinAngle,
+    /// Lower the angle between neighbouring normals.
+    Dihedral,
+    /// Bring valences to 6 (4 on the boundary).
+    Valence,
+}
+
+#[derive(Clone, Copy, clap::ValueEnum)]
+enum SmoothArg {
+    /// No smoothing.
+    None,
+    /// Laplacian.
+    Laplacian,
+    /// Taubin (no shrinking).
+    Taubin,
+    /// Tangential, projected back onto the input.
+    Tangential,
 }
 
 #[derive(Clone, Copy, clap::ValueEnum)]
@@ -371,6 +416,40 @@ fn run(cli: Cli) -> Result<(), Error> {
                 s.error
             );
             umesh::io::write(&s.mesh, &output)?;
+            println!("wrote {}", output.display());
+        }
+        Command::Optimize {
+            input,
+            output,
+            swap,
+            smooth,
+            iterations,
+            feature_angle,
+        } => {
+            use umesh::optimize::{OptimizeOptions, Smoothing, SwapCriterion, optimize};
+            let mut m = umesh::io::read(&input)?;
+            let o = OptimizeOptions {
+                swap: match swap {
+                    SwapArg::None => None,
+                    SwapArg::Delaunay => Some(SwapCriterion::Delaunay),
+                    SwapArg::MaxMinAngle => Some(SwapCriterion::MaxMinAngle),
+                    SwapArg::Dihedral => Some(SwapCriterion::DihedralSmoothness),
+                    SwapArg::Valence => Some(SwapCriterion::Valence),
+                },
+                smoothing: match smooth {
+                    SmoothArg::None => None,
+                    SmoothArg::Laplacian => Some(Smoothing::Laplacian),
+                    SmoothArg::Taubin => Some(Smoothing::Taubin),
+                    SmoothArg::Tangential => Some(Smoothing::Tangential),
+                },
+                smoothing_iterations: iterations,
+                feature_angle_deg: feature_angle,
+                ..Default::default()
+            };
+            let start = std::time::Instant::now();
+            let swaps = optimize(&mut m, &o, &|_, _| false)?;
+            println!("{swaps} swaps in {:.3} s", start.elapsed().as_secs_f64());
+            umesh::io::write(&m, &output)?;
             println!("wrote {}", output.display());
         }
         Command::Orient { input } => {

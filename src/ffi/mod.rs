@@ -17,6 +17,7 @@ pub mod graph;
 mod guard;
 pub mod io;
 pub mod mesh;
+pub mod optimize;
 pub mod partition;
 pub mod queries;
 pub mod simplify;

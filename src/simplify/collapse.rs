@@ -378,6 +378,12 @@ impl State<'_> {
 
     fn apply(&mut self, p: &Plan) -> usize {
         let (k, r) = (p.keep, p.remove);
+        // Constrained edges of the removed vertex will run from the kept one.
+        let carried: Vec<u32> = self
+            .neighbours(r)
+            .into_iter()
+            .filter(|&x| self.lines.contains(&key(r, x)))
+            .collect();
         let mut died = 0;
         let moved: Vec<u32> = self.vt[r as usize].clone();
         for t in moved {
@@ -402,13 +408,6 @@ impl State<'_> {
         }
         self.vt[k as usize].retain(|&t| alive[t as usize]);
         self.vt[r as usize].clear();
-        // Constrained edges of the removed vertex now run from the kept one.
-        let carried: Vec<u32> = self
-            .lines
-            .iter()
-            .filter(|e| e.0 == r || e.1 == r)
-            .map(|e| if e.0 == r { e.1 } else { e.0 })
-            .collect();
         for x in carried {
             self.lines.remove(&key(r, x));
             if x != k {

@@ -1,0 +1,103 @@
+/* Simplification and optimisation from C: results, and every bad input. */
+#include "check.h"
+
+#include <stdint.h>
+#include <stdlib.h>
+
+/* Whether (a, b) is an edge of some triangle. */
+static int has_edge(const umesh_mesh *m, int32_t a, int32_t b) {
+  const int32_t *t = umesh_mesh_triangles(m);
+  for (int i = 0; i < umesh_mesh_num_triangles(m); ++i)
+    for (int k = 0; k < 3; ++k) {
+      int32_t u = t[3 * i + k], v = t[3 * i + (k + 1) % 3];
+      if ((u == a && v == b) || (u == b && v == a)) return 1;
+    }
+  return 0;
+}
+
+int main(int argc, char **argv) {
+  if (argc < 2) return 2;
+  char path[4096];
+  snprintf(path, sizeof path, "%s/meshes/fandisk.obj", argv[1]);
+  umesh_mesh *fandisk = NULL;
+  CHECK(umesh_mesh_read(path, &fandisk) == UMESH_OK);
+
+  umesh_simplify_options so = umesh_simplify_options_default();
+  umesh_mesh *out = NULL;
+  CHECK_ERR(umesh_simplify(fandisk, &so, &out), UMESH_ERR_INVALID_ARGUMENT, "stop criterion");
+  CHECK(out == NULL);
+  CHECK_ERR(umesh_simplify(fandisk, NULL, &out), UMESH_ERR_INVALID_ARGUMENT, "options");
+  CHECK_ERR(umesh_simplify(NULL, &so, &out), UMESH_ERR_INVALID_ARGUMENT, "input");
+  so.target_ratio = 2;
+  CHECK_ERR(umesh_simplify(fandisk, &so, &out), UMESH_ERR_INVALID_ARGUMENT, "target_ratio");
+  so.target_ratio = 0.2;
+  so.max_error = -1;
+  CHECK_ERR(umesh_simplify(fandisk, &so, &out), UMESH_ERR_INVALID_ARGUMENT, "max_error");
+  so.max_error = 0;
+  so.feature_angle_deg = 40;
+  CHECK(umesh_simplify(fandisk, &so, &out) == UMESH_OK);
+  CHECK(umesh_mesh_num_triangles(out) <= 2600);
+  double err = umesh_mesh_simplification_error(out);
+  CHECK(err > 0 && err < 0.01);
+  umesh_topology a, b;
+  CHECK(umesh_mesh_topology(fandisk, &a) == UMESH_OK && umesh_mesh_topology(out, &b) == UMESH_OK);
+  CHECK(a.genus == b.genus && b.is_manifold == 1);
+
+  /* Optimisation of the result: swaps and tangential smoothing keep the counts. */
+  umesh_optimize_options oo = umesh_optimize_options_default();
+  oo.smoothing = UMESH_SMOOTH_TANGENTIAL;
+  oo.smoothing_iterations = 3;
+  oo.feature_angle_deg = 40;
+  int64_t swaps = -1;
+  CHECK(umesh_optimize(out, &oo, &swaps) == UMESH_OK);
+  CHECK(swaps >= 0 && umesh_mesh_num_triangles(out) == b.num_triangles);
+  CHECK(umesh_mesh_triangle_origin(out) == NULL || swaps == 0);
+  oo.swap = UMESH_SWAP_DELAUNAY;
+  CHECK_ERR(umesh_optimize(out, &oo, NULL), UMESH_ERR_INVALID_ARGUMENT, "planar");
+  oo.swap = 42;
+  CHECK_ERR(umesh_optimize(out, &oo, NULL), UMESH_ERR_INVALID_ARGUMENT, "swap");
+  oo = umesh_optimize_options_default();
+  oo.smoothing_iterations = -2;
+  CHECK_ERR(umesh_optimize(out, &oo, NULL), UMESH_ERR_INVALID_ARGUMENT, "smoothing_iterations");
+  CHECK_ERR(umesh_optimize(NULL, NULL, NULL), UMESH_ERR_INVALID_ARGUMENT, "mesh");
+  umesh_mesh_free(out);
+
+  /* A non-manifold mesh where a manifold is required. */
+  snprintf(path, sizeof path, "%s/meshes/beetle.obj", argv[1]);
+  umesh_mesh *beetle = NULL;
+  CHECK(umesh_mesh_read(path, &beetle) == UMESH_OK);
+  CHECK_ERR(umesh_optimize(beetle, NULL, NULL), UMESH_ERR_TOPOLOGY, "edge");
+  umesh_mesh_free(beetle);
+
+  /* A constrained triangulation keeps its segments through Delaunay swaps and smoothing. */
+  const double pts[] = {0, 0, 3, 0, 3, 1, 0, 1, 0.5, 0.2, 2.5, 0.8};
+  const int32_t segs[] = {0, 1, 1, 2, 2, 3, 3, 0, 4, 5};
+  umesh_pslg in = {0};
+  in.points = pts;
+  in.num_points = 6;
+  in.segments = segs;
+  in.num_segments = 5;
+  umesh_triangulate_options to = umesh_triangulate_options_default();
+  to.min_angle_deg = 20;
+  to.max_area = 0.01;
+  umesh_mesh *cdt = NULL;
+  CHECK(umesh_triangulate(&in, &to, &cdt) == UMESH_OK);
+  oo = umesh_optimize_options_default();
+  oo.swap = UMESH_SWAP_VALENCE;
+  oo.smoothing = UMESH_SMOOTH_LAPLACIAN;
+  oo.smoothing_iterations = 4;
+  CHECK(umesh_optimize(cdt, &oo, NULL) == UMESH_OK);
+  oo.swap = UMESH_SWAP_DELAUNAY;
+  oo.smoothing = UMESH_SMOOTH_NONE;
+  CHECK(umesh_optimize(cdt, &oo, NULL) == UMESH_OK);
+  const int32_t *ce = umesh_mesh_constrained_edges(cdt);
+  int kept = 1;
+  for (int i = 0; i < umesh_mesh_num_constrained_edges(cdt); ++i) kept = kept && has_edge(cdt, ce[2 * i], ce[2 * i + 1]);
+  CHECK(kept);
+  int32_t violations = -1;
+  CHECK(umesh_check_delaunay(cdt, &violations) == UMESH_OK);
+  umesh_mesh_free(cdt);
+  umesh_mesh_free(fandisk);
+  printf("%d checks, %d failures\n", checks, failures);
+  return failures != 0;
+}

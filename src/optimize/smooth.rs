@@ -1,0 +1,263 @@
+//! Vertex smoothing with the boundary and features fixed: Laplacian, Taubin's λ|μ
+//! (shrink-free), and tangential smoothing projected back onto the input surface.
+//!
+//! On planar meshes a move that would turn a triangle over or flatten it (exact orientation
+//! test) is not made, so smoothing never breaks a valid triangulation.
+
+use crate::error::{Error, Result};
+use crate::geom::predicates::orient2d;
+use crate::mesh::TriMesh;
+use crate::mesh::edges::{EdgeGroups, origin, target};
+
+/// A smoothing method.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Smoothing {
+    /// Each free vertex moves halfway to the mean of its neighbours.
+    Laplacian,
+    /// Alternating Laplacian steps of +0.5 and -0.53 (Taubin, 1995): smooth without shrinking.
+    Taubin,
+    /// Laplacian steps within each vertex's tangent plane, then back onto the input surface;
+    /// the shape stays, the triangles even out.
+    Tangential,
+}
+
+type P3 = [f64; 3];
+
+fn sub(a: P3, b: P3) -> P3 {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+fn dot(a: P3, b: P3) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+fn cross(a: P3, b: P3) -> P3 {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+/// The closest point of triangle abc to p (Ericson's region tests).
+fn closest_on_triangle(p: P3, a: P3, b: P3, c: P3) -> P3 {
+    let (ab, ac, ap) = (sub(b, a), sub(c, a), sub(p, a));
+    let (d1, d2) = (dot(ab, ap), dot(ac, ap));
+    if d1 <= 0.0 && d2 <= 0.0 {
+        return a;
+    }
+    let bp = sub(p, b);
+    let (d3, d4) = (dot(ab, bp), dot(ac, bp));
+    if d3 >= 0.0 && d4 <= d3 {
+        return b;
+    }
+    let vc = d1 * d4 - d3 * d2;
+    if vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0 {
+        let v = d1 / (d1 - d3);
+        return [a[0] + v * ab[0], a[1] + v * ab[1], a[2] + v * ab[2]];
+    }
+    let cp = sub(p, c);
+    let (d5, d6) = (dot(ab, cp), dot(ac, cp));
+    if d6 >= 0.0 && d5 <= d6 {
+        return c;
+    }
+    let vb = d5 * d2 - d1 * d6;
+    if vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0 {
+        let w = d2 / (d2 - d6);
+        return [a[0] + w * ac[0], a[1] + w * ac[1], a[2] + w * ac[2]];
+    }
+    let va = d3 * d6 - d5 * d4;
+    if va <= 0.0 && d4 - d3 >= 0.0 && d5 - d6 >= 0.0 {
+        let w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+        let bc = sub(c, b);
+        return [b[0] + w * bc[0], b[1] + w * bc[1], b[2] + w * bc[2]];
+    }
+    let den = 1.0 / (va + vb + vc);
+    let (v, w) = (vb * den, vc * den);
+    [
+        a[0] + ab[0] * v + ac[0] * w,
+        a[1] + ab[1] * v + ac[1] * w,
+        a[2] + ab[2] * v + ac[2] * w,
+    ]
+}
+
+/// Smooths the free vertices of `mesh` for `iterations` rounds. Fixed: boundary vertices,
+/// vertices on edges sharper than `feature_angle_deg` (0: no features), vertices of
+/// non-manifold edges, and `locked`.
+///
+/// Errors: `InvalidArgument` for a negative or non-finite feature angle or a locked vertex out
+/// of range.
+pub fn smooth(
+    mesh: &mut TriMesh,
+    method: Smoothing,
+    iterations: usize,
+    feature_angle_deg: f64,
+    locked: &[u32],
+) -> Result<()> {
+    if !(feature_angle_deg.is_finite() && feature_angle_deg >= 0.0) {
+        return Err(Error::invalid_argument(format!(
+            "feature_angle_deg is {feature_angle_deg}; it must be finite and >= 0"
+        )));
+    }
+    let nv = mesh.num_vertices();
+    if let Some(&v) = locked.iter().find(|&&v| v as usize >= nv) {
+        return Err(Error::invalid_argument(format!(
+            "locked vertex {v} is out of range (the mesh has {nv} vertices)"
+        )));
+    }
+    let dim = mesh.dim();
+    let tris = mesh.triangles().to_vec();
+    let input: Vec<P3> = (0..nv).map(|v| mesh.point3(v)).collect();
+    let normal = |p: &[P3], t: usize| {
+        let [a, b, c] = tris[t].map(|v| p[v as usize]);
+        cross(sub(b, a), sub(c, a))
+    };
+    let mut fixed = vec![false; nv];
+    for &v in locked {
+        fixed[v as usize] = true;
+    }
+    let mut nbrs: Vec<Vec<u32>> = vec![Vec::new(); nv];
+    let cos_feature = feature_angle_deg.to_radians().cos();
+    for g in EdgeGroups::new(mesh).iter() {
+        let (a, b) = (origin(&tris, g[0]), target(&tris, g[0]));
+        nbrs[a as usize].push(b);
+        nbrs[b as usize].push(a);
+        let sharp = match g.len() {
+            1 => true,
+            2 => {
+                let (n1, n2) = (
+                    normal(&input, (g[0] / 3) as usize),
+                    normal(&input, (g[1] / 3) as usize),
+                );
+                feature_angle_deg > 0.0
+                    && dot(n1, n2) < cos_feature * dot(n1, n1).sqrt() * dot(n2, n2).sqrt()
+            }
+            _ => true,
+        };
+        if sharp {
+            fixed[a as usize] = true;
+            fixed[b as usize] = true;
+        }
+    }
+    let mut vt: Vec<Vec<u32>> = vec![Vec::new(); nv];
+    for (t, tri) in tris.iter().enumerate() {
+        for &v in tri {
+            vt[v as usize].push(t as u32);
+        }
+    }
+    let mut pos = input.clone();
+    let steps: Vec<f64> = match method {
+        Smoothing::Laplacian | Smoothing::Tangential => vec![0.5; iterations],
+        Smoothing::Taubin => (0..2 * iterations)
+            .map(|i| if i % 2 == 0 { 0.5 } else { -0.53 })
+            .collect(),
+    };
+    let projector =
+        (method == Smoothing::Tangential && dim == 3).then(|| Projector::new(&input, &tris));
+    for lambda in steps {
+        let old = pos.clone();
+        for v in 0..nv {
+            if fixed[v] || nbrs[v].is_empty() {
+                continue;
+            }
+            let k = nbrs[v].len() as f64;
+            let mut mean = [0.0; 3];
+            for &u in &nbrs[v] {
+                for a in 0..3 {
+                    mean[a] += old[u as usize][a] / k;
+                }
+            }
+            let mut step = sub(mean, old[v]);
+            if method == Smoothing::Tangential && dim == 3 {
+                let mut n = [0.0; 3];
+                for &t in &vt[v] {
+                    let tn = normal(&old, t as usize);
+                    for a in 0..3 {
+                        n[a] += tn[a];
+                    }
+                }
+                let nn = dot(n, n);
+                if nn > 0.0 {
+                    let s = dot(step, n) / nn;
+                    for a in 0..3 {
+                        step[a] -= s * n[a];
+                    }
+                }
+            }
+            let mut p = [
+                old[v][0] + lambda * step[0],
+                old[v][1] + lambda * step[1],
+                old[v][2] + lambda * step[2],
+            ];
+            if let Some(pr) = &projector {
+                p = pr.project(p, v, &input, &tris);
+            }
+            if dim == 2 {
+                // Keep every triangle around v counter-clockwise and proper.
+                let q = |x: usize| {
+                    if x == v {
+                        [p[0], p[1]]
+                    } else {
+                        [pos[x][0], pos[x][1]]
+                    }
+                };
+                let ok = vt[v].iter().all(|&t| {
+                    let [a, b, c] = tris[t as usize].map(|x| x as usize);
+                    orient2d(q(a), q(b), q(c)) > 0.0
+                });
+                if !ok {
+                    continue;
+                }
+            }
+            pos[v] = p;
+        }
+    }
+    let coords: Vec<f64> = pos.iter().flat_map(|p| p[..dim].to_vec()).collect();
+    *mesh = TriMesh::from_parts_unchecked(dim, coords, tris);
+    Ok(())
+}
+
+/// Projection onto the input surface: the nearest point of the input triangles within two
+/// rings of the vertex, as far as a smoothing step can carry it.
+struct Projector {
+    ring: Vec<Vec<u32>>,
+}
+
+impl Projector {
+    fn new(input: &[P3], tris: &[[u32; 3]]) -> Self {
+        let mut vt: Vec<Vec<u32>> = vec![Vec::new(); input.len()];
+        for (t, tri) in tris.iter().enumerate() {
+            for &v in tri {
+                vt[v as usize].push(t as u32);
+            }
+        }
+        let ring = (0..input.len())
+            .map(|v| {
+                let mut r: Vec<u32> = Vec::new();
+                for &t in &vt[v] {
+                    for &u in &tris[t as usize] {
+                        for &s in &vt[u as usize] {
+                            if !r.contains(&s) {
+                                r.push(s);
+                            }
+                        }
+                    }
+                }
+                r
+            })
+            .collect();
+        Projector { ring }
+    }
+
+    fn project(&self, p: P3, v: usize, input: &[P3], tris: &[[u32; 3]]) -> P3 {
+        let mut best = (f64::INFINITY, p);
+        for &t in &self.ring[v] {
+            let [a, b, c] = tris[t as usize].map(|x| input[x as usize]);
+            let q = closest_on_triangle(p, a, b, c);
+            let d = sub(q, p);
+            let d2 = dot(d, d);
+            if d2 < best.0 {
+                best = (d2, q);
+            }
+        }
+        best.1
+    }
+}
