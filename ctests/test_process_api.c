@@ -43,6 +43,31 @@ int main(int argc, char **argv) {
   CHECK(umesh_mesh_topology(fandisk, &a) == UMESH_OK && umesh_mesh_topology(out, &b) == UMESH_OK);
   CHECK(a.genus == b.genus && b.is_manifold == 1);
 
+  /* A progressive record: a level equals the direct simplification to its count. */
+  umesh_simplify_options po = umesh_simplify_options_default();
+  po.feature_angle_deg = 40;
+  umesh_progressive *prog = NULL;
+  CHECK(umesh_simplify_progressive(fandisk, &po, &prog) == UMESH_OK);
+  CHECK(umesh_progressive_min_triangles(prog) < 500);
+  umesh_mesh *level = NULL, *direct = NULL;
+  CHECK(umesh_progressive_extract(prog, 3000, &level) == UMESH_OK);
+  po.target_triangles = 3000;
+  CHECK(umesh_simplify(fandisk, &po, &direct) == UMESH_OK);
+  CHECK(umesh_mesh_num_triangles(level) == umesh_mesh_num_triangles(direct));
+  CHECK(umesh_mesh_num_vertices(level) == umesh_mesh_num_vertices(direct));
+  int same = 1;
+  for (int i = 0; i < 3 * umesh_mesh_num_triangles(level) && same; ++i)
+    same = umesh_mesh_triangles(level)[i] == umesh_mesh_triangles(direct)[i];
+  for (int i = 0; i < 3 * umesh_mesh_num_vertices(level) && same; ++i)
+    same = umesh_mesh_coords(level)[i] == umesh_mesh_coords(direct)[i];
+  CHECK(same);
+  umesh_mesh_free(level);
+  CHECK_ERR(umesh_progressive_extract(prog, -1, &level), UMESH_ERR_INVALID_ARGUMENT, "num_triangles");
+  CHECK(level == NULL);
+  umesh_mesh_free(direct);
+  umesh_progressive_free(prog);
+  umesh_progressive_free(NULL);
+
   /* Optimisation of the result: swaps and tangential smoothing keep the counts. */
   umesh_optimize_options oo = umesh_optimize_options_default();
   oo.smoothing = UMESH_SMOOTH_TANGENTIAL;

@@ -220,6 +220,11 @@ typedef struct umesh_mesh umesh_mesh;
 typedef struct umesh_orientation umesh_orientation;
 
 /**
+ * A progressive mesh from umesh_simplify_progressive.
+ */
+typedef struct umesh_progressive umesh_progressive;
+
+/**
  * A planar straight-line graph read from a file, owned by the library.
  */
 typedef struct umesh_pslg_file umesh_pslg_file;
@@ -1590,6 +1595,43 @@ const int32_t *umesh_mesh_vertex_origin(const struct umesh_mesh *mesh);
  * after umesh_delaunay_insert or a umesh_make_delaunay that flipped. Leaves the last error unchanged.
  */
 const int32_t *umesh_mesh_triangle_origin(const struct umesh_mesh *mesh);
+
+/**
+ * Simplifies as far as the options allow (their targets are not used; max_error, when set,
+ * bounds the run) and records every collapse, so that umesh_progressive_extract gives any
+ * level in between.
+ *
+ * input: read, not changed. options: NULL for umesh_simplify_options_default().
+ * out: receives a new record owned by the caller (umesh_progressive_free), NULL on failure.
+ * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (NULL input or out, bad options as for
+ * umesh_simplify). Thread-safe: the input is only read.
+ */
+enum umesh_status umesh_simplify_progressive(const struct umesh_mesh *input,
+                                             const struct umesh_simplify_options *options,
+                                             struct umesh_progressive **out);
+
+/**
+ * The level of a progressive mesh that umesh_simplify with target_triangles = num_triangles
+ * (and the same options) gives, in time linear in its size; num_triangles at or above the
+ * input's count gives the input, below the coarsest level's count the coarsest level.
+ *
+ * out: receives a new mesh owned by the caller (umesh_mesh_free), NULL on failure.
+ * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (NULL arguments, num_triangles < 0).
+ * Thread-safe.
+ */
+enum umesh_status umesh_progressive_extract(const struct umesh_progressive *progressive,
+                                            int32_t num_triangles,
+                                            struct umesh_mesh **out);
+
+/**
+ * The triangle count of the coarsest level (0 for NULL). Leaves the last error unchanged.
+ */
+int32_t umesh_progressive_min_triangles(const struct umesh_progressive *progressive);
+
+/**
+ * Releases a progressive mesh; NULL is a no-op. Never fails.
+ */
+void umesh_progressive_free(struct umesh_progressive *progressive);
 
 /**
  * Computes the topology of a mesh in time linear in its size.

@@ -1075,6 +1075,44 @@ module umesh_c
       type(c_ptr) :: umesh_mesh_triangle_origin
     end function umesh_mesh_triangle_origin
 
+    ! C: enum umesh_status umesh_simplify_progressive(const struct umesh_mesh *input, const struct umesh_simplify_options *options, struct umesh_progressive **out);
+    function umesh_simplify_progressive(input, options, out) bind(C, &
+        name="umesh_simplify_progressive")
+      import
+      implicit none
+      type(c_ptr), value :: input
+      type(c_ptr), value :: options
+      type(c_ptr), value :: out
+      integer(c_int) :: umesh_simplify_progressive
+    end function umesh_simplify_progressive
+
+    ! C: enum umesh_status umesh_progressive_extract(const struct umesh_progressive *progressive, int32_t num_triangles, struct umesh_mesh **out);
+    function umesh_progressive_extract(progressive, num_triangles, out) bind(C, &
+        name="umesh_progressive_extract")
+      import
+      implicit none
+      type(c_ptr), value :: progressive
+      integer(c_int32_t), value :: num_triangles
+      type(c_ptr), value :: out
+      integer(c_int) :: umesh_progressive_extract
+    end function umesh_progressive_extract
+
+    ! C: int32_t umesh_progressive_min_triangles(const struct umesh_progressive *progressive);
+    function umesh_progressive_min_triangles(progressive) bind(C, &
+        name="umesh_progressive_min_triangles")
+      import
+      implicit none
+      type(c_ptr), value :: progressive
+      integer(c_int32_t) :: umesh_progressive_min_triangles
+    end function umesh_progressive_min_triangles
+
+    ! C: void umesh_progressive_free(struct umesh_progressive *progressive);
+    subroutine umesh_progressive_free(progressive) bind(C, name="umesh_progressive_free")
+      import
+      implicit none
+      type(c_ptr), value :: progressive
+    end subroutine umesh_progressive_free
+
     ! C: enum umesh_status umesh_mesh_topology(const struct umesh_mesh *mesh, struct umesh_topology *out);
     function umesh_mesh_topology(mesh, out) bind(C, name="umesh_mesh_topology")
       import

@@ -313,3 +313,56 @@ fn point_triangle_distance(p: [f64; 3], t: [[f64; 3]; 3]) -> f64 {
         })
         .fold(f64::INFINITY, f64::min)
 }
+
+#[test]
+fn progressive_levels_equal_direct_simplifications() {
+    use umesh::simplify::simplify_progressive;
+    for (name, operator) in [
+        ("spot", Operator::EdgeCollapse),
+        ("spot", Operator::HalfEdgeCollapse),
+        ("fandisk", Operator::EdgeCollapse),
+    ] {
+        let m = mesh(name);
+        {
+            let o = SimplifyOptions {
+                operator,
+                feature_angle_deg: 40.0,
+                ..Default::default()
+            };
+            let p = simplify_progressive(&m, &o).unwrap();
+            assert!(
+                p.min_triangles() < m.num_triangles() / 20,
+                "{name}: {}",
+                p.min_triangles()
+            );
+            for n in [
+                m.num_triangles(),
+                m.num_triangles() / 2,
+                m.num_triangles() / 10,
+                500,
+                100,
+                0,
+            ] {
+                let level = p.extract(n);
+                if n >= m.num_triangles() {
+                    assert_eq!(level.num_triangles(), m.num_triangles());
+                    continue;
+                }
+                let direct = simplify(
+                    &m,
+                    &SimplifyOptions {
+                        target_triangles: n.max(1),
+                        ..o.clone()
+                    },
+                )
+                .unwrap()
+                .mesh;
+                if n == 0 {
+                    assert_eq!(level.num_triangles(), p.min_triangles());
+                    continue;
+                }
+                assert_eq!(level, direct, "{name} {operator:?} at {n}");
+            }
+        }
+    }
+}

@@ -199,3 +199,83 @@ pub unsafe extern "C" fn umesh_mesh_triangle_origin(mesh: *const umesh_mesh) -> 
             .map_or(std::ptr::null(), |s| s.triangles.as_ptr())
     })
 }
+
+/// A progressive mesh from umesh_simplify_progressive.
+pub struct umesh_progressive {
+    inner: crate::simplify::Progressive,
+}
+
+/// Simplifies as far as the options allow (their targets are not used; max_error, when set,
+/// bounds the run) and records every collapse, so that umesh_progressive_extract gives any
+/// level in between.
+///
+/// input: read, not changed. options: NULL for umesh_simplify_options_default().
+/// out: receives a new record owned by the caller (umesh_progressive_free), NULL on failure.
+/// Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (NULL input or out, bad options as for
+/// umesh_simplify). Thread-safe: the input is only read.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn umesh_simplify_progressive(
+    input: *const umesh_mesh,
+    options: *const umesh_simplify_options,
+    out: *mut *mut umesh_progressive,
+) -> umesh_status {
+    ffi_guard(|| {
+        non_null(out, "out")?;
+        unsafe { out.write(std::ptr::null_mut()) };
+        let h = unsafe { handle_ref(input, "input") }?;
+        let raw = if options.is_null() {
+            DEFAULT_SIMPLIFY
+        } else {
+            unsafe { options.read_unaligned() }
+        };
+        let o = read(&raw)?;
+        let p = crate::simplify::simplify_progressive(&h.mesh, &o)?;
+        unsafe { out.write(Box::into_raw(Box::new(umesh_progressive { inner: p }))) };
+        Ok(())
+    })
+}
+
+/// The level of a progressive mesh that umesh_simplify with target_triangles = num_triangles
+/// (and the same options) gives, in time linear in its size; num_triangles at or above the
+/// input's count gives the input, below the coarsest level's count the coarsest level.
+///
+/// out: receives a new mesh owned by the caller (umesh_mesh_free), NULL on failure.
+/// Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (NULL arguments, num_triangles < 0).
+/// Thread-safe.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn umesh_progressive_extract(
+    progressive: *const umesh_progressive,
+    num_triangles: i32,
+    out: *mut *mut umesh_mesh,
+) -> umesh_status {
+    ffi_guard(|| {
+        non_null(out, "out")?;
+        unsafe { out.write(std::ptr::null_mut()) };
+        non_null(progressive, "progressive")?;
+        let n = count_arg(num_triangles, "num_triangles")?;
+        let m = unsafe { &(*progressive).inner }.extract(n);
+        unsafe { out.write(umesh_mesh::into_raw(m)) };
+        Ok(())
+    })
+}
+
+/// The triangle count of the coarsest level (0 for NULL). Leaves the last error unchanged.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn umesh_progressive_min_triangles(
+    progressive: *const umesh_progressive,
+) -> i32 {
+    ffi_guard_value(0, || {
+        unsafe { progressive.as_ref() }.map_or(0, |p| p.inner.min_triangles() as i32)
+    })
+}
+
+/// Releases a progressive mesh; NULL is a no-op. Never fails.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn umesh_progressive_free(progressive: *mut umesh_progressive) {
+    ffi_guard_value((), || {
+        if !progressive.is_null() {
+            // SAFETY: from Box::into_raw in this library, freed once.
+            drop(unsafe { Box::from_raw(progressive) });
+        }
+    })
+}

@@ -181,6 +181,23 @@ struct State<'a> {
     /// The input normal of each triangle slot: a triangle keeps its slot through collapses, so
     /// this is the input surface's orientation where it lies.
     input_normal: Vec<[f64; 3]>,
+    /// The collapses made, when a progressive record is wanted.
+    log: Option<Vec<Record>>,
+}
+
+/// One collapse, as the progressive record keeps it: enough to undo it.
+#[derive(Debug, Clone, PartialEq)]
+struct Record {
+    keep: u32,
+    remove: u32,
+    keep_before: [f64; 3],
+    remove_at: [f64; 3],
+    /// Triangle slots where `remove` became `keep`.
+    changed: Vec<u32>,
+    /// Triangle slots that died, with their corners then.
+    dead: Vec<(u32, [u32; 3])>,
+    /// Live triangles after this collapse.
+    count_after: usize,
 }
 
 fn key(a: u32, b: u32) -> (u32, u32) {
@@ -386,12 +403,14 @@ impl State<'_> {
             .collect();
         let mut died = 0;
         let moved: Vec<u32> = self.vt[r as usize].clone();
+        let (mut changed, mut dead) = (Vec::new(), Vec::new());
         for t in moved {
             let tri = &mut self.tris[t as usize];
             if tri.contains(&k) {
                 if self.alive[t as usize] {
                     self.alive[t as usize] = false;
                     died += 1;
+                    dead.push((t, *tri));
                 }
             } else {
                 for v in tri.iter_mut() {
@@ -400,8 +419,21 @@ impl State<'_> {
                     }
                 }
                 self.vt[k as usize].push(t);
+                changed.push(t);
             }
         }
+        if let Some(log) = self.log.as_mut() {
+            log.push(Record {
+                keep: k,
+                remove: r,
+                keep_before: self.pos[k as usize],
+                remove_at: self.pos[r as usize],
+                changed,
+                dead,
+                count_after: 0,
+            });
+        }
+
         let alive = &self.alive;
         for x in self.neighbours_of_removed(r) {
             self.vt[x as usize].retain(|&t| alive[t as usize]);
@@ -457,6 +489,146 @@ pub fn simplify_with_progress(
     progress: &mut dyn FnMut(f64) -> bool,
 ) -> Result<Simplified> {
     check_options(mesh, o)?;
+    let (result, _, cancelled) = run(mesh, o, progress, false);
+    if cancelled {
+        return Err(Error::new(
+            crate::ErrorKind::Cancelled,
+            "the progress callback cancelled the simplification",
+        ));
+    }
+    Ok(result)
+}
+
+/// A progressive mesh (Hoppe, 1996): the coarsest simplification of an input and the
+/// collapses that lead there, from which every level in between is extracted.
+#[derive(Debug, Clone)]
+pub struct Progressive {
+    dim: usize,
+    input_triangles: usize,
+    /// The coarsest level: live slots with their triangles, and the vertex positions.
+    coarse_tris: Vec<(u32, [u32; 3])>,
+    coarse_pos: Vec<(u32, [f64; 3])>,
+    records: Vec<Record>,
+}
+
+impl Progressive {
+    /// The fewest triangles a level has (the coarsest level's).
+    pub fn min_triangles(&self) -> usize {
+        self.coarse_tris.len()
+    }
+
+    /// The input's triangle count.
+    pub fn max_triangles(&self) -> usize {
+        self.input_triangles
+    }
+
+    /// The number of collapses recorded.
+    pub fn num_collapses(&self) -> usize {
+        self.records.len()
+    }
+
+    /// The level [`simplify`] with the same options and `target_triangles = num_triangles`
+    /// gives (the input for `num_triangles` at or above its count, the coarsest level below
+    /// that), in time linear in the level's size: the collapses after it are undone from the
+    /// coarsest level.
+    pub fn extract(&self, num_triangles: usize) -> TriMesh {
+        use std::collections::HashMap;
+        // The direct run stops after the first collapse that leaves at most num_triangles.
+        let kept = if num_triangles >= self.input_triangles {
+            0
+        } else {
+            let first = self
+                .records
+                .partition_point(|r| r.count_after > num_triangles);
+            (first + 1).min(self.records.len())
+        };
+        let mut tris: HashMap<u32, [u32; 3]> = self.coarse_tris.iter().copied().collect();
+        let mut pos: HashMap<u32, [f64; 3]> = self.coarse_pos.iter().copied().collect();
+        for r in self.records[kept..].iter().rev() {
+            for &t in &r.changed {
+                if let Some(tri) = tris.get_mut(&t) {
+                    for v in tri.iter_mut() {
+                        if *v == r.keep {
+                            *v = r.remove;
+                        }
+                    }
+                }
+            }
+            for &(t, tri) in &r.dead {
+                tris.insert(t, tri);
+            }
+            pos.insert(r.keep, r.keep_before);
+            pos.insert(r.remove, r.remove_at);
+        }
+        // Slots and vertices in input order, as the direct run numbers them.
+        let mut slots: Vec<(u32, [u32; 3])> = tris.into_iter().collect();
+        slots.sort_unstable_by_key(|s| s.0);
+        let mut used: Vec<u32> = slots.iter().flat_map(|s| s.1).collect();
+        used.sort_unstable();
+        used.dedup();
+        let index: HashMap<u32, u32> = used
+            .iter()
+            .enumerate()
+            .map(|(i, &v)| (v, i as u32))
+            .collect();
+        let mut coords = Vec::with_capacity(used.len() * self.dim);
+        for v in &used {
+            coords.extend_from_slice(&pos[v][..self.dim]);
+        }
+        let out = slots.into_iter().map(|s| s.1.map(|v| index[&v])).collect();
+        TriMesh::from_parts_unchecked(self.dim, coords, out)
+    }
+}
+
+/// Simplifies `mesh` as far as the options allow (their targets are ignored: the run goes to
+/// the coarsest valid mesh, or to `max_error` when set) and records every collapse, so that
+/// any level in between can be extracted with [`Progressive::extract`].
+///
+/// Errors: as [`simplify`], except that no stop criterion is needed.
+pub fn simplify_progressive(mesh: &TriMesh, o: &SimplifyOptions) -> Result<Progressive> {
+    let all = SimplifyOptions {
+        target_triangles: 0,
+        target_ratio: 0.0,
+        // A stop criterion for the checks; the run itself goes as far as it can.
+        max_error: if o.max_error > 0.0 {
+            o.max_error
+        } else {
+            f64::MAX
+        },
+        ..o.clone()
+    };
+    check_options(mesh, &all)?;
+    let (coarse, records, _) = run(mesh, &all, &mut |_| true, true);
+    let records = records.unwrap_or_default();
+    let coarse_tris = coarse
+        .triangle_origin
+        .iter()
+        .zip(coarse.mesh.triangles())
+        .map(|(&slot, t)| (slot, t.map(|v| coarse.vertex_origin[v as usize])))
+        .collect();
+    let coarse_pos = coarse
+        .vertex_origin
+        .iter()
+        .enumerate()
+        .map(|(i, &v)| (v, coarse.mesh.point3(i)))
+        .collect();
+    Ok(Progressive {
+        dim: mesh.dim(),
+        input_triangles: mesh.num_triangles(),
+        coarse_tris,
+        coarse_pos,
+        records,
+    })
+}
+
+/// The whole run; with `record`, the collapses are logged for a progressive mesh. Returns the
+/// result, the log, and whether the progress callback cancelled.
+fn run(
+    mesh: &TriMesh,
+    o: &SimplifyOptions,
+    progress: &mut dyn FnMut(f64) -> bool,
+    record: bool,
+) -> (Simplified, Option<Vec<Record>>, bool) {
     let nv = mesh.num_vertices();
     let nt = mesh.num_triangles();
     let dim = mesh.dim();
@@ -606,6 +778,7 @@ pub fn simplify_with_progress(
         lines,
         cos_dev: o.max_normal_deviation_deg.to_radians().cos(),
         input_normal: normals,
+        log: record.then(Vec::new),
     };
     let mut heap: BinaryHeap<Entry> = BinaryHeap::new();
     let push = |s: &State, heap: &mut BinaryHeap<Entry>, a: u32, b: u32| {
@@ -630,14 +803,13 @@ pub fn simplify_with_progress(
     let span = nt.saturating_sub(goal).max(1);
     let step = (span / 100).max(1);
     let mut next_report = nt.saturating_sub(step);
+    let mut cancelled = false;
     while count > goal {
         if count <= next_report {
             next_report = count.saturating_sub(step);
             if !progress((nt - count) as f64 / span as f64) {
-                return Err(Error::new(
-                    crate::ErrorKind::Cancelled,
-                    "the progress callback cancelled the simplification",
-                ));
+                cancelled = true;
+                break;
             }
         }
         let Some(e) = heap.pop() else { break };
@@ -660,6 +832,9 @@ pub fn simplify_with_progress(
             continue;
         }
         count -= s.apply(&plan);
+        if let Some(last) = s.log.as_mut().and_then(|l| l.last_mut()) {
+            last.count_after = count;
+        }
         collapses += 1;
         error = error.max(plan.error);
         let k = plan.keep;
@@ -683,13 +858,14 @@ pub fn simplify_with_progress(
         .iter()
         .map(|&t| s.tris[t as usize].map(|v| map[v as usize]))
         .collect();
-    Ok(Simplified {
+    let result = Simplified {
         mesh: TriMesh::from_parts_unchecked(dim, coords, out_tris),
         vertex_origin: origin_of,
         triangle_origin,
         error: if diag > 0.0 { error / diag } else { 0.0 },
         num_collapses: collapses,
-    })
+    };
+    (result, s.log, cancelled)
 }
 
 /// Locks the vertices whose triangles form more than one fan (pinch points): the link

@@ -4,5 +4,8 @@
 pub mod collapse;
 pub mod quadric;
 
-pub use collapse::{Operator, Simplified, SimplifyOptions, simplify, simplify_with_progress};
+pub use collapse::{
+    Operator, Progressive, Simplified, SimplifyOptions, simplify, simplify_progressive,
+    simplify_with_progress,
+};
 pub use quadric::Quadric;
