@@ -43,7 +43,7 @@ impl Default for OptimizeOptions {
 /// edges that must not be swapped (a triangulation's constrained segments, say). On failure the
 /// mesh is unchanged.
 ///
-/// Errors: as [`swap_edges`] and [`smooth`].
+/// Errors: as [`swap_edges`] and [`smooth()`].
 pub fn optimize(
     mesh: &mut TriMesh,
     o: &OptimizeOptions,

@@ -1,0 +1,104 @@
+//! The simplification benchmark's Rust side.
+//!
+//! `simplify_rs run TOOL MESH RATIO REPS OUT`: simplifies MESH (OBJ) to RATIO of its triangles
+//! with TOOL (umesh, umesh-features, meshopt), median in-process time of REPS runs, and writes
+//! the result to OUT (OBJ).
+//! `simplify_rs measure TOOL MESH RESULT SECONDS`: prints `TOOL MESH RATIO TRIANGLES SECONDS
+//! HAUSDORFF% RMS% MIN_ANGLE INVERTED TOPOLOGY`, the errors sampled both ways relative to the
+//! input's bounding-box diagonal, the smallest angle in degrees, the triangles facing against
+//! the input triangle nearest their centroid, and whether genus, boundary loops and components
+//! are kept ("kept" or "changed"). Every tool's result is measured by this one program.
+use umesh::TriMesh;
+use umesh_bench::points::median;
+use umesh_bench::surface::{Surface, compare};
+
+fn run(tool: &str, m: &TriMesh, ratio: f64) -> TriMesh {
+    let target = (ratio * m.num_triangles() as f64).ceil() as usize;
+    match tool {
+        "umesh" | "umesh-features" => {
+            let o = umesh::simplify::SimplifyOptions {
+                target_triangles: target,
+                feature_angle_deg: if tool == "umesh-features" { 40.0 } else { 0.0 },
+                ..Default::default()
+            };
+            umesh::simplify::simplify(m, &o).unwrap().mesh
+        }
+        "meshopt" => {
+            let pos: Vec<f32> = m.coords().iter().map(|&c| c as f32).collect();
+            let bytes: Vec<u8> = pos.iter().flat_map(|f| f.to_ne_bytes()).collect();
+            let adapter = meshopt::VertexDataAdapter::new(&bytes, 12, 0).unwrap();
+            let idx: Vec<u32> = m.triangles().iter().flatten().copied().collect();
+            let out = meshopt::simplify::simplify(
+                &idx,
+                &adapter,
+                3 * target,
+                1.0,
+                meshopt::SimplifyOptions::None,
+                None,
+            );
+            let tris: Vec<[u32; 3]> = out.chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect();
+            // Drop the vertices no triangle uses, as the other tools do.
+            let mut map = vec![u32::MAX; m.num_vertices()];
+            let mut coords = Vec::new();
+            let tris = tris
+                .iter()
+                .map(|t| {
+                    t.map(|v| {
+                        if map[v as usize] == u32::MAX {
+                            map[v as usize] = (coords.len() / 3) as u32;
+                            coords.extend_from_slice(m.point(v as usize));
+                        }
+                        map[v as usize]
+                    })
+                })
+                .collect();
+            TriMesh::new(3, coords, tris).unwrap()
+        }
+        t => panic!("unknown tool {t}"),
+    }
+}
+
+fn main() {
+    let a: Vec<String> = std::env::args().collect();
+    match a[1].as_str() {
+        "run" => {
+            let m = umesh::io::read(&a[3]).unwrap();
+            let ratio: f64 = a[4].parse().unwrap();
+            let reps: usize = a[5].parse().unwrap();
+            let mut times = Vec::new();
+            let mut out = None;
+            for _ in 0..reps {
+                let t = std::time::Instant::now();
+                out = Some(run(&a[2], &m, ratio));
+                times.push(t.elapsed().as_secs_f64());
+            }
+            umesh::io::write(&out.unwrap(), &a[6]).unwrap();
+            println!("{:.4}", median(times));
+        }
+        "measure" => {
+            let input = umesh::io::read(&a[3]).unwrap();
+            let result = umesh::io::read(&a[4]).unwrap();
+            let seconds: f64 = a[5].parse().unwrap();
+            let (si, sr) = (Surface::new(&input), Surface::new(&result));
+            let c = compare(&si, &sr);
+            let (t0, t1) = (umesh::topology(&input), umesh::topology(&result));
+            let kept = t0.genus == t1.genus
+                && t0.num_boundary_loops == t1.num_boundary_loops
+                && t0.num_components == t1.num_components
+                && t1.num_nonmanifold_edges <= t0.num_nonmanifold_edges;
+            let name = std::path::Path::new(&a[3]).file_stem().unwrap().to_string_lossy().into_owned();
+            println!(
+                "{} {name} {:.3} {} {seconds:.4} {:.4} {:.5} {:.2} {} {}",
+                a[2],
+                result.num_triangles() as f64 / input.num_triangles() as f64,
+                result.num_triangles(),
+                100.0 * c.hausdorff,
+                100.0 * c.rms,
+                sr.min_angle_deg(),
+                si.inverted(&sr),
+                if kept { "kept" } else { "changed" }
+            );
+        }
+        c => panic!("unknown command {c}"),
+    }
+}
