@@ -15,3 +15,8 @@ target_link_libraries(cgal_farthest PRIVATE CGAL::CGAL)
 # Ordering and partitioning anchors (bench/run_graph.sh): Boost.Graph, METIS, Scotch.
 add_executable(graph_anchors graph_anchors.cpp)
 target_link_libraries(graph_anchors PRIVATE metis scotch scotcherr)
+# Simplification anchors (bench/run_simplify.sh): CGAL Surface_mesh_simplification, OpenMesh.
+find_package(OpenMesh CONFIG REQUIRED)
+add_executable(simplify_anchors simplify_anchors.cpp)
+find_package(Eigen3 3.1 REQUIRED NO_MODULE)
+target_link_libraries(simplify_anchors PRIVATE CGAL::CGAL Eigen3::Eigen OpenMeshTools OpenMeshCore)

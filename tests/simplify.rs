@@ -110,6 +110,32 @@ fn every_shared_mesh_at_three_ratios() {
 }
 
 #[test]
+fn bad_targets_are_refused() {
+    let m = mesh("spot");
+    let too_many = SimplifyOptions {
+        target_triangles: m.num_triangles() + 1,
+        ..Default::default()
+    };
+    let e = simplify(&m, &too_many).unwrap_err();
+    assert!(
+        e.message().contains("more than the input"),
+        "{}",
+        e.message()
+    );
+    let nan = SimplifyOptions {
+        max_error: f64::NAN,
+        ..Default::default()
+    };
+    assert!(
+        simplify(&m, &nan)
+            .unwrap_err()
+            .message()
+            .contains("max_error")
+    );
+    assert!(simplify(&m, &SimplifyOptions::default()).is_err());
+}
+
+#[test]
 fn locked_vertices_and_features_stay() {
     let m = mesh("fandisk");
     let locked: Vec<u32> = (0..m.num_vertices() as u32).step_by(97).collect();

@@ -384,7 +384,7 @@ fn run(cli: Cli) -> Result<(), Error> {
             feature_angle,
             min_angle,
         } => {
-            use umesh::simplify::{Operator, SimplifyOptions, simplify};
+            use umesh::simplify::{Operator, SimplifyOptions};
             let m = umesh::io::read(&input)?;
             let target_triangles = match triangles {
                 Some(t) => usize::try_from(t).map_err(|_| {
@@ -406,7 +406,26 @@ fn run(cli: Cli) -> Result<(), Error> {
                 ..Default::default()
             };
             let start = std::time::Instant::now();
-            let s = simplify(&m, &o)?;
+            // A progress bar on runs long enough to want one.
+            let bar = (m.num_triangles() > 200_000).then(|| {
+                let b = indicatif::ProgressBar::new(1000);
+                b.set_style(
+                    indicatif::ProgressStyle::with_template(
+                        "simplifying {bar:40} {percent}% {elapsed}",
+                    )
+                    .expect("a valid template"),
+                );
+                b
+            });
+            let s = umesh::simplify::simplify_with_progress(&m, &o, &mut |f| {
+                if let Some(b) = &bar {
+                    b.set_position((f * 1000.0) as u64);
+                }
+                true
+            })?;
+            if let Some(b) = bar {
+                b.finish_and_clear();
+            }
             println!(
                 "{} -> {} triangles by {} collapses in {:.3} s, error {:.3e} of the diagonal",
                 m.num_triangles(),

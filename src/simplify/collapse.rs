@@ -26,6 +26,10 @@ use crate::mesh::TriMesh;
 use crate::mesh::edges::{EdgeGroups, origin, target};
 use std::collections::{BinaryHeap, HashSet};
 
+/// The weight of an edge's squared length in its cost: negligible against any real quadric
+/// error, decisive between equal ones.
+const TIE_BREAK: f64 = 1e-6;
+
 /// How an edge is collapsed.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Operator {
@@ -183,6 +187,8 @@ struct State<'a> {
     input_normal: Vec<[f64; 3]>,
     /// The collapses made, when a progressive record is wanted.
     log: Option<Vec<Record>>,
+    /// Per-vertex marks for neighbour sets (epoch-stamped, so clearing is O(1)).
+    marks: std::cell::RefCell<(Vec<u32>, u32)>,
 }
 
 /// One collapse, as the progressive record keeps it: enough to undo it.
@@ -206,10 +212,14 @@ fn key(a: u32, b: u32) -> (u32, u32) {
 
 impl State<'_> {
     fn neighbours(&self, v: u32) -> Vec<u32> {
+        let mut marks = self.marks.borrow_mut();
+        marks.1 = marks.1.wrapping_add(1);
+        let epoch = marks.1;
         let mut n: Vec<u32> = Vec::new();
         for &t in &self.vt[v as usize] {
             for &x in &self.tris[t as usize] {
-                if x != v && !n.contains(&x) {
+                if x != v && marks.0[x as usize] != epoch {
+                    marks.0[x as usize] = epoch;
                     n.push(x);
                 }
             }
@@ -247,8 +257,14 @@ impl State<'_> {
         let q = self.q[ai].add(&self.q[bi]);
         let qe = self.qe[ai].add(&self.qe[bi]);
         let mut best: Option<Plan> = None;
+        let (pa, pb) = (self.pos[ai], self.pos[bi]);
+        // Where quadrics tie (flat or uniformly curved regions), shorter edges go first: without
+        // this, one vertex would swallow its whole flat neighbourhood in index order, growing a
+        // fan of slivers whose checks cost its valence squared.
+        let d = sub(pa, pb);
+        let tie = TIE_BREAK * dot(d, d);
         let mut consider = |keep: u32, remove: u32, p: [f64; 3]| {
-            let cost = q.eval(p);
+            let cost = q.eval(p) + tie;
             if best.is_none_or(|b| cost < b.cost) {
                 best = Some(Plan {
                     keep,
@@ -259,7 +275,6 @@ impl State<'_> {
                 });
             }
         };
-        let (pa, pb) = (self.pos[ai], self.pos[bi]);
         // Which end may be removed, and which may move.
         let fixed_a = self.locked[ai] || (ca && !cb);
         let fixed_b = self.locked[bi] || (cb && !ca);
@@ -308,11 +323,12 @@ impl State<'_> {
             return false;
         }
         // Link condition: the common neighbours are exactly the vertices opposite the edge.
-        let nk = self.neighbours(k);
+        let mut nk = self.neighbours(k);
+        nk.sort_unstable();
         let common = self
             .neighbours(r)
             .into_iter()
-            .filter(|x| nk.contains(x))
+            .filter(|x| nk.binary_search(x).is_ok())
             .count();
         if common != shared.len() {
             return false;
@@ -345,9 +361,6 @@ impl State<'_> {
             let new_tri = tri.map(|v| if v == r { k } else { v });
             let mut sorted = new_tri;
             sorted.sort_unstable();
-            if after.contains(&sorted) {
-                return false;
-            }
             after.push(sorted);
             let old = self.normal(tri, u32::MAX, [0.0; 3], u32::MAX);
             if self.planar {
@@ -390,7 +403,9 @@ impl State<'_> {
                 }
             }
         }
-        true
+        // No two of the triangles left may be the same triangle.
+        after.sort_unstable();
+        after.windows(2).all(|w| w[0] != w[1])
     }
 
     fn apply(&mut self, p: &Plan) -> usize {
@@ -779,6 +794,7 @@ fn run(
         cos_dev: o.max_normal_deviation_deg.to_radians().cos(),
         input_normal: normals,
         log: record.then(Vec::new),
+        marks: std::cell::RefCell::new((vec![0; nv], 0)),
     };
     let mut heap: BinaryHeap<Entry> = BinaryHeap::new();
     let push = |s: &State, heap: &mut BinaryHeap<Entry>, a: u32, b: u32| {
@@ -900,6 +916,13 @@ fn check_options(mesh: &TriMesh, o: &SimplifyOptions) -> Result<()> {
         return Err(Error::invalid_argument(
             "no stop criterion: set target_triangles, target_ratio or max_error",
         ));
+    }
+    if o.target_triangles > mesh.num_triangles() {
+        return Err(Error::invalid_argument(format!(
+            "target_triangles is {}, more than the input's {} triangles",
+            o.target_triangles,
+            mesh.num_triangles()
+        )));
     }
     if !(0.0..=1.0).contains(&o.target_ratio) {
         return Err(Error::invalid_argument(format!(

@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# Simplification benchmark: umesh against meshoptimizer (meshopt crate), CGAL
+# Surface_mesh_simplification (Garland-Heckbert plane quadrics, Lindstrom-Turk) and OpenMesh's
+# quadric Decimater, on the same inputs and targets in the same run; every result is measured
+# by simplify_rs (sampled symmetric Hausdorff and RMS in % of the bounding-box diagonal,
+# smallest angle, triangles facing against the input, topology kept).
+# Usage: bench/run_simplify.sh [REPS]   (needs libcgal-dev, libeigen3-dev, libopenmesh-dev)
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+reps=${1:-3}
+work=${UMESH_BENCH_DIR:-/tmp/umesh-bench}
+data="$here/../../shared/data/meshes"
+mkdir -p "$work/simplified"
+(cd "$here" && cargo build --release --quiet --bins)
+cmake -S "$here" -B "$work/build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build "$work/build" --target simplify_anchors >/dev/null
+rs="$here/target/release/simplify_rs"
+cpp="$work/build/simplify_anchors"
+results="$work/simplify.txt"
+: > "$results"
+for mesh in stanford-bunny fandisk rocker-arm; do
+  for ratio in 0.1 0.01; do
+    for tool in umesh umesh-features meshopt; do
+      out="$work/simplified/$mesh-$ratio-$tool.obj"
+      s=$("$rs" run "$tool" "$data/$mesh.obj" "$ratio" "$reps" "$out")
+      "$rs" measure "$tool" "$data/$mesh.obj" "$out" "$s" >> "$results"
+    done
+    for tool in cgal-gh cgal-lt openmesh; do
+      out="$work/simplified/$mesh-$ratio-$tool.obj"
+      s=$("$cpp" "$tool" "$data/$mesh.obj" "$ratio" "$reps" "$out" | tail -1)
+      "$rs" measure "$tool" "$data/$mesh.obj" "$out" "$s" >> "$results"
+    done
+  done
+done
+python3 - "$results" <<'PY'
+import sys
+rows = [l.split() for l in open(sys.argv[1]) if l.strip()]
+print(f"{'mesh':16} {'target':>6} {'tool':15} {'tris':>7} {'seconds':>8} {'Hausdorff%':>10} {'RMS%':>8} {'minang':>6} {'inv':>4} topology")
+groups = {}
+for r in rows:
+    groups.setdefault((r[1], round(float(r[2]), 2) if float(r[2]) > 0.05 else 0.01), []).append(r)
+for (mesh, _), rs in groups.items():
+    target = "10%" if float(rs[0][2]) > 0.05 else "1%"
+    by = {r[0]: r for r in rs}
+    for r in rs:
+        print(f"{mesh:16} {target:>6} {r[0]:15} {r[3]:>7} {float(r[4]):8.4f} {float(r[5]):10.4f} {float(r[6]):8.5f} {float(r[7]):6.2f} {r[8]:>4} {r[9]}")
+    u = by["umesh"]
+    print(f"{mesh:16} {target:>6} umesh: Hausdorff / CGAL-GH {float(u[5]) / float(by['cgal-gh'][5]):.2f}, "
+          f"RMS / CGAL-LT {float(u[6]) / float(by['cgal-lt'][6]):.2f}, time / meshopt {float(u[4]) / float(by['meshopt'][4]):.1f}\n")
+PY
