@@ -1,6 +1,17 @@
 //! The `umesh` command-line tool.
 
 use clap::{Parser, Subcommand};
+
+/// println! that ends the program quietly when stdout is closed (`umesh info x | head`), where
+/// println! would panic.
+macro_rules! say {
+    ($($t:tt)*) => {{
+        use std::io::Write;
+        if writeln!(std::io::stdout(), $($t)*).is_err() {
+            std::process::exit(0);
+        }
+    }};
+}
 use std::path::PathBuf;
 use std::process::ExitCode;
 use umesh::delaunay::voronoi::Clip;
@@ -302,28 +313,29 @@ fn yes(b: bool) -> &'static str {
 }
 
 fn print_info(path: &std::path::Path, m: &TriMesh, t: &Topology) {
-    println!("file                  {}", path.display());
-    println!("dimension             {}", m.dim());
-    println!(
+    say!("file                  {}", path.display());
+    say!("dimension             {}", m.dim());
+    say!(
         "vertices              {} ({} isolated)",
-        t.num_vertices, t.num_isolated_vertices
+        t.num_vertices,
+        t.num_isolated_vertices
     );
-    println!("edges                 {}", t.num_edges);
-    println!("triangles             {}", t.num_triangles);
-    println!("boundary edges        {}", t.num_boundary_edges);
-    println!("boundary loops        {}", t.num_boundary_loops);
-    println!("non-manifold edges    {}", t.num_nonmanifold_edges);
-    println!("non-manifold vertices {}", t.num_nonmanifold_vertices);
-    println!("components            {}", t.num_components);
-    println!("euler characteristic  {}", t.euler_characteristic);
+    say!("edges                 {}", t.num_edges);
+    say!("triangles             {}", t.num_triangles);
+    say!("boundary edges        {}", t.num_boundary_edges);
+    say!("boundary loops        {}", t.num_boundary_loops);
+    say!("non-manifold edges    {}", t.num_nonmanifold_edges);
+    say!("non-manifold vertices {}", t.num_nonmanifold_vertices);
+    say!("components            {}", t.num_components);
+    say!("euler characteristic  {}", t.euler_characteristic);
     match t.genus {
-        Some(g) => println!("genus                 {g}"),
-        None => println!("genus                 undefined (non-manifold edge or non-orientable)"),
+        Some(g) => say!("genus                 {g}"),
+        None => say!("genus                 undefined (non-manifold edge or non-orientable)"),
     }
-    println!("manifold              {}", yes(t.is_manifold));
-    println!("orientable            {}", yes(t.is_orientable));
-    println!("consistently oriented {}", yes(t.is_consistently_oriented));
-    println!("closed                {}", yes(t.is_closed));
+    say!("manifold              {}", yes(t.is_manifold));
+    say!("orientable            {}", yes(t.is_orientable));
+    say!("consistently oriented {}", yes(t.is_consistently_oriented));
+    say!("closed                {}", yes(t.is_closed));
     if m.num_vertices() > 0 {
         let d = m.dim();
         let (mut lo, mut hi) = (vec![f64::INFINITY; d], vec![f64::NEG_INFINITY; d]);
@@ -333,7 +345,7 @@ fn print_info(path: &std::path::Path, m: &TriMesh, t: &Topology) {
                 hi[a] = hi[a].max(p[a]);
             }
         }
-        println!("bounding box          {lo:?} .. {hi:?}");
+        say!("bounding box          {lo:?} .. {hi:?}");
     }
 }
 
@@ -426,7 +438,7 @@ fn run(cli: Cli) -> Result<(), Error> {
             if let Some(b) = bar {
                 b.finish_and_clear();
             }
-            println!(
+            say!(
                 "{} -> {} triangles by {} collapses in {:.3} s, error {:.3e} of the diagonal",
                 m.num_triangles(),
                 s.mesh.num_triangles(),
@@ -435,7 +447,7 @@ fn run(cli: Cli) -> Result<(), Error> {
                 s.error
             );
             umesh::io::write(&s.mesh, &output)?;
-            println!("wrote {}", output.display());
+            say!("wrote {}", output.display());
         }
         Command::Optimize {
             input,
@@ -467,16 +479,16 @@ fn run(cli: Cli) -> Result<(), Error> {
             };
             let start = std::time::Instant::now();
             let swaps = optimize(&mut m, &o, &|_, _| false)?;
-            println!("{swaps} swaps in {:.3} s", start.elapsed().as_secs_f64());
+            say!("{swaps} swaps in {:.3} s", start.elapsed().as_secs_f64());
             umesh::io::write(&m, &output)?;
-            println!("wrote {}", output.display());
+            say!("wrote {}", output.display());
         }
         Command::Orient { input } => {
             let m = umesh::io::read(&input)?;
             let g = umesh::graph::Graph::of_mesh(&m, umesh::graph::MeshGraph::Vertex);
             let start = std::time::Instant::now();
             let o = umesh::graph::orient_mesh(&m);
-            println!(
+            say!(
                 "{} vertices, {} edges: at most {} out-edges per vertex (the optimum){}, in {:.3} s; \
                  {} bytes against {} for the CSR graph",
                 g.num_vertices(),
@@ -495,7 +507,7 @@ fn run(cli: Cli) -> Result<(), Error> {
         Command::Convert { input, output } => {
             let m = umesh::io::read(&input)?;
             umesh::io::write(&m, &output)?;
-            println!(
+            say!(
                 "wrote {} ({} vertices, {} triangles)",
                 output.display(),
                 m.num_vertices(),
@@ -518,7 +530,7 @@ fn run(cli: Cli) -> Result<(), Error> {
             let start = std::time::Instant::now();
             let d = umesh::delaunay::delaunay(&xy, &DelaunayOptions { algorithm })?;
             let seconds = start.elapsed().as_secs_f64();
-            println!(
+            say!(
                 "{} points ({} duplicates), {} triangles, {} hull vertices, in {seconds:.3} s",
                 xy.len() / 2,
                 d.num_duplicates,
@@ -527,7 +539,7 @@ fn run(cli: Cli) -> Result<(), Error> {
             );
             if let Some(out) = output {
                 umesh::io::write(&d.mesh, &out)?;
-                println!("wrote {}", out.display());
+                say!("wrote {}", out.display());
             }
             if let Some(file) = svg {
                 let options = SvgOptions {
@@ -556,7 +568,7 @@ fn run(cli: Cli) -> Result<(), Error> {
                         .collect()
                 })
                 .collect();
-            println!(
+            say!(
                 "{} sites, {} Voronoi vertices, {} edges",
                 xy.len() / 2,
                 v.vertices.len(),
@@ -590,7 +602,7 @@ fn run(cli: Cli) -> Result<(), Error> {
                 max_steiner,
             };
             let r = umesh::refine::quality::refine_pslg(&pslg, &options, &q)?;
-            println!(
+            say!(
                 "{} points, {} segments, {} holes: {} triangles, {} constrained edges, {} crossing points, {} refinement points",
                 pslg.points.len(),
                 pslg.segments.len(),
@@ -603,7 +615,7 @@ fn run(cli: Cli) -> Result<(), Error> {
             report_quality(&r);
             if let Some(out) = output {
                 umesh::io::write(&r.cdt.mesh, &out)?;
-                println!("wrote {}", out.display());
+                say!("wrote {}", out.display());
             }
             if let Some(file) = svg {
                 write_svg(&file, &mesh_picture(&r.cdt))?;
@@ -640,7 +652,7 @@ fn run(cli: Cli) -> Result<(), Error> {
                 &q,
                 Some(&size),
             )?;
-            println!(
+            say!(
                 "{name}: {} points on the airfoil, far field {farfield} chords: {} triangles in {:.3} s",
                 air.len(),
                 r.cdt.mesh.num_triangles(),
@@ -649,7 +661,7 @@ fn run(cli: Cli) -> Result<(), Error> {
             report_quality(&r);
             if let Some(out) = output {
                 umesh::io::write(&r.cdt.mesh, &out)?;
-                println!("wrote {}", out.display());
+                say!("wrote {}", out.display());
             }
             if let Some(file) = svg {
                 write_svg(&file, &mesh_picture(&r.cdt))?;
@@ -664,7 +676,7 @@ fn run(cli: Cli) -> Result<(), Error> {
             };
             let start = std::time::Instant::now();
             let r = umesh::refine::quality::refine_pslg(&pslg, &Default::default(), &q)?;
-            println!(
+            say!(
                 "plate with three holes at 30 degrees: {} vertices, {} triangles in {:.3} s",
                 r.cdt.mesh.num_vertices()
                     - r.cdt
@@ -694,7 +706,7 @@ fn run(cli: Cli) -> Result<(), Error> {
                         format!("cannot write '{}': {e}", vtk.display()),
                     )
                 })?;
-            println!("wrote {}", vtk.display());
+            say!("wrote {}", vtk.display());
             write_svg(&output.join("demo.svg"), &mesh_picture(&r.cdt))?;
         }
         Command::Farthest { points, svg } => {
@@ -717,7 +729,7 @@ fn run(cli: Cli) -> Result<(), Error> {
                 };
                 segments.push([a, b]);
             }
-            println!(
+            say!(
                 "{} points: Delaunay {} triangles; farthest-point Delaunay {} triangles on {} hull vertices ({} points unused)",
                 xy.len() / 2,
                 d.mesh.num_triangles(),
@@ -775,8 +787,8 @@ fn report_quality(r: &umesh::refine::quality::Refined) {
     }
     let min = angles.iter().copied().fold(f64::INFINITY, f64::min);
     let mean = angles.iter().sum::<f64>() / angles.len() as f64;
-    println!("smallest angle {min:.2} deg, mean smallest angle {mean:.2} deg");
-    println!(
+    say!("smallest angle {min:.2} deg, mean smallest angle {mean:.2} deg");
+    say!(
         "refinement {}: {} triangles off the bounds ({} in small input angles)",
         if r.outcome == umesh::refine::quality::Outcome::Complete {
             "complete"
@@ -827,12 +839,15 @@ fn reorder(
     let r = umesh::graph::ordering::reorder_mesh(&m, method)?;
     let seconds = start.elapsed().as_secs_f64();
     let after = ordering_metrics(&Graph::of_mesh(&r.mesh, MeshGraph::Vertex), None, 0);
-    println!(
+    say!(
         "bandwidth {} -> {}, profile {} -> {}, in {seconds:.3} s",
-        before.bandwidth, after.bandwidth, before.profile, after.profile
+        before.bandwidth,
+        after.bandwidth,
+        before.profile,
+        after.profile
     );
     umesh::io::write(&r.mesh, output)?;
-    println!("wrote {}", output.display());
+    say!("wrote {}", output.display());
     Ok(())
 }
 
@@ -878,7 +893,7 @@ fn partition(input: &std::path::Path, p: PartitionRun) -> Result<(), Error> {
     let g = Graph::of_mesh(&m, kind);
     let pm = partition_metrics(&g, k, &part)?;
     let s = schedule(&g, k, &part)?;
-    println!(
+    say!(
         "{k} parts of {} {} in {seconds:.3} s: edge cut {}, communication volume {}, imbalance {:.2}%, \
          at most {} neighbouring parts, {} parts not connected",
         part.len(),
@@ -889,7 +904,7 @@ fn partition(input: &std::path::Path, p: PartitionRun) -> Result<(), Error> {
         pm.max_neighbour_parts,
         pm.num_disconnected_parts
     );
-    println!(
+    say!(
         "schedule: {} exchanges in {} rounds (maximum degree {}), estimated exchange time {:.3e} s",
         s.exchanges.len(),
         s.rounds.len(),
@@ -906,7 +921,7 @@ fn partition(input: &std::path::Path, p: PartitionRun) -> Result<(), Error> {
                 )
             })
             .collect();
-        println!("  round {r}: {}", pairs.join(" "));
+        say!("  round {r}: {}", pairs.join(" "));
     }
     if let Some(out) = p.output {
         let text: String = part.iter().map(|q| format!("{q}\n")).collect();
@@ -916,7 +931,7 @@ fn partition(input: &std::path::Path, p: PartitionRun) -> Result<(), Error> {
                 format!("cannot write '{}': {e}", out.display()),
             )
         })?;
-        println!("wrote {}", out.display());
+        say!("wrote {}", out.display());
     }
     if let Some(file) = p.svg {
         let groups = if p.vertices {
@@ -941,7 +956,7 @@ fn write_svg(path: &std::path::Path, text: &str) -> Result<(), Error> {
             format!("cannot write '{}': {e}", path.display()),
         )
     })?;
-    println!("wrote {}", path.display());
+    say!("wrote {}", path.display());
     Ok(())
 }
 
