@@ -87,11 +87,24 @@ int main(int argc, char **argv) {
   CHECK_ERR(umesh_optimize(NULL, NULL, NULL), UMESH_ERR_INVALID_ARGUMENT, "mesh");
   umesh_mesh_free(out);
 
+  /* Remeshing towards one edge length keeps the topology. */
+  umesh_mesh *even = NULL;
+  CHECK(umesh_remesh(fandisk, 0.2, 3, &even) == UMESH_OK);
+  umesh_topology e;
+  CHECK(umesh_mesh_topology(even, &e) == UMESH_OK);
+  CHECK(e.genus == a.genus && e.is_manifold == 1 && e.num_triangles > 1000);
+  umesh_mesh_free(even);
+  CHECK_ERR(umesh_remesh(fandisk, 0, 3, &even), UMESH_ERR_INVALID_ARGUMENT, "target_edge_length");
+  CHECK_ERR(umesh_remesh(fandisk, 0.2, -1, &even), UMESH_ERR_INVALID_ARGUMENT, "iterations");
+  CHECK(even == NULL);
+
   /* A non-manifold mesh where a manifold is required. */
   snprintf(path, sizeof path, "%s/meshes/beetle.obj", argv[1]);
   umesh_mesh *beetle = NULL;
   CHECK(umesh_mesh_read(path, &beetle) == UMESH_OK);
   CHECK_ERR(umesh_optimize(beetle, NULL, NULL), UMESH_ERR_TOPOLOGY, "edge");
+  umesh_mesh *r = NULL;
+  CHECK_ERR(umesh_remesh(beetle, 0.1, 1, &r), UMESH_ERR_TOPOLOGY, "edge");
   umesh_mesh_free(beetle);
 
   /* A constrained triangulation keeps its segments through Delaunay swaps and smoothing. */

@@ -1322,6 +1322,24 @@ enum umesh_status umesh_optimize(struct umesh_mesh *mesh,
                                  int64_t *num_swaps);
 
 /**
+ * Isotropic remeshing towards edges of target_edge_length: splits of edges longer than 4/3 of
+ * it, collapses of edges shorter than 4/5 of it (none making an edge longer than 4/3),
+ * valence swaps, tangential relaxation and projection back onto the input surface, repeated
+ * `iterations` times. Boundary vertices stay and boundary loops, genus and orientation are
+ * kept.
+ *
+ * mesh: read, not changed. out: receives a new mesh owned by the caller (umesh_mesh_free), NULL
+ * on failure.
+ * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (mesh or out NULL, a target length that is
+ * not positive and finite, iterations < 0), UMESH_ERR_TOPOLOGY (a non-manifold or
+ * inconsistently oriented mesh, with the edge named). Thread-safe: the input is only read.
+ */
+enum umesh_status umesh_remesh(const struct umesh_mesh *mesh,
+                               double target_edge_length,
+                               int32_t iterations,
+                               struct umesh_mesh **out);
+
+/**
  * The default options: multilevel, 3% imbalance, seed 1, triangles. Never fails.
  */
 struct umesh_partition_options umesh_partition_options_default(void);

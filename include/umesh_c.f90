@@ -816,6 +816,17 @@ module umesh_c
       integer(c_int) :: umesh_optimize
     end function umesh_optimize
 
+    ! C: enum umesh_status umesh_remesh(const struct umesh_mesh *mesh, double target_edge_length, int32_t iterations, struct umesh_mesh **out);
+    function umesh_remesh(mesh, target_edge_length, iterations, out) bind(C, name="umesh_remesh")
+      import
+      implicit none
+      type(c_ptr), value :: mesh
+      real(c_double), value :: target_edge_length
+      integer(c_int32_t), value :: iterations
+      type(c_ptr), value :: out
+      integer(c_int) :: umesh_remesh
+    end function umesh_remesh
+
     ! C: struct umesh_partition_options umesh_partition_options_default(void);
     function umesh_partition_options_default() bind(C, name="umesh_partition_options_default")
       import

@@ -392,3 +392,69 @@ fn progressive_levels_equal_direct_simplifications() {
         }
     }
 }
+
+#[test]
+fn remeshing_evens_the_edges_and_keeps_the_surface() {
+    for name in ["fandisk", "spot"] {
+        let m = mesh(name);
+        let edges = |m: &umesh::TriMesh| {
+            let g = umesh::graph::Graph::of_mesh(m, umesh::graph::MeshGraph::Vertex);
+            let mut l = Vec::new();
+            for v in 0..g.num_vertices() {
+                for &u in g.neighbours(v) {
+                    let (a, b) = (m.point3(v), m.point3(u as usize));
+                    l.push(
+                        ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2))
+                            .sqrt(),
+                    );
+                }
+            }
+            l
+        };
+        let mean0 = edges(&m).iter().sum::<f64>() / edges(&m).len() as f64;
+        let target = 2.0 * mean0;
+        let r = umesh::optimize::remesh(&m, target, 4, 40.0).unwrap();
+        let l = edges(&r);
+        let mean = l.iter().sum::<f64>() / l.len() as f64;
+        assert!(
+            (mean / target - 1.0).abs() < 0.15,
+            "{name}: mean edge {mean}, target {target}"
+        );
+        let within = l
+            .iter()
+            .filter(|&&x| x > 0.5 * target && x < 1.5 * target)
+            .count();
+        assert!(
+            within as f64 > 0.9 * l.len() as f64,
+            "{name}: {within} of {} edges near the target",
+            l.len()
+        );
+        let (t0, t1) = (umesh::topology(&m), umesh::topology(&r));
+        assert_eq!(
+            (t1.genus, t1.num_boundary_loops, t1.is_manifold),
+            (t0.genus, t0.num_boundary_loops, true),
+            "{name}"
+        );
+        // Every vertex lies on the input surface.
+        let far = (0..r.num_vertices())
+            .map(|v| {
+                let p = r.point3(v);
+                m.triangles()
+                    .iter()
+                    .map(|t| point_triangle_distance(p, t.map(|x| m.point3(x as usize))))
+                    .fold(f64::INFINITY, f64::min)
+            })
+            .fold(0.0, f64::max);
+        assert!(
+            far < 1e-9 * (1.0 + target),
+            "{name}: a vertex is {far} off the surface"
+        );
+    }
+    assert!(umesh::optimize::remesh(&mesh("spot"), -1.0, 1, 0.0).is_err());
+    assert_eq!(
+        umesh::optimize::remesh(&mesh("beetle"), 0.1, 1, 0.0)
+            .unwrap_err()
+            .kind(),
+        umesh::ErrorKind::Topology
+    );
+}

@@ -224,6 +224,22 @@ enum Command {
         #[arg(long, default_value_t = 0.0)]
         feature_angle: f64,
     },
+    /// Remesh a surface towards edges of one length (isotropic remeshing).
+    Remesh {
+        /// The input mesh file.
+        input: PathBuf,
+        /// The remeshed file.
+        output: PathBuf,
+        /// The target edge length.
+        #[arg(long)]
+        length: f64,
+        /// Rounds of split, collapse, swap, relax and project.
+        #[arg(long, default_value_t = 5)]
+        iterations: usize,
+        /// Keep edges sharper than this dihedral angle (degrees) as features.
+        #[arg(long, default_value_t = 0.0)]
+        feature_angle: f64,
+    },
     /// Orient a mesh's edges with the fewest out-edges per vertex (3 on planar meshes).
     Orient {
         /// The mesh file.
@@ -481,6 +497,25 @@ fn run(cli: Cli) -> Result<(), Error> {
             let swaps = optimize(&mut m, &o, &|_, _| false)?;
             say!("{swaps} swaps in {:.3} s", start.elapsed().as_secs_f64());
             umesh::io::write(&m, &output)?;
+            say!("wrote {}", output.display());
+        }
+        Command::Remesh {
+            input,
+            output,
+            length,
+            iterations,
+            feature_angle,
+        } => {
+            let m = umesh::io::read(&input)?;
+            let start = std::time::Instant::now();
+            let r = umesh::optimize::remesh(&m, length, iterations, feature_angle)?;
+            say!(
+                "{} -> {} triangles in {:.3} s",
+                m.num_triangles(),
+                r.num_triangles(),
+                start.elapsed().as_secs_f64()
+            );
+            umesh::io::write(&r, &output)?;
             say!("wrote {}", output.display());
         }
         Command::Orient { input } => {

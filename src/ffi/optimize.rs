@@ -161,3 +161,33 @@ pub unsafe extern "C" fn umesh_optimize(
         Ok(())
     })
 }
+
+/// Isotropic remeshing towards edges of target_edge_length: splits of edges longer than 4/3 of
+/// it, collapses of edges shorter than 4/5 of it (none making an edge longer than 4/3),
+/// valence swaps, tangential relaxation and projection back onto the input surface, repeated
+/// `iterations` times. Boundary vertices stay and boundary loops, genus and orientation are
+/// kept.
+///
+/// mesh: read, not changed. out: receives a new mesh owned by the caller (umesh_mesh_free), NULL
+/// on failure.
+/// Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (mesh or out NULL, a target length that is
+/// not positive and finite, iterations < 0), UMESH_ERR_TOPOLOGY (a non-manifold or
+/// inconsistently oriented mesh, with the edge named). Thread-safe: the input is only read.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn umesh_remesh(
+    mesh: *const umesh_mesh,
+    target_edge_length: f64,
+    iterations: i32,
+    out: *mut *mut umesh_mesh,
+) -> umesh_status {
+    ffi_guard(|| {
+        super::guard::non_null(out, "out")?;
+        unsafe { out.write(std::ptr::null_mut()) };
+        // SAFETY: NULL or a live handle.
+        let m = unsafe { super::mesh::mesh_ref(mesh, "mesh") }?;
+        let n = count_arg(iterations, "iterations")?;
+        let r = crate::optimize::remesh(m, target_edge_length, n, 0.0)?;
+        unsafe { out.write(umesh_mesh::into_raw(r)) };
+        Ok(())
+    })
+}

@@ -1,8 +1,10 @@
-//! Mesh optimisation: edge swaps for a chosen cost, then vertex smoothing.
+//! Mesh optimisation: edge swaps for a chosen cost, vertex smoothing, isotropic remeshing.
 
+pub mod remesh;
 pub mod smooth;
 pub mod swap;
 
+pub use remesh::remesh;
 pub use smooth::{Smoothing, smooth};
 pub use swap::{SwapCriterion, swap_edges};
 

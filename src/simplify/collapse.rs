@@ -195,6 +195,9 @@ struct State<'a> {
     log: Option<Vec<Record>>,
     /// Per-vertex marks for neighbour sets (epoch-stamped, so clearing is O(1)).
     marks: std::cell::RefCell<(Vec<u32>, u32)>,
+    /// Remeshing mode (shortest, longest): only edges shorter than the first collapse, shortest
+    /// first, to their midpoint, and no edge may come out longer than the second.
+    lengths: Option<(f64, f64)>,
 }
 
 /// One collapse, as the progressive record keeps it: enough to undo it.
@@ -264,6 +267,36 @@ impl State<'_> {
         let qe = self.qe[ai].add(&self.qe[bi]);
         let mut best: Option<Plan> = None;
         let (pa, pb) = (self.pos[ai], self.pos[bi]);
+        if let Some((shortest, _)) = self.lengths {
+            let d = sub(pa, pb);
+            let len2 = dot(d, d);
+            if len2 >= shortest * shortest || (self.locked[ai] && self.locked[bi]) {
+                return None;
+            }
+            let fixed_a = self.locked[ai] || (ca && !cb);
+            let fixed_b = self.locked[bi] || (cb && !ca);
+            let (keep, remove, pos) = match (fixed_a, fixed_b) {
+                (true, true) => return None,
+                (true, false) => (a, b, pa),
+                (false, true) => (b, a, pb),
+                (false, false) => (
+                    a,
+                    b,
+                    [
+                        0.5 * (pa[0] + pb[0]),
+                        0.5 * (pa[1] + pb[1]),
+                        0.5 * (pa[2] + pb[2]),
+                    ],
+                ),
+            };
+            return Some(Plan {
+                keep,
+                remove,
+                pos,
+                cost: len2,
+                error: qe.eval(pos).sqrt(),
+            });
+        }
         // Where quadrics tie (flat or uniformly curved regions), shorter edges go first: without
         // this, one vertex would swallow its whole flat neighbourhood in index order, growing a
         // fan of slivers whose checks cost its valence squared.
@@ -338,6 +371,17 @@ impl State<'_> {
             .count();
         if common != shared.len() {
             return false;
+        }
+        // Remeshing: no edge may come out longer than the bound.
+        if let Some((_, longest)) = self.lengths {
+            for x in self.neighbours(k).into_iter().chain(self.neighbours(r)) {
+                if x != k && x != r {
+                    let d = sub(self.pos[x as usize], p.pos);
+                    if dot(d, d) > longest * longest {
+                        return false;
+                    }
+                }
+            }
         }
         // A dying triangle on a non-manifold edge would change how the sheets there join.
         for &t in &shared {
@@ -510,7 +554,7 @@ pub fn simplify_with_progress(
     progress: &mut dyn FnMut(f64) -> bool,
 ) -> Result<Simplified> {
     check_options(mesh, o)?;
-    let (result, _, cancelled) = run(mesh, o, progress, false);
+    let (result, _, cancelled) = run(mesh, o, progress, false, None);
     if cancelled {
         return Err(Error::new(
             crate::ErrorKind::Cancelled,
@@ -619,7 +663,7 @@ pub fn simplify_progressive(mesh: &TriMesh, o: &SimplifyOptions) -> Result<Progr
         ..o.clone()
     };
     check_options(mesh, &all)?;
-    let (coarse, records, _) = run(mesh, &all, &mut |_| true, true);
+    let (coarse, records, _) = run(mesh, &all, &mut |_| true, true, None);
     let records = records.unwrap_or_default();
     let coarse_tris = coarse
         .triangle_origin
@@ -642,6 +686,26 @@ pub fn simplify_progressive(mesh: &TriMesh, o: &SimplifyOptions) -> Result<Progr
     })
 }
 
+/// Collapses every edge shorter than `shortest` (shortest first, to its midpoint; boundary and
+/// feature lines kept as in [`simplify`]) unless that makes an edge longer than `longest`:
+/// the collapse step of isotropic remeshing.
+pub(crate) fn collapse_short_edges(
+    mesh: &TriMesh,
+    shortest: f64,
+    longest: f64,
+    feature_angle_deg: f64,
+) -> TriMesh {
+    let o = SimplifyOptions {
+        // A stop criterion for the checks; the run ends when no short edge is left.
+        max_error: f64::MAX,
+        feature_angle_deg,
+        ..Default::default()
+    };
+    run(mesh, &o, &mut |_| true, false, Some((shortest, longest)))
+        .0
+        .mesh
+}
+
 /// The whole run; with `record`, the collapses are logged for a progressive mesh. Returns the
 /// result, the log, and whether the progress callback cancelled.
 fn run(
@@ -649,6 +713,7 @@ fn run(
     o: &SimplifyOptions,
     progress: &mut dyn FnMut(f64) -> bool,
     record: bool,
+    lengths: Option<(f64, f64)>,
 ) -> (Simplified, Option<Vec<Record>>, bool) {
     let nv = mesh.num_vertices();
     let nt = mesh.num_triangles();
@@ -801,6 +866,7 @@ fn run(
         input_normal: normals,
         log: record.then(Vec::new),
         marks: std::cell::RefCell::new((vec![0; nv], 0)),
+        lengths,
     };
     let mut heap: BinaryHeap<Entry> = BinaryHeap::new();
     let push = |s: &State, heap: &mut BinaryHeap<Entry>, a: u32, b: u32| {
