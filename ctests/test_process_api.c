@@ -43,6 +43,22 @@ int main(int argc, char **argv) {
   CHECK(umesh_mesh_topology(fandisk, &a) == UMESH_OK && umesh_mesh_topology(out, &b) == UMESH_OK);
   CHECK(a.genus == b.genus && b.is_manifold == 1);
 
+  /* Vertex removal keeps the input's positions. */
+  umesh_simplify_options vo = umesh_simplify_options_default();
+  vo.target_ratio = 0.2;
+  vo.collapse = UMESH_SIMPLIFY_VERTEX_REMOVAL;
+  vo.feature_angle_deg = 40;
+  umesh_mesh *vr = NULL;
+  CHECK(umesh_simplify(fandisk, &vo, &vr) == UMESH_OK);
+  const int32_t *org = umesh_mesh_vertex_origin(vr);
+  int same_pos = org != NULL;
+  for (int v = 0; org && v < umesh_mesh_num_vertices(vr); ++v)
+    for (int k = 0; k < 3; ++k) same_pos = same_pos && umesh_mesh_coords(vr)[3 * v + k] == umesh_mesh_coords(fandisk)[3 * org[v] + k];
+  CHECK(same_pos);
+  umesh_mesh_free(vr);
+  umesh_progressive *none = NULL;
+  CHECK_ERR(umesh_simplify_progressive(fandisk, &vo, &none), UMESH_ERR_INVALID_ARGUMENT, "edge collapses");
+
   /* A progressive record: a level equals the direct simplification to its count. */
   umesh_simplify_options po = umesh_simplify_options_default();
   po.feature_angle_deg = 40;

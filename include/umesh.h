@@ -113,6 +113,13 @@
 #define UMESH_SIMPLIFY_HALF_EDGE_COLLAPSE 1
 
 /**
+ * umesh_simplify_options.collapse: vertices are removed and their holes triangulated for the
+ * largest smallest angle; only interior vertices go, so the boundary stays exactly
+ * (umesh_simplify only, not umesh_simplify_progressive).
+ */
+#define UMESH_SIMPLIFY_VERTEX_REMOVAL 2
+
+/**
  * Major version of the header; the shared library's SONAME carries it.
  */
 #define UMESH_VERSION_MAJOR 0
@@ -463,7 +470,8 @@ typedef struct umesh_simplify_options {
    */
   double max_error;
   /**
-   * UMESH_SIMPLIFY_EDGE_COLLAPSE (default) or UMESH_SIMPLIFY_HALF_EDGE_COLLAPSE.
+   * UMESH_SIMPLIFY_EDGE_COLLAPSE (default), UMESH_SIMPLIFY_HALF_EDGE_COLLAPSE or
+   * UMESH_SIMPLIFY_VERTEX_REMOVAL.
    */
   int32_t collapse;
   /**

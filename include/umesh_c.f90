@@ -51,6 +51,10 @@ module umesh_c
   ! umesh_simplify_options.collapse: one end moves onto the other; the output's vertices are
   ! input vertices at their input positions.
   integer(c_int32_t), parameter :: UMESH_SIMPLIFY_HALF_EDGE_COLLAPSE = 1
+  ! umesh_simplify_options.collapse: vertices are removed and their holes triangulated for the
+  ! largest smallest angle; only interior vertices go, so the boundary stays exactly
+  ! (umesh_simplify only, not umesh_simplify_progressive).
+  integer(c_int32_t), parameter :: UMESH_SIMPLIFY_VERTEX_REMOVAL = 2
   ! Major version of the header; the shared library's SONAME carries it.
   integer(c_int32_t), parameter :: UMESH_VERSION_MAJOR = 0
   ! Minor version of the header.
@@ -231,7 +235,8 @@ module umesh_c
     ! Stop before a collapse whose error exceeds this, relative to the bounding-box diagonal
     ! (0: unused).
     real(c_double) :: max_error
-    ! UMESH_SIMPLIFY_EDGE_COLLAPSE (default) or UMESH_SIMPLIFY_HALF_EDGE_COLLAPSE.
+    ! UMESH_SIMPLIFY_EDGE_COLLAPSE (default), UMESH_SIMPLIFY_HALF_EDGE_COLLAPSE or
+    ! UMESH_SIMPLIFY_VERTEX_REMOVAL.
     integer(c_int32_t) :: collapse
     ! Non-zero: weight each triangle's plane by its area in the priority. Default 0.
     integer(c_int32_t) :: area_weighted

@@ -458,3 +458,50 @@ fn remeshing_evens_the_edges_and_keeps_the_surface() {
         umesh::ErrorKind::Topology
     );
 }
+
+#[test]
+fn vertex_removal_keeps_input_vertices_and_the_boundary() {
+    for name in ["stanford-bunny", "fandisk", "rocker-arm"] {
+        let m = mesh(name);
+        let o = SimplifyOptions {
+            target_ratio: 0.2,
+            operator: Operator::VertexRemoval,
+            feature_angle_deg: 40.0,
+            ..Default::default()
+        };
+        let s = simplify(&m, &o).unwrap();
+        assert!(
+            s.mesh.num_triangles() as f64 <= 0.2 * m.num_triangles() as f64 + 2.0,
+            "{name}"
+        );
+        let (t0, t1) = (umesh::topology(&m), umesh::topology(&s.mesh));
+        assert_eq!(
+            (t1.genus, t1.num_boundary_loops, t1.is_manifold),
+            (t0.genus, t0.num_boundary_loops, true),
+            "{name}"
+        );
+        for (v, &orig) in s.vertex_origin.iter().enumerate() {
+            assert_eq!(s.mesh.point(v), m.point(orig as usize), "{name}");
+        }
+        // Every boundary vertex of the input survives.
+        let b0 = umesh::mesh::boundary_vertices(&m)
+            .iter()
+            .filter(|&&b| b)
+            .count();
+        let b1 = umesh::mesh::boundary_vertices(&s.mesh)
+            .iter()
+            .filter(|&&b| b)
+            .count();
+        assert_eq!(b0, b1, "{name}");
+        for t in 0..s.mesh.num_triangles() {
+            let n = normal(&s.mesh, t);
+            assert!(n.iter().any(|&x| x != 0.0), "{name}: a degenerate triangle");
+        }
+    }
+    // Not for progressive records.
+    let o = SimplifyOptions {
+        operator: Operator::VertexRemoval,
+        ..Default::default()
+    };
+    assert!(umesh::simplify::simplify_progressive(&mesh("spot"), &o).is_err());
+}

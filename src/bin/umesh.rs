@@ -279,6 +279,8 @@ enum CollapseArg {
     Edge,
     /// One end moves onto the other (vertices stay input vertices).
     HalfEdge,
+    /// Interior vertices are removed and their holes triangulated anew.
+    VertexRemoval,
 }
 
 #[derive(Clone, Copy, clap::ValueEnum)]
@@ -427,6 +429,7 @@ fn run(cli: Cli) -> Result<(), Error> {
                 operator: match operator {
                     CollapseArg::Edge => Operator::EdgeCollapse,
                     CollapseArg::HalfEdge => Operator::HalfEdgeCollapse,
+                    CollapseArg::VertexRemoval => Operator::VertexRemoval,
                 },
                 lock_boundary: keep_boundary,
                 feature_angle_deg: feature_angle,

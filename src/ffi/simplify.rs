@@ -12,6 +12,11 @@ pub const UMESH_SIMPLIFY_EDGE_COLLAPSE: i32 = 0;
 /// input vertices at their input positions.
 pub const UMESH_SIMPLIFY_HALF_EDGE_COLLAPSE: i32 = 1;
 
+/// umesh_simplify_options.collapse: vertices are removed and their holes triangulated for the
+/// largest smallest angle; only interior vertices go, so the boundary stays exactly
+/// (umesh_simplify only, not umesh_simplify_progressive).
+pub const UMESH_SIMPLIFY_VERTEX_REMOVAL: i32 = 2;
+
 /// Options of umesh_simplify(); fill with umesh_simplify_options_default(). At least one of
 /// target_triangles, target_ratio and max_error must be set; the first reached stops.
 #[repr(C)]
@@ -24,7 +29,8 @@ pub struct umesh_simplify_options {
     /// Stop before a collapse whose error exceeds this, relative to the bounding-box diagonal
     /// (0: unused).
     pub max_error: f64,
-    /// UMESH_SIMPLIFY_EDGE_COLLAPSE (default) or UMESH_SIMPLIFY_HALF_EDGE_COLLAPSE.
+    /// UMESH_SIMPLIFY_EDGE_COLLAPSE (default), UMESH_SIMPLIFY_HALF_EDGE_COLLAPSE or
+    /// UMESH_SIMPLIFY_VERTEX_REMOVAL.
     pub collapse: i32,
     /// Non-zero: weight each triangle's plane by its area in the priority. Default 0.
     pub area_weighted: i32,
@@ -76,6 +82,7 @@ fn read(o: &umesh_simplify_options) -> Result<SimplifyOptions> {
     let operator = match o.collapse {
         UMESH_SIMPLIFY_EDGE_COLLAPSE => Operator::EdgeCollapse,
         UMESH_SIMPLIFY_HALF_EDGE_COLLAPSE => Operator::HalfEdgeCollapse,
+        UMESH_SIMPLIFY_VERTEX_REMOVAL => Operator::VertexRemoval,
         c => {
             return Err(Error::invalid_argument(format!(
                 "options->collapse is {c}, not a UMESH_SIMPLIFY_* value"

@@ -44,6 +44,9 @@ pub enum Operator {
     EdgeCollapse,
     /// One end moves onto the other: the output's vertices are input vertices, unmoved.
     HalfEdgeCollapse,
+    /// A vertex is removed and its hole triangulated for the largest smallest angle; only
+    /// interior vertices go, so the boundary stays exactly (see [`super::removal`]).
+    VertexRemoval,
 }
 
 /// What to simplify to and what to keep.
@@ -329,7 +332,8 @@ impl State<'_> {
                     consider(b, a, pb);
                 }
             }
-            Operator::EdgeCollapse => {
+            // Vertex removal runs elsewhere (super::removal); here it never comes.
+            Operator::EdgeCollapse | Operator::VertexRemoval => {
                 if fixed_a && fixed_b {
                     return None;
                 }
@@ -554,6 +558,14 @@ pub fn simplify_with_progress(
     progress: &mut dyn FnMut(f64) -> bool,
 ) -> Result<Simplified> {
     check_options(mesh, o)?;
+    if o.operator == Operator::VertexRemoval {
+        return super::removal::simplify_by_removal(mesh, o, progress)?.ok_or_else(|| {
+            Error::new(
+                crate::ErrorKind::Cancelled,
+                "the progress callback cancelled the simplification",
+            )
+        });
+    }
     let (result, _, cancelled) = run(mesh, o, progress, false, None);
     if cancelled {
         return Err(Error::new(
@@ -663,6 +675,11 @@ pub fn simplify_progressive(mesh: &TriMesh, o: &SimplifyOptions) -> Result<Progr
         ..o.clone()
     };
     check_options(mesh, &all)?;
+    if o.operator == Operator::VertexRemoval {
+        return Err(Error::invalid_argument(
+            "a progressive record is made of edge collapses: use EdgeCollapse or HalfEdgeCollapse",
+        ));
+    }
     let (coarse, records, _) = run(mesh, &all, &mut |_| true, true, None);
     let records = records.unwrap_or_default();
     let coarse_tris = coarse

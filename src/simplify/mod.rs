@@ -1,8 +1,9 @@
-//! Mesh simplification: quadric error edge collapse and half-edge collapse, with validity and
-//! feature constraints.
+//! Mesh simplification: quadric error edge collapse and half-edge collapse, and vertex
+//! removal, with validity and feature constraints.
 
 pub mod collapse;
 pub mod quadric;
+pub mod removal;
 
 pub use collapse::{
     Operator, Progressive, Simplified, SimplifyOptions, simplify, simplify_progressive,
