@@ -43,6 +43,20 @@ int main(int argc, char **argv) {
   CHECK(umesh_mesh_topology(fandisk, &a) == UMESH_OK && umesh_mesh_topology(out, &b) == UMESH_OK);
   CHECK(a.genus == b.genus && b.is_manifold == 1);
 
+  /* The distance criterion, and a bad criterion. */
+  umesh_simplify_options dco = umesh_simplify_options_default();
+  dco.target_ratio = 0.3;
+  dco.criterion = UMESH_SIMPLIFY_DISTANCE;
+  umesh_mesh *dm = NULL;
+  CHECK(umesh_simplify(fandisk, &dco, &dm) == UMESH_OK);
+  CHECK(umesh_mesh_num_triangles(dm) <= 3900);
+  umesh_mesh_free(dm);
+  dco.criterion = 9;
+  CHECK_ERR(umesh_simplify(fandisk, &dco, &dm), UMESH_ERR_INVALID_ARGUMENT, "criterion");
+  dco.criterion = UMESH_SIMPLIFY_DISTANCE;
+  dco.collapse = UMESH_SIMPLIFY_VERTEX_REMOVAL;
+  CHECK_ERR(umesh_simplify(fandisk, &dco, &dm), UMESH_ERR_INVALID_ARGUMENT, "distance");
+
   /* Vertex removal keeps the input's positions. */
   umesh_simplify_options vo = umesh_simplify_options_default();
   vo.target_ratio = 0.2;

@@ -120,6 +120,17 @@
 #define UMESH_SIMPLIFY_VERTEX_REMOVAL 2
 
 /**
+ * umesh_simplify_options.criterion: the quadric error of the merged vertex (default).
+ */
+#define UMESH_SIMPLIFY_QUADRIC 0
+
+/**
+ * umesh_simplify_options.criterion: the one-sided distance from the input vertices gathered
+ * into the collapsed edge to the triangles around the merged vertex (slower; collapses only).
+ */
+#define UMESH_SIMPLIFY_DISTANCE 1
+
+/**
  * Major version of the header; the shared library's SONAME carries it.
  */
 #define UMESH_VERSION_MAJOR 0
@@ -514,6 +525,10 @@ typedef struct umesh_simplify_options {
    * Passed to progress as is.
    */
   void *progress_user;
+  /**
+   * UMESH_SIMPLIFY_QUADRIC (default) or UMESH_SIMPLIFY_DISTANCE.
+   */
+  int32_t criterion;
 } umesh_simplify_options;
 
 /**

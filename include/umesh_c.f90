@@ -55,6 +55,11 @@ module umesh_c
   ! largest smallest angle; only interior vertices go, so the boundary stays exactly
   ! (umesh_simplify only, not umesh_simplify_progressive).
   integer(c_int32_t), parameter :: UMESH_SIMPLIFY_VERTEX_REMOVAL = 2
+  ! umesh_simplify_options.criterion: the quadric error of the merged vertex (default).
+  integer(c_int32_t), parameter :: UMESH_SIMPLIFY_QUADRIC = 0
+  ! umesh_simplify_options.criterion: the one-sided distance from the input vertices gathered
+  ! into the collapsed edge to the triangles around the merged vertex (slower; collapses only).
+  integer(c_int32_t), parameter :: UMESH_SIMPLIFY_DISTANCE = 1
   ! Major version of the header; the shared library's SONAME carries it.
   integer(c_int32_t), parameter :: UMESH_VERSION_MAJOR = 0
   ! Minor version of the header.
@@ -260,6 +265,8 @@ module umesh_c
     type(c_funptr) :: progress
     ! Passed to progress as is.
     type(c_ptr) :: progress_user
+    ! UMESH_SIMPLIFY_QUADRIC (default) or UMESH_SIMPLIFY_DISTANCE.
+    integer(c_int32_t) :: criterion
   end type umesh_simplify_options
 
   ! The combinatorial topology of a mesh, as umesh_mesh_topology() reports it. Counts are of

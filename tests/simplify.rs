@@ -505,3 +505,55 @@ fn vertex_removal_keeps_input_vertices_and_the_boundary() {
     };
     assert!(umesh::simplify::simplify_progressive(&mesh("spot"), &o).is_err());
 }
+
+#[test]
+fn distance_criterion_bounds_the_distance_from_the_input() {
+    use umesh::simplify::Criterion;
+    let m = mesh("spot");
+    let o = SimplifyOptions {
+        max_error: 0.004,
+        criterion: Criterion::Distance,
+        ..Default::default()
+    };
+    let s = simplify(&m, &o).unwrap();
+    assert!(
+        s.mesh.num_triangles() < m.num_triangles() / 2,
+        "{}",
+        s.mesh.num_triangles()
+    );
+    assert!(s.error <= 0.004);
+    let t1 = umesh::topology(&s.mesh);
+    assert!(t1.is_manifold && t1.genus == Some(0));
+    // The one-sided distance from the input vertices, measured here over the whole result.
+    let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
+    for v in 0..m.num_vertices() {
+        let p = m.point3(v);
+        for a in 0..3 {
+            lo[a] = lo[a].min(p[a]);
+            hi[a] = hi[a].max(p[a]);
+        }
+    }
+    let diag = ((0..3).map(|a| (hi[a] - lo[a]).powi(2)).sum::<f64>()).sqrt();
+    let far = (0..m.num_vertices())
+        .map(|v| {
+            let p = m.point3(v);
+            s.mesh
+                .triangles()
+                .iter()
+                .map(|t| point_triangle_distance(p, t.map(|x| s.mesh.point3(x as usize))))
+                .fold(f64::INFINITY, f64::min)
+        })
+        .fold(0.0, f64::max);
+    assert!(
+        far <= 0.004 * diag * (1.0 + 1e-9),
+        "an input vertex is {} diagonals away",
+        far / diag
+    );
+    let bad = SimplifyOptions {
+        target_ratio: 0.5,
+        operator: Operator::VertexRemoval,
+        criterion: Criterion::Distance,
+        ..Default::default()
+    };
+    assert!(simplify(&m, &bad).is_err());
+}

@@ -204,6 +204,9 @@ enum Command {
         /// Refuse collapses that make a smallest angle fall below this (degrees).
         #[arg(long, default_value_t = 0.0)]
         min_angle: f64,
+        /// Price collapses by the distance from the input instead of the quadric error.
+        #[arg(long)]
+        distance: bool,
     },
     /// Improve a mesh in place: edge swaps for a cost, then smoothing.
     Optimize {
@@ -413,8 +416,9 @@ fn run(cli: Cli) -> Result<(), Error> {
             keep_boundary,
             feature_angle,
             min_angle,
+            distance,
         } => {
-            use umesh::simplify::{Operator, SimplifyOptions};
+            use umesh::simplify::{Criterion, Operator, SimplifyOptions};
             let m = umesh::io::read(&input)?;
             let target_triangles = match triangles {
                 Some(t) => usize::try_from(t).map_err(|_| {
@@ -434,6 +438,11 @@ fn run(cli: Cli) -> Result<(), Error> {
                 lock_boundary: keep_boundary,
                 feature_angle_deg: feature_angle,
                 min_angle_deg: min_angle,
+                criterion: if distance {
+                    Criterion::Distance
+                } else {
+                    Criterion::Quadric
+                },
                 ..Default::default()
             };
             let start = std::time::Instant::now();

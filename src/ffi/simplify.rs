@@ -4,7 +4,7 @@ use super::guard::{count_arg, ffi_guard, ffi_guard_value, input_slice, non_null}
 use super::mesh::{Origins, handle_ref, umesh_mesh};
 use super::status::umesh_status;
 use crate::error::{Error, Result};
-use crate::simplify::{Operator, SimplifyOptions, simplify, simplify_with_progress};
+use crate::simplify::{Criterion, Operator, SimplifyOptions, simplify, simplify_with_progress};
 
 /// umesh_simplify_options.collapse: both ends merge at the point of least quadric error.
 pub const UMESH_SIMPLIFY_EDGE_COLLAPSE: i32 = 0;
@@ -16,6 +16,12 @@ pub const UMESH_SIMPLIFY_HALF_EDGE_COLLAPSE: i32 = 1;
 /// largest smallest angle; only interior vertices go, so the boundary stays exactly
 /// (umesh_simplify only, not umesh_simplify_progressive).
 pub const UMESH_SIMPLIFY_VERTEX_REMOVAL: i32 = 2;
+
+/// umesh_simplify_options.criterion: the quadric error of the merged vertex (default).
+pub const UMESH_SIMPLIFY_QUADRIC: i32 = 0;
+/// umesh_simplify_options.criterion: the one-sided distance from the input vertices gathered
+/// into the collapsed edge to the triangles around the merged vertex (slower; collapses only).
+pub const UMESH_SIMPLIFY_DISTANCE: i32 = 1;
 
 /// Options of umesh_simplify(); fill with umesh_simplify_options_default(). At least one of
 /// target_triangles, target_ratio and max_error must be set; the first reached stops.
@@ -54,6 +60,8 @@ pub struct umesh_simplify_options {
     pub progress: Option<unsafe extern "C" fn(user: *mut std::ffi::c_void, fraction: f64) -> i32>,
     /// Passed to progress as is.
     pub progress_user: *mut std::ffi::c_void,
+    /// UMESH_SIMPLIFY_QUADRIC (default) or UMESH_SIMPLIFY_DISTANCE.
+    pub criterion: i32,
 }
 
 const DEFAULT_SIMPLIFY: umesh_simplify_options = umesh_simplify_options {
@@ -70,6 +78,7 @@ const DEFAULT_SIMPLIFY: umesh_simplify_options = umesh_simplify_options {
     num_locked_vertices: 0,
     progress: None,
     progress_user: std::ptr::null_mut(),
+    criterion: UMESH_SIMPLIFY_QUADRIC,
 };
 
 /// The default options (no stop criterion yet: set one). Never fails.
@@ -86,6 +95,15 @@ fn read(o: &umesh_simplify_options) -> Result<SimplifyOptions> {
         c => {
             return Err(Error::invalid_argument(format!(
                 "options->collapse is {c}, not a UMESH_SIMPLIFY_* value"
+            )));
+        }
+    };
+    let criterion = match o.criterion {
+        UMESH_SIMPLIFY_QUADRIC => Criterion::Quadric,
+        UMESH_SIMPLIFY_DISTANCE => Criterion::Distance,
+        c => {
+            return Err(Error::invalid_argument(format!(
+                "options->criterion is {c}, not UMESH_SIMPLIFY_QUADRIC or UMESH_SIMPLIFY_DISTANCE"
             )));
         }
     };
@@ -108,6 +126,7 @@ fn read(o: &umesh_simplify_options) -> Result<SimplifyOptions> {
         max_error: o.max_error,
         operator,
         area_weighted: o.area_weighted != 0,
+        criterion,
         lock_boundary: o.lock_boundary != 0,
         feature_angle_deg: o.feature_angle_deg,
         max_normal_deviation_deg: o.max_normal_deviation_deg,

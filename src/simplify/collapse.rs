@@ -49,6 +49,18 @@ pub enum Operator {
     VertexRemoval,
 }
 
+/// What a collapse costs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Criterion {
+    /// The quadric error of the merged vertex (Garland–Heckbert).
+    #[default]
+    Quadric,
+    /// The one-sided distance from the input: the largest distance from the input vertices
+    /// gathered into the two ends to the triangles around the merged vertex. Slower, and its
+    /// error bound is a true distance.
+    Distance,
+}
+
 /// What to simplify to and what to keep.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SimplifyOptions {
@@ -65,6 +77,9 @@ pub struct SimplifyOptions {
     /// Weight each triangle's plane by its area in the priority (the error bound stays
     /// unweighted).
     pub area_weighted: bool,
+    /// The cost of a collapse (edge and half-edge collapse; vertex removal prices by plane
+    /// distance).
+    pub criterion: Criterion,
     /// Boundary vertices never move (true), or slide along the boundary held by boundary
     /// quadrics (false).
     pub lock_boundary: bool,
@@ -88,6 +103,7 @@ impl Default for SimplifyOptions {
             max_error: 0.0,
             operator: Operator::EdgeCollapse,
             area_weighted: false,
+            criterion: Criterion::Quadric,
             lock_boundary: false,
             feature_angle_deg: 0.0,
             max_normal_deviation_deg: 60.0,
@@ -198,6 +214,10 @@ struct State<'a> {
     log: Option<Vec<Record>>,
     /// Per-vertex marks for neighbour sets (epoch-stamped, so clearing is O(1)).
     marks: std::cell::RefCell<(Vec<u32>, u32)>,
+    /// The input vertices gathered into each vertex (for the distance criterion).
+    absorbed: Vec<Vec<u32>>,
+    /// The input positions.
+    input_pos: Vec<[f64; 3]>,
     /// Remeshing mode (shortest, longest): only edges shorter than the first collapse, shortest
     /// first, to their midpoint, and no edge may come out longer than the second.
     lengths: Option<(f64, f64)>,
@@ -356,7 +376,78 @@ impl State<'_> {
                 }
             }
         }
+        if self.o.criterion == Criterion::Distance {
+            if let Some(p) = best.as_mut() {
+                let d = self.distance_after(p.keep, p.remove, p.pos);
+                p.cost = d * d + tie;
+                p.error = d;
+            }
+        }
         best
+    }
+
+    /// The largest distance from input vertices to the triangles around the vertex that
+    /// gathered them, after `r` merges into `k` at `pos`. Every vertex's fan is checked whose
+    /// triangles the collapse changes (the merged vertex's and its neighbours'), which keeps
+    /// the invariant that each input vertex lies within the bound of its gatherer's fan.
+    fn distance_after(&self, k: u32, r: u32, pos: [f64; 3]) -> f64 {
+        let moved = |t: u32| {
+            self.tris[t as usize].map(|v| {
+                if v == k || v == r {
+                    pos
+                } else {
+                    self.pos[v as usize]
+                }
+            })
+        };
+        let dies = |t: u32| {
+            let tri = self.tris[t as usize];
+            tri.contains(&k) && tri.contains(&r)
+        };
+        let worst_of = |points: &[u32], fan: &[[[f64; 3]; 3]]| -> f64 {
+            let mut worst = 0.0f64;
+            for &q in points {
+                let p = self.input_pos[q as usize];
+                let nearest = fan
+                    .iter()
+                    .map(|t| {
+                        let c = crate::optimize::smooth::closest_on_triangle(p, t[0], t[1], t[2]);
+                        let d = sub(c, p);
+                        dot(d, d)
+                    })
+                    .fold(f64::INFINITY, f64::min);
+                worst = worst.max(nearest);
+            }
+            worst
+        };
+        let merged: Vec<[[f64; 3]; 3]> = self.vt[k as usize]
+            .iter()
+            .chain(&self.vt[r as usize])
+            .filter(|&&t| !dies(t))
+            .map(|&t| moved(t))
+            .collect();
+        let mut worst = worst_of(&self.absorbed[k as usize], &merged)
+            .max(worst_of(&self.absorbed[r as usize], &merged));
+        let mut ring = self.neighbours(k);
+        ring.extend(self.neighbours(r));
+        ring.sort_unstable();
+        ring.dedup();
+        for x in ring {
+            if x == k || x == r {
+                continue;
+            }
+            let fan: Vec<[[f64; 3]; 3]> = self.vt[x as usize]
+                .iter()
+                .filter(|&&t| !dies(t))
+                .map(|&t| moved(t))
+                .collect();
+            worst = worst.max(worst_of(&self.absorbed[x as usize], &fan));
+        }
+        if worst.is_finite() {
+            worst.sqrt()
+        } else {
+            f64::INFINITY
+        }
     }
 
     fn valid(&self, p: &Plan) -> bool {
@@ -520,6 +611,10 @@ impl State<'_> {
         self.qe[k as usize] = self.qe[k as usize].add(&self.qe[r as usize]);
         self.constrained[k as usize] |= self.constrained[r as usize];
         self.removed[r as usize] = true;
+        if !self.absorbed.is_empty() {
+            let moved = std::mem::take(&mut self.absorbed[r as usize]);
+            self.absorbed[k as usize].extend(moved);
+        }
         self.stamp[k as usize] += 1;
         self.stamp[r as usize] += 1;
         died
@@ -736,6 +831,7 @@ fn run(
     let nt = mesh.num_triangles();
     let dim = mesh.dim();
     let pos: Vec<[f64; 3]> = (0..nv).map(|v| mesh.point3(v)).collect();
+    let input_pos = pos.clone();
     let planar = dim == 2;
     let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
     for p in &pos {
@@ -883,6 +979,16 @@ fn run(
         input_normal: normals,
         log: record.then(Vec::new),
         marks: std::cell::RefCell::new((vec![0; nv], 0)),
+        absorbed: if o.criterion == Criterion::Distance {
+            (0..nv as u32).map(|v| vec![v]).collect()
+        } else {
+            Vec::new()
+        },
+        input_pos: if o.criterion == Criterion::Distance {
+            input_pos
+        } else {
+            Vec::new()
+        },
         lengths,
     };
     let mut heap: BinaryHeap<Entry> = BinaryHeap::new();
@@ -1004,6 +1110,11 @@ fn check_options(mesh: &TriMesh, o: &SimplifyOptions) -> Result<()> {
     if o.target_triangles == 0 && o.target_ratio == 0.0 && o.max_error == 0.0 {
         return Err(Error::invalid_argument(
             "no stop criterion: set target_triangles, target_ratio or max_error",
+        ));
+    }
+    if o.criterion == Criterion::Distance && o.operator == Operator::VertexRemoval {
+        return Err(Error::invalid_argument(
+            "the distance criterion prices collapses; vertex removal prices by plane distance",
         ));
     }
     if o.target_triangles > mesh.num_triangles() {

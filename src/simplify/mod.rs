@@ -6,7 +6,7 @@ pub mod quadric;
 pub mod removal;
 
 pub use collapse::{
-    Operator, Progressive, Simplified, SimplifyOptions, simplify, simplify_progressive,
+    Criterion, Operator, Progressive, Simplified, SimplifyOptions, simplify, simplify_progressive,
     simplify_with_progress,
 };
 pub use quadric::Quadric;
