@@ -4,13 +4,17 @@
 # quadric Decimater, on the same inputs and targets in the same run; every result is measured
 # by simplify_rs (sampled symmetric Hausdorff and RMS in % of the bounding-box diagonal,
 # smallest angle, triangles facing against the input, topology kept).
-# Usage: bench/run_simplify.sh [REPS]   (needs libcgal-dev, libeigen3-dev, libopenmesh-dev)
+# Inputs: the bunny, fandisk, rocker-arm, and bunny-loop2 (the bunny Loop-subdivided twice,
+# 1.1 million triangles, made here; one run each there, CGAL takes half a minute on it).
+# Usage: bench/run_simplify.sh [REPS]   (needs libcgal-dev, libeigen3-dev, libopenmesh-dev;
+# pip installs numpy and fast-simplification when missing)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 reps=${1:-3}
 work=${UMESH_BENCH_DIR:-/tmp/umesh-bench}
 data="$here/../../shared/data/meshes"
 mkdir -p "$work/simplified"
+python3 -c "import numpy, fast_simplification" 2>/dev/null || pip install -q numpy fast-simplification
 (cd "$here" && cargo build --release --quiet --bins)
 cmake -S "$here" -B "$work/build" -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$work/build" --target simplify_anchors >/dev/null
@@ -18,17 +22,25 @@ rs="$here/target/release/simplify_rs"
 cpp="$work/build/simplify_anchors"
 results="$work/simplify.txt"
 : > "$results"
-for mesh in stanford-bunny fandisk rocker-arm; do
+big="$work/bunny-loop2.obj"
+[ -f "$big" ] || "$rs" big-bunny "$data/stanford-bunny.obj" "$big"
+for mesh in stanford-bunny fandisk rocker-arm bunny-loop2; do
+  file="$data/$mesh.obj"
+  n=$reps
+  if [ "$mesh" = bunny-loop2 ]; then file="$big"; n=1; fi
   for ratio in 0.1 0.01; do
     for tool in umesh umesh-features meshopt; do
       out="$work/simplified/$mesh-$ratio-$tool.obj"
-      s=$("$rs" run "$tool" "$data/$mesh.obj" "$ratio" "$reps" "$out")
-      "$rs" measure "$tool" "$data/$mesh.obj" "$out" "$s" >> "$results"
+      s=$("$rs" run "$tool" "$file" "$ratio" "$n" "$out")
+      "$rs" measure "$tool" "$file" "$out" "$s" >> "$results"
     done
+    out="$work/simplified/$mesh-$ratio-fast-simplification.obj"
+    s=$(python3 "$here/fast_simplify.py" "$file" "$ratio" "$n" "$out")
+    "$rs" measure fast-simplification "$file" "$out" "$s" >> "$results"
     for tool in cgal-gh cgal-lt openmesh; do
       out="$work/simplified/$mesh-$ratio-$tool.obj"
-      s=$("$cpp" "$tool" "$data/$mesh.obj" "$ratio" "$reps" "$out" | tail -1)
-      "$rs" measure "$tool" "$data/$mesh.obj" "$out" "$s" >> "$results"
+      s=$("$cpp" "$tool" "$file" "$ratio" "$n" "$out" | tail -1)
+      "$rs" measure "$tool" "$file" "$out" "$s" >> "$results"
     done
   done
 done

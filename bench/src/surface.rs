@@ -13,7 +13,11 @@ fn dot(a: P, b: P) -> f64 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 fn cross(a: P, b: P) -> P {
-    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
 }
 
 /// The squared distance from p to triangle abc (closest-point regions).
@@ -52,7 +56,11 @@ fn dist2(p: P, a: P, b: P, c: P) -> f64 {
     }
     let den = 1.0 / (va + vb + vc);
     let (v, w) = (vb * den, vc * den);
-    at([a[0] + ab[0] * v + ac[0] * w, a[1] + ab[1] * v + ac[1] * w, a[2] + ab[2] * v + ac[2] * w])
+    at([
+        a[0] + ab[0] * v + ac[0] * w,
+        a[1] + ab[1] * v + ac[1] * w,
+        a[2] + ab[2] * v + ac[2] * w,
+    ])
 }
 
 /// A triangle surface with a grid for nearest-triangle queries.
@@ -79,7 +87,10 @@ impl Surface {
         }
         let diag = dot(sub(hi, lo), sub(hi, lo)).sqrt();
         let n = ((t.len() as f64 / 2.0).cbrt() as usize).max(1);
-        let cell = (0..3).map(|a| (hi[a] - lo[a]) / n as f64).fold(0.0, f64::max).max(1e-300);
+        let cell = (0..3)
+            .map(|a| (hi[a] - lo[a]) / n as f64)
+            .fold(0.0, f64::max)
+            .max(1e-300);
         let dims = [0, 1, 2].map(|a| (((hi[a] - lo[a]) / cell).ceil() as usize + 1).max(1));
         let mut grid = vec![Vec::new(); dims[0] * dims[1] * dims[2]];
         let coord = |x: f64, a: usize| (((x - lo[a]) / cell) as usize).min(dims[a] - 1);
@@ -99,12 +110,21 @@ impl Surface {
                 }
             }
         }
-        Surface { p, t, lo, cell, dims, grid, diag }
+        Surface {
+            p,
+            t,
+            lo,
+            cell,
+            dims,
+            grid,
+            diag,
+        }
     }
 
     /// The nearest triangle to q and its squared distance.
     pub fn nearest(&self, q: P) -> (u32, f64) {
-        let c = [0, 1, 2].map(|a| (((q[a] - self.lo[a]) / self.cell).max(0.0) as usize).min(self.dims[a] - 1));
+        let c = [0, 1, 2]
+            .map(|a| (((q[a] - self.lo[a]) / self.cell).max(0.0) as usize).min(self.dims[a] - 1));
         let mut best = (u32::MAX, f64::INFINITY);
         let limit = self.dims.iter().sum::<usize>();
         for r in 0..=limit {
@@ -136,8 +156,16 @@ impl Surface {
         let mut s = Vec::with_capacity(3 * self.t.len());
         for tri in &self.t {
             let [a, b, c] = tri.map(|v| self.p[v as usize]);
-            s.push([(a[0] + b[0] + c[0]) / 3.0, (a[1] + b[1] + c[1]) / 3.0, (a[2] + b[2] + c[2]) / 3.0]);
-            s.push([(a[0] + b[0]) / 2.0, (a[1] + b[1]) / 2.0, (a[2] + b[2]) / 2.0]);
+            s.push([
+                (a[0] + b[0] + c[0]) / 3.0,
+                (a[1] + b[1] + c[1]) / 3.0,
+                (a[2] + b[2] + c[2]) / 3.0,
+            ]);
+            s.push([
+                (a[0] + b[0]) / 2.0,
+                (a[1] + b[1]) / 2.0,
+                (a[2] + b[2]) / 2.0,
+            ]);
             s.push(a);
         }
         s
@@ -170,7 +198,11 @@ impl Surface {
             .enumerate()
             .filter(|(i, tri)| {
                 let [a, b, c] = tri.map(|v| other.p[v as usize]);
-                let centroid = [(a[0] + b[0] + c[0]) / 3.0, (a[1] + b[1] + c[1]) / 3.0, (a[2] + b[2] + c[2]) / 3.0];
+                let centroid = [
+                    (a[0] + b[0] + c[0]) / 3.0,
+                    (a[1] + b[1] + c[1]) / 3.0,
+                    (a[2] + b[2] + c[2]) / 3.0,
+                ];
                 let (t, _) = self.nearest(centroid);
                 dot(self.normal(t), other.normal(*i as u32)) < 0.0
             })
@@ -197,5 +229,8 @@ pub fn compare(a: &Surface, b: &Surface) -> Comparison {
     };
     let (h1, r1) = one(a, b);
     let (h2, r2) = one(b, a);
-    Comparison { hausdorff: h1.max(h2) / a.diag, rms: r1.max(r2) / a.diag }
+    Comparison {
+        hausdorff: h1.max(h2) / a.diag,
+        rms: r1.max(r2) / a.diag,
+    }
 }

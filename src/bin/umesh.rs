@@ -446,17 +446,7 @@ fn run(cli: Cli) -> Result<(), Error> {
                 ..Default::default()
             };
             let start = std::time::Instant::now();
-            // A progress bar on runs long enough to want one.
-            let bar = (m.num_triangles() > 200_000).then(|| {
-                let b = indicatif::ProgressBar::new(1000);
-                b.set_style(
-                    indicatif::ProgressStyle::with_template(
-                        "simplifying {bar:40} {percent}% {elapsed}",
-                    )
-                    .expect("a valid template"),
-                );
-                b
-            });
+            let bar = long_run_bar(m.num_triangles(), "simplifying");
             let s = umesh::simplify::simplify_with_progress(&m, &o, &mut |f| {
                 if let Some(b) = &bar {
                     b.set_position((f * 1000.0) as u64);
@@ -506,7 +496,17 @@ fn run(cli: Cli) -> Result<(), Error> {
                 ..Default::default()
             };
             let start = std::time::Instant::now();
+            // Swaps and smoothing report no fractions: a spinner shows the run is alive.
+            let spinner = (m.num_triangles() > LONG_RUN_TRIANGLES).then(|| {
+                let s = indicatif::ProgressBar::new_spinner();
+                s.set_message("optimising");
+                s.enable_steady_tick(std::time::Duration::from_millis(120));
+                s
+            });
             let swaps = optimize(&mut m, &o, &|_, _| false)?;
+            if let Some(s) = spinner {
+                s.finish_and_clear();
+            }
             say!("{swaps} swaps in {:.3} s", start.elapsed().as_secs_f64());
             umesh::io::write(&m, &output)?;
             say!("wrote {}", output.display());
@@ -520,7 +520,22 @@ fn run(cli: Cli) -> Result<(), Error> {
         } => {
             let m = umesh::io::read(&input)?;
             let start = std::time::Instant::now();
-            let r = umesh::optimize::remesh(&m, length, iterations, feature_angle)?;
+            let bar = long_run_bar(m.num_triangles(), "remeshing");
+            let r = umesh::optimize::remesh_with_progress(
+                &m,
+                length,
+                iterations,
+                feature_angle,
+                &mut |f| {
+                    if let Some(b) = &bar {
+                        b.set_position((f * 1000.0) as u64);
+                    }
+                    true
+                },
+            )?;
+            if let Some(b) = bar {
+                b.finish_and_clear();
+            }
             say!(
                 "{} -> {} triangles in {:.3} s",
                 m.num_triangles(),
@@ -994,6 +1009,23 @@ fn partition(input: &std::path::Path, p: PartitionRun) -> Result<(), Error> {
         write_svg(&file, &umesh::io::svg::render(&m, &options))?;
     }
     Ok(())
+}
+
+/// Runs on more triangles than this show a progress bar.
+const LONG_RUN_TRIANGLES: usize = 200_000;
+
+/// A progress bar (0 to 1000) for a long run over `triangles`, or none for a short one.
+fn long_run_bar(triangles: usize, what: &str) -> Option<indicatif::ProgressBar> {
+    (triangles > LONG_RUN_TRIANGLES).then(|| {
+        let b = indicatif::ProgressBar::new(1000);
+        b.set_style(
+            indicatif::ProgressStyle::with_template(&format!(
+                "{what} {{bar:40}} {{percent}}% {{elapsed}}"
+            ))
+            .expect("a valid template"),
+        );
+        b
+    })
 }
 
 fn write_svg(path: &std::path::Path, text: &str) -> Result<(), Error> {

@@ -4,7 +4,7 @@ pub mod remesh;
 pub mod smooth;
 pub mod swap;
 
-pub use remesh::remesh;
+pub use remesh::{remesh, remesh_with_progress};
 pub use smooth::{Smoothing, smooth};
 pub use swap::{SwapCriterion, swap_edges};
 

@@ -182,6 +182,24 @@ pub fn remesh(
     iterations: usize,
     feature_angle_deg: f64,
 ) -> Result<TriMesh> {
+    remesh_with_progress(
+        mesh,
+        target_edge_length,
+        iterations,
+        feature_angle_deg,
+        &mut |_| true,
+    )
+}
+
+/// [`remesh`], calling `progress` with the fraction of rounds done after each round; when it
+/// returns false the run stops with `Cancelled`.
+pub fn remesh_with_progress(
+    mesh: &TriMesh,
+    target_edge_length: f64,
+    iterations: usize,
+    feature_angle_deg: f64,
+    progress: &mut dyn FnMut(f64) -> bool,
+) -> Result<TriMesh> {
     if !(target_edge_length.is_finite() && target_edge_length > 0.0) {
         return Err(Error::invalid_argument(format!(
             "target_edge_length is {target_edge_length}; it must be finite and > 0"
@@ -196,7 +214,13 @@ pub fn remesh(
     let (longest, shortest) = (4.0 / 3.0 * target_edge_length, 0.8 * target_edge_length);
     let input = Surface::new(mesh);
     let mut m = mesh.clone();
-    for _ in 0..iterations {
+    for round in 0..iterations {
+        if !progress(round as f64 / iterations as f64) {
+            return Err(Error::new(
+                crate::ErrorKind::Cancelled,
+                "the progress callback cancelled the remeshing",
+            ));
+        }
         // Splitting repeats until no edge is too long: one pass halves them.
         for _ in 0..32 {
             let (next, n) = split_long_edges(&m, longest);

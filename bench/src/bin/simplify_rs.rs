@@ -3,6 +3,8 @@
 //! `simplify_rs run TOOL MESH RATIO REPS OUT`: simplifies MESH (OBJ) to RATIO of its triangles
 //! with TOOL (umesh, umesh-features, meshopt), median in-process time of REPS runs, and writes
 //! the result to OUT (OBJ).
+//! `simplify_rs big-bunny BUNNY OUT`: writes bunny-loop2 (the bunny without unreferenced
+//! vertices, Loop-subdivided twice) to OUT.
 //! `simplify_rs measure TOOL MESH RESULT SECONDS`: prints `TOOL MESH RATIO TRIANGLES SECONDS
 //! HAUSDORFF% RMS% MIN_ANGLE INVERTED TOPOLOGY`, the errors sampled both ways relative to the
 //! input's bounding-box diagonal, the smallest angle in degrees, the triangles facing against
@@ -75,6 +77,21 @@ fn main() {
             umesh::io::write(&out.unwrap(), &a[6]).unwrap();
             println!("{:.4}", median(times));
         }
+        "big-bunny" => {
+            // bunny-loop2: the bunny without unreferenced vertices, Loop-subdivided twice.
+            let m = umesh::io::read(&a[2]).unwrap();
+            let m = umesh_bench::loop_subdivision::drop_unreferenced(&m);
+            let m = umesh_bench::loop_subdivision::subdivide(
+                &umesh_bench::loop_subdivision::subdivide(&m),
+            );
+            umesh::io::write(&m, &a[3]).unwrap();
+            eprintln!(
+                "{}: {} vertices, {} triangles",
+                a[3],
+                m.num_vertices(),
+                m.num_triangles()
+            );
+        }
         "measure" => {
             let input = umesh::io::read(&a[3]).unwrap();
             let result = umesh::io::read(&a[4]).unwrap();
@@ -86,7 +103,11 @@ fn main() {
                 && t0.num_boundary_loops == t1.num_boundary_loops
                 && t0.num_components == t1.num_components
                 && t1.num_nonmanifold_edges <= t0.num_nonmanifold_edges;
-            let name = std::path::Path::new(&a[3]).file_stem().unwrap().to_string_lossy().into_owned();
+            let name = std::path::Path::new(&a[3])
+                .file_stem()
+                .unwrap()
+                .to_string_lossy()
+                .into_owned();
             println!(
                 "{} {name} {:.3} {} {seconds:.4} {:.4} {:.5} {:.2} {} {}",
                 a[2],
