@@ -136,7 +136,7 @@ mod tests {
         let smallest = |m: &TriMesh| {
             m.triangles()
                 .iter()
-                .map(|t| swap::min_angle(t.map(|v| m.point3(v as usize))))
+                .map(|t| crate::geom::vec3::min_angle(t.map(|v| m.point3(v as usize))))
                 .fold(f64::INFINITY, f64::min)
         };
         let before = smallest(&m);

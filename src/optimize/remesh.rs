@@ -7,18 +7,11 @@
 use super::smooth::{Smoothing, smooth};
 use super::swap::{SwapCriterion, swap_edges};
 use crate::error::{Error, Result};
+use crate::geom::nearest::SurfaceGrid;
+use crate::geom::vec3::{P3, dot, sub};
 use crate::mesh::TriMesh;
 use crate::mesh::edges::{EdgeGroups, origin, target};
 use std::collections::HashMap;
-
-type P3 = [f64; 3];
-
-fn sub(a: P3, b: P3) -> P3 {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-fn dot(a: P3, b: P3) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
 
 /// Splits every manifold edge longer than `longest` at its midpoint; each triangle is cut by
 /// the pattern of its split edges (one: two triangles; two: three, across the shorter
@@ -86,90 +79,6 @@ fn split_long_edges(mesh: &TriMesh, longest: f64) -> (TriMesh, usize) {
     (TriMesh::from_parts_unchecked(dim, coords, out), split)
 }
 
-/// Nearest points on a fixed triangle surface, through a uniform grid of triangle boxes.
-struct Surface {
-    p: Vec<P3>,
-    t: Vec<[u32; 3]>,
-    lo: P3,
-    cell: f64,
-    dims: [usize; 3],
-    grid: Vec<Vec<u32>>,
-}
-
-impl Surface {
-    fn new(m: &TriMesh) -> Self {
-        let p: Vec<P3> = (0..m.num_vertices()).map(|v| m.point3(v)).collect();
-        let t = m.triangles().to_vec();
-        let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
-        for q in &p {
-            for a in 0..3 {
-                lo[a] = lo[a].min(q[a]);
-                hi[a] = hi[a].max(q[a]);
-            }
-        }
-        let n = ((t.len() as f64 / 2.0).cbrt() as usize).max(1);
-        let cell = (0..3)
-            .map(|a| (hi[a] - lo[a]) / n as f64)
-            .fold(0.0, f64::max)
-            .max(f64::MIN_POSITIVE);
-        let dims = [0, 1, 2].map(|a| (((hi[a] - lo[a]) / cell).ceil() as usize + 1).max(1));
-        let mut grid = vec![Vec::new(); dims[0] * dims[1] * dims[2]];
-        let coord = |x: f64, a: usize| (((x - lo[a]) / cell).max(0.0) as usize).min(dims[a] - 1);
-        for (i, tri) in t.iter().enumerate() {
-            let (mut mn, mut mx) = ([0; 3], [0; 3]);
-            for a in 0..3 {
-                let v = tri.map(|x| p[x as usize][a]);
-                mn[a] = coord(v[0].min(v[1]).min(v[2]), a);
-                mx[a] = coord(v[0].max(v[1]).max(v[2]), a);
-            }
-            for k in mn[2]..=mx[2] {
-                for j in mn[1]..=mx[1] {
-                    for ii in mn[0]..=mx[0] {
-                        grid[(k * dims[1] + j) * dims[0] + ii].push(i as u32);
-                    }
-                }
-            }
-        }
-        Surface {
-            p,
-            t,
-            lo,
-            cell,
-            dims,
-            grid,
-        }
-    }
-
-    fn nearest(&self, q: P3) -> P3 {
-        let c = [0, 1, 2]
-            .map(|a| (((q[a] - self.lo[a]) / self.cell).max(0.0) as usize).min(self.dims[a] - 1));
-        let mut best = (f64::INFINITY, q);
-        for r in 0..=self.dims.iter().sum::<usize>() {
-            for k in c[2].saturating_sub(r)..=(c[2] + r).min(self.dims[2] - 1) {
-                for j in c[1].saturating_sub(r)..=(c[1] + r).min(self.dims[1] - 1) {
-                    for i in c[0].saturating_sub(r)..=(c[0] + r).min(self.dims[0] - 1) {
-                        if i.abs_diff(c[0]).max(j.abs_diff(c[1])).max(k.abs_diff(c[2])) != r {
-                            continue;
-                        }
-                        for &t in &self.grid[(k * self.dims[1] + j) * self.dims[0] + i] {
-                            let [a, b, cc] = self.t[t as usize].map(|v| self.p[v as usize]);
-                            let x = super::smooth::closest_on_triangle(q, a, b, cc);
-                            let d = sub(x, q);
-                            if dot(d, d) < best.0 {
-                                best = (dot(d, d), x);
-                            }
-                        }
-                    }
-                }
-            }
-            if best.0 <= (r as f64 * self.cell).powi(2) {
-                break;
-            }
-        }
-        best.1
-    }
-}
-
 /// Remeshes `mesh` (manifold, consistently oriented) towards edges of `target_edge_length`
 /// in `iterations` rounds.
 ///
@@ -212,7 +121,7 @@ pub fn remesh_with_progress(
     }
     mesh.twins()?;
     let (longest, shortest) = (4.0 / 3.0 * target_edge_length, 0.8 * target_edge_length);
-    let input = Surface::new(mesh);
+    let input = SurfaceGrid::new(mesh);
     let mut m = mesh.clone();
     for round in 0..iterations {
         if !progress(round as f64 / iterations as f64) {
@@ -248,7 +157,10 @@ pub fn remesh_with_progress(
         // leave midpoints a little off them too.
         if m.dim() == 3 {
             let coords: Vec<f64> = (0..m.num_vertices())
-                .flat_map(|v| input.nearest(m.point3(v)))
+                .flat_map(|v| {
+                    let p = m.point3(v);
+                    input.nearest(p).map_or(p, |n| n.point)
+                })
                 .collect();
             let tris = m.triangles().to_vec();
             m = TriMesh::from_parts_unchecked(3, coords, tris);

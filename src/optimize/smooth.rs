@@ -6,6 +6,7 @@
 
 use crate::error::{Error, Result};
 use crate::geom::predicates::orient2d;
+use crate::geom::vec3::{P3, closest_on_triangle, cross, dot, sub};
 use crate::mesh::TriMesh;
 use crate::mesh::edges::{EdgeGroups, origin, target};
 
@@ -19,64 +20,6 @@ pub enum Smoothing {
     /// Laplacian steps within each vertex's tangent plane, then back onto the input surface;
     /// the shape stays, the triangles even out.
     Tangential,
-}
-
-type P3 = [f64; 3];
-
-fn sub(a: P3, b: P3) -> P3 {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-fn dot(a: P3, b: P3) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-fn cross(a: P3, b: P3) -> P3 {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-
-/// The closest point of triangle abc to p (Ericson's region tests).
-pub(crate) fn closest_on_triangle(p: P3, a: P3, b: P3, c: P3) -> P3 {
-    let (ab, ac, ap) = (sub(b, a), sub(c, a), sub(p, a));
-    let (d1, d2) = (dot(ab, ap), dot(ac, ap));
-    if d1 <= 0.0 && d2 <= 0.0 {
-        return a;
-    }
-    let bp = sub(p, b);
-    let (d3, d4) = (dot(ab, bp), dot(ac, bp));
-    if d3 >= 0.0 && d4 <= d3 {
-        return b;
-    }
-    let vc = d1 * d4 - d3 * d2;
-    if vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0 {
-        let v = d1 / (d1 - d3);
-        return [a[0] + v * ab[0], a[1] + v * ab[1], a[2] + v * ab[2]];
-    }
-    let cp = sub(p, c);
-    let (d5, d6) = (dot(ab, cp), dot(ac, cp));
-    if d6 >= 0.0 && d5 <= d6 {
-        return c;
-    }
-    let vb = d5 * d2 - d1 * d6;
-    if vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0 {
-        let w = d2 / (d2 - d6);
-        return [a[0] + w * ac[0], a[1] + w * ac[1], a[2] + w * ac[2]];
-    }
-    let va = d3 * d6 - d5 * d4;
-    if va <= 0.0 && d4 - d3 >= 0.0 && d5 - d6 >= 0.0 {
-        let w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
-        let bc = sub(c, b);
-        return [b[0] + w * bc[0], b[1] + w * bc[1], b[2] + w * bc[2]];
-    }
-    let den = 1.0 / (va + vb + vc);
-    let (v, w) = (vb * den, vc * den);
-    [
-        a[0] + ab[0] * v + ac[0] * w,
-        a[1] + ab[1] * v + ac[1] * w,
-        a[2] + ab[2] * v + ac[2] * w,
-    ]
 }
 
 /// Smooths the free vertices of `mesh` for `iterations` rounds. Fixed: boundary vertices,

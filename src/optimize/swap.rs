@@ -8,6 +8,7 @@
 
 use crate::error::{Error, Result};
 use crate::geom::predicates::{incircle, orient2d};
+use crate::geom::vec3::{P3, cross, dot, min_angle, norm, sub};
 use crate::mesh::{NONE, TriMesh};
 
 /// What a swap must lower.
@@ -22,35 +23,6 @@ pub enum SwapCriterion {
     /// The squared deviation of the four vertices' valences from 6 (4 on the boundary) must
     /// shrink.
     Valence,
-}
-
-type P3 = [f64; 3];
-
-fn sub(a: P3, b: P3) -> P3 {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-fn cross(a: P3, b: P3) -> P3 {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-fn dot(a: P3, b: P3) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-fn norm(a: P3) -> f64 {
-    dot(a, a).sqrt()
-}
-
-pub(crate) fn min_angle(p: [P3; 3]) -> f64 {
-    let mut m = f64::INFINITY;
-    for i in 0..3 {
-        let (a, b) = (sub(p[(i + 1) % 3], p[i]), sub(p[(i + 2) % 3], p[i]));
-        let c = dot(a, b) / (norm(a) * norm(b));
-        m = m.min(c.clamp(-1.0, 1.0).acos());
-    }
-    m
 }
 
 /// Swaps edges of `mesh` (2D or 3D, manifold, consistently oriented) until no swap lowers the

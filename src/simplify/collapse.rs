@@ -21,6 +21,7 @@
 use super::quadric::Quadric;
 use crate::error::{Error, Result};
 use crate::geom::predicates::orient2d;
+use crate::geom::vec3::{closest_on_triangle, cross, dot, min_angle, norm, sub};
 use crate::graph::UnionFind;
 use crate::mesh::TriMesh;
 use crate::mesh::edges::{EdgeGroups, origin, target};
@@ -127,33 +128,6 @@ pub struct Simplified {
     pub error: f64,
     /// Collapses made.
     pub num_collapses: usize,
-}
-
-fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-fn norm(a: [f64; 3]) -> f64 {
-    dot(a, a).sqrt()
-}
-
-fn min_angle(p: [[f64; 3]; 3]) -> f64 {
-    let mut m = f64::INFINITY;
-    for i in 0..3 {
-        let (a, b) = (sub(p[(i + 1) % 3], p[i]), sub(p[(i + 2) % 3], p[i]));
-        let c = dot(a, b) / (norm(a) * norm(b));
-        m = m.min(c.clamp(-1.0, 1.0).acos().to_degrees());
-    }
-    m
 }
 
 /// A heap entry: cost, then the edge and the version stamps of its ends when priced.
@@ -411,7 +385,7 @@ impl State<'_> {
                 let nearest = fan
                     .iter()
                     .map(|t| {
-                        let c = crate::optimize::smooth::closest_on_triangle(p, t[0], t[1], t[2]);
+                        let c = closest_on_triangle(p, t[0], t[1], t[2]);
                         let d = sub(c, p);
                         dot(d, d)
                     })
@@ -541,8 +515,8 @@ impl State<'_> {
                         }
                     })
                 };
-                let before = min_angle(pts(tri, false));
-                let now = min_angle(pts(new_tri, true));
+                let before = min_angle(pts(tri, false)).to_degrees();
+                let now = min_angle(pts(new_tri, true)).to_degrees();
                 if now < self.o.min_angle_deg && now < before {
                     return false;
                 }

@@ -16,36 +16,11 @@
 
 use super::collapse::{Simplified, SimplifyOptions};
 use crate::error::Result;
+use crate::geom::vec3::{P3, cross, dot, min_angle, sub};
 use crate::mesh::TriMesh;
 use crate::mesh::edges::EdgeGroups;
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
-
-type P3 = [f64; 3];
-
-fn sub(a: P3, b: P3) -> P3 {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-fn cross(a: P3, b: P3) -> P3 {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-fn dot(a: P3, b: P3) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-
-fn min_angle(p: [P3; 3]) -> f64 {
-    let mut m = f64::INFINITY;
-    for i in 0..3 {
-        let (a, b) = (sub(p[(i + 1) % 3], p[i]), sub(p[(i + 2) % 3], p[i]));
-        let c = dot(a, b) / (dot(a, a) * dot(b, b)).sqrt();
-        m = m.min(c.clamp(-1.0, 1.0).acos());
-    }
-    m
-}
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Entry {

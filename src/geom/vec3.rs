@@ -1,0 +1,117 @@
+//! Small 3D vector helpers for the surface algorithms (simplification, optimisation,
+//! remeshing): these are measures and placements, never topological decisions, which stay with
+//! the exact predicates.
+
+/// A point or vector in 3D.
+pub type P3 = [f64; 3];
+
+/// a - b.
+#[inline]
+pub fn sub(a: P3, b: P3) -> P3 {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+
+/// The cross product a x b.
+#[inline]
+pub fn cross(a: P3, b: P3) -> P3 {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+/// The dot product.
+#[inline]
+pub fn dot(a: P3, b: P3) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+/// The Euclidean length.
+#[inline]
+pub fn norm(a: P3) -> f64 {
+    dot(a, a).sqrt()
+}
+
+/// Twice the area vector of triangle abc (its normal, scaled by twice its area).
+#[inline]
+pub fn triangle_normal(a: P3, b: P3, c: P3) -> P3 {
+    cross(sub(b, a), sub(c, a))
+}
+
+/// The smallest angle of a triangle, radians.
+pub fn min_angle(p: [P3; 3]) -> f64 {
+    let mut m = f64::INFINITY;
+    for i in 0..3 {
+        let (a, b) = (sub(p[(i + 1) % 3], p[i]), sub(p[(i + 2) % 3], p[i]));
+        let c = dot(a, b) / (norm(a) * norm(b));
+        m = m.min(c.clamp(-1.0, 1.0).acos());
+    }
+    m
+}
+
+/// The point of triangle abc closest to p (Ericson's region tests).
+pub fn closest_on_triangle(p: P3, a: P3, b: P3, c: P3) -> P3 {
+    let (ab, ac, ap) = (sub(b, a), sub(c, a), sub(p, a));
+    let (d1, d2) = (dot(ab, ap), dot(ac, ap));
+    if d1 <= 0.0 && d2 <= 0.0 {
+        return a;
+    }
+    let bp = sub(p, b);
+    let (d3, d4) = (dot(ab, bp), dot(ac, bp));
+    if d3 >= 0.0 && d4 <= d3 {
+        return b;
+    }
+    let vc = d1 * d4 - d3 * d2;
+    if vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0 {
+        let v = d1 / (d1 - d3);
+        return [a[0] + v * ab[0], a[1] + v * ab[1], a[2] + v * ab[2]];
+    }
+    let cp = sub(p, c);
+    let (d5, d6) = (dot(ab, cp), dot(ac, cp));
+    if d6 >= 0.0 && d5 <= d6 {
+        return c;
+    }
+    let vb = d5 * d2 - d1 * d6;
+    if vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0 {
+        let w = d2 / (d2 - d6);
+        return [a[0] + w * ac[0], a[1] + w * ac[1], a[2] + w * ac[2]];
+    }
+    let va = d3 * d6 - d5 * d4;
+    if va <= 0.0 && d4 - d3 >= 0.0 && d5 - d6 >= 0.0 {
+        let w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+        let bc = sub(c, b);
+        return [b[0] + w * bc[0], b[1] + w * bc[1], b[2] + w * bc[2]];
+    }
+    let den = 1.0 / (va + vb + vc);
+    let (v, w) = (vb * den, vc * den);
+    [
+        a[0] + ab[0] * v + ac[0] * w,
+        a[1] + ab[1] * v + ac[1] * w,
+        a[2] + ab[2] * v + ac[2] * w,
+    ]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn closest_points_in_each_region() {
+        let (a, b, c) = ([0.0, 0.0, 0.0], [2.0, 0.0, 0.0], [0.0, 2.0, 0.0]);
+        assert_eq!(
+            closest_on_triangle([0.5, 0.5, 3.0], a, b, c),
+            [0.5, 0.5, 0.0]
+        );
+        assert_eq!(closest_on_triangle([-1.0, -1.0, 0.0], a, b, c), a);
+        assert_eq!(
+            closest_on_triangle([1.0, -1.0, 0.0], a, b, c),
+            [1.0, 0.0, 0.0]
+        );
+        assert_eq!(
+            closest_on_triangle([2.0, 2.0, 0.0], a, b, c),
+            [1.0, 1.0, 0.0]
+        );
+        assert!((min_angle([a, b, c]) - std::f64::consts::FRAC_PI_4).abs() < 1e-12);
+    }
+}
