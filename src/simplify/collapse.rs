@@ -807,14 +807,7 @@ fn run(
     let pos: Vec<[f64; 3]> = (0..nv).map(|v| mesh.point3(v)).collect();
     let input_pos = pos.clone();
     let planar = dim == 2;
-    let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
-    for p in &pos {
-        for a in 0..3 {
-            lo[a] = lo[a].min(p[a]);
-            hi[a] = hi[a].max(p[a]);
-        }
-    }
-    let diag = if nv > 0 { norm(sub(hi, lo)) } else { 0.0 };
+    let diag = super::run::bbox_diagonal(&pos);
     let tris: Vec<[u32; 3]> = mesh.triangles().to_vec();
     let mut vt: Vec<Vec<u32>> = vec![Vec::new(); nv];
     for (t, tri) in tris.iter().enumerate() {
@@ -920,21 +913,8 @@ fn run(
     }
     lock_pinched(&tris, &vt, &mut locked);
 
-    let goal = {
-        let mut t = 0usize;
-        if o.target_triangles > 0 {
-            t = t.max(o.target_triangles);
-        }
-        if o.target_ratio > 0.0 {
-            t = t.max((o.target_ratio * nt as f64).ceil() as usize);
-        }
-        t
-    };
-    let max_error = if o.max_error > 0.0 {
-        o.max_error * diag
-    } else {
-        f64::INFINITY
-    };
+    let goal = super::run::goal(o, nt);
+    let max_error = super::run::max_error(o, diag);
     let mut s = State {
         o,
         planar,
@@ -985,17 +965,12 @@ fn run(
     let mut count = nt;
     let mut error = 0.0f64;
     let mut collapses = 0;
-    let span = nt.saturating_sub(goal).max(1);
-    let step = (span / 100).max(1);
-    let mut next_report = nt.saturating_sub(step);
+    let mut reporter = super::run::Reporter::new(nt, goal);
     let mut cancelled = false;
     while count > goal {
-        if count <= next_report {
-            next_report = count.saturating_sub(step);
-            if !progress((nt - count) as f64 / span as f64) {
-                cancelled = true;
-                break;
-            }
+        if !reporter.keep_going(count, progress) {
+            cancelled = true;
+            break;
         }
         let Some(e) = heap.pop() else { break };
         if s.removed[e.a as usize]
@@ -1027,29 +1002,15 @@ fn run(
             push(&s, &mut heap, k, x);
         }
     }
-    // The surviving vertices in input order, and the live triangles.
-    let mut map = vec![u32::MAX; nv];
-    let mut origin_of = Vec::new();
-    let mut coords = Vec::new();
-    for v in 0..nv {
-        if !s.removed[v] && !s.vt[v].is_empty() {
-            map[v] = origin_of.len() as u32;
-            origin_of.push(v as u32);
-            coords.extend_from_slice(&s.pos[v][..dim]);
-        }
-    }
-    let triangle_origin: Vec<u32> = (0..nt as u32).filter(|&t| s.alive[t as usize]).collect();
-    let out_tris: Vec<[u32; 3]> = triangle_origin
-        .iter()
-        .map(|&t| s.tris[t as usize].map(|v| map[v as usize]))
-        .collect();
-    let result = Simplified {
-        mesh: TriMesh::from_parts_unchecked(dim, coords, out_tris),
-        vertex_origin: origin_of,
-        triangle_origin,
-        error: if diag > 0.0 { error / diag } else { 0.0 },
-        num_collapses: collapses,
-    };
+    let result = super::run::assemble(
+        dim,
+        &s.pos,
+        &s.tris,
+        &s.alive,
+        &s.vt,
+        super::run::relative(error, diag),
+        collapses,
+    );
     (result, s.log, cancelled)
 }
 

@@ -4,6 +4,7 @@
 pub mod collapse;
 pub mod quadric;
 pub mod removal;
+mod run;
 
 pub use collapse::{
     Criterion, Operator, Progressive, Simplified, SimplifyOptions, simplify, simplify_progressive,

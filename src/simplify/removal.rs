@@ -276,18 +276,7 @@ pub(crate) fn simplify_by_removal(
             removable[b as usize] = false;
         }
     }
-    let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
-    for p in &pos {
-        for a in 0..3 {
-            lo[a] = lo[a].min(p[a]);
-            hi[a] = hi[a].max(p[a]);
-        }
-    }
-    let diag = if nv > 0 {
-        dot(sub(hi, lo), sub(hi, lo)).sqrt()
-    } else {
-        0.0
-    };
+    let diag = super::run::bbox_diagonal(&pos);
     let mut s = State {
         pos,
         tris,
@@ -300,21 +289,8 @@ pub(crate) fn simplify_by_removal(
         cos_dev: o.max_normal_deviation_deg.to_radians().cos(),
         min_angle: o.min_angle_deg.to_radians(),
     };
-    let goal = {
-        let mut t = 0usize;
-        if o.target_triangles > 0 {
-            t = t.max(o.target_triangles);
-        }
-        if o.target_ratio > 0.0 {
-            t = t.max((o.target_ratio * nt as f64).ceil() as usize);
-        }
-        t
-    };
-    let max_error = if o.max_error > 0.0 {
-        o.max_error * diag
-    } else {
-        f64::INFINITY
-    };
+    let goal = super::run::goal(o, nt);
+    let max_error = super::run::max_error(o, diag);
     let mut heap = BinaryHeap::new();
     let price = |s: &State, v: u32| {
         s.ring(v).map(|(_, fan)| Entry {
@@ -331,15 +307,10 @@ pub(crate) fn simplify_by_removal(
         }
     }
     let (mut count, mut error, mut removals) = (nt, 0.0f64, 0usize);
-    let span = nt.saturating_sub(goal).max(1);
-    let step = (span / 100).max(1);
-    let mut next_report = nt.saturating_sub(step);
+    let mut reporter = super::run::Reporter::new(nt, goal);
     while count > goal {
-        if count <= next_report {
-            next_report = count.saturating_sub(step);
-            if !progress((nt - count) as f64 / span as f64) {
-                return Ok(None);
-            }
+        if !reporter.keep_going(count, progress) {
+            return Ok(None);
         }
         let Some(e) = heap.pop() else { break };
         if s.removed[e.v as usize] || s.stamp[e.v as usize] != e.stamp {
@@ -359,25 +330,13 @@ pub(crate) fn simplify_by_removal(
             }
         }
     }
-    let mut map = vec![u32::MAX; nv];
-    let (mut origin, mut coords) = (Vec::new(), Vec::new());
-    for v in 0..nv {
-        if !s.removed[v] && !s.vt[v].is_empty() {
-            map[v] = origin.len() as u32;
-            origin.push(v as u32);
-            coords.extend_from_slice(&s.pos[v][..dim]);
-        }
-    }
-    let triangle_origin: Vec<u32> = (0..nt as u32).filter(|&t| s.alive[t as usize]).collect();
-    let out = triangle_origin
-        .iter()
-        .map(|&t| s.tris[t as usize].map(|v| map[v as usize]))
-        .collect();
-    Ok(Some(Simplified {
-        mesh: TriMesh::from_parts_unchecked(dim, coords, out),
-        vertex_origin: origin,
-        triangle_origin,
-        error: if diag > 0.0 { error / diag } else { 0.0 },
-        num_collapses: removals,
-    }))
+    Ok(Some(super::run::assemble(
+        dim,
+        &s.pos,
+        &s.tris,
+        &s.alive,
+        &s.vt,
+        super::run::relative(error, diag),
+        removals,
+    )))
 }
