@@ -1,7 +1,7 @@
 //! Graphs through C: CSR views, graphs of meshes, orderings, renumbering, bandwidth metrics
 //! and bounded orientations.
 
-use super::guard::{count_arg, ffi_guard, ffi_guard_value, input_slice, non_null};
+use super::guard::{count_arg, ffi_guard, ffi_guard_value, index_arg, input_slice, non_null};
 use super::mesh::{handle_mut, mesh_ref, umesh_mesh};
 use super::status::umesh_status;
 use crate::error::{Error, Result};
@@ -443,23 +443,10 @@ unsafe fn reorder(
 /// graphs): a compact adjacency store where each vertex keeps only its out-neighbours.
 pub struct umesh_orientation {
     inner: Orientation,
-    out: Vec<i32>,
-    offsets: Vec<usize>,
 }
 
 fn orientation_handle(o: Orientation) -> *mut umesh_orientation {
-    let n = o.num_vertices();
-    let mut out = Vec::new();
-    let mut offsets = vec![0];
-    for v in 0..n {
-        out.extend(o.out(v).iter().map(|&u| u as i32));
-        offsets.push(out.len());
-    }
-    Box::into_raw(Box::new(umesh_orientation {
-        inner: o,
-        out,
-        offsets,
-    }))
+    Box::into_raw(Box::new(umesh_orientation { inner: o }))
 }
 
 /// Orients a caller's graph so that the largest out-degree is as small as possible (the
@@ -554,18 +541,13 @@ pub unsafe extern "C" fn umesh_orientation_out(
         non_null(heads, "heads")?;
         non_null(count, "count")?;
         let o = unsafe { &*orientation };
-        let n = o.offsets.len() - 1;
-        let v = usize::try_from(vertex)
-            .ok()
-            .filter(|&v| v < n)
-            .ok_or_else(|| {
-                Error::invalid_argument(format!(
-                    "argument 'vertex' is {vertex}; it must be in 0..{n}"
-                ))
-            })?;
-        let s = &o.out[o.offsets[v]..o.offsets[v + 1]];
+        let n = o.inner.num_vertices();
+        let v = index_arg(vertex, n, "vertex")?;
+        // Vertex numbers are below 2^31 (the C ABI's counts are int32_t), so the u32 store
+        // reads as int32_t as it is.
+        let s = o.inner.out(v);
         unsafe {
-            heads.write_unaligned(s.as_ptr());
+            heads.write_unaligned(s.as_ptr().cast::<i32>());
             count.write_unaligned(s.len() as i32);
         }
         Ok(())

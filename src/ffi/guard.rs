@@ -104,6 +104,41 @@ pub(crate) fn count_arg(value: i32, name: &str) -> Result<usize> {
     })
 }
 
+/// An index argument: `INVALID_ARGUMENT` naming it unless it is in `0..len`.
+pub(crate) fn index_arg(value: i32, len: usize, name: &str) -> Result<usize> {
+    usize::try_from(value)
+        .ok()
+        .filter(|&v| v < len)
+        .ok_or_else(|| {
+            Error::invalid_argument(format!(
+                "argument '{name}' is {value}; it must be in 0..{len}"
+            ))
+        })
+}
+
+/// A caller's list of `count` indices (NULL when empty): `INVALID_ARGUMENT` naming the count
+/// when negative, or the entry when negative.
+///
+/// # Safety
+/// When non-NULL, `ptr` must point to `count` readable ints.
+pub(crate) unsafe fn index_list(
+    ptr: *const i32,
+    count: i32,
+    count_name: &str,
+    name: &str,
+) -> Result<Vec<u32>> {
+    let n = count_arg(count, count_name)?;
+    // SAFETY: the caller promises `count` ints.
+    let values = unsafe { input_slice(ptr, n, name) }?;
+    values
+        .iter()
+        .enumerate()
+        .map(|(i, &v)| {
+            u32::try_from(v).map_err(|_| Error::invalid_argument(format!("{name}[{i}] is {v}")))
+        })
+        .collect()
+}
+
 /// Fails with `INVALID_ARGUMENT` naming `name` when `ptr` is NULL.
 pub(crate) fn non_null<T>(ptr: *const T, name: &str) -> Result<()> {
     if ptr.is_null() {

@@ -1,6 +1,6 @@
 //! Mesh optimisation through C.
 
-use super::guard::{count_arg, ffi_guard, ffi_guard_value, input_slice};
+use super::guard::{count_arg, ffi_guard, ffi_guard_value, index_list};
 use super::mesh::handle_mut;
 use super::mesh::umesh_mesh;
 use super::status::umesh_status;
@@ -90,17 +90,15 @@ fn read(o: &umesh_optimize_options) -> Result<OptimizeOptions> {
         }
     };
     let iterations = count_arg(o.smoothing_iterations, "options->smoothing_iterations")?;
-    let n = count_arg(o.num_locked_vertices, "options->num_locked_vertices")?;
     // SAFETY: the caller promises num_locked_vertices ints.
-    let locked = unsafe { input_slice(o.locked_vertices, n, "options->locked_vertices") }?
-        .iter()
-        .enumerate()
-        .map(|(i, &v)| {
-            u32::try_from(v).map_err(|_| {
-                Error::invalid_argument(format!("options->locked_vertices[{i}] is {v}"))
-            })
-        })
-        .collect::<Result<Vec<u32>>>()?;
+    let locked = unsafe {
+        index_list(
+            o.locked_vertices,
+            o.num_locked_vertices,
+            "options->num_locked_vertices",
+            "options->locked_vertices",
+        )
+    }?;
     Ok(OptimizeOptions {
         swap,
         smoothing,

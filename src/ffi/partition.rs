@@ -1,7 +1,7 @@
 //! Partitions, their metrics, communication schedules and halos through C.
 
 use super::graph::{read_coords, read_csr, umesh_csr, write_u32s};
-use super::guard::{ffi_guard, ffi_guard_value, input_slice, non_null};
+use super::guard::{ffi_guard, ffi_guard_value, index_arg, input_slice, non_null};
 use super::mesh::{handle_ref, mesh_ref, umesh_mesh};
 use super::status::umesh_status;
 use crate::error::{Error, Result};
@@ -320,15 +320,7 @@ pub unsafe extern "C" fn umesh_schedule_exchange(
             non_null(p, name)?;
         }
         let s = unsafe { &(*schedule).inner };
-        let e = usize::try_from(i)
-            .ok()
-            .and_then(|i| s.exchanges.get(i))
-            .ok_or_else(|| {
-                Error::invalid_argument(format!(
-                    "argument 'i' is {i}; there are {} exchanges",
-                    s.exchanges.len()
-                ))
-            })?;
+        let e = &s.exchanges[index_arg(i, s.exchanges.len(), "i")?];
         unsafe {
             a.write_unaligned(e.a as i32);
             b.write_unaligned(e.b as i32);
@@ -510,15 +502,7 @@ unsafe fn lists(
     non_null(halo, "halo")?;
     non_null(out, "out")?;
     let h = unsafe { &*halo };
-    let p = usize::try_from(part)
-        .ok()
-        .filter(|&p| p < h.views.len())
-        .ok_or_else(|| {
-            Error::invalid_argument(format!(
-                "argument 'part' is {part}; it must be in 0..{}",
-                h.views.len()
-            ))
-        })?;
+    let p = index_arg(part, h.views.len(), "part")?;
     let l = &h.views[p][kind];
     unsafe {
         out.write_unaligned(umesh_halo_lists {
@@ -587,15 +571,7 @@ pub unsafe extern "C" fn umesh_halo_part_mesh(
                 h.num_triangles
             )));
         }
-        let p = usize::try_from(part)
-            .ok()
-            .filter(|&p| p < h.parts.len())
-            .ok_or_else(|| {
-                Error::invalid_argument(format!(
-                    "argument 'part' is {part}; it must be in 0..{}",
-                    h.parts.len()
-                ))
-            })?;
+        let p = index_arg(part, h.parts.len(), "part")?;
         let pm = graph::part_mesh(&m.mesh, &h.parts[p]);
         unsafe { out.write(umesh_mesh::into_raw(pm)) };
         Ok(())

@@ -1,6 +1,6 @@
 //! Simplification through C.
 
-use super::guard::{count_arg, ffi_guard, ffi_guard_value, input_slice, non_null};
+use super::guard::{count_arg, ffi_guard, ffi_guard_value, index_list, non_null};
 use super::mesh::{Origins, handle_ref, umesh_mesh};
 use super::status::umesh_status;
 use crate::error::{Error, Result};
@@ -108,18 +108,15 @@ fn read(o: &umesh_simplify_options) -> Result<SimplifyOptions> {
         }
     };
     let target = count_arg(o.target_triangles, "options->target_triangles")?;
-    let n = count_arg(o.num_locked_vertices, "options->num_locked_vertices")?;
     // SAFETY: the caller promises num_locked_vertices ints.
-    let locked = unsafe { input_slice(o.locked_vertices, n, "options->locked_vertices") }?;
-    let locked = locked
-        .iter()
-        .enumerate()
-        .map(|(i, &v)| {
-            u32::try_from(v).map_err(|_| {
-                Error::invalid_argument(format!("options->locked_vertices[{i}] is {v}"))
-            })
-        })
-        .collect::<Result<Vec<u32>>>()?;
+    let locked = unsafe {
+        index_list(
+            o.locked_vertices,
+            o.num_locked_vertices,
+            "options->num_locked_vertices",
+            "options->locked_vertices",
+        )
+    }?;
     Ok(SimplifyOptions {
         target_triangles: target,
         target_ratio: o.target_ratio,
