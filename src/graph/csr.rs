@@ -276,6 +276,47 @@ impl Graph {
     }
 }
 
+/// All vertices of a CSR graph in breadth-first order (each component from its lowest vertex,
+/// neighbours in row order): renumbering by it puts neighbours at near numbers.
+pub(crate) fn breadth_first_order(xadj: &[u32], adjncy: &[u32]) -> Vec<u32> {
+    let n = xadj.len() - 1;
+    let mut order: Vec<u32> = Vec::with_capacity(n);
+    let mut seen = vec![false; n];
+    for s in 0..n {
+        if seen[s] {
+            continue;
+        }
+        seen[s] = true;
+        let mut head = order.len();
+        order.push(s as u32);
+        while head < order.len() {
+            let v = order[head] as usize;
+            head += 1;
+            for &u in &adjncy[xadj[v] as usize..xadj[v + 1] as usize] {
+                if !seen[u as usize] {
+                    seen[u as usize] = true;
+                    order.push(u);
+                }
+            }
+        }
+    }
+    order
+}
+
+/// The mean |u - v| over a CSR graph's edges, relative to the vertex count: near 0 for a
+/// well-numbered mesh graph, about 1/3 for a random numbering.
+pub(crate) fn spread(xadj: &[u32], adjncy: &[u32]) -> f64 {
+    let n = xadj.len() - 1;
+    let total: f64 = (0..n)
+        .flat_map(|v| {
+            adjncy[xadj[v] as usize..xadj[v + 1] as usize]
+                .iter()
+                .map(move |&u| (u as f64 - v as f64).abs())
+        })
+        .sum();
+    total / adjncy.len().max(1) as f64 / n.max(1) as f64
+}
+
 /// The inverse of a permutation: `inv[perm[i]] = i`.
 pub fn inverse_permutation(perm: &[u32]) -> Vec<u32> {
     let mut inv = vec![0u32; perm.len()];

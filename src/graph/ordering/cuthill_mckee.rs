@@ -45,11 +45,6 @@ impl Marks {
             true
         }
     }
-
-    #[inline]
-    pub(crate) fn is_set(&self, v: u32) -> bool {
-        self.stamp[v as usize] == self.epoch
-    }
 }
 
 /// A breadth-first level structure: `order` by levels, level `l` is
@@ -203,27 +198,8 @@ pub fn cuthill_mckee(g: &Graph) -> Vec<u32> {
 /// walk memory nearly in order, and since ties still go by the caller's numbers the order is
 /// the one the original numbering gives, only found faster.
 pub(crate) fn with_locality(g: &Graph, f: fn(&Graph, &[u32]) -> Vec<u32>) -> Vec<u32> {
-    if g.num_vertices() > 20_000 && spread(g) > 0.01 {
-        let mut marks = Marks::new(g.num_vertices());
-        marks.clear();
-        let mut bfs = Vec::with_capacity(g.num_vertices());
-        for s in 0..g.num_vertices() as u32 {
-            if !marks.is_set(s) {
-                let start = bfs.len();
-                marks.set(s);
-                bfs.push(s);
-                let mut head = start;
-                while head < bfs.len() {
-                    let v = bfs[head] as usize;
-                    head += 1;
-                    for &u in g.neighbours(v) {
-                        if marks.set(u) {
-                            bfs.push(u);
-                        }
-                    }
-                }
-            }
-        }
+    if g.num_vertices() > 20_000 && crate::graph::csr::spread(g.xadj(), g.adjncy()) > 0.01 {
+        let bfs = crate::graph::csr::breadth_first_order(g.xadj(), g.adjncy());
         let local = g.permuted(&bfs);
         return f(&local, &bfs)
             .into_iter()
@@ -232,20 +208,6 @@ pub(crate) fn with_locality(g: &Graph, f: fn(&Graph, &[u32]) -> Vec<u32>) -> Vec
     }
     let id: Vec<u32> = (0..g.num_vertices() as u32).collect();
     f(g, &id)
-}
-
-/// The mean |u - v| over the edges, relative to the vertex count: small when neighbours have
-/// near numbers, about 1/3 for a random numbering.
-fn spread(g: &Graph) -> f64 {
-    let n = g.num_vertices().max(1) as f64;
-    let total: f64 = (0..g.num_vertices())
-        .flat_map(|v| {
-            g.neighbours(v)
-                .iter()
-                .map(move |&u| (u as f64 - v as f64).abs())
-        })
-        .sum();
-    total / g.adjncy().len().max(1) as f64 / n
 }
 
 /// Cuthill–McKee with ties broken by `id` (a vertex's number in the caller's numbering).

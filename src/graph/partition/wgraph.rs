@@ -100,27 +100,7 @@ impl WGraph {
     /// numbered input pays for the renumbering several times over.
     pub(crate) fn breadth_first(&self) -> (WGraph, Vec<u32>) {
         let n = self.n();
-        let mut order: Vec<u32> = Vec::with_capacity(n);
-        let mut seen = vec![false; n];
-        for s in 0..n {
-            if seen[s] {
-                continue;
-            }
-            seen[s] = true;
-            let mut head = order.len();
-            order.push(s as u32);
-            while head < order.len() {
-                let v = order[head] as usize;
-                head += 1;
-                for i in self.range(v) {
-                    let u = self.adj[i] as usize;
-                    if !seen[u] {
-                        seen[u] = true;
-                        order.push(u as u32);
-                    }
-                }
-            }
-        }
+        let order = crate::graph::csr::breadth_first_order(&self.xadj, &self.adj);
         let mut inv = vec![0u32; n];
         for (i, &v) in order.iter().enumerate() {
             inv[v as usize] = i as u32;
@@ -142,15 +122,9 @@ impl WGraph {
         (out, order)
     }
 
-    /// The mean distance |u - v| between the numbers of adjacent vertices, over n: near 0
-    /// for a well-numbered mesh graph, about 1/3 for a random numbering.
+    /// See [`crate::graph::csr::spread`].
     pub(crate) fn spread(&self) -> f64 {
-        let n = self.n().max(1);
-        let total: f64 = (0..self.n())
-            .flat_map(|v| self.range(v).map(move |i| (v, i)))
-            .map(|(v, i)| (self.adj[i] as f64 - v as f64).abs())
-            .sum();
-        total / self.adj.len().max(1) as f64 / n as f64
+        crate::graph::csr::spread(&self.xadj, &self.adj)
     }
 
     /// The total weight of the edges between different parts.
