@@ -146,37 +146,7 @@ enum Command {
     },
     /// Partition a mesh's triangles (or vertices) for a parallel run; print the metrics and
     /// the communication rounds.
-    Partition {
-        /// The mesh file.
-        input: PathBuf,
-        /// The number of parts.
-        #[arg(short = 'k', long, default_value_t = 8)]
-        parts: i32,
-        /// The method.
-        #[arg(long, value_enum, default_value = "multilevel")]
-        method: PartitionArg,
-        /// Partition the vertices instead of the triangles.
-        #[arg(long)]
-        vertices: bool,
-        /// How much heavier than the average a part may be (0.03 = 3%).
-        #[arg(long, default_value_t = 0.03)]
-        imbalance: f64,
-        /// The seed of the random choices.
-        #[arg(long, default_value_t = 1)]
-        seed: u64,
-        /// Write each cell's part, one per line.
-        #[arg(short, long)]
-        output: Option<PathBuf>,
-        /// Draw the (2D) mesh coloured by part.
-        #[arg(long)]
-        svg: Option<PathBuf>,
-        /// Message latency, for the estimated exchange time (seconds).
-        #[arg(long, default_value_t = 1e-6)]
-        latency: f64,
-        /// Seconds per cell sent, for the estimated exchange time.
-        #[arg(long, default_value_t = 1e-9)]
-        inverse_bandwidth: f64,
-    },
+    Partition(PartitionArgs),
     /// Simplify a mesh by quadric-error edge collapses, keeping its topology.
     Simplify {
         /// The input mesh file.
@@ -381,31 +351,7 @@ fn run(cli: Cli) -> Result<(), Error> {
             output,
             method,
         } => reorder(&input, &output, method)?,
-        Command::Partition {
-            input,
-            parts,
-            method,
-            vertices,
-            imbalance,
-            seed,
-            output,
-            svg,
-            latency,
-            inverse_bandwidth,
-        } => partition(
-            &input,
-            PartitionRun {
-                k: parts,
-                method,
-                vertices,
-                imbalance,
-                seed,
-                output,
-                svg,
-                latency,
-                inverse_bandwidth,
-            },
-        )?,
+        Command::Partition(args) => partition(args)?,
         Command::Simplify {
             input,
             output,
@@ -913,24 +859,46 @@ fn reorder(
     Ok(())
 }
 
-struct PartitionRun {
-    k: i32,
+/// The arguments of `umesh partition`.
+#[derive(clap::Args)]
+struct PartitionArgs {
+    /// The mesh file.
+    input: PathBuf,
+    /// The number of parts.
+    #[arg(short = 'k', long, default_value_t = 8)]
+    parts: i32,
+    /// The method.
+    #[arg(long, value_enum, default_value = "multilevel")]
     method: PartitionArg,
+    /// Partition the vertices instead of the triangles.
+    #[arg(long)]
     vertices: bool,
+    /// How much heavier than the average a part may be (0.03 = 3%).
+    #[arg(long, default_value_t = 0.03)]
     imbalance: f64,
+    /// The seed of the random choices.
+    #[arg(long, default_value_t = 1)]
     seed: u64,
+    /// Write each cell's part, one per line.
+    #[arg(short, long)]
     output: Option<PathBuf>,
+    /// Draw the (2D) mesh coloured by part.
+    #[arg(long)]
     svg: Option<PathBuf>,
+    /// Message latency, for the estimated exchange time (seconds).
+    #[arg(long, default_value_t = 1e-6)]
     latency: f64,
+    /// Seconds per cell sent, for the estimated exchange time.
+    #[arg(long, default_value_t = 1e-9)]
     inverse_bandwidth: f64,
 }
 
-fn partition(input: &std::path::Path, p: PartitionRun) -> Result<(), Error> {
+fn partition(p: PartitionArgs) -> Result<(), Error> {
     use umesh::graph::{
         Cells, Graph, MeshGraph, PartitionMethod, PartitionOptions, partition_mesh,
         partition_metrics, schedule,
     };
-    let m = umesh::io::read(input)?;
+    let m = umesh::io::read(&p.input)?;
     let options = PartitionOptions {
         method: match p.method {
             PartitionArg::Multilevel => PartitionMethod::Multilevel,
@@ -947,8 +915,8 @@ fn partition(input: &std::path::Path, p: PartitionRun) -> Result<(), Error> {
     } else {
         (Cells::Triangles, MeshGraph::Dual)
     };
-    let k = usize::try_from(p.k)
-        .map_err(|_| Error::invalid_argument(format!("-k is {}; it must be >= 1", p.k)))?;
+    let k = usize::try_from(p.parts)
+        .map_err(|_| Error::invalid_argument(format!("-k is {}; it must be >= 1", p.parts)))?;
     let start = std::time::Instant::now();
     let part = partition_mesh(&m, k, &options, cells)?;
     let seconds = start.elapsed().as_secs_f64();
