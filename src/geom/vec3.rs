@@ -39,6 +39,16 @@ pub fn triangle_normal(a: P3, b: P3, c: P3) -> P3 {
     cross(sub(b, a), sub(c, a))
 }
 
+/// Whether two triangles with normals `n1` and `n2` meet at a crease: their normals turn by
+/// more than `feature_angle_deg` (0: no creases; a degenerate triangle makes none).
+pub fn is_crease(n1: P3, n2: P3, feature_angle_deg: f64) -> bool {
+    let (l1, l2) = (norm(n1), norm(n2));
+    feature_angle_deg > 0.0
+        && l1 > 0.0
+        && l2 > 0.0
+        && dot(n1, n2) < feature_angle_deg.to_radians().cos() * l1 * l2
+}
+
 /// The smallest angle of a triangle, radians.
 pub fn min_angle(p: [P3; 3]) -> f64 {
     let mut m = f64::INFINITY;

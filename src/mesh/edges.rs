@@ -104,6 +104,25 @@ impl EdgeGroups {
     }
 }
 
+/// Marks the vertices on a line the surface algorithms keep: a boundary edge, a non-manifold
+/// edge, or a crease sharper than `feature_angle_deg` (0: no creases).
+pub fn line_vertices(mesh: &TriMesh, feature_angle_deg: f64) -> Vec<bool> {
+    use crate::geom::vec3::{is_crease, triangle_normal};
+    let tris = mesh.triangles();
+    let normal = |h: u32| {
+        let [a, b, c] = tris[(h / 3) as usize].map(|v| mesh.point3(v as usize));
+        triangle_normal(a, b, c)
+    };
+    let mut on = vec![false; mesh.num_vertices()];
+    for g in EdgeGroups::new(mesh).iter() {
+        if g.len() != 2 || is_crease(normal(g[0]), normal(g[1]), feature_angle_deg) {
+            on[origin(tris, g[0]) as usize] = true;
+            on[target(tris, g[0]) as usize] = true;
+        }
+    }
+    on
+}
+
 /// Marks the vertices on a boundary edge (an edge with one triangle).
 pub fn boundary_vertices(mesh: &TriMesh) -> Vec<bool> {
     let tris = mesh.triangles();

@@ -8,7 +8,6 @@ use crate::error::{Error, Result};
 use crate::geom::predicates::orient2d;
 use crate::geom::vec3::{P3, closest_on_triangle, cross, dot, sub};
 use crate::mesh::TriMesh;
-use crate::mesh::edges::{EdgeGroups, origin, target};
 
 /// A smoothing method.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -57,29 +56,13 @@ pub fn smooth(
     for &v in locked {
         fixed[v as usize] = true;
     }
-    let mut nbrs: Vec<Vec<u32>> = vec![Vec::new(); nv];
-    let cos_feature = feature_angle_deg.to_radians().cos();
-    for g in EdgeGroups::new(mesh).iter() {
-        let (a, b) = (origin(&tris, g[0]), target(&tris, g[0]));
-        nbrs[a as usize].push(b);
-        nbrs[b as usize].push(a);
-        let sharp = match g.len() {
-            1 => true,
-            2 => {
-                let (n1, n2) = (
-                    normal(&input, (g[0] / 3) as usize),
-                    normal(&input, (g[1] / 3) as usize),
-                );
-                feature_angle_deg > 0.0
-                    && dot(n1, n2) < cos_feature * dot(n1, n1).sqrt() * dot(n2, n2).sqrt()
-            }
-            _ => true,
-        };
-        if sharp {
-            fixed[a as usize] = true;
-            fixed[b as usize] = true;
-        }
+    for (v, on) in crate::mesh::edges::line_vertices(mesh, feature_angle_deg)
+        .into_iter()
+        .enumerate()
+    {
+        fixed[v] |= on;
     }
+    let graph = crate::graph::Graph::of_mesh(mesh, crate::graph::MeshGraph::Vertex);
     let mut vt: Vec<Vec<u32>> = vec![Vec::new(); nv];
     for (t, tri) in tris.iter().enumerate() {
         for &v in tri {
@@ -98,12 +81,12 @@ pub fn smooth(
     for lambda in steps {
         let old = pos.clone();
         for v in 0..nv {
-            if fixed[v] || nbrs[v].is_empty() {
+            if fixed[v] || graph.degree(v) == 0 {
                 continue;
             }
-            let k = nbrs[v].len() as f64;
+            let k = graph.degree(v) as f64;
             let mut mean = [0.0; 3];
-            for &u in &nbrs[v] {
+            for &u in graph.neighbours(v) {
                 for a in 0..3 {
                     mean[a] += old[u as usize][a] / k;
                 }

@@ -8,7 +8,7 @@
 
 use crate::error::{Error, Result};
 use crate::geom::predicates::{incircle, orient2d};
-use crate::geom::vec3::{P3, cross, dot, min_angle, norm, sub};
+use crate::geom::vec3::{P3, cross, dot, is_crease, min_angle, norm, sub};
 use crate::mesh::{NONE, TriMesh};
 
 /// What a swap must lower.
@@ -73,7 +73,6 @@ pub fn swap_edges(
             }
         }
     }
-    let cos_feature = feature_angle_deg.to_radians().cos();
     let cos_dev = max_normal_deviation_deg.to_radians().cos();
     let normal = |tris: &[[u32; 3]], t: usize| {
         let [a, b, c] = tris[t].map(|v| pos[v as usize]);
@@ -85,10 +84,11 @@ pub fn swap_edges(
         for h in 0..twin.len() {
             let g = twin[h];
             if g != NONE {
-                let (n1, n2) = (normal(&tris, h / 3), normal(&tris, g as usize / 3));
-                if dot(n1, n2) < cos_feature * norm(n1) * norm(n2) {
-                    feature[h] = true;
-                }
+                feature[h] = is_crease(
+                    normal(&tris, h / 3),
+                    normal(&tris, g as usize / 3),
+                    feature_angle_deg,
+                );
             }
         }
     }

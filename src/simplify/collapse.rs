@@ -21,7 +21,7 @@
 use super::quadric::Quadric;
 use crate::error::{Error, Result};
 use crate::geom::predicates::orient2d;
-use crate::geom::vec3::{closest_on_triangle, cross, dot, min_angle, norm, sub};
+use crate::geom::vec3::{closest_on_triangle, cross, dot, is_crease, min_angle, norm, sub};
 use crate::graph::UnionFind;
 use crate::mesh::TriMesh;
 use crate::mesh::edges::{EdgeGroups, origin, target};
@@ -854,7 +854,6 @@ fn run(
     let mut lines: HashSet<(u32, u32)> = HashSet::new();
     let mut line_count = vec![0u32; nv];
     let mut on_boundary = vec![false; nv];
-    let cos_feature = o.feature_angle_deg.to_radians().cos();
     for g in EdgeGroups::new(mesh).iter() {
         let (a, b) = (origin(&tris, g[0]), target(&tris, g[0]));
         let is_line = match g.len() {
@@ -863,14 +862,11 @@ fn run(
                 on_boundary[b as usize] = true;
                 true
             }
-            2 => {
-                let (n1, n2) = (normals[(g[0] / 3) as usize], normals[(g[1] / 3) as usize]);
-                let (l1, l2) = (norm(n1), norm(n2));
-                o.feature_angle_deg > 0.0
-                    && l1 > 0.0
-                    && l2 > 0.0
-                    && dot(n1, n2) < cos_feature * l1 * l2
-            }
+            2 => is_crease(
+                normals[(g[0] / 3) as usize],
+                normals[(g[1] / 3) as usize],
+                o.feature_angle_deg,
+            ),
             _ => {
                 locked[a as usize] = true;
                 locked[b as usize] = true;

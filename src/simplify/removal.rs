@@ -18,7 +18,6 @@ use super::collapse::{Simplified, SimplifyOptions};
 use crate::error::Result;
 use crate::geom::vec3::{P3, cross, dot, min_angle, sub};
 use crate::mesh::TriMesh;
-use crate::mesh::edges::EdgeGroups;
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 
@@ -254,26 +253,12 @@ pub(crate) fn simplify_by_removal(
     for &v in &o.locked {
         removable[v as usize] = false;
     }
-    let cos_feature = o.feature_angle_deg.to_radians().cos();
-    for g in EdgeGroups::new(mesh).iter() {
-        let (a, b) = (
-            crate::mesh::edges::origin(&tris, g[0]),
-            crate::mesh::edges::target(&tris, g[0]),
-        );
-        let fixed = match g.len() {
-            2 => {
-                let (n1, n2) = (
-                    input_normal[(g[0] / 3) as usize],
-                    input_normal[(g[1] / 3) as usize],
-                );
-                o.feature_angle_deg > 0.0
-                    && dot(n1, n2) < cos_feature * dot(n1, n1).sqrt() * dot(n2, n2).sqrt()
-            }
-            _ => true,
-        };
-        if fixed {
-            removable[a as usize] = false;
-            removable[b as usize] = false;
+    for (v, on) in crate::mesh::edges::line_vertices(mesh, o.feature_angle_deg)
+        .into_iter()
+        .enumerate()
+    {
+        if on {
+            removable[v] = false;
         }
     }
     let diag = super::run::bbox_diagonal(&pos);
