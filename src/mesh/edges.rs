@@ -104,6 +104,17 @@ impl EdgeGroups {
     }
 }
 
+/// The triangles of each of `num_vertices` vertices, by increasing triangle.
+pub fn vertex_triangles(tris: &[[u32; 3]], num_vertices: usize) -> Vec<Vec<u32>> {
+    let mut vt: Vec<Vec<u32>> = vec![Vec::new(); num_vertices];
+    for (t, tri) in tris.iter().enumerate() {
+        for &v in tri {
+            vt[v as usize].push(t as u32);
+        }
+    }
+    vt
+}
+
 /// Marks the vertices on a line the surface algorithms keep: a boundary edge, a non-manifold
 /// edge, or a crease sharper than `feature_angle_deg` (0: no creases).
 pub fn line_vertices(mesh: &TriMesh, feature_angle_deg: f64) -> Vec<bool> {

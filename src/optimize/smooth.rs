@@ -63,12 +63,7 @@ pub fn smooth(
         fixed[v] |= on;
     }
     let graph = crate::graph::Graph::of_mesh(mesh, crate::graph::MeshGraph::Vertex);
-    let mut vt: Vec<Vec<u32>> = vec![Vec::new(); nv];
-    for (t, tri) in tris.iter().enumerate() {
-        for &v in tri {
-            vt[v as usize].push(t as u32);
-        }
-    }
+    let vt = crate::mesh::edges::vertex_triangles(&tris, nv);
     let mut pos = input.clone();
     let steps: Vec<f64> = match method {
         Smoothing::Laplacian | Smoothing::Tangential => vec![0.5; iterations],
@@ -77,7 +72,7 @@ pub fn smooth(
             .collect(),
     };
     let projector =
-        (method == Smoothing::Tangential && dim == 3).then(|| Projector::new(&input, &tris));
+        (method == Smoothing::Tangential && dim == 3).then(|| Projector::new(&vt, &tris));
     for lambda in steps {
         let old = pos.clone();
         for v in 0..nv {
@@ -148,14 +143,9 @@ struct Projector {
 }
 
 impl Projector {
-    fn new(input: &[P3], tris: &[[u32; 3]]) -> Self {
-        let mut vt: Vec<Vec<u32>> = vec![Vec::new(); input.len()];
-        for (t, tri) in tris.iter().enumerate() {
-            for &v in tri {
-                vt[v as usize].push(t as u32);
-            }
-        }
-        let ring = (0..input.len())
+    /// From each vertex's triangles `vt`.
+    fn new(vt: &[Vec<u32>], tris: &[[u32; 3]]) -> Self {
+        let ring = (0..vt.len())
             .map(|v| {
                 let mut r: Vec<u32> = Vec::new();
                 for &t in &vt[v] {

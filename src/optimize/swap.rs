@@ -55,12 +55,11 @@ pub fn swap_edges(
     let pos: Vec<P3> = (0..nv).map(|v| mesh.point3(v)).collect();
     let planar = mesh.dim() == 2;
     let mut tris = mesh.triangles().to_vec();
-    let mut vt: Vec<Vec<u32>> = vec![Vec::new(); nv];
+    let mut vt = crate::mesh::edges::vertex_triangles(&tris, nv);
     let mut valence = vec![0i64; nv];
     let mut on_boundary = vec![false; nv];
     for (t, tri) in tris.iter().enumerate() {
         for (i, &v) in tri.iter().enumerate() {
-            vt[v as usize].push(t as u32);
             let h = 3 * t + i;
             if twin[h] == NONE {
                 on_boundary[v as usize] = true;

@@ -809,12 +809,7 @@ fn run(
     let planar = dim == 2;
     let diag = super::run::bbox_diagonal(&pos);
     let tris: Vec<[u32; 3]> = mesh.triangles().to_vec();
-    let mut vt: Vec<Vec<u32>> = vec![Vec::new(); nv];
-    for (t, tri) in tris.iter().enumerate() {
-        for &v in tri {
-            vt[v as usize].push(t as u32);
-        }
-    }
+    let vt = crate::mesh::edges::vertex_triangles(&tris, nv);
     // Per-vertex quadrics of the triangles' planes.
     let mut q = vec![Quadric::default(); nv];
     let mut qe = vec![Quadric::default(); nv];

@@ -238,12 +238,7 @@ pub(crate) fn simplify_by_removal(
     let dim = mesh.dim();
     let pos: Vec<P3> = (0..nv).map(|v| mesh.point3(v)).collect();
     let tris = mesh.triangles().to_vec();
-    let mut vt: Vec<Vec<u32>> = vec![Vec::new(); nv];
-    for (t, tri) in tris.iter().enumerate() {
-        for &v in tri {
-            vt[v as usize].push(t as u32);
-        }
-    }
+    let vt = crate::mesh::edges::vertex_triangles(&tris, nv);
     let normal = |t: &[u32; 3]| {
         let [a, b, c] = t.map(|v| pos[v as usize]);
         cross(sub(b, a), sub(c, a))
