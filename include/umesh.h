@@ -1040,7 +1040,8 @@ enum umesh_status umesh_compare_angle_sequences(const double *a,
  *
  * mesh: read, not retained. out: receives a new graph, owned by the caller (umesh_graph_free);
  * NULL on failure.
- * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (mesh or out NULL, an unknown kind).
+ * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (mesh or out NULL, an unknown kind),
+ * UMESH_ERR_LIMIT (more than 2^31 - 1 adjacency entries).
  * Thread-safe: the mesh is only read.
  */
 enum umesh_status umesh_mesh_graph(const struct umesh_mesh *mesh,

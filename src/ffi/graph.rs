@@ -28,8 +28,7 @@ pub struct umesh_csr {
 
 /// An owned graph made by umesh (umesh_mesh_graph); read it through umesh_graph_view.
 pub struct umesh_graph {
-    xadj: Vec<i32>,
-    adjncy: Vec<i32>,
+    graph: Graph,
 }
 
 /// umesh_mesh_graph kind: vertices joined by the mesh's edges.
@@ -144,7 +143,8 @@ pub(crate) unsafe fn write_u32s(out: *mut i32, values: &[u32]) {
 ///
 /// mesh: read, not retained. out: receives a new graph, owned by the caller (umesh_graph_free);
 /// NULL on failure.
-/// Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (mesh or out NULL, an unknown kind).
+/// Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (mesh or out NULL, an unknown kind),
+/// UMESH_ERR_LIMIT (more than 2^31 - 1 adjacency entries).
 /// Thread-safe: the mesh is only read.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umesh_mesh_graph(
@@ -167,10 +167,13 @@ pub unsafe extern "C" fn umesh_mesh_graph(
             }
         };
         let g = Graph::of_mesh(m, kind);
-        let h = umesh_graph {
-            xadj: g.xadj().iter().map(|&x| x as i32).collect(),
-            adjncy: g.adjncy().iter().map(|&x| x as i32).collect(),
-        };
+        if g.adjncy().len() > i32::MAX as usize {
+            return Err(Error::limit(format!(
+                "the graph has {} adjacency entries; a umesh_csr holds at most 2^31 - 1",
+                g.adjncy().len()
+            )));
+        }
+        let h = umesh_graph { graph: g };
         unsafe { out.write(Box::into_raw(Box::new(h))) };
         Ok(())
     })
@@ -193,9 +196,11 @@ pub unsafe extern "C" fn umesh_graph_view(
         let g = unsafe { &*graph };
         unsafe {
             view.write_unaligned(umesh_csr {
-                num_vertices: (g.xadj.len() - 1) as i32,
-                xadj: g.xadj.as_ptr(),
-                adjncy: g.adjncy.as_ptr(),
+                // umesh_mesh_graph keeps offsets and vertex numbers below 2^31, so the u32
+                // arrays read as int32_t as they are.
+                num_vertices: g.graph.num_vertices() as i32,
+                xadj: g.graph.xadj().as_ptr().cast::<i32>(),
+                adjncy: g.graph.adjncy().as_ptr().cast::<i32>(),
                 vertex_weights: std::ptr::null(),
                 edge_weights: std::ptr::null(),
             })
