@@ -706,14 +706,23 @@ fn run(cli: Cli) -> Result<(), Error> {
             let m = &r.cdt.mesh;
             let angles = min_angles(m);
             let mut text = Vec::new();
-            umesh::io::vtk::write(m, Some(("min_angle_deg", &angles)), &mut text)
-                .and_then(|_| std::fs::write(&vtk, &text))
-                .map_err(|e| {
-                    Error::new(
-                        umesh::ErrorKind::Io,
-                        format!("cannot write '{}': {e}", vtk.display()),
-                    )
-                })?;
+            umesh::io::vtk::write(
+                m,
+                &umesh::io::Labels::default(),
+                umesh::io::vtk::Layout {
+                    binary: false,
+                    polydata: false,
+                },
+                Some(("min_angle_deg", &angles)),
+                &mut text,
+            )
+            .and_then(|_| std::fs::write(&vtk, &text))
+            .map_err(|e| {
+                Error::new(
+                    umesh::ErrorKind::Io,
+                    format!("cannot write '{}': {e}", vtk.display()),
+                )
+            })?;
             say!("wrote {}", vtk.display());
             write_svg(&output.join("demo.svg"), &mesh_picture(&r.cdt))?;
         }

@@ -87,7 +87,12 @@ impl FaceSoup {
     /// that keep the face's winding, are not inverted, and add no edge between two vertices
     /// that are already joined (a centroid vertex is appended in the rare face where that
     /// needs one).
-    pub fn into_mesh(mut self) -> Result<TriMesh> {
+    pub fn into_mesh(self) -> Result<TriMesh> {
+        self.into_mesh_tracked().map(|(m, _)| m)
+    }
+
+    /// [`into_mesh`](Self::into_mesh), with the face each triangle comes from.
+    pub fn into_mesh_tracked(mut self) -> Result<(TriMesh, Vec<u32>)> {
         let nf = self.offsets.len() - 1;
         let face = |s: &FaceSoup, f: usize| s.offsets[f]..s.offsets[f + 1];
         let num_tris: usize = (0..nf).map(|f| face(&self, f).len() - 2).sum();
@@ -100,8 +105,13 @@ impl FaceSoup {
         let polygons = (0..nf).any(|f| face(&self, f).len() > 3);
         if !polygons {
             tris.extend(self.indices.chunks_exact(3).map(|c| [c[0], c[1], c[2]]));
-            return Ok(TriMesh::from_parts_unchecked(self.dim, self.coords, tris));
+            let from = (0..nf as u32).collect();
+            return Ok((
+                TriMesh::from_parts_unchecked(self.dim, self.coords, tris),
+                from,
+            ));
         }
+        let mut from: Vec<u32> = Vec::with_capacity(num_tris);
         let mut edges: HashSet<u64> = HashSet::with_capacity(self.indices.len());
         for f in 0..nf {
             let ids = &self.indices[face(&self, f)];
@@ -115,6 +125,7 @@ impl FaceSoup {
             if r.len() == 3 {
                 let c = &self.indices[r];
                 tris.push([c[0], c[1], c[2]]);
+                from.push(f as u32);
                 continue;
             }
             let ids: Vec<u32> = self.indices[r].to_vec();
@@ -134,8 +145,18 @@ impl FaceSoup {
             if outcome == Outcome::CentroidFan && self.coords.len() / dim > MAX_COUNT {
                 return Err(Error::limit(format!("more than {MAX_COUNT} vertices")));
             }
+            from.resize(tris.len(), f as u32);
         }
-        Ok(TriMesh::from_parts_unchecked(self.dim, self.coords, tris))
+        if tris.len() > MAX_COUNT {
+            return Err(Error::limit(format!(
+                "{} triangles exceed the limit of {MAX_COUNT}",
+                tris.len()
+            )));
+        }
+        Ok((
+            TriMesh::from_parts_unchecked(self.dim, self.coords, tris),
+            from,
+        ))
     }
 }
 

@@ -83,6 +83,13 @@ fn read_points(rows: &mut Rows, pslg: &mut Pslg) -> Result<i64> {
     Ok(first)
 }
 
+/// The points and point markers of a `.node` file, and the index its first point has (0 or 1).
+pub(crate) fn parse_node_points(bytes: &[u8]) -> Result<(Pslg, i64)> {
+    let mut pslg = Pslg::default();
+    let first = read_points(&mut Rows::new(bytes), &mut pslg)?;
+    Ok((pslg, first))
+}
+
 /// Parses `.poly` text; `node` supplies the `.node` file when the point count is 0.
 pub fn parse_poly(bytes: &[u8], node: impl FnOnce() -> Result<Vec<u8>>) -> Result<Pslg> {
     let mut pslg = Pslg::default();

@@ -7,6 +7,7 @@ use crate::error::{Error, Result};
 pub struct Lines<'a> {
     rest: &'a [u8],
     number: usize,
+    comments: bool,
 }
 
 impl<'a> Lines<'a> {
@@ -15,7 +16,22 @@ impl<'a> Lines<'a> {
         Lines {
             rest: bytes,
             number: 0,
+            comments: true,
         }
+    }
+
+    /// Lines of `bytes` for formats where `#` is an ordinary character.
+    pub fn raw(bytes: &'a [u8]) -> Self {
+        Lines {
+            rest: bytes,
+            number: 0,
+            comments: false,
+        }
+    }
+
+    /// The byte offset of `rest()` within the buffer the lines started from.
+    pub fn consumed(&self, start: &[u8]) -> usize {
+        start.len() - self.rest.len()
     }
 
     /// The number of the last line returned (0 before the first).
@@ -48,8 +64,10 @@ impl<'a> Iterator for Lines<'a> {
             &[]
         };
         self.number += 1;
-        if let Some(hash) = line.iter().position(|&b| b == b'#') {
-            line = &line[..hash];
+        if self.comments {
+            if let Some(hash) = line.iter().position(|&b| b == b'#') {
+                line = &line[..hash];
+            }
         }
         if let Some(b'\r') = line.last() {
             line = &line[..line.len() - 1];
@@ -121,6 +139,120 @@ pub fn parse_count(token: &[u8], line: usize, what: &str) -> Result<usize> {
         )));
     }
     Ok(v as usize)
+}
+
+/// Whitespace-separated tokens of a buffer, streamed, with the line each is on; `#` is an
+/// ordinary character.
+pub struct Stream<'a> {
+    bytes: &'a [u8],
+    pos: usize,
+    line: usize,
+}
+
+impl<'a> Stream<'a> {
+    /// Tokens of `bytes`, whose first byte is on line `line`.
+    pub fn new(bytes: &'a [u8], line: usize) -> Self {
+        Stream {
+            bytes,
+            pos: 0,
+            line,
+        }
+    }
+
+    /// Tokens of `bytes` from byte `pos`, which is on line `line`.
+    pub fn new_at(bytes: &'a [u8], pos: usize, line: usize) -> Self {
+        Stream {
+            bytes,
+            pos: pos.min(bytes.len()),
+            line,
+        }
+    }
+
+    /// The line the stream is on, without moving.
+    pub fn line_here(&self) -> usize {
+        self.line
+    }
+
+    /// The line of the next token (or of the end).
+    pub fn line(&mut self) -> usize {
+        self.skip_space();
+        self.line
+    }
+
+    /// The byte offset of the next unread byte.
+    pub fn pos(&self) -> usize {
+        self.pos
+    }
+
+    fn skip_space(&mut self) {
+        while let Some(&b) = self.bytes.get(self.pos) {
+            if !b.is_ascii_whitespace() {
+                break;
+            }
+            if b == b'\n' {
+                self.line += 1;
+            }
+            self.pos += 1;
+        }
+    }
+
+    /// The next token and its line, or `None` at the end.
+    pub fn next_token(&mut self) -> Option<(usize, &'a [u8])> {
+        self.skip_space();
+        let start = self.pos;
+        while self
+            .bytes
+            .get(self.pos)
+            .is_some_and(|b| !b.is_ascii_whitespace())
+        {
+            self.pos += 1;
+        }
+        (self.pos > start).then(|| (self.line, &self.bytes[start..self.pos]))
+    }
+
+    /// The next token, or a parse error saying the file ends where `what` was expected.
+    pub fn token(&mut self, what: &str) -> Result<(usize, &'a [u8])> {
+        let line = self.line();
+        self.next_token()
+            .ok_or_else(|| Error::parse(format!("line {line}: the file ends before {what}")))
+    }
+
+    /// The next token as a finite f64.
+    pub fn f64(&mut self, what: &str) -> Result<f64> {
+        let (l, t) = self.token(what)?;
+        parse_f64(t, l, what)
+    }
+
+    /// The next token as an integer.
+    pub fn i64(&mut self, what: &str) -> Result<i64> {
+        let (l, t) = self.token(what)?;
+        parse_i64(t, l, what)
+    }
+
+    /// The next token as a count (0 ..= i32::MAX).
+    pub fn count(&mut self, what: &str) -> Result<usize> {
+        let (l, t) = self.token(what)?;
+        parse_count(t, l, what)
+    }
+
+    /// The rest of the current line, consumed (for headers that carry free text).
+    pub fn rest_of_line(&mut self) -> &'a [u8] {
+        let start = self.pos;
+        while self.bytes.get(self.pos).is_some_and(|&b| b != b'\n') {
+            self.pos += 1;
+        }
+        let s = &self.bytes[start..self.pos];
+        if self.pos < self.bytes.len() {
+            self.pos += 1;
+            self.line += 1;
+        }
+        s
+    }
+
+    /// Bytes left, at most (a bound on the tokens still to come, for checking header counts).
+    pub fn remaining(&self) -> usize {
+        self.bytes.len() - self.pos
+    }
 }
 
 #[cfg(test)]
