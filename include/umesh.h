@@ -131,6 +131,11 @@
 #define UMESH_SIMPLIFY_DISTANCE 1
 
 /**
+ * Bins of the smallest-angle histogram in umesh_quality (5 degrees each, 0 to 60).
+ */
+#define UMESH_QUALITY_HISTOGRAM_BINS 12
+
+/**
  * Major version of the header; the shared library's SONAME carries it.
  */
 #define UMESH_VERSION_MAJOR 0
@@ -217,6 +222,22 @@ typedef enum umesh_status {
 } umesh_status;
 
 /**
+ * The half-edge connectivity of a mesh (a snapshot: later changes to the mesh do not reach
+ * it), owned by the caller.
+ */
+typedef struct umesh_connectivity umesh_connectivity;
+
+/**
+ * Dual control volumes of a mesh, owned by the caller.
+ */
+typedef struct umesh_dual umesh_dual;
+
+/**
+ * The finite-volume edge structure of a mesh, owned by the caller.
+ */
+typedef struct umesh_edges umesh_edges;
+
+/**
  * An owned graph made by umesh (umesh_mesh_graph); read it through umesh_graph_view.
  */
 typedef struct umesh_graph umesh_graph;
@@ -225,6 +246,11 @@ typedef struct umesh_graph umesh_graph;
  * The halos of a partitioned mesh.
  */
 typedef struct umesh_halo umesh_halo;
+
+/**
+ * Lists of indices as CSR (boundary loops, vertex → triangle lists), owned by the library.
+ */
+typedef struct umesh_lists umesh_lists;
 
 /**
  * An opaque mesh handle owned by the caller once returned.
@@ -257,6 +283,11 @@ typedef struct umesh_schedule umesh_schedule;
  * An opaque Voronoi diagram owned by the caller; release with umesh_voronoi_free.
  */
 typedef struct umesh_voronoi_diagram umesh_voronoi_diagram;
+
+/**
+ * Which dual control volumes umesh_mesh_dual builds.
+ */
+typedef int32_t umesh_dual_kind;
 
 /**
  * Options of umesh_delaunay(); fill with umesh_delaunay_options_default().
@@ -532,6 +563,165 @@ typedef struct umesh_simplify_options {
 } umesh_simplify_options;
 
 /**
+ * A mesh file format (the values of umesh_mesh_read_format and umesh_mesh_write_format).
+ */
+typedef int32_t umesh_format;
+
+/**
+ * What umesh_mesh_weld changed.
+ */
+typedef struct umesh_weld_report {
+  /**
+   * Vertices merged into another one.
+   */
+  int64_t merged_vertices;
+  /**
+   * Triangles removed because two corners became one vertex.
+   */
+  int64_t degenerate_triangles;
+  /**
+   * Triangles removed because an earlier one has the same three vertices (either
+   * orientation).
+   */
+  int64_t duplicate_triangles;
+  /**
+   * Unused vertices removed (when asked).
+   */
+  int64_t isolated_vertices;
+} umesh_weld_report;
+
+/**
+ * What umesh_mesh_repair does; fill with umesh_repair_options_default().
+ */
+typedef struct umesh_repair_options {
+  /**
+   * Weld vertices closer than this first; negative (default -1) for no welding, 0 for equal
+   * positions.
+   */
+  double weld_tolerance;
+  /**
+   * Cut non-manifold edges and vertices apart (default 1).
+   */
+  int32_t manifold;
+  /**
+   * Make each component consistently oriented (default 1).
+   */
+  int32_t orient;
+  /**
+   * Turn closed components outward, for 3D meshes (default 1).
+   */
+  int32_t outward;
+  /**
+   * Remove components of fewer triangles (default 0: keep all).
+   */
+  int32_t min_component_triangles;
+} umesh_repair_options;
+
+/**
+ * What umesh_mesh_repair did.
+ */
+typedef struct umesh_repair_report {
+  /**
+   * Vertices merged by welding.
+   */
+  int64_t weld_merged_vertices;
+  /**
+   * Triangles that welding left degenerate, removed.
+   */
+  int64_t weld_degenerate_triangles;
+  /**
+   * Repeated triangles removed after welding.
+   */
+  int64_t weld_duplicate_triangles;
+  /**
+   * Edges of three or more triangles cut.
+   */
+  int64_t cut_edges;
+  /**
+   * Vertex copies added to separate fans.
+   */
+  int64_t split_vertices;
+  /**
+   * Triangles flipped.
+   */
+  int64_t flipped_triangles;
+  /**
+   * Components that cannot be oriented (left as a breadth-first sweep oriented them).
+   */
+  int64_t non_orientable_components;
+  /**
+   * Closed components turned outward.
+   */
+  int64_t reversed_components;
+  /**
+   * Small components removed.
+   */
+  int64_t removed_components;
+  /**
+   * Their triangles.
+   */
+  int64_t removed_triangles;
+} umesh_repair_report;
+
+/**
+ * Triangle quality statistics (see umesh_mesh_quality).
+ */
+typedef struct umesh_quality {
+  /**
+   * Triangles measured.
+   */
+  int64_t num_triangles;
+  /**
+   * Triangles with collinear corners by the exact test.
+   */
+  int64_t num_degenerate;
+  /**
+   * Smallest angle, degrees.
+   */
+  double min_angle;
+  /**
+   * Largest angle, degrees.
+   */
+  double max_angle;
+  /**
+   * Mean of the triangles' smallest angles.
+   */
+  double mean_min_angle;
+  /**
+   * Mean of the triangles' largest angles.
+   */
+  double mean_max_angle;
+  /**
+   * Smallest radius ratio 2r/R (1 for equilateral).
+   */
+  double min_radius_ratio;
+  /**
+   * Mean radius ratio.
+   */
+  double mean_radius_ratio;
+  /**
+   * Largest aspect ratio l_max/(2 sqrt(3) r) (1 for equilateral; infinite when degenerate).
+   */
+  double max_aspect_ratio;
+  /**
+   * Mean aspect ratio of the non-degenerate triangles.
+   */
+  double mean_aspect_ratio;
+  /**
+   * Smallest area (signed, negative when clockwise, for 2D meshes).
+   */
+  double min_area;
+  /**
+   * Largest area.
+   */
+  double max_area;
+  /**
+   * Triangles per 5-degree bin of smallest angle: [0,5), [5,10), ..., [55,60].
+   */
+  int64_t min_angle_histogram[12];
+} umesh_quality;
+
+/**
  * The combinatorial topology of a mesh, as umesh_mesh_topology() reports it. Counts are of
  * the mesh as stored: no vertex is welded by position.
  */
@@ -742,6 +932,21 @@ typedef struct umesh_voronoi_options {
 } umesh_voronoi_options;
 
 /**
+ * Edge midpoints joined to triangle centroids (the median dual).
+ */
+#define UMESH_DUAL_MEDIAN 0
+
+/**
+ * Centroids of neighbouring triangles joined directly (the centroid dual).
+ */
+#define UMESH_DUAL_CENTROID 1
+
+/**
+ * Circumcentres joined to edge midpoints (the Voronoi or Dirichlet dual).
+ */
+#define UMESH_DUAL_VORONOI 2
+
+/**
  * Cuthill-McKee from pseudo-peripheral vertices, neighbours by increasing degree.
  */
 #define UMESH_ORDERING_CUTHILL_MCKEE 0
@@ -792,9 +997,285 @@ typedef struct umesh_voronoi_options {
  */
 #define UMESH_PARTITION_SPECTRAL 4
 
+/**
+ * Geomview OFF (ASCII written; ASCII and binary read).
+ */
+#define UMESH_FORMAT_OFF 0
+
+/**
+ * Wavefront OBJ.
+ */
+#define UMESH_FORMAT_OBJ 1
+
+/**
+ * Binary STL (single-precision coordinates); reading welds equal positions.
+ */
+#define UMESH_FORMAT_STL_BINARY 2
+
+/**
+ * ASCII STL.
+ */
+#define UMESH_FORMAT_STL_ASCII 3
+
+/**
+ * Binary little-endian PLY.
+ */
+#define UMESH_FORMAT_PLY_BINARY_LE 4
+
+/**
+ * Binary big-endian PLY.
+ */
+#define UMESH_FORMAT_PLY_BINARY_BE 5
+
+/**
+ * ASCII PLY.
+ */
+#define UMESH_FORMAT_PLY_ASCII 6
+
+/**
+ * Triangle's .node + .ele (+ .poly for marked edges), planar meshes.
+ */
+#define UMESH_FORMAT_TRIANGLE 7
+
+/**
+ * Gmsh MSH 4.1 ASCII.
+ */
+#define UMESH_FORMAT_MSH41_ASCII 8
+
+/**
+ * Gmsh MSH 4.1 binary.
+ */
+#define UMESH_FORMAT_MSH41_BINARY 9
+
+/**
+ * Gmsh MSH 2.2 ASCII.
+ */
+#define UMESH_FORMAT_MSH22_ASCII 10
+
+/**
+ * Gmsh MSH 2.2 binary.
+ */
+#define UMESH_FORMAT_MSH22_BINARY 11
+
+/**
+ * Legacy VTK unstructured grid, binary.
+ */
+#define UMESH_FORMAT_VTK_BINARY 12
+
+/**
+ * Legacy VTK unstructured grid, ASCII.
+ */
+#define UMESH_FORMAT_VTK_ASCII 13
+
+/**
+ * Legacy VTK polydata, binary.
+ */
+#define UMESH_FORMAT_VTK_POLYDATA_BINARY 14
+
+/**
+ * Legacy VTK polydata, ASCII.
+ */
+#define UMESH_FORMAT_VTK_POLYDATA_ASCII 15
+
+/**
+ * VTK XML unstructured grid, base64 binary arrays (written only).
+ */
+#define UMESH_FORMAT_VTU_BINARY 16
+
+/**
+ * VTK XML unstructured grid, ASCII arrays (written only).
+ */
+#define UMESH_FORMAT_VTU_ASCII 17
+
+/**
+ * CGNS (when the library is built with CGNS support).
+ */
+#define UMESH_FORMAT_CGNS 18
+
+/**
+ * VRML 1.0 / 2.0 (read only).
+ */
+#define UMESH_FORMAT_VRML 19
+
+/**
+ * Open Inventor ASCII (read only).
+ */
+#define UMESH_FORMAT_INVENTOR 20
+
 #ifdef __cplusplus
 extern "C" {
 #endif // __cplusplus
+
+/**
+ * The number of lists; 0 when lists is NULL.
+ */
+int32_t umesh_lists_count(const struct umesh_lists *lists);
+
+/**
+ * A borrowed view of count + 1 offsets: list k is items[offsets[k] .. offsets[k+1]). Valid
+ * until umesh_lists_free; NULL when lists is NULL.
+ */
+const int32_t *umesh_lists_offsets(const struct umesh_lists *lists);
+
+/**
+ * A borrowed view of the items of all lists. Valid until umesh_lists_free; NULL when lists is
+ * NULL or every list is empty.
+ */
+const int32_t *umesh_lists_items(const struct umesh_lists *lists);
+
+/**
+ * Releases lists (NULL is a no-op).
+ */
+void umesh_lists_free(struct umesh_lists *lists);
+
+/**
+ * Builds the implicit half-edge structure of a mesh in linear time: half-edge h = 3*t + i
+ * runs from corner i to corner (i+1)%3 of triangle t.
+ *
+ * out: receives a new connectivity owned by the caller (umesh_connectivity_free), NULL on
+ *      failure.
+ * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (mesh or out NULL), UMESH_ERR_TOPOLOGY (an
+ * edge of three or more triangles, or two triangles traversing an edge the same way; named:
+ * umesh_mesh_repair fixes both), UMESH_ERR_LIMIT. Thread-safe: the mesh is only read.
+ */
+enum umesh_status umesh_mesh_connectivity(const struct umesh_mesh *mesh,
+                                          struct umesh_connectivity **out);
+
+/**
+ * Releases a connectivity (NULL is a no-op).
+ */
+void umesh_connectivity_free(struct umesh_connectivity *c);
+
+/**
+ * A borrowed view of the twin of each half-edge (3 per triangle), -1 on the boundary. Valid
+ * until umesh_connectivity_free; NULL when c is NULL or there are no triangles.
+ */
+const int32_t *umesh_connectivity_twins(const struct umesh_connectivity *c);
+
+/**
+ * A borrowed view of one outgoing half-edge per vertex (-1 for an isolated vertex; the
+ * boundary half-edge for a boundary vertex). Valid until umesh_connectivity_free; NULL when c
+ * is NULL or there are no vertices.
+ */
+const int32_t *umesh_connectivity_vertex_out(const struct umesh_connectivity *c);
+
+/**
+ * A borrowed view of the three neighbours of each triangle (across edge i from corner i to
+ * corner i+1), -1 on the boundary. Valid until umesh_connectivity_free; NULL when c is NULL or
+ * there are no triangles.
+ */
+const int32_t *umesh_connectivity_neighbors(const struct umesh_connectivity *c);
+
+/**
+ * The one-ring of a vertex in order around it (counter-clockwise for counter-clockwise
+ * triangles): num_triangles triangles, and num_triangles vertices (interior vertex: triangle k
+ * lies between vertices k and k+1 cyclically) or num_triangles + 1 (boundary vertex: the first
+ * and last are its boundary neighbours).
+ *
+ * vertices, triangles: caller buffers of capacity entries each (either may be NULL when not
+ *                      wanted). num_triangles: receives the triangle count. on_boundary:
+ *                      receives 1 on the boundary, else 0 (may be NULL).
+ * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (c or num_triangles NULL, vertex out of
+ * range, capacity < 0), UMESH_ERR_TOPOLOGY (the vertex's triangles form several fans),
+ * UMESH_ERR_BUFFER_TOO_SMALL (capacity below the vertex count of the ring; *num_triangles
+ * still receives the triangle count, and nothing else is written). Thread-safe.
+ */
+enum umesh_status umesh_connectivity_vertex_ring(const struct umesh_connectivity *c,
+                                                 int32_t vertex,
+                                                 int32_t *vertices,
+                                                 int32_t *triangles,
+                                                 int32_t capacity,
+                                                 int32_t *num_triangles,
+                                                 int32_t *on_boundary);
+
+/**
+ * The boundary loops as vertex lists, the interior on the left of each step (a vertex where
+ * several fans meet appears in each loop through it).
+ *
+ * out: receives new lists owned by the caller (umesh_lists_free), NULL on failure.
+ * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (c or out NULL). Thread-safe.
+ */
+enum umesh_status umesh_connectivity_boundary_loops(const struct umesh_connectivity *c,
+                                                    struct umesh_lists **out);
+
+/**
+ * The triangles of each vertex, by increasing triangle, as lists (one per vertex).
+ *
+ * out: receives new lists owned by the caller (umesh_lists_free), NULL on failure.
+ * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (mesh or out NULL), UMESH_ERR_LIMIT.
+ * Thread-safe.
+ */
+enum umesh_status umesh_mesh_vertex_triangles(const struct umesh_mesh *mesh,
+                                              struct umesh_lists **out);
+
+/**
+ * Lists the undirected edges (sorted by endpoints, smaller first) with their one or two
+ * triangles, and each triangle's three edges, in linear time.
+ *
+ * out: receives new edges owned by the caller (umesh_edges_free), NULL on failure.
+ * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (mesh or out NULL), UMESH_ERR_TOPOLOGY (an
+ * edge of three or more triangles, named). Thread-safe.
+ */
+enum umesh_status umesh_mesh_edges(const struct umesh_mesh *mesh, struct umesh_edges **out);
+
+/**
+ * The number of edges; 0 when edges is NULL.
+ */
+int32_t umesh_edges_count(const struct umesh_edges *edges);
+
+/**
+ * Borrowed views (valid until umesh_edges_free; each pointer may be NULL when not wanted):
+ * vertices, 2 per edge (smaller first); triangles, 2 per edge (the one on the left of
+ * smaller → larger first, -1 for the missing one on the boundary); of_triangles, 3 per
+ * triangle (the edge of each half-edge i → i+1).
+ * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (edges NULL). Thread-safe.
+ */
+enum umesh_status umesh_edges_view(const struct umesh_edges *edges,
+                                   const int32_t **vertices,
+                                   const int32_t **triangles,
+                                   const int32_t **of_triangles);
+
+/**
+ * Releases edges (NULL is a no-op).
+ */
+void umesh_edges_free(struct umesh_edges *edges);
+
+/**
+ * Builds the dual control volumes of a planar mesh or a surface for vertex-centred finite
+ * volumes: per vertex its control-volume area (summing to the mesh area; pieces are signed in
+ * their triangle's plane, so a Voronoi cell of a non-Delaunay mesh may be negative) and
+ * polygon, per edge (numbered as umesh_mesh_edges numbers them) its dual face's integrated
+ * normal (length times unit normal, pointing from the smaller to the larger vertex's cell)
+ * and length.
+ *
+ * out: receives a new dual owned by the caller (umesh_dual_free), NULL on failure.
+ * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (mesh or out NULL, a bad kind),
+ * UMESH_ERR_TOPOLOGY (an edge of three or more triangles). Thread-safe.
+ */
+enum umesh_status umesh_mesh_dual(const struct umesh_mesh *mesh,
+                                  umesh_dual_kind kind,
+                                  struct umesh_dual **out);
+
+/**
+ * Borrowed views of a dual (valid until umesh_dual_free; each pointer may be NULL when not
+ * wanted): areas, one per vertex; edges, 2 vertices per edge; face_normals, 3 per edge;
+ * face_lengths, one per edge; polygon_offsets, num_vertices + 1 offsets into polygon_points,
+ * 3 coordinates per point (z = 0 in 2D). num_edges receives the edge count (may be NULL).
+ * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (dual NULL). Thread-safe.
+ */
+enum umesh_status umesh_dual_view(const struct umesh_dual *dual,
+                                  int32_t *num_edges,
+                                  const double **areas,
+                                  const int32_t **edges,
+                                  const double **face_normals,
+                                  const double **face_lengths,
+                                  const int32_t **polygon_offsets,
+                                  const double **polygon_points);
+
+/**
+ * Releases a dual (NULL is a no-op).
+ */
+void umesh_dual_free(struct umesh_dual *dual);
 
 /**
  * The default options: algorithm UMESH_DELAUNAY_AUTO. Never fails.
@@ -877,6 +1358,7 @@ enum umesh_status umesh_delaunay_hull(const struct umesh_mesh *mesh,
  *
  * mesh: a 2D mesh with counter-clockwise triangles, each edge in at most two of them; changed
  *       in place (vertex numbering kept, triangles rewritten). Any boundary shape works.
+ *       Edges between triangles of different markers (umesh_mesh_triangle_markers) are kept.
  * num_flips: if not NULL, receives the number of flips.
  * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (mesh NULL or 3D), UMESH_ERR_INVALID_INPUT
  * (a clockwise or degenerate triangle, named), UMESH_ERR_TOPOLOGY (an edge in more than two
@@ -890,6 +1372,7 @@ enum umesh_status umesh_make_delaunay(struct umesh_mesh *mesh, int64_t *num_flip
  *
  * mesh: changed in place; the new vertex is appended. A point outside the hull extends it.
  *       A mesh without triangles (collinear points) is triangulated anew with the point.
+ *       Triangle markers are dropped (triangles are renumbered); vertex markers get 0.
  * index: receives the new vertex's index, or, when the point equals an existing vertex
  *        exactly, that vertex's index (then nothing is added: compare with
  *        umesh_mesh_num_vertices).
@@ -1200,7 +1683,9 @@ int32_t umesh_orientation_adjacent(const struct umesh_orientation *orientation,
                                    int32_t v);
 
 /**
- * Reads a mesh file; the format comes from the extension (.off, .obj).
+ * Reads a mesh file; the format comes from the extension (.off .obj .stl .ply .ele/.node
+ * .msh .vtk .cgns .wrl .iv; see umesh_mesh_read_format). Markers in the file are kept (see
+ * umesh_mesh_vertex_markers).
  *
  * path: NUL-terminated file name; read, not retained.
  * out: receives a new mesh owned by the caller (release with umesh_mesh_free), or NULL on
@@ -1217,7 +1702,10 @@ int32_t umesh_orientation_adjacent(const struct umesh_orientation *orientation,
 enum umesh_status umesh_mesh_read(const char *path, struct umesh_mesh **out);
 
 /**
- * Writes a mesh file; the format comes from the extension (.off, .obj). Coordinates are
+ * Writes a mesh file; the format comes from the extension (.off .obj .stl (binary) .ply
+ * (binary little-endian) .ele (Triangle) .msh (4.1 ASCII) .vtk (binary unstructured grid)
+ * .vtu (base64) .cgns; umesh_mesh_write_format picks other encodings), with the mesh's
+ * markers where the format has a place for them. Coordinates are
  * written in the shortest form that reads back to the same double; 2D meshes get z = 0.
  *
  * mesh: read, not changed. path: NUL-terminated file name; an existing file is replaced.
@@ -1674,6 +2162,147 @@ int32_t umesh_progressive_min_triangles(const struct umesh_progressive *progress
  * Releases a progressive mesh; NULL is a no-op. Never fails.
  */
 void umesh_progressive_free(struct umesh_progressive *progressive);
+
+/**
+ * Reads a mesh file in an explicit format, whatever its extension (encodings are detected
+ * from the content). Markers in the file are kept (see umesh_mesh_vertex_markers).
+ *
+ * path: NUL-terminated; for UMESH_FORMAT_TRIANGLE the .ele or .node file (the others are
+ *       found beside it). out: receives a new mesh owned by the caller (umesh_mesh_free), NULL
+ *       on failure.
+ * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (path or out NULL, a bad format value, a
+ * format umesh only writes, CGNS in a library built without it), UMESH_ERR_IO, UMESH_ERR_PARSE
+ * (the message gives the path and the line or byte offset), UMESH_ERR_LIMIT. Reentrant.
+ */
+enum umesh_status umesh_mesh_read_format(const char *path,
+                                         umesh_format format,
+                                         struct umesh_mesh **out);
+
+/**
+ * Writes a mesh file in an explicit format, whatever the extension, with the mesh's markers
+ * where the format has a place for them (Triangle, MSH, VTK, VTU, CGNS). A mesh from
+ * umesh_triangulate without markers of its own writes its constrained edges with their
+ * segment markers.
+ *
+ * mesh: read, not changed. path: NUL-terminated; an existing file is replaced.
+ * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (mesh or path NULL, a bad format value, a
+ * read-only format, a 3D mesh as UMESH_FORMAT_TRIANGLE), UMESH_ERR_IO (a partial file is
+ * removed). Thread-safe: the mesh is only read.
+ */
+enum umesh_status umesh_mesh_write_format(const struct umesh_mesh *mesh,
+                                          const char *path,
+                                          umesh_format format);
+
+/**
+ * A borrowed view of one int32_t marker per vertex (Triangle boundary markers, VTK point
+ * markers), or NULL when the mesh has none or mesh is NULL. Valid until the mesh is changed
+ * or freed.
+ */
+const int32_t *umesh_mesh_vertex_markers(const struct umesh_mesh *mesh);
+
+/**
+ * A borrowed view of one int32_t marker per triangle (Gmsh physical tags, Triangle region
+ * attributes, CGNS regions), or NULL when the mesh has none or mesh is NULL. Valid until the
+ * mesh is changed or freed.
+ */
+const int32_t *umesh_mesh_triangle_markers(const struct umesh_mesh *mesh);
+
+/**
+ * The number of marked edges (Gmsh lines, Triangle segments, CGNS boundary elements); 0 when
+ * mesh is NULL.
+ */
+int32_t umesh_mesh_num_marked_edges(const struct umesh_mesh *mesh);
+
+/**
+ * Borrowed views of the marked edges: 2 vertex indices per edge, and one marker per edge
+ * (either pointer may be NULL when not wanted). Both become NULL when there are none. Valid
+ * until the mesh is changed or freed.
+ * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (mesh NULL). Thread-safe.
+ */
+enum umesh_status umesh_mesh_marked_edges(const struct umesh_mesh *mesh,
+                                          const int32_t **edges,
+                                          const int32_t **markers);
+
+/**
+ * Sets (copies) one marker per vertex; count must be the vertex count, or 0 with markers NULL
+ * to remove them.
+ * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (mesh NULL, markers NULL with count > 0, a
+ * count that is neither 0 nor the vertex count); the mesh is unchanged on failure.
+ * Not thread-safe for the same mesh.
+ */
+enum umesh_status umesh_mesh_set_vertex_markers(struct umesh_mesh *mesh,
+                                                const int32_t *markers,
+                                                int32_t count);
+
+/**
+ * Sets (copies) one marker per triangle; count must be the triangle count, or 0 with markers
+ * NULL to remove them. Errors as umesh_mesh_set_vertex_markers. Not thread-safe for the same
+ * mesh.
+ */
+enum umesh_status umesh_mesh_set_triangle_markers(struct umesh_mesh *mesh,
+                                                  const int32_t *markers,
+                                                  int32_t count);
+
+/**
+ * Sets (copies) the marked edges: 2 vertex indices per edge and one marker per edge; count 0
+ * (pointers may be NULL) removes them.
+ * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (mesh NULL, count < 0, a NULL array with
+ * count > 0), UMESH_ERR_INVALID_INPUT (an index out of range or an edge from a vertex to
+ * itself, named); the mesh is unchanged on failure. Not thread-safe for the same mesh.
+ */
+enum umesh_status umesh_mesh_set_marked_edges(struct umesh_mesh *mesh,
+                                              const int32_t *edges,
+                                              const int32_t *markers,
+                                              int32_t count);
+
+/**
+ * Consolidates a mesh in place: merges vertices closer than tolerance (0: exactly equal
+ * positions, -0 = +0) in expected linear time, keeping the position of each cluster's
+ * lowest-numbered vertex; removes triangles that lose a corner and repeated triangles;
+ * removes unused vertices when remove_isolated is non-zero. Vertices keep their relative
+ * order; markers follow their vertices and triangles.
+ *
+ * report: receives the counts, or NULL.
+ * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (mesh NULL, tolerance negative or not
+ * finite); the mesh is unchanged on failure. Borrowed views are invalid after a success.
+ * Not thread-safe for the same mesh.
+ */
+enum umesh_status umesh_mesh_weld(struct umesh_mesh *mesh,
+                                  double tolerance,
+                                  int32_t remove_isolated,
+                                  struct umesh_weld_report *report);
+
+/**
+ * The defaults: no welding, manifold, orient and outward on, no component removal.
+ */
+struct umesh_repair_options umesh_repair_options_default(void);
+
+/**
+ * Repairs a mesh in place: welds (optional), cuts non-manifold edges and vertices apart,
+ * orients each component consistently, turns closed components outward, removes small
+ * components, in that order. Vertex markers follow their vertices (copies inherit them);
+ * triangle markers follow their triangles.
+ *
+ * options: NULL for the defaults. report: receives what was done, or NULL.
+ * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (mesh NULL, a non-finite tolerance,
+ * min_component_triangles < 0); the mesh is unchanged on failure. Borrowed views are invalid
+ * after a success. Not thread-safe for the same mesh.
+ */
+enum umesh_status umesh_mesh_repair(struct umesh_mesh *mesh,
+                                    const struct umesh_repair_options *options,
+                                    struct umesh_repair_report *report);
+
+/**
+ * Quality statistics of every triangle.
+ *
+ * out: receives the statistics (zeros for a mesh without triangles).
+ * per_triangle: NULL, or room for 5 doubles per triangle, written as min angle, max angle
+ *               (degrees), radius ratio, aspect ratio, area.
+ * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (mesh or out NULL). Thread-safe.
+ */
+enum umesh_status umesh_mesh_quality(const struct umesh_mesh *mesh,
+                                     struct umesh_quality *out,
+                                     double *per_triangle);
 
 /**
  * Computes the topology of a mesh in time linear in its size.

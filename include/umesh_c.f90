@@ -60,6 +60,8 @@ module umesh_c
   ! umesh_simplify_options.criterion: the one-sided distance from the input vertices gathered
   ! into the collapsed edge to the triangles around the merged vertex (slower; collapses only).
   integer(c_int32_t), parameter :: UMESH_SIMPLIFY_DISTANCE = 1
+  ! Bins of the smallest-angle histogram in umesh_quality (5 degrees each, 0 to 60).
+  integer(c_int32_t), parameter :: UMESH_QUALITY_HISTOGRAM_BINS = 12
   ! Major version of the header; the shared library's SONAME carries it.
   integer(c_int32_t), parameter :: UMESH_VERSION_MAJOR = 0
   ! Minor version of the header.
@@ -74,6 +76,12 @@ module umesh_c
   integer(c_int32_t), parameter :: UMESH_VORONOI_CLIP_HULL = 2
   ! umesh_voronoi_options.clip: clip every cell to the simple polygon options.polygon.
   integer(c_int32_t), parameter :: UMESH_VORONOI_CLIP_POLYGON = 3
+  ! Edge midpoints joined to triangle centroids (the median dual).
+  integer(c_int32_t), parameter :: UMESH_DUAL_MEDIAN = 0
+  ! Centroids of neighbouring triangles joined directly (the centroid dual).
+  integer(c_int32_t), parameter :: UMESH_DUAL_CENTROID = 1
+  ! Circumcentres joined to edge midpoints (the Voronoi or Dirichlet dual).
+  integer(c_int32_t), parameter :: UMESH_DUAL_VORONOI = 2
   ! Cuthill-McKee from pseudo-peripheral vertices, neighbours by increasing degree.
   integer(c_int32_t), parameter :: UMESH_ORDERING_CUTHILL_MCKEE = 0
   ! Reverse Cuthill-McKee: the Cuthill-McKee band with a smaller profile.
@@ -95,6 +103,48 @@ module umesh_c
   integer(c_int32_t), parameter :: UMESH_PARTITION_LEVEL_SET = 3
   ! Recursive spectral bisection (Fiedler vector by Lanczos).
   integer(c_int32_t), parameter :: UMESH_PARTITION_SPECTRAL = 4
+  ! Geomview OFF (ASCII written; ASCII and binary read).
+  integer(c_int32_t), parameter :: UMESH_FORMAT_OFF = 0
+  ! Wavefront OBJ.
+  integer(c_int32_t), parameter :: UMESH_FORMAT_OBJ = 1
+  ! Binary STL (single-precision coordinates); reading welds equal positions.
+  integer(c_int32_t), parameter :: UMESH_FORMAT_STL_BINARY = 2
+  ! ASCII STL.
+  integer(c_int32_t), parameter :: UMESH_FORMAT_STL_ASCII = 3
+  ! Binary little-endian PLY.
+  integer(c_int32_t), parameter :: UMESH_FORMAT_PLY_BINARY_LE = 4
+  ! Binary big-endian PLY.
+  integer(c_int32_t), parameter :: UMESH_FORMAT_PLY_BINARY_BE = 5
+  ! ASCII PLY.
+  integer(c_int32_t), parameter :: UMESH_FORMAT_PLY_ASCII = 6
+  ! Triangle's .node + .ele (+ .poly for marked edges), planar meshes.
+  integer(c_int32_t), parameter :: UMESH_FORMAT_TRIANGLE = 7
+  ! Gmsh MSH 4.1 ASCII.
+  integer(c_int32_t), parameter :: UMESH_FORMAT_MSH41_ASCII = 8
+  ! Gmsh MSH 4.1 binary.
+  integer(c_int32_t), parameter :: UMESH_FORMAT_MSH41_BINARY = 9
+  ! Gmsh MSH 2.2 ASCII.
+  integer(c_int32_t), parameter :: UMESH_FORMAT_MSH22_ASCII = 10
+  ! Gmsh MSH 2.2 binary.
+  integer(c_int32_t), parameter :: UMESH_FORMAT_MSH22_BINARY = 11
+  ! Legacy VTK unstructured grid, binary.
+  integer(c_int32_t), parameter :: UMESH_FORMAT_VTK_BINARY = 12
+  ! Legacy VTK unstructured grid, ASCII.
+  integer(c_int32_t), parameter :: UMESH_FORMAT_VTK_ASCII = 13
+  ! Legacy VTK polydata, binary.
+  integer(c_int32_t), parameter :: UMESH_FORMAT_VTK_POLYDATA_BINARY = 14
+  ! Legacy VTK polydata, ASCII.
+  integer(c_int32_t), parameter :: UMESH_FORMAT_VTK_POLYDATA_ASCII = 15
+  ! VTK XML unstructured grid, base64 binary arrays (written only).
+  integer(c_int32_t), parameter :: UMESH_FORMAT_VTU_BINARY = 16
+  ! VTK XML unstructured grid, ASCII arrays (written only).
+  integer(c_int32_t), parameter :: UMESH_FORMAT_VTU_ASCII = 17
+  ! CGNS (when the library is built with CGNS support).
+  integer(c_int32_t), parameter :: UMESH_FORMAT_CGNS = 18
+  ! VRML 1.0 / 2.0 (read only).
+  integer(c_int32_t), parameter :: UMESH_FORMAT_VRML = 19
+  ! Open Inventor ASCII (read only).
+  integer(c_int32_t), parameter :: UMESH_FORMAT_INVENTOR = 20
   ! The result of a fallible umesh function. 0 is success; the values are fixed and never
   ! renumbered. On failure umesh_last_error_message() says what was wrong.
   ! Success.
@@ -269,6 +319,88 @@ module umesh_c
     integer(c_int32_t) :: criterion
   end type umesh_simplify_options
 
+  ! What umesh_mesh_weld changed.
+  type, bind(C) :: umesh_weld_report
+    ! Vertices merged into another one.
+    integer(c_int64_t) :: merged_vertices
+    ! Triangles removed because two corners became one vertex.
+    integer(c_int64_t) :: degenerate_triangles
+    ! Triangles removed because an earlier one has the same three vertices (either
+    ! orientation).
+    integer(c_int64_t) :: duplicate_triangles
+    ! Unused vertices removed (when asked).
+    integer(c_int64_t) :: isolated_vertices
+  end type umesh_weld_report
+
+  ! What umesh_mesh_repair does; fill with umesh_repair_options_default().
+  type, bind(C) :: umesh_repair_options
+    ! Weld vertices closer than this first; negative (default -1) for no welding, 0 for equal
+    ! positions.
+    real(c_double) :: weld_tolerance
+    ! Cut non-manifold edges and vertices apart (default 1).
+    integer(c_int32_t) :: manifold
+    ! Make each component consistently oriented (default 1).
+    integer(c_int32_t) :: orient
+    ! Turn closed components outward, for 3D meshes (default 1).
+    integer(c_int32_t) :: outward
+    ! Remove components of fewer triangles (default 0: keep all).
+    integer(c_int32_t) :: min_component_triangles
+  end type umesh_repair_options
+
+  ! What umesh_mesh_repair did.
+  type, bind(C) :: umesh_repair_report
+    ! Vertices merged by welding.
+    integer(c_int64_t) :: weld_merged_vertices
+    ! Triangles that welding left degenerate, removed.
+    integer(c_int64_t) :: weld_degenerate_triangles
+    ! Repeated triangles removed after welding.
+    integer(c_int64_t) :: weld_duplicate_triangles
+    ! Edges of three or more triangles cut.
+    integer(c_int64_t) :: cut_edges
+    ! Vertex copies added to separate fans.
+    integer(c_int64_t) :: split_vertices
+    ! Triangles flipped.
+    integer(c_int64_t) :: flipped_triangles
+    ! Components that cannot be oriented (left as a breadth-first sweep oriented them).
+    integer(c_int64_t) :: non_orientable_components
+    ! Closed components turned outward.
+    integer(c_int64_t) :: reversed_components
+    ! Small components removed.
+    integer(c_int64_t) :: removed_components
+    ! Their triangles.
+    integer(c_int64_t) :: removed_triangles
+  end type umesh_repair_report
+
+  ! Triangle quality statistics (see umesh_mesh_quality).
+  type, bind(C) :: umesh_quality
+    ! Triangles measured.
+    integer(c_int64_t) :: num_triangles
+    ! Triangles with collinear corners by the exact test.
+    integer(c_int64_t) :: num_degenerate
+    ! Smallest angle, degrees.
+    real(c_double) :: min_angle
+    ! Largest angle, degrees.
+    real(c_double) :: max_angle
+    ! Mean of the triangles' smallest angles.
+    real(c_double) :: mean_min_angle
+    ! Mean of the triangles' largest angles.
+    real(c_double) :: mean_max_angle
+    ! Smallest radius ratio 2r/R (1 for equilateral).
+    real(c_double) :: min_radius_ratio
+    ! Mean radius ratio.
+    real(c_double) :: mean_radius_ratio
+    ! Largest aspect ratio l_max/(2 sqrt(3) r) (1 for equilateral; infinite when degenerate).
+    real(c_double) :: max_aspect_ratio
+    ! Mean aspect ratio of the non-degenerate triangles.
+    real(c_double) :: mean_aspect_ratio
+    ! Smallest area (signed, negative when clockwise, for 2D meshes).
+    real(c_double) :: min_area
+    ! Largest area.
+    real(c_double) :: max_area
+    ! Triangles per 5-degree bin of smallest angle: [0,5), [5,10), ..., [55,60].
+    integer(c_int64_t), dimension(12) :: min_angle_histogram
+  end type umesh_quality
+
   ! The combinatorial topology of a mesh, as umesh_mesh_topology() reports it. Counts are of
   ! the mesh as stored: no vertex is welded by position.
   type, bind(C) :: umesh_topology
@@ -388,6 +520,180 @@ module umesh_c
   end type umesh_voronoi_options
 
   interface
+
+    ! C: int32_t umesh_lists_count(const struct umesh_lists *lists);
+    function umesh_lists_count(lists) bind(C, name="umesh_lists_count")
+      import
+      implicit none
+      type(c_ptr), value :: lists
+      integer(c_int32_t) :: umesh_lists_count
+    end function umesh_lists_count
+
+    ! C: const int32_t *umesh_lists_offsets(const struct umesh_lists *lists);
+    function umesh_lists_offsets(lists) bind(C, name="umesh_lists_offsets")
+      import
+      implicit none
+      type(c_ptr), value :: lists
+      type(c_ptr) :: umesh_lists_offsets
+    end function umesh_lists_offsets
+
+    ! C: const int32_t *umesh_lists_items(const struct umesh_lists *lists);
+    function umesh_lists_items(lists) bind(C, name="umesh_lists_items")
+      import
+      implicit none
+      type(c_ptr), value :: lists
+      type(c_ptr) :: umesh_lists_items
+    end function umesh_lists_items
+
+    ! C: void umesh_lists_free(struct umesh_lists *lists);
+    subroutine umesh_lists_free(lists) bind(C, name="umesh_lists_free")
+      import
+      implicit none
+      type(c_ptr), value :: lists
+    end subroutine umesh_lists_free
+
+    ! C: enum umesh_status umesh_mesh_connectivity(const struct umesh_mesh *mesh, struct umesh_connectivity **out);
+    function umesh_mesh_connectivity(mesh, out) bind(C, name="umesh_mesh_connectivity")
+      import
+      implicit none
+      type(c_ptr), value :: mesh
+      type(c_ptr), value :: out
+      integer(c_int) :: umesh_mesh_connectivity
+    end function umesh_mesh_connectivity
+
+    ! C: void umesh_connectivity_free(struct umesh_connectivity *c);
+    subroutine umesh_connectivity_free(c) bind(C, name="umesh_connectivity_free")
+      import
+      implicit none
+      type(c_ptr), value :: c
+    end subroutine umesh_connectivity_free
+
+    ! C: const int32_t *umesh_connectivity_twins(const struct umesh_connectivity *c);
+    function umesh_connectivity_twins(c) bind(C, name="umesh_connectivity_twins")
+      import
+      implicit none
+      type(c_ptr), value :: c
+      type(c_ptr) :: umesh_connectivity_twins
+    end function umesh_connectivity_twins
+
+    ! C: const int32_t *umesh_connectivity_vertex_out(const struct umesh_connectivity *c);
+    function umesh_connectivity_vertex_out(c) bind(C, name="umesh_connectivity_vertex_out")
+      import
+      implicit none
+      type(c_ptr), value :: c
+      type(c_ptr) :: umesh_connectivity_vertex_out
+    end function umesh_connectivity_vertex_out
+
+    ! C: const int32_t *umesh_connectivity_neighbors(const struct umesh_connectivity *c);
+    function umesh_connectivity_neighbors(c) bind(C, name="umesh_connectivity_neighbors")
+      import
+      implicit none
+      type(c_ptr), value :: c
+      type(c_ptr) :: umesh_connectivity_neighbors
+    end function umesh_connectivity_neighbors
+
+    ! C: enum umesh_status umesh_connectivity_vertex_ring(const struct umesh_connectivity *c, int32_t vertex, int32_t *vertices, int32_t *triangles, int32_t capacity, int32_t *num_triangles, int32_t *on_boundary);
+    function umesh_connectivity_vertex_ring(c, vertex, vertices, triangles, capacity, &
+        num_triangles, on_boundary) bind(C, name="umesh_connectivity_vertex_ring")
+      import
+      implicit none
+      type(c_ptr), value :: c
+      integer(c_int32_t), value :: vertex
+      type(c_ptr), value :: vertices
+      type(c_ptr), value :: triangles
+      integer(c_int32_t), value :: capacity
+      type(c_ptr), value :: num_triangles
+      type(c_ptr), value :: on_boundary
+      integer(c_int) :: umesh_connectivity_vertex_ring
+    end function umesh_connectivity_vertex_ring
+
+    ! C: enum umesh_status umesh_connectivity_boundary_loops(const struct umesh_connectivity *c, struct umesh_lists **out);
+    function umesh_connectivity_boundary_loops(c, out) bind(C, &
+        name="umesh_connectivity_boundary_loops")
+      import
+      implicit none
+      type(c_ptr), value :: c
+      type(c_ptr), value :: out
+      integer(c_int) :: umesh_connectivity_boundary_loops
+    end function umesh_connectivity_boundary_loops
+
+    ! C: enum umesh_status umesh_mesh_vertex_triangles(const struct umesh_mesh *mesh, struct umesh_lists **out);
+    function umesh_mesh_vertex_triangles(mesh, out) bind(C, name="umesh_mesh_vertex_triangles")
+      import
+      implicit none
+      type(c_ptr), value :: mesh
+      type(c_ptr), value :: out
+      integer(c_int) :: umesh_mesh_vertex_triangles
+    end function umesh_mesh_vertex_triangles
+
+    ! C: enum umesh_status umesh_mesh_edges(const struct umesh_mesh *mesh, struct umesh_edges **out);
+    function umesh_mesh_edges(mesh, out) bind(C, name="umesh_mesh_edges")
+      import
+      implicit none
+      type(c_ptr), value :: mesh
+      type(c_ptr), value :: out
+      integer(c_int) :: umesh_mesh_edges
+    end function umesh_mesh_edges
+
+    ! C: int32_t umesh_edges_count(const struct umesh_edges *edges);
+    function umesh_edges_count(edges) bind(C, name="umesh_edges_count")
+      import
+      implicit none
+      type(c_ptr), value :: edges
+      integer(c_int32_t) :: umesh_edges_count
+    end function umesh_edges_count
+
+    ! C: enum umesh_status umesh_edges_view(const struct umesh_edges *edges, const int32_t **vertices, const int32_t **triangles, const int32_t **of_triangles);
+    function umesh_edges_view(edges, vertices, triangles, of_triangles) bind(C, &
+        name="umesh_edges_view")
+      import
+      implicit none
+      type(c_ptr), value :: edges
+      type(c_ptr), value :: vertices
+      type(c_ptr), value :: triangles
+      type(c_ptr), value :: of_triangles
+      integer(c_int) :: umesh_edges_view
+    end function umesh_edges_view
+
+    ! C: void umesh_edges_free(struct umesh_edges *edges);
+    subroutine umesh_edges_free(edges) bind(C, name="umesh_edges_free")
+      import
+      implicit none
+      type(c_ptr), value :: edges
+    end subroutine umesh_edges_free
+
+    ! C: enum umesh_status umesh_mesh_dual(const struct umesh_mesh *mesh, umesh_dual_kind kind, struct umesh_dual **out);
+    function umesh_mesh_dual(mesh, kind, out) bind(C, name="umesh_mesh_dual")
+      import
+      implicit none
+      type(c_ptr), value :: mesh
+      integer(c_int32_t), value :: kind
+      type(c_ptr), value :: out
+      integer(c_int) :: umesh_mesh_dual
+    end function umesh_mesh_dual
+
+    ! C: enum umesh_status umesh_dual_view(const struct umesh_dual *dual, int32_t *num_edges, const double **areas, const int32_t **edges, const double **face_normals, const double **face_lengths, const int32_t **polygon_offsets, const double **polygon_points);
+    function umesh_dual_view(dual, num_edges, areas, edges, face_normals, face_lengths, &
+        polygon_offsets, polygon_points) bind(C, name="umesh_dual_view")
+      import
+      implicit none
+      type(c_ptr), value :: dual
+      type(c_ptr), value :: num_edges
+      type(c_ptr), value :: areas
+      type(c_ptr), value :: edges
+      type(c_ptr), value :: face_normals
+      type(c_ptr), value :: face_lengths
+      type(c_ptr), value :: polygon_offsets
+      type(c_ptr), value :: polygon_points
+      integer(c_int) :: umesh_dual_view
+    end function umesh_dual_view
+
+    ! C: void umesh_dual_free(struct umesh_dual *dual);
+    subroutine umesh_dual_free(dual) bind(C, name="umesh_dual_free")
+      import
+      implicit none
+      type(c_ptr), value :: dual
+    end subroutine umesh_dual_free
 
     ! C: struct umesh_delaunay_options umesh_delaunay_options_default(void);
     function umesh_delaunay_options_default() bind(C, name="umesh_delaunay_options_default")
@@ -1135,6 +1441,133 @@ module umesh_c
       implicit none
       type(c_ptr), value :: progressive
     end subroutine umesh_progressive_free
+
+    ! C: enum umesh_status umesh_mesh_read_format(const char *path, umesh_format format, struct umesh_mesh **out);
+    function umesh_mesh_read_format(path, format, out) bind(C, name="umesh_mesh_read_format")
+      import
+      implicit none
+      type(c_ptr), value :: path
+      integer(c_int32_t), value :: format
+      type(c_ptr), value :: out
+      integer(c_int) :: umesh_mesh_read_format
+    end function umesh_mesh_read_format
+
+    ! C: enum umesh_status umesh_mesh_write_format(const struct umesh_mesh *mesh, const char *path, umesh_format format);
+    function umesh_mesh_write_format(mesh, path, format) bind(C, name="umesh_mesh_write_format")
+      import
+      implicit none
+      type(c_ptr), value :: mesh
+      type(c_ptr), value :: path
+      integer(c_int32_t), value :: format
+      integer(c_int) :: umesh_mesh_write_format
+    end function umesh_mesh_write_format
+
+    ! C: const int32_t *umesh_mesh_vertex_markers(const struct umesh_mesh *mesh);
+    function umesh_mesh_vertex_markers(mesh) bind(C, name="umesh_mesh_vertex_markers")
+      import
+      implicit none
+      type(c_ptr), value :: mesh
+      type(c_ptr) :: umesh_mesh_vertex_markers
+    end function umesh_mesh_vertex_markers
+
+    ! C: const int32_t *umesh_mesh_triangle_markers(const struct umesh_mesh *mesh);
+    function umesh_mesh_triangle_markers(mesh) bind(C, name="umesh_mesh_triangle_markers")
+      import
+      implicit none
+      type(c_ptr), value :: mesh
+      type(c_ptr) :: umesh_mesh_triangle_markers
+    end function umesh_mesh_triangle_markers
+
+    ! C: int32_t umesh_mesh_num_marked_edges(const struct umesh_mesh *mesh);
+    function umesh_mesh_num_marked_edges(mesh) bind(C, name="umesh_mesh_num_marked_edges")
+      import
+      implicit none
+      type(c_ptr), value :: mesh
+      integer(c_int32_t) :: umesh_mesh_num_marked_edges
+    end function umesh_mesh_num_marked_edges
+
+    ! C: enum umesh_status umesh_mesh_marked_edges(const struct umesh_mesh *mesh, const int32_t **edges, const int32_t **markers);
+    function umesh_mesh_marked_edges(mesh, edges, markers) bind(C, name="umesh_mesh_marked_edges")
+      import
+      implicit none
+      type(c_ptr), value :: mesh
+      type(c_ptr), value :: edges
+      type(c_ptr), value :: markers
+      integer(c_int) :: umesh_mesh_marked_edges
+    end function umesh_mesh_marked_edges
+
+    ! C: enum umesh_status umesh_mesh_set_vertex_markers(struct umesh_mesh *mesh, const int32_t *markers, int32_t count);
+    function umesh_mesh_set_vertex_markers(mesh, markers, count) bind(C, &
+        name="umesh_mesh_set_vertex_markers")
+      import
+      implicit none
+      type(c_ptr), value :: mesh
+      type(c_ptr), value :: markers
+      integer(c_int32_t), value :: count
+      integer(c_int) :: umesh_mesh_set_vertex_markers
+    end function umesh_mesh_set_vertex_markers
+
+    ! C: enum umesh_status umesh_mesh_set_triangle_markers(struct umesh_mesh *mesh, const int32_t *markers, int32_t count);
+    function umesh_mesh_set_triangle_markers(mesh, markers, count) bind(C, &
+        name="umesh_mesh_set_triangle_markers")
+      import
+      implicit none
+      type(c_ptr), value :: mesh
+      type(c_ptr), value :: markers
+      integer(c_int32_t), value :: count
+      integer(c_int) :: umesh_mesh_set_triangle_markers
+    end function umesh_mesh_set_triangle_markers
+
+    ! C: enum umesh_status umesh_mesh_set_marked_edges(struct umesh_mesh *mesh, const int32_t *edges, const int32_t *markers, int32_t count);
+    function umesh_mesh_set_marked_edges(mesh, edges, markers, count) bind(C, &
+        name="umesh_mesh_set_marked_edges")
+      import
+      implicit none
+      type(c_ptr), value :: mesh
+      type(c_ptr), value :: edges
+      type(c_ptr), value :: markers
+      integer(c_int32_t), value :: count
+      integer(c_int) :: umesh_mesh_set_marked_edges
+    end function umesh_mesh_set_marked_edges
+
+    ! C: enum umesh_status umesh_mesh_weld(struct umesh_mesh *mesh, double tolerance, int32_t remove_isolated, struct umesh_weld_report *report);
+    function umesh_mesh_weld(mesh, tolerance, remove_isolated, report) bind(C, &
+        name="umesh_mesh_weld")
+      import
+      implicit none
+      type(c_ptr), value :: mesh
+      real(c_double), value :: tolerance
+      integer(c_int32_t), value :: remove_isolated
+      type(c_ptr), value :: report
+      integer(c_int) :: umesh_mesh_weld
+    end function umesh_mesh_weld
+
+    ! C: struct umesh_repair_options umesh_repair_options_default(void);
+    function umesh_repair_options_default() bind(C, name="umesh_repair_options_default")
+      import
+      implicit none
+      type(umesh_repair_options) :: umesh_repair_options_default
+    end function umesh_repair_options_default
+
+    ! C: enum umesh_status umesh_mesh_repair(struct umesh_mesh *mesh, const struct umesh_repair_options *options, struct umesh_repair_report *report);
+    function umesh_mesh_repair(mesh, options, report) bind(C, name="umesh_mesh_repair")
+      import
+      implicit none
+      type(c_ptr), value :: mesh
+      type(c_ptr), value :: options
+      type(c_ptr), value :: report
+      integer(c_int) :: umesh_mesh_repair
+    end function umesh_mesh_repair
+
+    ! C: enum umesh_status umesh_mesh_quality(const struct umesh_mesh *mesh, struct umesh_quality *out, double *per_triangle);
+    function umesh_mesh_quality(mesh, out, per_triangle) bind(C, name="umesh_mesh_quality")
+      import
+      implicit none
+      type(c_ptr), value :: mesh
+      type(c_ptr), value :: out
+      type(c_ptr), value :: per_triangle
+      integer(c_int) :: umesh_mesh_quality
+    end function umesh_mesh_quality
 
     ! C: enum umesh_status umesh_mesh_topology(const struct umesh_mesh *mesh, struct umesh_topology *out);
     function umesh_mesh_topology(mesh, out) bind(C, name="umesh_mesh_topology")

@@ -14,7 +14,7 @@ step() { printf '\n==> %s\n' "$*"; }
 
 step "system packages"
 packages=(cmake g++ gfortran pkg-config binutils valgrind libcgal-dev libopenmesh-dev libmetis-dev
-          libboost-dev mpich libmpich-dev)
+          libboost-dev mpich libmpich-dev libcgns-dev cgns-convert)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -34,13 +34,13 @@ step "cargo fmt --check"
 cargo fmt --all -- --check
 
 step "cargo clippy --all-targets -- -D warnings"
-cargo clippy --locked --all-targets -- -D warnings
+cargo clippy --locked --all-targets --features cgns -- -D warnings
 
 step "cargo doc (warnings are errors)"
 RUSTDOCFLAGS="-D warnings" cargo doc --locked --no-deps --quiet
 
-step "cargo test"
-cargo test --locked
+step "cargo test (with CGNS)"
+cargo test --locked --features cgns
 
 step "include/umesh.h is current"
 if git -C "$root" rev-parse --is-inside-work-tree >/dev/null 2>&1; then

@@ -30,17 +30,42 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Print a mesh's counts and topology.
+    /// Print a mesh's counts, topology (per component), Euler relations and quality.
     Info {
-        /// A mesh file (.off, .obj).
+        /// A mesh file (.off .obj .stl .ply .ele .msh .vtk .cgns .wrl .iv).
         file: PathBuf,
     },
-    /// Convert a mesh file to another format (chosen by the output's extension).
+    /// Convert a mesh file to another format, markers kept where both formats have them.
     Convert {
         /// The input mesh file.
         input: PathBuf,
         /// The output mesh file.
         output: PathBuf,
+        /// The output format, when not the extension's default: off obj stl stl-ascii ply
+        /// ply-be ply-ascii triangle msh msh-binary msh22 msh22-binary vtk vtk-ascii
+        /// vtk-polydata vtk-polydata-ascii vtu vtu-ascii cgns.
+        #[arg(long)]
+        format: Option<String>,
+    },
+    /// Repair a mesh: weld, cut non-manifold edges and vertices apart, orient consistently and
+    /// outward, remove small components. Without step flags, does --manifold --orient.
+    Repair {
+        /// The input mesh file.
+        input: PathBuf,
+        /// The output mesh file.
+        output: PathBuf,
+        /// Merge vertices closer than this first (0: equal positions).
+        #[arg(long)]
+        weld: Option<f64>,
+        /// Make each component consistently oriented, closed ones outward.
+        #[arg(long)]
+        orient: bool,
+        /// Cut non-manifold edges and vertices apart.
+        #[arg(long)]
+        manifold: bool,
+        /// Remove components of fewer triangles than this.
+        #[arg(long, default_value_t = 0)]
+        min_component: usize,
     },
     /// Delaunay triangulation of a point file (.node, plain "x y" text, or binary).
     Delaunay {
@@ -338,6 +363,88 @@ fn print_info(path: &std::path::Path, m: &TriMesh, t: &Topology) {
         }
         say!("bounding box          {lo:?} .. {hi:?}");
     }
+    // Euler's formula with the handshake lemma 2E = 3F + B (edges of two triangles):
+    // F = 2V - 2χ - B and E = 3V - 3χ - B, χ = Σ (2 - 2g - b) over components.
+    let v = (t.num_vertices - t.num_isolated_vertices) as i64;
+    let (e, f, b, chi) = (
+        t.num_edges as i64,
+        t.num_triangles as i64,
+        t.num_boundary_edges as i64,
+        t.euler_characteristic,
+    );
+    let holds = |x: bool| {
+        if x {
+            "holds"
+        } else {
+            "fails: non-manifold edges"
+        }
+    };
+    say!(
+        "F = 2V - 2χ - B       {f} = 2·{v} - 2·{chi} - {b} = {}  {}",
+        2 * v - 2 * chi - b,
+        holds(f == 2 * v - 2 * chi - b)
+    );
+    say!(
+        "E = 3V - 3χ - B       {e} = 3·{v} - 3·{chi} - {b} = {}  {}",
+        3 * v - 3 * chi - b,
+        holds(e == 3 * v - 3 * chi - b)
+    );
+    if t.num_triangles > 0 {
+        let comp = umesh::mesh::repair::components(m);
+        let mut ids: Vec<u32> = comp.clone();
+        ids.sort_unstable();
+        ids.dedup();
+        if ids.len() > 1 {
+            say!("per component (first 20 of {}):", ids.len());
+            for &c in ids.iter().take(20) {
+                let tris: Vec<[u32; 3]> = m
+                    .triangles()
+                    .iter()
+                    .zip(&comp)
+                    .filter(|(_, k)| **k == c)
+                    .map(|(t, _)| *t)
+                    .collect();
+                let sub = TriMesh::new(m.dim(), m.coords().to_vec(), tris).expect("a sub-mesh");
+                let st = umesh::topology(&sub);
+                say!(
+                    "  component {c:>7}: {:>7} triangles, {:>3} boundary loops, χ {:>4}, genus {}",
+                    st.num_triangles,
+                    st.num_boundary_loops,
+                    st.euler_characteristic,
+                    st.genus.map_or("n/a".to_string(), |g| g.to_string())
+                );
+            }
+        }
+        let (q, _) = umesh::mesh::quality::quality(m, false);
+        say!(
+            "angles                min {:.3}°, max {:.3}°, mean smallest {:.3}°",
+            q.min_angle,
+            q.max_angle,
+            q.mean_min_angle
+        );
+        say!(
+            "radius ratio          min {:.4}, mean {:.4}",
+            q.min_radius_ratio,
+            q.mean_radius_ratio
+        );
+        say!(
+            "aspect ratio          max {:.4}, mean {:.4}",
+            q.max_aspect_ratio,
+            q.mean_aspect_ratio
+        );
+        say!(
+            "area                  min {:.6e}, max {:.6e}",
+            q.min_area,
+            q.max_area
+        );
+        say!("degenerate triangles  {}", q.num_degenerate);
+        let hist: Vec<String> = q
+            .min_angle_histogram
+            .iter()
+            .map(|c| c.to_string())
+            .collect();
+        say!("smallest angle by 5°  {}", hist.join(" "));
+    }
 }
 
 fn run(cli: Cli) -> Result<(), Error> {
@@ -512,14 +619,115 @@ fn run(cli: Cli) -> Result<(), Error> {
                 4 * (g.xadj().len() + g.adjncy().len())
             );
         }
-        Command::Convert { input, output } => {
-            let m = umesh::io::read(&input)?;
-            umesh::io::write(&m, &output)?;
+        Command::Convert {
+            input,
+            output,
+            format,
+        } => {
+            let f = umesh::io::read_file(&input)?;
+            let fmt = match format {
+                Some(name) => umesh::io::Format::from_name(&name).ok_or_else(|| {
+                    Error::invalid_argument(format!("--format '{name}' is not a format name"))
+                })?,
+                None => umesh::io::Format::from_path(&output)?,
+            };
+            umesh::io::write_file(&f.mesh, &f.labels, &output, fmt)?;
             say!(
-                "wrote {} ({} vertices, {} triangles)",
+                "wrote {} as {} ({} vertices, {} triangles{})",
                 output.display(),
-                m.num_vertices(),
-                m.num_triangles()
+                fmt.name(),
+                f.mesh.num_vertices(),
+                f.mesh.num_triangles(),
+                if f.skipped_elements > 0 {
+                    format!("; {} other elements skipped", f.skipped_elements)
+                } else {
+                    String::new()
+                }
+            );
+        }
+        Command::Repair {
+            input,
+            output,
+            weld,
+            orient,
+            manifold,
+            min_component,
+        } => {
+            let f = umesh::io::read_file(&input)?;
+            let all = !orient && !manifold && weld.is_none() && min_component == 0;
+            let o = umesh::mesh::repair::RepairOptions {
+                weld,
+                manifold: manifold || all,
+                orient: orient || all,
+                outward: orient || all,
+                min_component_triangles: min_component,
+            };
+            let r = umesh::mesh::repair::repair(&f.mesh, &o)?;
+            let rep = r.report;
+            if let Some(tol) = weld {
+                say!(
+                    "weld (tolerance {tol}): {} vertices merged, {} degenerate and {} duplicate triangles removed",
+                    rep.weld.merged_vertices,
+                    rep.weld.degenerate_triangles,
+                    rep.weld.duplicate_triangles
+                );
+            }
+            if o.manifold {
+                say!(
+                    "manifold: {} non-manifold edges cut, {} vertex copies added",
+                    rep.cut_edges,
+                    rep.split_vertices
+                );
+            }
+            if o.orient {
+                say!(
+                    "orient: {} triangles flipped, {} closed components turned outward, {} non-orientable components",
+                    rep.flipped_triangles,
+                    rep.reversed_components,
+                    rep.non_orientable_components
+                );
+            }
+            if min_component > 0 {
+                say!(
+                    "small components: {} removed ({} triangles)",
+                    rep.removed_components,
+                    rep.removed_triangles
+                );
+            }
+            let l = &f.labels;
+            let labels = umesh::io::Labels {
+                vertex_markers: if l.vertex_markers.is_empty() {
+                    Vec::new()
+                } else {
+                    r.vertex_origin
+                        .iter()
+                        .map(|&v| l.vertex_markers[v as usize])
+                        .collect()
+                },
+                triangle_markers: if l.triangle_markers.is_empty() {
+                    Vec::new()
+                } else {
+                    r.triangle_origin
+                        .iter()
+                        .map(|&t| l.triangle_markers[t as usize])
+                        .collect()
+                },
+                ..Default::default()
+            };
+            umesh::io::write_file(
+                &r.mesh,
+                &labels,
+                &output,
+                umesh::io::Format::from_path(&output)?,
+            )?;
+            let t = umesh::topology(&r.mesh);
+            say!(
+                "wrote {} ({} vertices, {} triangles; manifold {}, consistently oriented {})",
+                output.display(),
+                r.mesh.num_vertices(),
+                r.mesh.num_triangles(),
+                yes(t.is_manifold),
+                yes(t.is_consistently_oriented)
             );
         }
         Command::Delaunay {

@@ -203,6 +203,7 @@ pub unsafe extern "C" fn umesh_delaunay_hull(
 ///
 /// mesh: a 2D mesh with counter-clockwise triangles, each edge in at most two of them; changed
 ///       in place (vertex numbering kept, triangles rewritten). Any boundary shape works.
+///       Edges between triangles of different markers (umesh_mesh_triangle_markers) are kept.
 /// num_flips: if not NULL, receives the number of flips.
 /// Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (mesh NULL or 3D), UMESH_ERR_INVALID_INPUT
 /// (a clockwise or degenerate triangle, named), UMESH_ERR_TOPOLOGY (an edge in more than two
@@ -215,7 +216,12 @@ pub unsafe extern "C" fn umesh_make_delaunay(
     ffi_guard(|| {
         // SAFETY: NULL or a live handle.
         let h = unsafe { handle_mut(mesh, "mesh") }?;
-        let flips = delaunay::edit::make_delaunay(&mut h.mesh, |_, _| false)?;
+        // Edges between differently marked triangles stay, so every triangle keeps one region.
+        let keep = super::surface::marker_boundaries(h);
+        let flips = delaunay::edit::make_delaunay(&mut h.mesh, |a, b| {
+            let (a, b) = (a as i32, b as i32);
+            keep.contains(&(a.min(b), a.max(b)))
+        })?;
         if flips > 0 {
             if let Some(o) = h.simplified.as_mut() {
                 // Flipped triangles descend from two input triangles: the map no longer holds.
@@ -234,6 +240,7 @@ pub unsafe extern "C" fn umesh_make_delaunay(
 ///
 /// mesh: changed in place; the new vertex is appended. A point outside the hull extends it.
 ///       A mesh without triangles (collinear points) is triangulated anew with the point.
+///       Triangle markers are dropped (triangles are renumbered); vertex markers get 0.
 /// index: receives the new vertex's index, or, when the point equals an existing vertex
 ///        exactly, that vertex's index (then nothing is added: compare with
 ///        umesh_mesh_num_vertices).
@@ -258,8 +265,12 @@ pub unsafe extern "C" fn umesh_delaunay_insert(
                 if !h.duplicate_of.is_empty() {
                     h.duplicate_of.resize(h.mesh.num_vertices(), NONE);
                 }
+                if !h.labels.vertex_markers.is_empty() {
+                    h.labels.vertex_markers.push(0);
+                }
+                // Triangles are renumbered by the insertion: per-triangle data no longer holds.
+                h.labels.triangle_markers.clear();
                 if let Some(o) = h.simplified.as_mut() {
-                    // Triangles are renumbered by the insertion: their origins no longer hold.
                     o.vertices.push(-1);
                     o.triangles.clear();
                 }

@@ -434,6 +434,24 @@ unsafe fn reorder(
                 .collect();
         }
     }
+    let l = &mut h.labels;
+    if !l.vertex_markers.is_empty() {
+        l.vertex_markers = r
+            .vertex_perm
+            .iter()
+            .map(|&old| l.vertex_markers[old as usize])
+            .collect();
+    }
+    if !l.triangle_markers.is_empty() {
+        l.triangle_markers = r
+            .triangle_perm
+            .iter()
+            .map(|&old| l.triangle_markers[old as usize])
+            .collect();
+    }
+    for e in &mut l.edges {
+        *e = e.map(|v| inv[v as usize]);
+    }
     h.mesh = r.mesh;
     if !vperm.is_null() {
         unsafe { write_u32s(vperm, &r.vertex_perm) };

@@ -1,7 +1,7 @@
 //! Reading and writing mesh files.
 
 use super::guard::{ffi_guard, non_null};
-use super::mesh::{mesh_ref, put_mesh, umesh_mesh};
+use super::mesh::{mesh_ref, umesh_mesh};
 use super::status::umesh_status;
 use crate::error::Result;
 use std::ffi::{CStr, OsStr, c_char};
@@ -11,7 +11,7 @@ use std::path::Path;
 ///
 /// # Safety
 /// `path` must be NULL or a NUL-terminated string.
-unsafe fn path_arg<'a>(path: *const c_char) -> Result<&'a Path> {
+pub(crate) unsafe fn path_arg<'a>(path: *const c_char) -> Result<&'a Path> {
     non_null(path, "path")?;
     // SAFETY: non-null and NUL-terminated by contract.
     let bytes = unsafe { CStr::from_ptr(path) }.to_bytes();
@@ -25,7 +25,17 @@ unsafe fn path_arg<'a>(path: *const c_char) -> Result<&'a Path> {
     Ok(Path::new(os))
 }
 
-/// Reads a mesh file; the format comes from the extension (.off, .obj).
+/// A new handle for a mesh read from a file, with its markers.
+pub(crate) fn file_handle(file: crate::io::MeshFile) -> *mut umesh_mesh {
+    let h = umesh_mesh::into_raw(file.mesh);
+    // SAFETY: just made.
+    unsafe { (*h).labels = file.labels };
+    h
+}
+
+/// Reads a mesh file; the format comes from the extension (.off .obj .stl .ply .ele/.node
+/// .msh .vtk .cgns .wrl .iv; see umesh_mesh_read_format). Markers in the file are kept (see
+/// umesh_mesh_vertex_markers).
 ///
 /// path: NUL-terminated file name; read, not retained.
 /// out: receives a new mesh owned by the caller (release with umesh_mesh_free), or NULL on
@@ -46,13 +56,18 @@ pub unsafe extern "C" fn umesh_mesh_read(
     ffi_guard(|| {
         non_null(out, "out")?;
         // SAFETY: `out` is non-NULL; `path` is the caller's string.
-        let path = unsafe { path_arg(path) };
-        let result = path.and_then(crate::io::read);
-        unsafe { put_mesh(out, result) }
+        unsafe { out.write(std::ptr::null_mut()) };
+        let path = unsafe { path_arg(path) }?;
+        let file = crate::io::read_file(path)?;
+        unsafe { out.write(file_handle(file)) };
+        Ok(())
     })
 }
 
-/// Writes a mesh file; the format comes from the extension (.off, .obj). Coordinates are
+/// Writes a mesh file; the format comes from the extension (.off .obj .stl (binary) .ply
+/// (binary little-endian) .ele (Triangle) .msh (4.1 ASCII) .vtk (binary unstructured grid)
+/// .vtu (base64) .cgns; umesh_mesh_write_format picks other encodings), with the mesh's
+/// markers where the format has a place for them. Coordinates are
 /// written in the shortest form that reads back to the same double; 2D meshes get z = 0.
 ///
 /// mesh: read, not changed. path: NUL-terminated file name; an existing file is replaced.
@@ -68,6 +83,12 @@ pub unsafe extern "C" fn umesh_mesh_write(
         // SAFETY: NULL or a live handle; the path is the caller's string.
         let m = unsafe { mesh_ref(mesh, "mesh") }?;
         let path = unsafe { path_arg(path) }?;
-        crate::io::write(m, path)
+        let format = crate::io::Format::from_path(path)?;
+        crate::io::write_file(
+            m,
+            &super::surface::labels_of(unsafe { &*mesh }),
+            path,
+            format,
+        )
     })
 }

@@ -16,6 +16,8 @@ pub struct umesh_mesh {
     /// For meshes from umesh_simplify: the achieved error and where each vertex and triangle
     /// comes from.
     pub(crate) simplified: Option<Origins>,
+    /// Vertex, triangle and edge markers, from a file or the caller.
+    pub(crate) labels: crate::io::Labels,
 }
 
 /// What umesh_simplify reports beside the mesh.
@@ -48,8 +50,18 @@ impl umesh_mesh {
             duplicate_of,
             constrained: None,
             simplified: None,
+            labels: crate::io::Labels::default(),
         }))
     }
+}
+
+/// Replaces a handle's mesh after an edit that renumbered vertices and triangles; the caller has
+/// already carried the labels over. What was known beside the old numbering goes.
+pub(crate) fn replace_mesh(h: &mut umesh_mesh, mesh: TriMesh) {
+    h.mesh = mesh;
+    h.duplicate_of.clear();
+    h.constrained = None;
+    h.simplified = None;
 }
 
 /// Borrows the mesh behind a handle, or fails naming `name` when it is NULL.

@@ -11,6 +11,7 @@
 // The same comments are C documentation, where a[i] is an array, not a link.
 #![allow(rustdoc::broken_intra_doc_links)]
 
+pub mod connectivity;
 pub mod delaunay;
 pub mod farthest;
 pub mod graph;
@@ -22,6 +23,7 @@ pub mod partition;
 pub mod queries;
 pub mod simplify;
 pub mod status;
+pub mod surface;
 pub mod topology;
 pub mod triangulate;
 pub mod version;

@@ -136,11 +136,12 @@ pub unsafe extern "C" fn umesh_optimize(
             unsafe { options.read_unaligned() }
         };
         let o = read(&raw)?;
-        let segments: HashSet<(i32, i32)> = h
+        let mut segments: HashSet<(i32, i32)> = h
             .constrained
             .as_ref()
             .map(|c| c.edges.chunks_exact(2).map(|e| (e[0], e[1])).collect())
             .unwrap_or_default();
+        segments.extend(super::surface::marker_boundaries(h));
         let protected = |a: u32, b: u32| {
             let (a, b) = (a.min(b) as i32, a.max(b) as i32);
             segments.contains(&(a, b))

@@ -1,6 +1,7 @@
 //! CGNS files through libcgns (the mid-level library): one unstructured zone of TRI_3 sections
-//! (one per run of equal triangle markers, named `Region_<marker>`), BAR_2 sections for the
-//! marked edges (named `BC_<marker>`, each with a boundary condition on its elements). Reading
+//! (one per distinct triangle marker, named `Region_<marker>`: triangles are grouped by marker,
+//! in their order within a group), BAR_2 sections for the marked edges (one per marker, named
+//! `BC_<marker>`, each with a boundary condition on its elements). Reading
 //! takes every unstructured zone of the first base, merged; MIXED sections are split by type;
 //! other element types are skipped and counted. Vertex markers have no CGNS home and are not
 //! written.
@@ -586,30 +587,30 @@ fn write_inner(mesh: &TriMesh, labels: &Labels, path: &Path) -> Result<()> {
             "cg_coord_write",
         )?;
     }
-    // Runs of equal markers, so the element order is the triangle order.
-    let runs = |markers: &dyn Fn(usize) -> i32, n: usize| {
-        let mut r: Vec<(usize, usize, i32)> = Vec::new();
-        for i in 0..n {
-            match r.last_mut() {
-                Some(last) if last.2 == markers(i) => last.1 = i + 1,
-                _ => r.push((i, i + 1, markers(i))),
+    // One section per distinct marker, as CGNS models regions and boundary patches; elements
+    // keep their order within a section.
+    let groups = |markers: &dyn Fn(usize) -> i32, n: usize| {
+        let mut order: Vec<usize> = (0..n).collect();
+        order.sort_by_key(|&i| markers(i));
+        let mut g: Vec<(i32, Vec<usize>)> = Vec::new();
+        for i in order {
+            match g.last_mut() {
+                Some(last) if last.0 == markers(i) => last.1.push(i),
+                _ => g.push((markers(i), vec![i])),
             }
         }
-        r
+        g
     };
     let tri_marker = |t: usize| labels.triangle_markers.get(t).copied().unwrap_or(0);
-    let mut used: std::collections::HashMap<String, usize> = Default::default();
-    let mut unique = |stem: String| {
-        let k = used.entry(stem.clone()).or_insert(0);
-        *k += 1;
-        if *k == 1 { stem } else { format!("{stem}_{k}") }
-    };
-    for (lo, hi, m) in runs(&tri_marker, nt) {
-        let conn: Vec<CgSize> = mesh.triangles()[lo..hi]
+    let mut next = 1 as CgSize;
+    for (m, members) in groups(&tri_marker, nt) {
+        let conn: Vec<CgSize> = members
             .iter()
-            .flat_map(|t| t.map(|v| v as CgSize + 1))
+            .flat_map(|&t| mesh.triangles()[t].map(|v| v as CgSize + 1))
             .collect();
-        let name = CString::new(unique(format!("Region_{m}"))).unwrap();
+        let name = CString::new(format!("Region_{m}")).unwrap();
+        let (first, last) = (next, next + members.len() as CgSize - 1);
+        next = last + 1;
         let mut s = 0;
         check(
             unsafe {
@@ -619,8 +620,8 @@ fn write_inner(mesh: &TriMesh, labels: &Labels, path: &Path) -> Result<()> {
                     z,
                     name.as_ptr(),
                     TRI_3,
-                    lo as CgSize + 1,
-                    hi as CgSize,
+                    first,
+                    last,
                     0,
                     conn.as_ptr(),
                     &mut s,
@@ -630,14 +631,14 @@ fn write_inner(mesh: &TriMesh, labels: &Labels, path: &Path) -> Result<()> {
         )?;
     }
     let edge_marker = |e: usize| labels.edge_markers[e];
-    for (lo, hi, m) in runs(&edge_marker, labels.edges.len()) {
-        let conn: Vec<CgSize> = labels.edges[lo..hi]
+    for (m, members) in groups(&edge_marker, labels.edges.len()) {
+        let conn: Vec<CgSize> = members
             .iter()
-            .flat_map(|e| e.map(|v| v as CgSize + 1))
+            .flat_map(|&e| labels.edges[e].map(|v| v as CgSize + 1))
             .collect();
-        let stem = unique(format!("BC_{m}"));
-        let name = CString::new(stem.clone()).unwrap();
-        let (first, last) = ((nt + lo) as CgSize + 1, (nt + hi) as CgSize);
+        let name = CString::new(format!("BC_{m}")).unwrap();
+        let (first, last) = (next, next + members.len() as CgSize - 1);
+        next = last + 1;
         let mut s = 0;
         check(
             unsafe {

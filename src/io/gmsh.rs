@@ -428,10 +428,7 @@ fn elements22<'a>(
             }
         }
         let here = || format!("line {l}");
-        let k = match nodes_of(ty, &here()) {
-            Ok(k) => k,
-            Err(e) => return Err(e),
-        };
+        let k = nodes_of(ty, &here())?;
         nodes.clear();
         for _ in 0..k {
             nodes.push(s.i64("a node tag")?);

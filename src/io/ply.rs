@@ -255,8 +255,7 @@ pub fn parse(bytes: &[u8]) -> Result<TriMesh> {
     let mut src = match h.encoding {
         Encoding::Ascii => {
             let mut toks = Vec::new();
-            let mut lines = Lines::raw(data);
-            while let Some((n, l)) = lines.next() {
+            for (n, l) in Lines::raw(data) {
                 toks.extend(tokens(l).map(|t| (n + h.end_line, t)));
             }
             Source::Text {

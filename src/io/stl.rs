@@ -17,7 +17,7 @@ pub fn is_binary(bytes: &[u8]) -> bool {
 }
 
 /// Parses an STL file into a welded mesh: the soup's vertices at equal positions become one
-/// vertex, triangles that collapse or repeat are dropped (see [`weld`]).
+/// vertex, triangles that collapse or repeat are dropped (see [`weld()`]).
 pub fn parse(bytes: &[u8]) -> Result<TriMesh> {
     let soup = if is_binary(bytes) {
         parse_binary(bytes)?

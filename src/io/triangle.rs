@@ -66,8 +66,8 @@ pub fn parse(ele: &[u8], node: &[u8], poly: Option<&[u8]>) -> Result<MeshFile> {
             }
             tri[c] = v as u32;
         }
-        for c in 4..=corners {
-            parse_i64(t[c], l, "vertex index")?;
+        for extra in &t[4..=corners] {
+            parse_i64(extra, l, "vertex index")?;
         }
         check_element(tri, nv, || format!("line {l}"))?;
         tris.push(tri);

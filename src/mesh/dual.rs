@@ -273,8 +273,8 @@ mod tests {
                 } else {
                     0.0
                 };
-                for k in 0..3 {
-                    sum[k] += sign * d.face_normals[e][k];
+                for (s, n) in sum.iter_mut().zip(&d.face_normals[e]) {
+                    *s += sign * n;
                 }
             }
             assert!(norm(sum) < 1e-12, "{kind:?}: {sum:?}");

@@ -183,7 +183,7 @@ pub fn repair(mesh: &TriMesh, options: &RepairOptions) -> crate::Result<Repaired
 }
 
 /// Components of triangles joined across edges of exactly two triangles (as
-/// [`topology`](super::topology) counts them), numbered by their smallest triangle.
+/// [`topology()`](super::topology()) counts them), numbered by their smallest triangle.
 pub fn components(mesh: &TriMesh) -> Vec<u32> {
     let nt = mesh.num_triangles();
     let mut uf = UnionFind::new(nt);
@@ -206,8 +206,11 @@ fn make_manifold(
 ) -> (usize, usize) {
     let mut cut_edges = 0;
     let mut split = 0;
-    // Two passes suffice in practice; the loop stops as soon as nothing changes.
-    for _ in 0..4 {
+    let mut first_pass = true;
+    // Each pass separates fans; an edge whose extra triangles are still joined to the kept pair
+    // around both ends then has those triangles detached there, which the next pass's fan split
+    // settles. Non-manifold edges only decrease, so the loop ends.
+    loop {
         let m = TriMesh::from_parts_unchecked(dim, std::mem::take(coords), tris.to_vec());
         let groups = EdgeGroups::new(&m);
         let mut fans = UnionFind::new(3 * tris.len());
@@ -249,9 +252,9 @@ fn make_manifold(
         let mut owner = vec![NONE; nv];
         let mut copy_of_root: std::collections::HashMap<u32, u32> = Default::default();
         let mut added = 0;
-        for t in 0..tris.len() {
-            for k in 0..3 {
-                let v = tris[t][k] as usize;
+        for (t, tri) in tris.iter_mut().enumerate() {
+            for (k, corner) in tri.iter_mut().enumerate() {
+                let v = *corner as usize;
                 let root = fans.find((3 * t + k) as u32);
                 if owner[v] == NONE {
                     owner[v] = root;
@@ -263,14 +266,52 @@ fn make_manifold(
                         added += 1;
                         id
                     });
-                    tris[t][k] = id;
+                    *corner = id;
                 }
             }
         }
-        cut_edges += cut_now;
+        // The input's non-manifold edges are those the first pass finds.
+        if first_pass {
+            cut_edges = cut_now;
+            first_pass = false;
+        }
         split += added;
-        if added == 0 {
+        if added > 0 {
+            continue;
+        }
+        // Fans are separate; detach what still crowds an edge.
+        let m = TriMesh::from_parts_unchecked(dim, std::mem::take(coords), tris.to_vec());
+        let crowded: Vec<Vec<u32>> = EdgeGroups::new(&m)
+            .iter()
+            .filter(|g| g.len() > 2)
+            .map(|g| g.to_vec())
+            .collect();
+        let (_, c, _) = m.into_parts();
+        *coords = c;
+        if crowded.is_empty() {
             break;
+        }
+        for g in crowded {
+            let keep = g
+                .iter()
+                .copied()
+                .skip(1)
+                .find(|&h| origin(tris, h) != origin(tris, g[0]))
+                .unwrap_or(g[1]);
+            for &h in &g {
+                if h == g[0] || h == keep {
+                    continue;
+                }
+                let t = (h / 3) as usize;
+                for k in [(h % 3) as usize, ((h % 3 + 1) % 3) as usize] {
+                    let v = tris[t][k] as usize;
+                    let id = (coords.len() / dim) as u32;
+                    coords.extend_from_within(v * dim..(v + 1) * dim);
+                    v_origin.push(v_origin[v]);
+                    tris[t][k] = id;
+                    split += 1;
+                }
+            }
         }
     }
     (cut_edges, split)

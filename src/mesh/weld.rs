@@ -211,12 +211,12 @@ fn near_representatives(coords: &[f64], dim: usize, tol: f64) -> Vec<u32> {
     }
     let mut lowest = vec![NONE; nv];
     let mut rep = vec![0u32; nv];
-    for v in 0..nv {
+    for (v, slot) in rep.iter_mut().enumerate() {
         let r = uf.find(v as u32) as usize;
         if lowest[r] == NONE {
             lowest[r] = v as u32;
         }
-        rep[v] = lowest[r];
+        *slot = lowest[r];
     }
     rep
 }
