@@ -135,6 +135,12 @@ target_compile_options(test_process_api PRIVATE ${STRICT_C})
 target_link_libraries(test_process_api PRIVATE umesh::umesh)
 add_test(NAME process_api COMMAND test_process_api "${UMESH_DATA}")
 
+# OpenMesh reads umesh's OFF/OBJ/STL/PLY and umesh reads OpenMesh's; one-rings and boundary loops
+# equal OpenMesh's circulators and boundary walks.
+add_executable(openmesh_surface openmesh_surface.cpp)
+target_link_libraries(openmesh_surface PRIVATE umesh::umesh OpenMeshCore)
+add_test(NAME openmesh_surface COMMAND openmesh_surface "${UMESH_DATA}/meshes" "${CMAKE_CURRENT_BINARY_DIR}/scratch-surface")
+
 # OpenMesh's quadric decimater against umesh_simplify, by a sampled Hausdorff and RMS metric;
 # OpenMesh reads umesh's results back.
 add_executable(openmesh_decimate openmesh_decimate.cpp)

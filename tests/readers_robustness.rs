@@ -49,8 +49,11 @@ coordIndex [ 0 1 4 -1 1 2 4 -1 2 3 4 -1 3 0 4 -1 0 3 2 1 -1 ] } }\n"
             .to_vec(),
         f => {
             let (m, l) = small_mesh();
+            // Tests run on several threads at once: each sample gets its own file.
+            static NEXT: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+            let k = NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
             let path = std::env::temp_dir().join(format!(
-                "umesh-robust-{}-{}.{}",
+                "umesh-robust-{}-{k}-{}.{}",
                 std::process::id(),
                 f.name(),
                 f.extension()

@@ -334,7 +334,8 @@ impl BeReader<'_> {
 /// that reads back to the same double.
 pub fn write(mesh: &TriMesh, out: &mut impl Write) -> std::io::Result<()> {
     writeln!(out, "OFF")?;
-    writeln!(out, "# written by umesh {}", env!("CARGO_PKG_VERSION"))?;
+    // No comment line: OpenMesh's and other readers take the line after the keyword as the
+    // counts.
     writeln!(
         out,
         "{} {} {}",
