@@ -20,3 +20,6 @@ find_package(OpenMesh CONFIG REQUIRED)
 add_executable(simplify_anchors simplify_anchors.cpp)
 find_package(Eigen3 3.1 REQUIRED NO_MODULE)
 target_link_libraries(simplify_anchors PRIVATE CGAL::CGAL Eigen3::Eigen OpenMeshTools OpenMeshCore)
+# Surface I/O and connectivity anchors (bench/run_surface.sh): OpenMesh, CGAL Surface_mesh.
+add_executable(surface_anchors surface_anchors.cpp)
+target_link_libraries(surface_anchors PRIVATE CGAL::CGAL OpenMeshCore)

@@ -79,7 +79,9 @@ pub unsafe extern "C" fn umesh_lists_free(lists: *mut umesh_lists) {
 /// The half-edge connectivity of a mesh (a snapshot: later changes to the mesh do not reach
 /// it), owned by the caller.
 pub struct umesh_connectivity {
-    c: Connectivity,
+    mesh: crate::mesh::TriMesh,
+    vertex_out_u32: Vec<u32>,
+    degree: Vec<u32>,
     twins: Vec<i32>,
     vertex_out: Vec<i32>,
     neighbors: Vec<i32>,
@@ -102,12 +104,16 @@ pub unsafe extern "C" fn umesh_mesh_connectivity(
         non_null(out, "out")?;
         unsafe { out.write(std::ptr::null_mut()) };
         let m = unsafe { mesh_ref(mesh, "mesh") }?;
-        let c = Connectivity::new(m)?;
+        let mesh = m.clone();
+        let c = Connectivity::new(&mesh)?;
         let twins = to_i32(c.twins())?;
         let vertex_out = to_i32(c.vertex_out())?;
         let neighbors = to_i32(c.neighbors().as_flattened())?;
+        let (vertex_out_u32, degree) = c.into_arrays();
         let h = umesh_connectivity {
-            c,
+            mesh,
+            vertex_out_u32,
+            degree,
             twins,
             vertex_out,
             neighbors,
@@ -189,9 +195,10 @@ pub unsafe extern "C" fn umesh_connectivity_vertex_ring(
         non_null(c, "c")?;
         non_null(num_triangles, "num_triangles")?;
         let c = unsafe { &*c };
-        let v = index_arg(vertex, c.c.num_vertices(), "vertex")?;
+        let conn = Connectivity::with_arrays(&c.mesh, &c.vertex_out_u32, &c.degree)?;
+        let v = index_arg(vertex, conn.num_vertices(), "vertex")?;
         let cap = super::guard::count_arg(capacity, "capacity")?;
-        let r = c.c.one_ring(v)?;
+        let r = conn.one_ring(v)?;
         unsafe { num_triangles.write_unaligned(r.triangles.len() as i32) };
         if r.vertices.len() > cap {
             return Err(Error::new(
@@ -234,7 +241,8 @@ pub unsafe extern "C" fn umesh_connectivity_boundary_loops(
         unsafe { out.write(std::ptr::null_mut()) };
         non_null(c, "c")?;
         let c = unsafe { &*c };
-        let l = umesh_lists::new(c.c.boundary_loops().into_iter())?;
+        let conn = Connectivity::with_arrays(&c.mesh, &c.vertex_out_u32, &c.degree)?;
+        let l = umesh_lists::new(conn.boundary_loops().into_iter())?;
         unsafe { out.write(l) };
         Ok(())
     })

@@ -88,11 +88,15 @@ impl FaceSoup {
     /// that are already joined (a centroid vertex is appended in the rare face where that
     /// needs one).
     pub fn into_mesh(self) -> Result<TriMesh> {
-        self.into_mesh_tracked().map(|(m, _)| m)
+        self.build(false).map(|(m, _)| m)
     }
 
     /// [`into_mesh`](Self::into_mesh), with the face each triangle comes from.
-    pub fn into_mesh_tracked(mut self) -> Result<(TriMesh, Vec<u32>)> {
+    pub fn into_mesh_tracked(self) -> Result<(TriMesh, Vec<u32>)> {
+        self.build(true)
+    }
+
+    fn build(mut self, track: bool) -> Result<(TriMesh, Vec<u32>)> {
         let nf = self.offsets.len() - 1;
         let face = |s: &FaceSoup, f: usize| s.offsets[f]..s.offsets[f + 1];
         let num_tris: usize = (0..nf).map(|f| face(&self, f).len() - 2).sum();
@@ -105,7 +109,11 @@ impl FaceSoup {
         let polygons = (0..nf).any(|f| face(&self, f).len() > 3);
         if !polygons {
             tris.extend(self.indices.chunks_exact(3).map(|c| [c[0], c[1], c[2]]));
-            let from = (0..nf as u32).collect();
+            let from = if track {
+                (0..nf as u32).collect()
+            } else {
+                Vec::new()
+            };
             return Ok((
                 TriMesh::from_parts_unchecked(self.dim, self.coords, tris),
                 from,
@@ -125,7 +133,9 @@ impl FaceSoup {
             if r.len() == 3 {
                 let c = &self.indices[r];
                 tris.push([c[0], c[1], c[2]]);
-                from.push(f as u32);
+                if track {
+                    from.push(f as u32);
+                }
                 continue;
             }
             let ids: Vec<u32> = self.indices[r].to_vec();
@@ -145,7 +155,9 @@ impl FaceSoup {
             if outcome == Outcome::CentroidFan && self.coords.len() / dim > MAX_COUNT {
                 return Err(Error::limit(format!("more than {MAX_COUNT} vertices")));
             }
-            from.resize(tris.len(), f as u32);
+            if track {
+                from.resize(tris.len(), f as u32);
+            }
         }
         if tris.len() > MAX_COUNT {
             return Err(Error::limit(format!(

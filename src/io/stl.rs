@@ -3,7 +3,7 @@
 use super::binary::Reader;
 use super::text::{Lines, parse_f64, show, tokens};
 use crate::error::{Error, Result};
-use crate::mesh::{MAX_COUNT, TriMesh, weld};
+use crate::mesh::{MAX_COUNT, SoupWelder, TriMesh, weld};
 use std::io::Write;
 
 /// True when `bytes` are a binary STL: the size is exactly 84 + 50 · (the count at byte 80).
@@ -17,14 +17,97 @@ pub fn is_binary(bytes: &[u8]) -> bool {
 }
 
 /// Parses an STL file into a welded mesh: the soup's vertices at equal positions become one
-/// vertex, triangles that collapse or repeat are dropped (see [`weld()`]).
+/// vertex, triangles that collapse or repeat are dropped (as [`weld()`] does, but while
+/// reading, so the soup is never stored).
 pub fn parse(bytes: &[u8]) -> Result<TriMesh> {
-    let soup = if is_binary(bytes) {
-        parse_binary(bytes)?
-    } else {
-        parse_ascii(bytes)?
-    };
+    if is_binary(bytes) {
+        let n = facet_count(bytes)?;
+        let mut w = SoupWelder::with_capacity(n);
+        read_facets(&bytes[84..], n, &mut w)?;
+        return Ok(w.finish().0);
+    }
+    let soup = parse_ascii(bytes)?;
     Ok(weld(&soup, 0.0, true)?.mesh)
+}
+
+/// Reads and welds a binary STL file by streaming its facets (the file is not held in memory),
+/// or parses an ASCII one.
+pub fn read(path: &std::path::Path) -> Result<TriMesh> {
+    use std::io::Read;
+    let io = |e: std::io::Error| {
+        Error::new(
+            crate::ErrorKind::Io,
+            format!("cannot read '{}': {e}", path.display()),
+        )
+    };
+    let mut file = std::fs::File::open(path).map_err(io)?;
+    let len = file.metadata().map_err(io)?.len();
+    let mut head = [0u8; 84];
+    let binary = len >= 84 && {
+        file.read_exact(&mut head).map_err(io)?;
+        let n = u32::from_le_bytes(head[80..84].try_into().unwrap()) as u64;
+        84 + 50 * n == len
+    };
+    if !binary {
+        return parse(&super::read_bytes(path)?);
+    }
+    let n = facet_count(&head)?;
+    let mut w = SoupWelder::with_capacity(n);
+    let mut reader = std::io::BufReader::with_capacity(1 << 20, file);
+    let mut chunk = vec![0u8; 50 * 4096];
+    let mut done = 0;
+    while done < n {
+        let k = (n - done).min(4096);
+        reader.read_exact(&mut chunk[..50 * k]).map_err(io)?;
+        read_facets(&chunk[..50 * k], k, &mut w).map_err(|e| {
+            // Offsets in the chunk are offsets from the facet `done`.
+            let at = e
+                .message()
+                .strip_prefix("byte ")
+                .and_then(|r| r.split(':').next())
+                .and_then(|b| b.parse::<usize>().ok())
+                .map_or(0, |b| b + 50 * done);
+            Error::parse(format!(
+                "byte {at}: {}",
+                e.message().split_once(": ").map_or(e.message(), |x| x.1)
+            ))
+        })?;
+        done += k;
+    }
+    Ok(w.finish().0)
+}
+
+fn facet_count(bytes: &[u8]) -> Result<usize> {
+    let n = u32::from_le_bytes(bytes[80..84].try_into().unwrap()) as usize;
+    if 3 * n > MAX_COUNT {
+        return Err(Error::limit(format!(
+            "byte 80: {n} facets exceed the limit of {} triangles",
+            MAX_COUNT / 3
+        )));
+    }
+    Ok(n)
+}
+
+/// Welds `n` binary facet records (50 bytes each) into `w`; offsets in messages count from 84.
+fn read_facets(records: &[u8], n: usize, w: &mut SoupWelder) -> Result<()> {
+    for (f, rec) in records.chunks_exact(50).take(n).enumerate() {
+        let mut c = [[0.0f64; 3]; 3];
+        for k in 0..9 {
+            let at = 12 + 4 * k;
+            let x = f32::from_le_bytes(rec[at..at + 4].try_into().unwrap());
+            if !x.is_finite() {
+                return Err(Error::parse(format!(
+                    "byte {}: facet {f} vertex {} coordinate {} is not finite",
+                    84 + 50 * f + at,
+                    k / 3,
+                    k % 3
+                )));
+            }
+            c[k / 3][k % 3] = x as f64;
+        }
+        w.push(c);
+    }
+    Ok(())
 }
 
 /// The unwelded triangle soup of an STL file, three vertices per facet.

@@ -52,28 +52,50 @@ impl<'a> Iterator for Lines<'a> {
         if self.rest.is_empty() {
             return None;
         }
-        let end = self
-            .rest
-            .iter()
-            .position(|&b| b == b'\n')
-            .unwrap_or(self.rest.len());
-        let mut line = &self.rest[..end];
+        // One scan finds the end of the line or the start of a comment, whichever is first.
+        let stop = if self.comments {
+            find_either(self.rest, b'\n', b'#')
+        } else {
+            find_either(self.rest, b'\n', b'\n')
+        };
+        let (mut line, end) = match stop {
+            Some(i) if self.rest[i] == b'#' => {
+                let nl =
+                    find_either(&self.rest[i..], b'\n', b'\n').map_or(self.rest.len(), |j| i + j);
+                (&self.rest[..i], nl)
+            }
+            Some(i) => (&self.rest[..i], i),
+            None => (self.rest, self.rest.len()),
+        };
         self.rest = if end < self.rest.len() {
             &self.rest[end + 1..]
         } else {
             &[]
         };
         self.number += 1;
-        if self.comments {
-            if let Some(hash) = line.iter().position(|&b| b == b'#') {
-                line = &line[..hash];
-            }
-        }
         if let Some(b'\r') = line.last() {
             line = &line[..line.len() - 1];
         }
         Some((self.number, line))
     }
+}
+
+/// The first position of byte `a` or byte `b`, eight bytes at a time (the bit trick finds a
+/// zero byte in a word: Hacker's Delight 6-1).
+fn find_either(s: &[u8], a: u8, b: u8) -> Option<usize> {
+    const LO: u64 = 0x0101_0101_0101_0101;
+    const HI: u64 = 0x8080_8080_8080_8080;
+    let (wa, wb) = (LO * a as u64, LO * b as u64);
+    let zero = |x: u64| x.wrapping_sub(LO) & !x & HI;
+    let mut i = 0;
+    while i + 8 <= s.len() {
+        let w = u64::from_le_bytes(s[i..i + 8].try_into().unwrap());
+        if zero(w ^ wa) | zero(w ^ wb) != 0 {
+            break;
+        }
+        i += 8;
+    }
+    s[i..].iter().position(|&c| c == a || c == b).map(|k| i + k)
 }
 
 /// Whitespace-separated tokens of a line.
@@ -119,6 +141,19 @@ pub fn parse_f64(token: &[u8], line: usize, what: &str) -> Result<f64> {
 
 /// A signed integer, or a parse error naming the line and the token.
 pub fn parse_i64(token: &[u8], line: usize, what: &str) -> Result<i64> {
+    // Fast path for the common case: an optional sign and up to 18 digits, which cannot
+    // overflow. Anything else goes through the standard parser for its verdict.
+    let (neg, digits) = match token.first() {
+        Some(b'-') => (true, &token[1..]),
+        Some(b'+') => (false, &token[1..]),
+        _ => (false, token),
+    };
+    if !digits.is_empty() && digits.len() <= 18 && digits.iter().all(u8::is_ascii_digit) {
+        let v = digits
+            .iter()
+            .fold(0i64, |acc, &d| acc * 10 + (d - b'0') as i64);
+        return Ok(if neg { -v } else { v });
+    }
     std::str::from_utf8(token)
         .ok()
         .and_then(|s| s.parse().ok())

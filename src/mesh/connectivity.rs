@@ -4,20 +4,21 @@
 use super::edges::{EdgeGroups, next, origin, target};
 use super::{NONE, TriMesh};
 use crate::error::{Error, ErrorKind, Result};
+use std::borrow::Cow;
 
 /// The implicit half-edge structure of a mesh (DESIGN.md): half-edge `h = 3t + i` runs from
-/// corner `i` to corner `i + 1` of triangle `t`; `twin` and one outgoing half-edge per vertex
-/// are the only stored arrays. Built in O(n).
+/// corner `i` to corner `i + 1` of triangle `t`; `twin` (the mesh's own cache) and one outgoing
+/// half-edge per vertex are the only arrays. Built in O(n); it borrows the mesh.
 #[derive(Debug, Clone)]
-pub struct Connectivity {
-    tris: Vec<[u32; 3]>,
-    twin: Vec<u32>,
+pub struct Connectivity<'a> {
+    tris: &'a [[u32; 3]],
+    twin: &'a [u32],
     /// One outgoing half-edge per vertex (`NONE` when isolated): the boundary one (whose twin
     /// is `NONE`) when the vertex is on the boundary, so a counter-clockwise walk from it
     /// visits the whole fan.
-    vertex_out: Vec<u32>,
+    vertex_out: Cow<'a, [u32]>,
     /// Triangles at each vertex, to tell a vertex of several fans.
-    degree: Vec<u32>,
+    degree: Cow<'a, [u32]>,
 }
 
 /// The one-ring of a vertex, counter-clockwise (in 2D, or by the triangles' orientation).
@@ -33,31 +34,60 @@ pub struct Ring {
     pub boundary: bool,
 }
 
-impl Connectivity {
+impl<'a> Connectivity<'a> {
     /// The connectivity of `mesh`.
     ///
     /// Errors: `Topology` for an edge of more than two triangles or two triangles that traverse
     /// it the same way (the message names the edge): half-edges need a manifold, consistently
     /// oriented mesh (see `repair`).
-    pub fn new(mesh: &TriMesh) -> Result<Self> {
-        let twin = mesh.twins()?.to_vec();
-        let tris = mesh.triangles().to_vec();
+    pub fn new(mesh: &'a TriMesh) -> Result<Self> {
+        let twin = mesh.twins()?;
+        let tris = mesh.triangles();
         let nv = mesh.num_vertices();
         let mut vertex_out = vec![NONE; nv];
         let mut degree = vec![0u32; nv];
-        for h in 0..twin.len() as u32 {
-            let v = origin(&tris, h) as usize;
+        for (h, &v) in tris.as_flattened().iter().enumerate() {
+            let v = v as usize;
             degree[v] += 1;
-            if vertex_out[v] == NONE || twin[h as usize] == NONE {
-                vertex_out[v] = h;
+            if vertex_out[v] == NONE || twin[h] == NONE {
+                vertex_out[v] = h as u32;
             }
         }
         Ok(Connectivity {
             tris,
             twin,
-            vertex_out,
-            degree,
+            vertex_out: Cow::Owned(vertex_out),
+            degree: Cow::Owned(degree),
         })
+    }
+
+    /// The connectivity of `mesh` from the arrays an earlier [`Connectivity::new`] of the same
+    /// mesh made (see [`into_arrays`](Self::into_arrays)), in O(1).
+    ///
+    /// Errors: `Topology` as `new`; `InvalidArgument` when the arrays do not fit the mesh.
+    pub fn with_arrays(
+        mesh: &'a TriMesh,
+        vertex_out: &'a [u32],
+        degree: &'a [u32],
+    ) -> Result<Self> {
+        let nv = mesh.num_vertices();
+        if vertex_out.len() != nv || degree.len() != nv {
+            return Err(Error::invalid_argument(
+                "connectivity arrays of another mesh",
+            ));
+        }
+        Ok(Connectivity {
+            tris: mesh.triangles(),
+            twin: mesh.twins()?,
+            vertex_out: Cow::Borrowed(vertex_out),
+            degree: Cow::Borrowed(degree),
+        })
+    }
+
+    /// The per-vertex arrays (outgoing half-edge, triangle count), to rebuild with
+    /// [`with_arrays`](Self::with_arrays).
+    pub fn into_arrays(self) -> (Vec<u32>, Vec<u32>) {
+        (self.vertex_out.into_owned(), self.degree.into_owned())
     }
 
     /// The twin of every half-edge, `NONE` on the boundary.
@@ -101,7 +131,7 @@ impl Connectivity {
         if start == NONE {
             return Ok(ring);
         }
-        let tris = &self.tris;
+        let tris = self.tris;
         let mut h = start;
         loop {
             ring.vertices.push(target(tris, h));
@@ -137,7 +167,7 @@ impl Connectivity {
     /// Every boundary loop as its vertices in order (the mesh's interior on the left of each
     /// step); a vertex where several fans meet appears once in each loop through it.
     pub fn boundary_loops(&self) -> Vec<Vec<u32>> {
-        let tris = &self.tris;
+        let tris = self.tris;
         let mut seen = vec![false; self.twin.len()];
         let mut loops = Vec::new();
         for h0 in 0..self.twin.len() as u32 {
@@ -250,7 +280,8 @@ mod tests {
 
     #[test]
     fn rings_loops_and_edges() {
-        let c = Connectivity::new(&fan()).unwrap();
+        let m = fan();
+        let c = Connectivity::new(&m).unwrap();
         let r = c.one_ring(4).unwrap();
         assert!(!r.boundary);
         assert_eq!(r.triangles.len(), 4);

@@ -12,4 +12,4 @@ pub mod weld;
 pub use edges::boundary_vertices;
 pub use topology::{Topology, topology};
 pub use trimesh::{MAX_COUNT, NONE, TriMesh};
-pub use weld::{WeldReport, Welded, weld};
+pub use weld::{SoupWelder, WeldReport, Welded, weld};

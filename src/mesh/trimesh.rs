@@ -215,7 +215,60 @@ impl TriMesh {
     }
 }
 
+/// Twins by a counting sort of the half-edges on their smaller endpoint: each bucket then holds
+/// both half-edges of each of its edges, tagged with the other endpoint and the direction, so
+/// the pairing is a scan of short contiguous runs. Anything unusual (an edge of more than two
+/// half-edges, or two the same way) falls back to the edge grouping, which names the edge.
 fn build_twins(mesh: &TriMesh) -> Result<Vec<u32>> {
+    const UP: u32 = 1 << 31;
+    let tris = mesh.triangles();
+    let nv = mesh.num_vertices();
+    let nh = 3 * tris.len();
+    let flat = tris.as_flattened();
+    let mut start = vec![0u32; nv + 1];
+    for t in tris {
+        for i in 0..3 {
+            start[t[i].min(t[(i + 1) % 3]) as usize + 1] += 1;
+        }
+    }
+    for v in 0..nv {
+        start[v + 1] += start[v];
+    }
+    // Entry: (other endpoint | UP when the half-edge runs from the smaller one, half-edge).
+    let mut out = vec![(0u32, 0u32); nh];
+    {
+        let mut fill = start.clone();
+        for (h, &a) in flat.iter().enumerate() {
+            let b = flat[if h % 3 == 2 { h - 2 } else { h + 1 }];
+            let (lo, key) = if a < b { (a, b | UP) } else { (b, a) };
+            let s = &mut fill[lo as usize];
+            out[*s as usize] = (key, h as u32);
+            *s += 1;
+        }
+    }
+    let mut twin = vec![NONE; nh];
+    for v in 0..nv {
+        let run = &out[start[v] as usize..start[v + 1] as usize];
+        for (i, &(ki, hi)) in run.iter().enumerate() {
+            let other = ki & !UP;
+            let mut partner = NONE;
+            for (j, &(kj, hj)) in run.iter().enumerate() {
+                if j == i || kj & !UP != other {
+                    continue;
+                }
+                if kj == ki || partner != NONE {
+                    // Same way round, or a third half-edge on the edge.
+                    return build_twins_grouped(mesh);
+                }
+                partner = hj;
+            }
+            twin[hi as usize] = partner;
+        }
+    }
+    Ok(twin)
+}
+
+fn build_twins_grouped(mesh: &TriMesh) -> Result<Vec<u32>> {
     let tris = mesh.triangles();
     let mut twin = vec![NONE; 3 * tris.len()];
     for g in EdgeGroups::new(mesh).iter() {

@@ -123,6 +123,138 @@ pub fn weld(mesh: &TriMesh, tolerance: f64, remove_isolated: bool) -> Result<Wel
     })
 }
 
+/// Welds a triangle soup while it is read (STL): each corner is looked up by its exact
+/// position as it arrives, so the soup itself is never stored. The result equals
+/// [`weld`]`(soup, 0.0, true)` of the whole soup.
+pub struct SoupWelder {
+    coords: Vec<f64>,
+    tris: Vec<[u32; 3]>,
+    table: Vec<u32>,
+    corners: usize,
+    degenerate: usize,
+}
+
+impl SoupWelder {
+    /// A welder expecting about `triangles` triangles (a hint, not a limit).
+    pub fn with_capacity(triangles: usize) -> Self {
+        // Closed surfaces have about half as many vertices as triangles.
+        let vertices = triangles / 2 + 16;
+        SoupWelder {
+            coords: Vec::with_capacity(3 * vertices),
+            tris: Vec::with_capacity(triangles),
+            table: vec![NONE; (2 * vertices).next_power_of_two()],
+            corners: 0,
+            degenerate: 0,
+        }
+    }
+
+    fn slot(table: &[u32], coords: &[f64], p: &[f64; 3]) -> (usize, u32) {
+        let mask = table.len() - 1;
+        let mut h: u64 = 0x9e37_79b9_7f4a_7c15;
+        for &x in p {
+            h = (h ^ key_bits(x)).wrapping_mul(0xff51_afd7_ed55_8ccd);
+            h ^= h >> 29;
+        }
+        let mut slot = (h as usize) & mask;
+        loop {
+            let w = table[slot];
+            if w == NONE || coords[3 * w as usize..3 * w as usize + 3] == p[..] {
+                return (slot, w);
+            }
+            slot = (slot + 1) & mask;
+        }
+    }
+
+    fn vertex(&mut self, p: &[f64; 3]) -> u32 {
+        self.corners += 1;
+        let (slot, w) = Self::slot(&self.table, &self.coords, p);
+        if w != NONE {
+            return w;
+        }
+        let id = (self.coords.len() / 3) as u32;
+        self.coords.extend_from_slice(p);
+        self.table[slot] = id;
+        if 2 * (id as usize + 1) > self.table.len() {
+            // Keep the load under one half: rebuild at twice the size.
+            let mut table = vec![NONE; 2 * self.table.len()];
+            for v in 0..=id as usize {
+                let q = [
+                    self.coords[3 * v],
+                    self.coords[3 * v + 1],
+                    self.coords[3 * v + 2],
+                ];
+                let (s, _) = Self::slot(&table, &self.coords, &q);
+                table[s] = v as u32;
+            }
+            self.table = table;
+        }
+        id
+    }
+
+    /// The number of vertices so far.
+    pub fn num_vertices(&self) -> usize {
+        self.coords.len() / 3
+    }
+
+    /// Adds a triangle by its corner positions (finite, checked by the caller).
+    pub fn push(&mut self, corners: [[f64; 3]; 3]) {
+        let t = corners.map(|p| self.vertex(&p));
+        if t[0] == t[1] || t[1] == t[2] || t[0] == t[2] {
+            self.degenerate += 1;
+        } else {
+            self.tris.push(t);
+        }
+    }
+
+    /// The welded mesh (repeated triangles and vertices only collapsed triangles used removed)
+    /// and what welding did.
+    pub fn finish(self) -> (TriMesh, WeldReport) {
+        let SoupWelder {
+            mut coords,
+            mut tris,
+            corners,
+            degenerate,
+            ..
+        } = self;
+        drop(self.table);
+        let nv = coords.len() / 3;
+        let mut report = WeldReport {
+            merged_vertices: corners - nv,
+            degenerate_triangles: degenerate,
+            ..WeldReport::default()
+        };
+        let unique = first_of_each_vertex_set(&tris, nv);
+        if unique.len() < tris.len() {
+            report.duplicate_triangles = tris.len() - unique.len();
+            tris = unique.iter().map(|&i| tris[i as usize]).collect();
+        }
+        let mut used = vec![false; nv];
+        for t in &tris {
+            for &v in t {
+                used[v as usize] = true;
+            }
+        }
+        if used.iter().any(|u| !u) {
+            // Vertices that only collapsed triangles had: drop them, keeping the order.
+            let mut new_index = vec![NONE; nv];
+            let mut k = 0;
+            for v in 0..nv {
+                if used[v] {
+                    new_index[v] = k as u32;
+                    coords.copy_within(3 * v..3 * v + 3, 3 * k);
+                    k += 1;
+                }
+            }
+            coords.truncate(3 * k);
+            for t in &mut tris {
+                *t = t.map(|v| new_index[v as usize]);
+            }
+            report.isolated_vertices = nv - k;
+        }
+        (TriMesh::from_parts_unchecked(3, coords, tris), report)
+    }
+}
+
 /// The bits of a coordinate with −0 taken as +0, so equal values hash alike.
 fn key_bits(x: f64) -> u64 {
     if x == 0.0 { 0 } else { x.to_bits() }
@@ -292,6 +424,36 @@ mod tests {
         assert_eq!(w.report.merged_vertices, 8);
         assert_eq!(crate::mesh::topology(&w.mesh).genus, Some(0));
         assert_eq!(w.kept_triangles, vec![0, 1, 2, 3]);
+    }
+
+    #[test]
+    fn the_streaming_welder_equals_weld() {
+        let m = TriMesh::new(
+            3,
+            vec![0., 0., 0., 1., 0., 0., 0., 1., 0., 0., 0., 1., -0., 0., 0.],
+            vec![
+                [0, 2, 1],
+                [0, 1, 3],
+                [1, 2, 3],
+                [0, 3, 2],
+                [4, 2, 1],
+                [0, 4, 3],
+            ],
+        )
+        .unwrap();
+        let s = soup(&m);
+        let mut w = SoupWelder::with_capacity(0);
+        for t in s.triangles() {
+            w.push(t.map(|v| s.point3(v as usize)));
+        }
+        let (mesh, report) = w.finish();
+        let reference = weld(&s, 0.0, true).unwrap();
+        assert_eq!(mesh, reference.mesh);
+        assert_eq!(report, reference.report);
+        assert_eq!(
+            (report.duplicate_triangles, report.degenerate_triangles),
+            (1, 1)
+        );
     }
 
     #[test]
