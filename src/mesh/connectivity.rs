@@ -92,7 +92,7 @@ impl<'a> Connectivity<'a> {
 
     /// The twin of every half-edge, `NONE` on the boundary.
     pub fn twins(&self) -> &[u32] {
-        &self.twin
+        self.twin
     }
 
     /// One outgoing half-edge per vertex (`NONE` for an isolated vertex); on the boundary, the
