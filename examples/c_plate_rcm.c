@@ -1,7 +1,9 @@
 /* Mesh a plate with a hole at 30 degrees, renumber it by reverse Cuthill-McKee, and print the
- * bandwidth of its vertex graph before and after, then write it (OFF or OBJ, by extension)
- * (examples/fortran_plate_rcm.f90 does the same in Fortran).
- *   c_plate_rcm [OUT.off] */
+ * bandwidth of its vertex graph before and after, then write it as a VTK file for ParaView
+ * (any format by extension: .vtk, .vtu, .msh, ...; the boundary segments go with their
+ * markers) and read it back to check (examples/fortran_plate_rcm.f90 does the same in
+ * Fortran).
+ *   c_plate_rcm [OUT.vtk] */
 #include <umesh.h>
 
 #include <stdio.h>
@@ -40,9 +42,24 @@ int main(int argc, char **argv) {
   int32_t after = bandwidth(m);
   printf("vertices %d triangles %d bandwidth %d -> %d\n", umesh_mesh_num_vertices(m),
          umesh_mesh_num_triangles(m), before, after);
-  if (argc > 1 && umesh_mesh_write(m, argv[1]) != UMESH_OK) {
-    fprintf(stderr, "umesh_mesh_write: %s\n", umesh_last_error_message());
-    return 3;
+  if (argc > 1) {
+    if (umesh_mesh_write(m, argv[1]) != UMESH_OK) {
+      fprintf(stderr, "umesh_mesh_write: %s\n", umesh_last_error_message());
+      return 3;
+    }
+    umesh_mesh *back = NULL;
+    if (umesh_mesh_read(argv[1], &back) != UMESH_OK) {
+      fprintf(stderr, "umesh_mesh_read: %s\n", umesh_last_error_message());
+      return 3;
+    }
+    const int same = umesh_mesh_num_vertices(back) == umesh_mesh_num_vertices(m) &&
+                     umesh_mesh_num_triangles(back) == umesh_mesh_num_triangles(m) &&
+                     umesh_mesh_num_marked_edges(back) > 0;
+    umesh_mesh_free(back);
+    if (!same) {
+      fprintf(stderr, "%s does not read back as written\n", argv[1]);
+      return 3;
+    }
   }
   umesh_mesh_free(m);
   return after < before ? 0 : 4;
