@@ -58,7 +58,7 @@ endif()
 add_executable(test_cpp_wrapper test_cpp_wrapper.cpp)
 target_compile_options(test_cpp_wrapper PRIVATE ${STRICT_CXX})
 target_link_libraries(test_cpp_wrapper PRIVATE umesh::umesh)
-add_test(NAME cpp_wrapper COMMAND test_cpp_wrapper "${UMESH_DATA}")
+add_test(NAME cpp_wrapper COMMAND test_cpp_wrapper "${UMESH_DATA}" "${CMAKE_CURRENT_BINARY_DIR}/scratch")
 
 # The Delaunay API from C.
 add_executable(test_delaunay_api test_delaunay_api.c)

@@ -114,6 +114,32 @@ int main(int argc, char **argv) {
     CHECK(status_of([&] { umesh::order(dual.view(), UMESH_ORDERING_HILBERT); }) == UMESH_ERR_INVALID_ARGUMENT);
   }
 
+  // Surfaces: formats by value with markers, welding, repair, quality, connectivity.
+  {
+    umesh::Mesh cow = umesh::read(std::string(argv[1]) + "/meshes/cow.obj");
+    umesh_repair_report rr = cow.repair();
+    CHECK(rr.split_vertices >= 1 && cow.topology().is_manifold);
+    std::vector<int32_t> regions(static_cast<std::size_t>(cow.num_triangles()));
+    for (std::size_t t = 0; t < regions.size(); ++t) regions[t] = 1 + static_cast<int32_t>(t % 4);
+    cow.set_triangle_markers(regions);
+    const std::string msh = std::string(argc > 2 ? argv[2] : ".") + "/cow.msh";
+    cow.write(msh, UMESH_FORMAT_MSH22_BINARY);
+    umesh::Mesh back = umesh::read(msh, UMESH_FORMAT_MSH41_ASCII);  // any MSH variant reads any
+    CHECK(back.triangle_markers().to_vector() == regions);
+    CHECK(back.weld().merged_vertices >= 1);  // the copy made at the pinch vertex sits on it
+    umesh_quality q = back.quality();
+    CHECK(q.num_triangles == back.num_triangles() && q.min_angle > 0 && q.max_angle < 180);
+    umesh::Mesh fandisk = umesh::read(std::string(argv[1]) + "/meshes/fandisk.obj");
+    umesh::Connectivity c(fandisk);
+    umesh::Connectivity::Ring r = c.ring(0);
+    CHECK(!r.boundary && r.vertices.size() == r.triangles.size() && r.vertices.size() >= 3);
+    CHECK(c.boundary_loops().empty());
+    CHECK(status_of([&] { c.ring(-1); }) == UMESH_ERR_INVALID_ARGUMENT);
+    CHECK(status_of([&] { umesh::read(msh, 99); }) == UMESH_ERR_INVALID_ARGUMENT);
+    umesh::Mesh pinched = umesh::read(std::string(argv[1]) + "/meshes/beetle.obj");
+    CHECK(status_of([&] { umesh::Connectivity bad(pinched); }) == UMESH_ERR_TOPOLOGY);
+  }
+
   // Simplification: the options are checked, the result reports its error and origins.
   {
     umesh::Mesh spot = umesh::read(std::string(argv[1]) + "/meshes/spot.obj");

@@ -5,7 +5,9 @@ program fortran_plate_rcm
   implicit none
   real(c_double) :: points(2, 8), holes(2, 1)
   integer(c_int32_t) :: segments(2, 8), before, after
-  integer(c_int32_t), allocatable :: perm(:), part(:)
+  integer(c_int32_t), allocatable :: perm(:), part(:), ring(:), ring_tris(:)
+  type(umesh_quality) :: q
+  logical :: on_boundary
   type(c_ptr) :: mesh
   integer(c_int) :: status
   integer :: nv, nt
@@ -35,6 +37,13 @@ program fortran_plate_rcm
   ! A bad argument comes back as a status with a message.
   status = umesh_f_partition(mesh, 0, part)
   if (status /= UMESH_ERR_INVALID_ARGUMENT .or. index(umesh_f_last_error_message(), "num_parts") == 0) stop 7
+  ! Quality and connectivity: every angle at least 30 degrees; vertex 1 (a corner of the
+  ! plate) is on the boundary, and its ring has one more vertex than triangles.
+  status = umesh_f_mesh_quality(mesh, q)
+  if (status /= UMESH_OK .or. q%min_angle < 30d0 - 1d-9 .or. q%num_triangles /= nt) stop 8
+  status = umesh_f_vertex_ring(mesh, 1, ring, ring_tris, on_boundary)
+  if (status /= UMESH_OK .or. .not. on_boundary .or. size(ring) /= size(ring_tris) + 1) stop 9
+  if (minval(ring) < 1 .or. maxval(ring) > nv) stop 10
   print '(a, i0, a, i0, a, i0, a, i0)', "vertices ", nv, " triangles ", nt, " bandwidth ", before, &
     " -> ", after
   call umesh_mesh_free(mesh)

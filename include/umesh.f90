@@ -209,4 +209,99 @@ contains
     if (status == UMESH_OK) part = part + 1
   end function umesh_f_partition
 
+  ! Reads a mesh file in an explicit format (UMESH_FORMAT_*), whatever the extension.
+  function umesh_f_mesh_read_format(path, format, mesh) result(status)
+    character(len=*), intent(in) :: path
+    integer(c_int32_t), intent(in) :: format
+    type(c_ptr), intent(out), target :: mesh
+    integer(c_int) :: status
+    character(kind=c_char), allocatable, target :: c(:)
+    allocate (c(len_trim(path) + 1))
+    c = to_c_string(path)
+    status = umesh_mesh_read_format(c_loc(c), format, c_loc(mesh))
+  end function umesh_f_mesh_read_format
+
+  ! Writes a mesh file in an explicit format (UMESH_FORMAT_*), with its markers.
+  function umesh_f_mesh_write_format(mesh, path, format) result(status)
+    type(c_ptr), intent(in) :: mesh
+    character(len=*), intent(in) :: path
+    integer(c_int32_t), intent(in) :: format
+    integer(c_int) :: status
+    character(kind=c_char), allocatable, target :: c(:)
+    allocate (c(len_trim(path) + 1))
+    c = to_c_string(path)
+    status = umesh_mesh_write_format(mesh, c_loc(c), format)
+  end function umesh_f_mesh_write_format
+
+  ! Welds the mesh in place: vertices closer than tolerance (0: equal positions) merged,
+  ! collapsed and repeated triangles and unused vertices removed; merged receives the count of
+  ! merged vertices when present.
+  function umesh_f_mesh_weld(mesh, tolerance, merged) result(status)
+    type(c_ptr), intent(in) :: mesh
+    real(c_double), intent(in) :: tolerance
+    integer, intent(out), optional :: merged
+    integer(c_int) :: status
+    type(umesh_weld_report), target :: report
+    status = umesh_mesh_weld(mesh, tolerance, 1_c_int32_t, c_loc(report))
+    if (status == UMESH_OK .and. present(merged)) merged = int(report%merged_vertices)
+  end function umesh_f_mesh_weld
+
+  ! Repairs the mesh in place with the defaults: non-manifold edges and vertices cut apart,
+  ! components oriented consistently and outward.
+  function umesh_f_mesh_repair(mesh, report) result(status)
+    type(c_ptr), intent(in) :: mesh
+    type(umesh_repair_report), intent(out), optional, target :: report
+    integer(c_int) :: status
+    type(umesh_repair_report), target :: r
+    status = umesh_mesh_repair(mesh, c_null_ptr, c_loc(r))
+    if (status == UMESH_OK .and. present(report)) report = r
+  end function umesh_f_mesh_repair
+
+  ! Quality statistics of the mesh's triangles.
+  function umesh_f_mesh_quality(mesh, quality) result(status)
+    type(c_ptr), intent(in) :: mesh
+    type(umesh_quality), intent(out), target :: quality
+    integer(c_int) :: status
+    status = umesh_mesh_quality(mesh, c_loc(quality), c_null_ptr)
+  end function umesh_f_mesh_quality
+
+  ! A copy of the triangle markers (allocated with one per triangle; size 0 when the mesh has
+  ! none).
+  function umesh_f_mesh_triangle_markers(mesh, markers) result(status)
+    type(c_ptr), intent(in) :: mesh
+    integer(c_int32_t), allocatable, intent(out) :: markers(:)
+    integer(c_int) :: status
+    integer(c_int32_t), pointer :: view(:)
+    type(c_ptr) :: p
+    p = umesh_mesh_triangle_markers(mesh)
+    status = UMESH_OK
+    if (.not. c_associated(p)) then
+      allocate (markers(0))
+      return
+    end if
+    call c_f_pointer(p, view, [umesh_mesh_num_triangles(mesh)])
+    markers = view
+  end function umesh_f_mesh_triangle_markers
+
+  ! The one-ring of vertex (from 1) in order around it: neighbours (from 1; one more than
+  ! triangles on the boundary) and triangles (from 1), and whether it is on the boundary.
+  function umesh_f_vertex_ring(mesh, vertex, vertices, triangles, boundary) result(status)
+    type(c_ptr), intent(in) :: mesh
+    integer, intent(in) :: vertex
+    integer(c_int32_t), allocatable, intent(out) :: vertices(:), triangles(:)
+    logical, intent(out) :: boundary
+    integer(c_int) :: status
+    type(c_ptr), target :: c
+    integer(c_int32_t), target :: v(256), t(256), n, b
+    status = umesh_mesh_connectivity(mesh, c_loc(c))
+    if (status /= UMESH_OK) return
+    status = umesh_connectivity_vertex_ring(c, int(vertex - 1, c_int32_t), c_loc(v), c_loc(t), 256_c_int32_t, &
+                                            c_loc(n), c_loc(b))
+    call umesh_connectivity_free(c)
+    if (status /= UMESH_OK) return
+    vertices = v(1:n + b) + 1
+    triangles = t(1:n) + 1
+    boundary = b /= 0
+  end function umesh_f_vertex_ring
+
 end module umesh

@@ -118,6 +118,45 @@ class Mesh {
     return k;
   }
   void write(const std::string &path) const { detail::check(umesh_mesh_write(h_, path.c_str())); }
+  /// Writes in an explicit format (UMESH_FORMAT_...), markers included where it has a place.
+  void write(const std::string &path, umesh_format format) const {
+    detail::check(umesh_mesh_write_format(h_, path.c_str(), format));
+  }
+  /// One marker per vertex, or empty.
+  Span<int32_t> vertex_markers() const noexcept {
+    const int32_t *m = umesh_mesh_vertex_markers(h_);
+    return {m, m ? static_cast<std::size_t>(num_vertices()) : 0};
+  }
+  /// One marker per triangle (Gmsh physical tags, regions), or empty.
+  Span<int32_t> triangle_markers() const noexcept {
+    const int32_t *m = umesh_mesh_triangle_markers(h_);
+    return {m, m ? static_cast<std::size_t>(num_triangles()) : 0};
+  }
+  /// Sets one marker per triangle (an empty vector removes them).
+  void set_triangle_markers(const std::vector<int32_t> &markers) {
+    detail::check(umesh_mesh_set_triangle_markers(h_, markers.empty() ? nullptr : markers.data(),
+                                                  static_cast<int32_t>(markers.size())));
+  }
+  /// Merges vertices closer than tolerance (0: equal positions), removes collapsed and repeated
+  /// triangles (and unused vertices when asked).
+  umesh_weld_report weld(double tolerance = 0.0, bool remove_isolated = true) {
+    umesh_weld_report r{};
+    detail::check(umesh_mesh_weld(h_, tolerance, remove_isolated ? 1 : 0, &r));
+    return r;
+  }
+  /// Cuts non-manifold edges and vertices apart, orients, turns closed components outward.
+  umesh_repair_report repair(const umesh_repair_options &options = umesh_repair_options_default()) {
+    umesh_repair_report r{};
+    detail::check(umesh_mesh_repair(h_, &options, &r));
+    return r;
+  }
+  /// Quality statistics; per_triangle (when given) receives 5 values per triangle.
+  umesh_quality quality(std::vector<double> *per_triangle = nullptr) const {
+    umesh_quality q{};
+    if (per_triangle) per_triangle->assign(5 * static_cast<std::size_t>(num_triangles()), 0.0);
+    detail::check(umesh_mesh_quality(h_, &q, per_triangle ? per_triangle->data() : nullptr));
+    return q;
+  }
 
   /// Adds a point to a Delaunay triangulation; returns its vertex (or the one it equals).
   int insert(double x, double y) {
@@ -193,6 +232,68 @@ class Mesh {
 };
 
 /// Reads a mesh file (.off, .obj).
+/// The half-edge connectivity of a mesh (a snapshot), owning its handle.
+class Connectivity {
+ public:
+  explicit Connectivity(const Mesh &mesh) { detail::check(umesh_mesh_connectivity(mesh.get(), &h_)); }
+  Connectivity(const Connectivity &) = delete;
+  Connectivity &operator=(const Connectivity &) = delete;
+  Connectivity(Connectivity &&o) noexcept : h_(std::exchange(o.h_, nullptr)) {}
+  Connectivity &operator=(Connectivity &&o) noexcept {
+    if (this != &o) {
+      umesh_connectivity_free(h_);
+      h_ = std::exchange(o.h_, nullptr);
+    }
+    return *this;
+  }
+  ~Connectivity() { umesh_connectivity_free(h_); }
+  /// A vertex's one-ring in order: neighbours (one more than triangles on the boundary) and
+  /// triangles.
+  struct Ring {
+    std::vector<int32_t> vertices, triangles;
+    bool boundary = false;
+  };
+  Ring ring(int vertex) const {
+    Ring r;
+    std::vector<int32_t> v(16), t(16);
+    int32_t n = 0, b = 0;
+    umesh_status s = umesh_connectivity_vertex_ring(h_, vertex, v.data(), t.data(), 16, &n, &b);
+    if (s == UMESH_ERR_BUFFER_TOO_SMALL) {
+      v.resize(static_cast<std::size_t>(n) + 1);
+      t.resize(static_cast<std::size_t>(n) + 1);
+      s = umesh_connectivity_vertex_ring(h_, vertex, v.data(), t.data(), n + 1, &n, &b);
+    }
+    detail::check(s);
+    v.resize(static_cast<std::size_t>(n + b));
+    t.resize(static_cast<std::size_t>(n));
+    r.vertices = std::move(v);
+    r.triangles = std::move(t);
+    r.boundary = b != 0;
+    return r;
+  }
+  /// The boundary loops as vertex lists.
+  std::vector<std::vector<int32_t>> boundary_loops() const {
+    umesh_lists *l = nullptr;
+    detail::check(umesh_connectivity_boundary_loops(h_, &l));
+    std::vector<std::vector<int32_t>> out(static_cast<std::size_t>(umesh_lists_count(l)));
+    const int32_t *off = umesh_lists_offsets(l), *items = umesh_lists_items(l);
+    for (std::size_t k = 0; k < out.size(); ++k) out[k].assign(items + off[k], items + off[k + 1]);
+    umesh_lists_free(l);
+    return out;
+  }
+  umesh_connectivity *get() const noexcept { return h_; }
+
+ private:
+  umesh_connectivity *h_ = nullptr;
+};
+
+/// Reads a mesh file in an explicit format.
+inline Mesh read(const std::string &path, umesh_format format) {
+  umesh_mesh *h = nullptr;
+  detail::check(umesh_mesh_read_format(path.c_str(), format, &h));
+  return Mesh(h);
+}
+
 inline Mesh read(const std::string &path) {
   umesh_mesh *h = nullptr;
   detail::check(umesh_mesh_read(path.c_str(), &h));

@@ -220,6 +220,7 @@ pub fn read(path: &Path) -> Result<MeshFile> {
             format!("cannot read '{}': no such file", path.display()),
         ));
     }
+    let file_len = std::fs::metadata(path).map(|m| m.len()).unwrap_or(0);
     let cpath = c_path(path)?;
     let mut fh = 0;
     // SAFETY: a NUL-terminated path and a writable int.
@@ -274,6 +275,13 @@ a surface or planar mesh has 2 and 2 or 3"
         if base + nv > MAX_COUNT {
             return Err(Error::limit(format!("zone '{zone}': too many vertices")));
         }
+        // Every stored coordinate takes at least 4 bytes: a zone claiming more vertices than
+        // the file can hold is corrupt, and nothing is allocated for it.
+        if nv.saturating_mul(4 * dim) as u64 > file_len {
+            return Err(Error::parse(format!(
+                "zone '{zone}' claims {nv} vertices; the {file_len}-byte file cannot hold them"
+            )));
+        }
         let mut axes: Vec<Vec<f64>> = Vec::new();
         for axis in ["CoordinateX", "CoordinateY", "CoordinateZ"]
             .iter()
@@ -311,7 +319,15 @@ a surface or planar mesh has 2 and 2 or 3"
                 coords.push(a[i]);
             }
         }
-        read_zone(f, z, &zone, base, nv, &mut tris, &mut labels, &mut skipped)?;
+        let zone_info = Zone {
+            f,
+            z,
+            name: &zone,
+            base,
+            nv,
+            file_len,
+        };
+        read_zone(&zone_info, &mut tris, &mut labels, &mut skipped)?;
     }
     drop(file);
     let mesh = TriMesh::new(dim, coords, tris).map_err(|e| Error::parse(e.message()))?;
@@ -322,17 +338,24 @@ a surface or planar mesh has 2 and 2 or 3"
     })
 }
 
-#[allow(clippy::too_many_arguments)]
-fn read_zone(
+/// The zone being read: file and zone indices, name, first vertex in the merged mesh, vertex
+/// count, and the file's size (the bound on every count it claims).
+struct Zone<'a> {
     f: c_int,
     z: c_int,
-    zone: &str,
+    name: &'a str,
     base: usize,
     nv: usize,
+    file_len: u64,
+}
+
+fn read_zone(
+    zi: &Zone,
     tris: &mut Vec<[u32; 3]>,
     labels: &mut Labels,
     skipped: &mut usize,
 ) -> Result<()> {
+    let (f, z, zone, base, nv, file_len) = (zi.f, zi.z, zi.name, zi.base, zi.nv, zi.file_len);
     // Boundary conditions: which element numbers each one covers, for BAR_2 sections whose
     // names carry no marker.
     let mut nbocos = 0;
@@ -365,7 +388,7 @@ fn read_zone(
             "reading a boundary condition",
         )?;
         let n = usize::try_from(npnts).unwrap_or(0);
-        if n > 4 * MAX_COUNT.min(1 << 28) {
+        if n as u64 > file_len / 4 + 2 {
             return Err(Error::parse(format!(
                 "zone '{zone}': a boundary condition of {n} points"
             )));
@@ -433,7 +456,7 @@ fn read_zone(
             "reading a section's size",
         )?;
         let data_size = usize::try_from(data_size).unwrap_or(0);
-        if data_size > 64 * MAX_COUNT.min(1 << 27) {
+        if data_size as u64 > file_len / 4 + 1 || count as u64 > file_len + 1 {
             return Err(Error::parse(format!(
                 "zone '{zone}' section '{sname}': {data_size} values"
             )));
@@ -710,5 +733,23 @@ mod tests {
         assert_eq!(f.labels, l);
         let e = read(Path::new("/nonexistent/x.cgns")).unwrap_err();
         assert_eq!(e.kind(), ErrorKind::Io);
+    }
+
+    #[test]
+    fn truncated_and_foreign_files_are_parse_errors() {
+        let m = TriMesh::new(2, vec![0., 0., 1., 0., 0., 1.], vec![[0, 1, 2]]).unwrap();
+        let path = std::env::temp_dir().join(format!("umesh-cgns-bad-{}.cgns", std::process::id()));
+        write(&m, &Labels::default(), &path).unwrap();
+        let bytes = std::fs::read(&path).unwrap();
+        for cut in [0, 8, bytes.len() / 4, bytes.len() / 2, bytes.len() - 16] {
+            std::fs::write(&path, &bytes[..cut]).unwrap();
+            match read(&path) {
+                Ok(f) => assert!(f.mesh.num_triangles() <= 1),
+                Err(e) => assert_eq!(e.kind(), ErrorKind::Parse, "{e}"),
+            }
+        }
+        std::fs::write(&path, b"solid x\nendsolid x\n").unwrap();
+        assert_eq!(read(&path).unwrap_err().kind(), ErrorKind::Parse);
+        std::fs::remove_file(&path).unwrap();
     }
 }
