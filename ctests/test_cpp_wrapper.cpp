@@ -166,7 +166,7 @@ int main(int argc, char **argv) {
     CHECK(in_range);
     // Cancelling from the progress callback.
     int calls = 0;
-    so.progress = [](void *user, double) -> int32_t { return ++*static_cast<int *>(user) < 5; };
+    so.progress = [](void *user, double) -> int32_t { return ++*static_cast<int *>(user) >= 5; };
     so.progress_user = &calls;
     CHECK(status_of([&] { umesh::simplify(spot, so); }) == UMESH_ERR_CANCELLED);
     CHECK(calls == 5);

@@ -17,6 +17,20 @@ static double area(const umesh_mesh *m) {
   return a;
 }
 
+/* Progress: records calls and the last fraction; cancels at the call the user asks for. */
+struct progress_log {
+  int calls, cancel_at;
+  double last;
+  int monotone;
+};
+static int32_t progress(void *user, double fraction) {
+  struct progress_log *l = (struct progress_log *)user;
+  ++l->calls;
+  if (fraction < l->last || fraction < 0 || fraction > 1) l->monotone = 0;
+  l->last = fraction;
+  return l->calls == l->cancel_at;
+}
+
 /* A graded size: fine on the left, coarse on the right; counts its calls. */
 static double grade(void *user, double x, double y) {
   (void)y;
@@ -164,6 +178,46 @@ int main(int argc, char **argv) {
       if (a > h * h * sqrt(3.0) / 4 * (1 + 1e-12)) ok = 0;
     }
     CHECK(ok && fabs(area(m) - 12.0) < 1e-9);
+    umesh_mesh_free(m);
+  }
+  /* Conforming Delaunay: no edge fails the in-circle test, and boundary Steiner points can be
+     forbidden; progress is reported and can cancel. */
+  {
+    int32_t flips = -1;
+    int64_t nflips = -1;
+    struct progress_log log = {0, 0, 0.0, 1};
+    o = umesh_triangulate_options_default();
+    CHECK(o.conforming == 0 && o.no_boundary_steiner == 0 && o.progress == NULL);
+    o.conforming = 1;
+    CHECK(umesh_triangulate(&p, &o, &m) == UMESH_OK && fabs(area(m) - 12.0) < 1e-12);
+    CHECK(umesh_check_delaunay(m, &flips) == UMESH_OK && flips == 0);
+    CHECK(umesh_make_delaunay(m, &nflips) == UMESH_OK && nflips == 0);
+    umesh_mesh_free(m);
+    o = umesh_triangulate_options_default();
+    o.min_angle_deg = 30;
+    o.max_area = 0.0005;
+    o.progress = progress;
+    o.progress_user = &log;
+    CHECK(umesh_triangulate(&p, &o, &m) == UMESH_OK && log.calls > 2 && log.monotone);
+    umesh_mesh_free(m);
+    log.calls = 0;
+    log.last = 0;
+    log.cancel_at = 2;
+    m = (umesh_mesh *)&log; /* overwritten with NULL on failure */
+    CHECK_ERR(umesh_triangulate(&p, &o, &m), UMESH_ERR_CANCELLED, "cancelled");
+    CHECK(m == NULL && log.calls == 2);
+    o.progress = NULL;
+    o.max_area = 0;
+    o.no_boundary_steiner = 1;
+    CHECK(umesh_triangulate(&p, &o, &m) == UMESH_OK);
+    {
+      /* Every boundary vertex is an input point: the boundary edges are the 8 segments. */
+      int32_t nb = 0;
+      umesh_topology top;
+      CHECK(umesh_mesh_topology(m, &top) == UMESH_OK);
+      nb = top.num_boundary_edges;
+      CHECK(nb == 8);
+    }
     umesh_mesh_free(m);
   }
   printf("%d checks, %d failed\n", checks, failures);

@@ -549,7 +549,8 @@ typedef struct umesh_simplify_options {
   int32_t num_locked_vertices;
   /**
    * Called about a hundred times with the fraction done, on the calling thread, with
-   * progress_user; returning 0 cancels (UMESH_ERR_CANCELLED, no mesh). NULL: not called.
+   * progress_user; returning non-zero cancels (UMESH_ERR_CANCELLED, no mesh), 0 goes on.
+   * NULL: not called.
    */
   int32_t (*progress)(void *user, double fraction);
   /**
@@ -837,6 +838,26 @@ typedef struct umesh_triangulate_options {
    * from the hole seeds; -1 (default): the former when there are no hole seeds.
    */
   int32_t auto_holes;
+  /**
+   * Non-zero: conforming Delaunay, segments split until no vertex lies in a segment's
+   * diametral circle, so the whole mesh is Delaunay. 0 (default): constrained Delaunay.
+   */
+  int32_t conforming;
+  /**
+   * Non-zero: refinement adds no point on boundary segments (Triangle's -Y); triangles it
+   * cannot then fix are counted in umesh_refinement.num_bad. 0 (default): it may.
+   */
+  int32_t no_boundary_steiner;
+  /**
+   * Called during refinement every 1024 added points with an estimate of the fraction done
+   * (never decreasing), on the calling thread, with progress_user; returning non-zero
+   * cancels (UMESH_ERR_CANCELLED, no mesh), 0 goes on. NULL (default): not called.
+   */
+  int32_t (*progress)(void *user, double fraction);
+  /**
+   * Passed to progress as is.
+   */
+  void *progress_user;
 } umesh_triangulate_options;
 
 /**
@@ -2096,7 +2117,7 @@ struct umesh_simplify_options umesh_simplify_options_default(void);
  *      and umesh_mesh_simplification_error gives the error reached.
  * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (NULL arguments, no stop criterion, a ratio
  * outside [0, 1], a negative or non-finite error or angle, an unknown collapse, a locked
- * vertex out of range), UMESH_ERR_CANCELLED (the progress callback returned 0). Thread-safe:
+ * vertex out of range), UMESH_ERR_CANCELLED (the progress callback returned non-zero). Thread-safe:
  * the input is only read.
  */
 enum umesh_status umesh_simplify(const struct umesh_mesh *input,
@@ -2332,14 +2353,16 @@ struct umesh_triangulate_options umesh_triangulate_options_default(void);
  *      Delaunay with respect to the points it sees. umesh_mesh_triangle_attributes gives the
  *      region attributes.
  * With min_angle_deg, max_area or size set, or a region seed with an area bound, the
- * triangulation is refined (Ruppert) to those bounds; umesh_mesh_refinement tells how it ended.
+ * triangulation is refined (Ruppert) to those bounds; with conforming set, segments are split
+ * until the whole mesh is Delaunay; umesh_mesh_refinement tells how it ended.
  * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (input or out NULL, a NULL array with a
  * positive count, a negative count, min_angle_deg outside [0, 60), a negative max_area or
  * max_steiner_points below -1), UMESH_ERR_INVALID_INPUT (a non-finite coordinate, a segment
  * index out of range or negative, a zero-length segment, crossing segments with splitting
  * off, a hole or region seed outside the triangulation; each named), UMESH_ERR_LIMIT (the
  * point budget was reached: unlike other failures, *out then holds the valid mesh so far,
- * owned by the caller). Reentrant.
+ * owned by the caller), UMESH_ERR_CANCELLED (the progress callback asked to stop; no mesh).
+ * Reentrant.
  */
 enum umesh_status umesh_triangulate(const struct umesh_pslg *input,
                                     const struct umesh_triangulate_options *options,

@@ -311,7 +311,8 @@ module umesh_c
     ! The number of locked_vertices.
     integer(c_int32_t) :: num_locked_vertices
     ! Called about a hundred times with the fraction done, on the calling thread, with
-    ! progress_user; returning 0 cancels (UMESH_ERR_CANCELLED, no mesh). NULL: not called.
+    ! progress_user; returning non-zero cancels (UMESH_ERR_CANCELLED, no mesh), 0 goes on.
+    ! NULL: not called.
     type(c_funptr) :: progress
     ! Passed to progress as is.
     type(c_ptr) :: progress_user
@@ -467,6 +468,18 @@ module umesh_c
     ! 1: holes are the regions at even nesting depth of closed segment loops; 0: holes come
     ! from the hole seeds; -1 (default): the former when there are no hole seeds.
     integer(c_int32_t) :: auto_holes
+    ! Non-zero: conforming Delaunay, segments split until no vertex lies in a segment's
+    ! diametral circle, so the whole mesh is Delaunay. 0 (default): constrained Delaunay.
+    integer(c_int32_t) :: conforming
+    ! Non-zero: refinement adds no point on boundary segments (Triangle's -Y); triangles it
+    ! cannot then fix are counted in umesh_refinement.num_bad. 0 (default): it may.
+    integer(c_int32_t) :: no_boundary_steiner
+    ! Called during refinement every 1024 added points with an estimate of the fraction done
+    ! (never decreasing), on the calling thread, with progress_user; returning non-zero
+    ! cancels (UMESH_ERR_CANCELLED, no mesh), 0 goes on. NULL (default): not called.
+    type(c_funptr) :: progress
+    ! Passed to progress as is.
+    type(c_ptr) :: progress_user
   end type umesh_triangulate_options
 
   ! A planar straight-line graph, as the caller holds it. Every array is read during the call

@@ -46,6 +46,7 @@ fn shared_pslgs_reach_the_bounds() {
                 min_angle_deg: angle,
                 max_area: 0.0,
                 max_steiner: Some(200_000),
+                ..Default::default()
             };
             let r = refine_pslg(&p, &o, &q).unwrap();
             assert_eq!(r.outcome, Outcome::Complete, "{name} at {angle}");
@@ -84,6 +85,7 @@ fn area_bounds_and_budget() {
         min_angle_deg: 25.0,
         max_area: 0.001,
         max_steiner: None,
+        ..Default::default()
     };
     let r = refine_pslg(&p, &CdtOptions::default(), &q).unwrap();
     let (_, _, max_area) = area_and_min_angle(&r.cdt.mesh);
@@ -135,6 +137,7 @@ fn random_graphs_end_without_a_budget_and_report_what_they_leave() {
             min_angle_deg: 28.0,
             max_area: 0.0,
             max_steiner: None,
+            ..Default::default()
         };
         let res = refine_pslg(&p, &o, &q).unwrap();
         assert_eq!(res.outcome, Outcome::Complete, "round {round}");
@@ -171,6 +174,7 @@ fn airfoils_in_a_box_graded() {
             min_angle_deg: 28.0,
             max_area: 0.0,
             max_steiner: Some(500_000),
+            ..Default::default()
         };
         let r =
             umesh::refine::quality::refine_pslg_sized(&p, &CdtOptions::default(), &q, Some(&size))
@@ -217,4 +221,193 @@ fn airfoils_in_a_box_graded() {
             r.num_small_input_angle
         );
     }
+}
+
+/// The segments of `p` as unions of the mesh's constrained edges: every input segment's
+/// length is the sum of the lengths of the constrained edges that lie on it.
+fn segments_covered(p: &umesh::refine::Pslg, r: &umesh::refine::cdt::Cdt) -> bool {
+    let m = &r.mesh;
+    let mut covered = vec![0.0f64; p.segments.len()];
+    for (e, &s) in r.constrained_edges.iter().zip(&r.edge_segment) {
+        if (s as usize) < covered.len() {
+            let (a, b) = (m.point(e[0] as usize), m.point(e[1] as usize));
+            covered[s as usize] += (a[0] - b[0]).hypot(a[1] - b[1]);
+        }
+    }
+    p.segments
+        .iter()
+        .zip(&covered)
+        .enumerate()
+        .all(|(k, (s, &c))| {
+            let (a, b) = (p.points[s[0] as usize], p.points[s[1] as usize]);
+            let len = (a[0] - b[0]).hypot(a[1] - b[1]);
+            let ok = (c - len).abs() <= 1e-9 * len;
+            if !ok {
+                eprintln!("segment {k}: covered {c} of {len}");
+            }
+            ok
+        })
+}
+
+#[test]
+fn conforming_delaunay_makes_the_whole_mesh_delaunay() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/data/pslg");
+    let mut non_delaunay_inputs = 0;
+    for name in [
+        "A.poly",
+        "double_hex.poly",
+        "double_hex2.poly",
+        "square_circle_hole.poly",
+    ] {
+        let p = umesh::io::poly::read_poly(dir.join(name)).unwrap();
+        let o = CdtOptions::default();
+        let plain = triangulate_pslg(&p, &o).unwrap();
+        let q = QualityOptions {
+            conforming: true,
+            ..Default::default()
+        };
+        let r = refine_pslg(&p, &o, &q).unwrap();
+        assert_eq!(r.outcome, Outcome::Complete, "{name}");
+        // No edge, constrained or not, fails the exact in-circle test.
+        let c = umesh::delaunay::verify::check_delaunay(&r.cdt.mesh).unwrap();
+        if r.num_bad == 0 {
+            assert!(c.is_delaunay(), "{name}: {c:?}");
+        }
+        let (area, _, _) = area_and_min_angle(&r.cdt.mesh);
+        let (want, _, _) = area_and_min_angle(&plain.mesh);
+        assert!(
+            (area - want).abs() <= 1e-12 * want,
+            "{name}: {area} vs {want}"
+        );
+        assert!(segments_covered(&p, &r.cdt), "{name}");
+        // Where the constrained triangulation is not Delaunay, the option had to add points.
+        let c0 = umesh::delaunay::verify::check_delaunay(&plain.mesh).unwrap();
+        assert!(c0.is_delaunay() || r.num_added > 0, "{name}");
+        non_delaunay_inputs += !c0.is_delaunay() as usize;
+    }
+    assert_eq!(
+        non_delaunay_inputs, 0,
+        "the shared graphs are Delaunay as they are"
+    );
+    // A flat rhombus with its long diagonal as a segment: the constrained triangulation has to
+    // use it, the Delaunay one uses the short diagonal.
+    let p = umesh::refine::Pslg {
+        points: vec![
+            [-1.0, 0.0],
+            [1.0, 0.0],
+            [0.0, 0.2],
+            [0.0, -0.2],
+            [0.3, 0.05],
+        ],
+        segments: vec![[0, 2], [2, 1], [1, 3], [3, 0], [0, 1]],
+        ..Default::default()
+    };
+    let o = CdtOptions::default();
+    let plain = triangulate_pslg(&p, &o).unwrap();
+    assert!(
+        !umesh::delaunay::verify::check_delaunay(&plain.mesh)
+            .unwrap()
+            .is_delaunay()
+    );
+    let q = QualityOptions {
+        conforming: true,
+        ..Default::default()
+    };
+    let r = refine_pslg(&p, &o, &q).unwrap();
+    assert!(r.num_added > 0 && r.num_bad == 0);
+    assert!(
+        umesh::delaunay::verify::check_delaunay(&r.cdt.mesh)
+            .unwrap()
+            .is_delaunay()
+    );
+    assert!(segments_covered(&p, &r.cdt));
+}
+
+#[test]
+fn no_boundary_steiner_keeps_the_boundary_points() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/data/pslg");
+    let mut boundary_points_without = 0;
+    let mut added_with = 0;
+    for name in ["A.poly", "double_hex.poly", "square_circle_hole.poly"] {
+        let p = umesh::io::poly::read_poly(dir.join(name)).unwrap();
+        let o = CdtOptions::default();
+        let q = QualityOptions {
+            min_angle_deg: 25.0,
+            no_boundary_steiner: true,
+            ..Default::default()
+        };
+        let r = refine_pslg(&p, &o, &q).unwrap();
+        added_with += r.num_added;
+        let m = &r.cdt.mesh;
+        // Every vertex on the boundary is an input point (or a crossing point).
+        let first_added = p.points.len() + r.cdt.num_steiner;
+        for (v, &b) in umesh::mesh::boundary_vertices(m).iter().enumerate() {
+            assert!(
+                !b || v < first_added,
+                "{name}: boundary vertex {v} was added"
+            );
+        }
+        assert!(segments_covered(&p, &r.cdt), "{name}");
+        // Without the option, refinement does put points on the boundary.
+        let free = refine_pslg(
+            &p,
+            &o,
+            &QualityOptions {
+                no_boundary_steiner: false,
+                ..q
+            },
+        )
+        .unwrap();
+        let added_on_boundary = umesh::mesh::boundary_vertices(&free.cdt.mesh)
+            .iter()
+            .enumerate()
+            .any(|(v, &b)| b && v >= p.points.len() + free.cdt.num_steiner);
+        boundary_points_without += added_on_boundary as usize;
+    }
+    assert!(added_with > 0, "refinement ran inside");
+    assert!(
+        boundary_points_without > 0,
+        "refinement without the option splits the boundary"
+    );
+}
+
+#[test]
+fn progress_is_monotone_and_cancels() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/data/pslg");
+    let p = umesh::io::poly::read_poly(dir.join("A.poly")).unwrap();
+    let o = CdtOptions::default();
+    let (area, _, _) = area_and_min_angle(&triangulate_pslg(&p, &o).unwrap().mesh);
+    let q = QualityOptions {
+        min_angle_deg: 30.0,
+        max_area: area / 20_000.0,
+        ..Default::default()
+    };
+    let mut seen = Vec::new();
+    let r = umesh::refine::quality::refine_pslg_with(
+        &p,
+        &o,
+        &q,
+        None,
+        Some(&mut |f| {
+            seen.push(f);
+            true
+        }),
+    )
+    .unwrap();
+    assert!(r.num_added > 4096, "{}", r.num_added);
+    assert!(seen.len() >= 3);
+    assert!(seen.windows(2).all(|w| w[0] <= w[1]) && seen.iter().all(|f| (0.0..=1.0).contains(f)));
+    let mut calls = 0;
+    let e = umesh::refine::quality::refine_pslg_with(
+        &p,
+        &o,
+        &q,
+        None,
+        Some(&mut |_| {
+            calls += 1;
+            calls < 2
+        }),
+    )
+    .unwrap_err();
+    assert_eq!(e.kind(), umesh::ErrorKind::Cancelled);
 }

@@ -120,6 +120,12 @@ enum Command {
         /// At most this many points added by refinement.
         #[arg(long)]
         max_steiner: Option<usize>,
+        /// Conforming Delaunay: split segments until the whole mesh is Delaunay.
+        #[arg(long)]
+        conforming: bool,
+        /// Add no point on boundary segments.
+        #[arg(long)]
+        no_boundary_steiner: bool,
     },
     /// Mesh an airfoil (Selig .dat) as a hole in a far-field box, graded away from it.
     Airfoil {
@@ -805,6 +811,8 @@ fn run(cli: Cli) -> Result<(), Error> {
             min_angle,
             max_area,
             max_steiner,
+            conforming,
+            no_boundary_steiner,
         } => {
             let pslg = umesh::io::poly::read_poly(&poly)?;
             let options = umesh::refine::cdt::CdtOptions {
@@ -816,6 +824,8 @@ fn run(cli: Cli) -> Result<(), Error> {
                 min_angle_deg: min_angle,
                 max_area,
                 max_steiner,
+                conforming,
+                no_boundary_steiner,
             };
             let r = umesh::refine::quality::refine_pslg(&pslg, &options, &q)?;
             say!(
@@ -860,6 +870,7 @@ fn run(cli: Cli) -> Result<(), Error> {
                 min_angle_deg: min_angle,
                 max_area: 0.0,
                 max_steiner: None,
+                ..Default::default()
             };
             let start = std::time::Instant::now();
             let r = umesh::refine::quality::refine_pslg_sized(
@@ -889,6 +900,7 @@ fn run(cli: Cli) -> Result<(), Error> {
                 min_angle_deg: 30.0,
                 max_area: 0.004,
                 max_steiner: None,
+                ..Default::default()
             };
             let start = std::time::Instant::now();
             let r = umesh::refine::quality::refine_pslg(&pslg, &Default::default(), &q)?;

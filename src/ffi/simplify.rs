@@ -56,7 +56,8 @@ pub struct umesh_simplify_options {
     /// The number of locked_vertices.
     pub num_locked_vertices: i32,
     /// Called about a hundred times with the fraction done, on the calling thread, with
-    /// progress_user; returning 0 cancels (UMESH_ERR_CANCELLED, no mesh). NULL: not called.
+    /// progress_user; returning non-zero cancels (UMESH_ERR_CANCELLED, no mesh), 0 goes on.
+    /// NULL: not called.
     pub progress: Option<unsafe extern "C" fn(user: *mut std::ffi::c_void, fraction: f64) -> i32>,
     /// Passed to progress as is.
     pub progress_user: *mut std::ffi::c_void,
@@ -144,7 +145,7 @@ fn read(o: &umesh_simplify_options) -> Result<SimplifyOptions> {
 ///      and umesh_mesh_simplification_error gives the error reached.
 /// Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (NULL arguments, no stop criterion, a ratio
 /// outside [0, 1], a negative or non-finite error or angle, an unknown collapse, a locked
-/// vertex out of range), UMESH_ERR_CANCELLED (the progress callback returned 0). Thread-safe:
+/// vertex out of range), UMESH_ERR_CANCELLED (the progress callback returned non-zero). Thread-safe:
 /// the input is only read.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umesh_simplify(
@@ -163,7 +164,7 @@ pub unsafe extern "C" fn umesh_simplify(
         let s = match raw_options.progress {
             // SAFETY: the caller's callback, called as its documentation says.
             Some(f) => simplify_with_progress(&h.mesh, &o, &mut |x| unsafe {
-                f(raw_options.progress_user, x) != 0
+                f(raw_options.progress_user, x) == 0
             })?,
             None => simplify(&h.mesh, &o)?,
         };

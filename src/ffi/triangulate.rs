@@ -5,7 +5,7 @@ use super::mesh::{Constrained, umesh_mesh};
 use super::status::umesh_status;
 use crate::error::{Error, Result};
 use crate::refine::cdt::{CdtOptions, triangulate_pslg};
-use crate::refine::quality::{Outcome, QualityOptions, refine_pslg_sized};
+use crate::refine::quality::{Outcome, QualityOptions, refine_pslg_with};
 use crate::refine::{Pslg, Region};
 use std::ffi::{CStr, c_char};
 
@@ -65,6 +65,18 @@ pub struct umesh_triangulate_options {
     /// 1: holes are the regions at even nesting depth of closed segment loops; 0: holes come
     /// from the hole seeds; -1 (default): the former when there are no hole seeds.
     pub auto_holes: i32,
+    /// Non-zero: conforming Delaunay, segments split until no vertex lies in a segment's
+    /// diametral circle, so the whole mesh is Delaunay. 0 (default): constrained Delaunay.
+    pub conforming: i32,
+    /// Non-zero: refinement adds no point on boundary segments (Triangle's -Y); triangles it
+    /// cannot then fix are counted in umesh_refinement.num_bad. 0 (default): it may.
+    pub no_boundary_steiner: i32,
+    /// Called during refinement every 1024 added points with an estimate of the fraction done
+    /// (never decreasing), on the calling thread, with progress_user; returning non-zero
+    /// cancels (UMESH_ERR_CANCELLED, no mesh), 0 goes on. NULL (default): not called.
+    pub progress: Option<unsafe extern "C" fn(user: *mut std::ffi::c_void, fraction: f64) -> i32>,
+    /// Passed to progress as is.
+    pub progress_user: *mut std::ffi::c_void,
 }
 
 const DEFAULT_OPTIONS: umesh_triangulate_options = umesh_triangulate_options {
@@ -76,6 +88,10 @@ const DEFAULT_OPTIONS: umesh_triangulate_options = umesh_triangulate_options {
     split_crossing: 1,
     convex_hull: 0,
     auto_holes: -1,
+    conforming: 0,
+    no_boundary_steiner: 0,
+    progress: None,
+    progress_user: std::ptr::null_mut(),
 };
 
 /// What quality refinement did, from umesh_mesh_refinement().
@@ -154,14 +170,16 @@ unsafe fn read_pslg(p: &umesh_pslg) -> Result<Pslg> {
 ///      Delaunay with respect to the points it sees. umesh_mesh_triangle_attributes gives the
 ///      region attributes.
 /// With min_angle_deg, max_area or size set, or a region seed with an area bound, the
-/// triangulation is refined (Ruppert) to those bounds; umesh_mesh_refinement tells how it ended.
+/// triangulation is refined (Ruppert) to those bounds; with conforming set, segments are split
+/// until the whole mesh is Delaunay; umesh_mesh_refinement tells how it ended.
 /// Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (input or out NULL, a NULL array with a
 /// positive count, a negative count, min_angle_deg outside [0, 60), a negative max_area or
 /// max_steiner_points below -1), UMESH_ERR_INVALID_INPUT (a non-finite coordinate, a segment
 /// index out of range or negative, a zero-length segment, crossing segments with splitting
 /// off, a hole or region seed outside the triangulation; each named), UMESH_ERR_LIMIT (the
 /// point budget was reached: unlike other failures, *out then holds the valid mesh so far,
-/// owned by the caller). Reentrant.
+/// owned by the caller), UMESH_ERR_CANCELLED (the progress callback asked to stop; no mesh).
+/// Reentrant.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umesh_triangulate(
     input: *const umesh_pslg,
@@ -194,6 +212,7 @@ pub unsafe extern "C" fn umesh_triangulate(
             };
             let refine = o.min_angle_deg != 0.0
                 || o.max_area != 0.0
+                || o.conforming != 0
                 || o.size.is_some()
                 || p.regions.iter().any(|r| r.max_area > 0.0);
             let (cdt, report) = if refine {
@@ -210,6 +229,8 @@ pub unsafe extern "C" fn umesh_triangulate(
                     min_angle_deg: o.min_angle_deg,
                     max_area: o.max_area,
                     max_steiner,
+                    conforming: o.conforming != 0,
+                    no_boundary_steiner: o.no_boundary_steiner != 0,
                 };
                 let sizing = o.size.map(|f| {
                     let user = o.size_user;
@@ -218,7 +239,15 @@ pub unsafe extern "C" fn umesh_triangulate(
                 });
                 let sized: Option<&dyn Fn([f64; 2]) -> f64> =
                     sizing.as_ref().map(|f| f as &dyn Fn([f64; 2]) -> f64);
-                let r = refine_pslg_sized(&p, &cdt_options, &q, sized)?;
+                let mut report_progress = o.progress.map(|f| {
+                    let user = o.progress_user;
+                    // SAFETY: the caller's callback, called as its contract says.
+                    move |x: f64| unsafe { f(user, x) } == 0
+                });
+                let progress = report_progress
+                    .as_mut()
+                    .map(|f| f as &mut dyn FnMut(f64) -> bool);
+                let r = refine_pslg_with(&p, &cdt_options, &q, sized, progress)?;
                 let report = umesh_refinement {
                     completed: (r.outcome == Outcome::Complete) as i32,
                     num_added: r.num_added as i32,

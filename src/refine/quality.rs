@@ -25,6 +25,26 @@ pub struct QualityOptions {
     pub max_area: f64,
     /// How many points refinement may add (`None`: no limit).
     pub max_steiner: Option<usize>,
+    /// Conforming Delaunay: split segments until none has a vertex in its diametral circle, so
+    /// that the whole mesh is Delaunay, not only constrained Delaunay.
+    pub conforming: bool,
+    /// Add no point on boundary segments (those with the domain on one side only): their
+    /// encroachment is tolerated, and a triangle whose new point would need such a split is
+    /// left, counted among the bad ones (Triangle's `-Y`).
+    pub no_boundary_steiner: bool,
+}
+
+impl Default for QualityOptions {
+    /// No bound, no budget, no conforming, Steiner points allowed everywhere.
+    fn default() -> Self {
+        QualityOptions {
+            min_angle_deg: 0.0,
+            max_area: 0.0,
+            max_steiner: None,
+            conforming: false,
+            no_boundary_steiner: false,
+        }
+    }
 }
 
 /// Why refinement stopped.
@@ -74,9 +94,21 @@ struct Refiner<'a> {
     /// shortest edge over 64. It bounds how fine refinement can go, so it always ends.
     floor: f64,
     added: usize,
+    no_boundary_steiner: bool,
 }
 
 impl Refiner<'_> {
+    /// Whether the constrained edge of half-edge h may be split: not when it bounds the domain
+    /// and boundary Steiner points are off.
+    fn may_split(&self, h: u32) -> bool {
+        if !self.no_boundary_steiner {
+            return true;
+        }
+        let g = self.b.t.twin[h as usize];
+        let inside = |t: u32| self.label[t as usize] >= 0;
+        g != NONE && inside(h / 3) && inside(g / 3)
+    }
+
     fn p(&self, v: u32) -> [f64; 2] {
         self.b.p(v)
     }
@@ -374,6 +406,10 @@ impl BadQueue {
     fn is_empty(&self) -> bool {
         self.heap.is_empty()
     }
+
+    fn len(&self) -> usize {
+        self.heap.len()
+    }
 }
 
 /// After a point `v` went in: its bad triangles to the queue and, when asked, the
@@ -433,6 +469,19 @@ pub fn refine_pslg_sized(
     q: &QualityOptions,
     size: Option<&dyn Fn([f64; 2]) -> f64>,
 ) -> Result<Refined> {
+    refine_pslg_with(pslg, options, q, size, None)
+}
+
+/// [`refine_pslg_sized`] with a progress callback, called with a fraction in [0, 1] (an
+/// estimate from the bad triangles left; never decreasing) every 1024 added points; returning
+/// false cancels with `Cancelled` and nothing is returned.
+pub fn refine_pslg_with(
+    pslg: &Pslg,
+    options: &CdtOptions,
+    q: &QualityOptions,
+    size: Option<&dyn Fn([f64; 2]) -> f64>,
+    mut progress: Option<&mut dyn FnMut(f64) -> bool>,
+) -> Result<Refined> {
     if !(0.0..60.0).contains(&q.min_angle_deg) {
         return Err(Error::invalid_argument(format!(
             "min_angle_deg is {}; it must be in [0, 60)",
@@ -445,7 +494,11 @@ pub fn refine_pslg_sized(
             q.max_area
         )));
     }
-    if q.min_angle_deg == 0.0 && q.max_area == 0.0 && pslg.regions.iter().all(|r| r.max_area <= 0.0)
+    if q.min_angle_deg == 0.0
+        && q.max_area == 0.0
+        && !q.conforming
+        && size.is_none()
+        && pslg.regions.iter().all(|r| r.max_area <= 0.0)
     {
         // Nothing to refine to: the constrained triangulation itself.
         let cdt = super::cdt::triangulate_pslg(pslg, options)?;
@@ -514,6 +567,35 @@ pub fn refine_pslg_sized(
         junction: degree.iter().map(|&d| d >= 2).collect(),
         on_segment: Vec::new(),
         added: 0,
+        no_boundary_steiner: q.no_boundary_steiner,
+    };
+    let mut reported = 0.0f64;
+    let mut first_bad = 0usize;
+    let mut next_report = 1024usize;
+    let mut check_progress = |r: &Refiner, bad: &BadQueue| -> Result<()> {
+        if r.added < next_report {
+            return Ok(());
+        }
+        next_report = r.added + 1024;
+        let Some(cb) = progress.as_mut() else {
+            return Ok(());
+        };
+        // The bad triangles still queued against the most ever queued: a rough, monotone
+        // estimate (refinement adds bad triangles as it goes).
+        first_bad = first_bad.max(bad.len() + r.added);
+        let f = (r.added as f64 / first_bad.max(1) as f64).clamp(0.0, 1.0);
+        reported = reported.max(f);
+        if cb(reported) {
+            Ok(())
+        } else {
+            Err(Error::new(
+                crate::ErrorKind::Cancelled,
+                format!(
+                    "refinement cancelled by the progress callback after {} points",
+                    r.added
+                ),
+            ))
+        }
     };
     let budget = q.max_steiner.unwrap_or(usize::MAX);
     let mut outcome = Outcome::Complete;
@@ -536,13 +618,14 @@ pub fn refine_pslg_sized(
             let Some(h) = r.b.find_edge(a, c).or_else(|| r.b.find_edge(c, a)) else {
                 continue;
             };
-            if !r.encroached(h) || seg_len(&r, h) < 2.0 * r.floor {
+            if !r.encroached(h) || seg_len(&r, h) < 2.0 * r.floor || !r.may_split(h) {
                 continue;
             }
             if r.added >= budget {
                 outcome = Outcome::Budget;
                 break 'refine;
             }
+            check_progress(&r, &bad)?;
             let (x, y) = (r.b.t.vert(h), r.b.t.vert(next(h)));
             let m = r.split_segment(h);
             segments.push((x.min(m), x.max(m)));
@@ -581,8 +664,9 @@ pub fn refine_pslg_sized(
         }
         let [a, b2, c] = tri.map(|v| r.p(v));
         let centre = r.steiner_point(a, b2, c);
+        check_progress(&r, &bad)?;
         if let Some(h) = r.blocking_segment(t, centre) {
-            if r.b.is_constrained(h) && seg_len(&r, h) >= 2.0 * r.floor {
+            if r.b.is_constrained(h) && seg_len(&r, h) >= 2.0 * r.floor && r.may_split(h) {
                 let (u, w) = (r.b.t.vert(h), r.b.t.vert(next(h)));
                 segments.push((u.min(w), u.max(w)));
                 // Force the split: the centre lies beyond this segment.
@@ -627,6 +711,10 @@ pub fn refine_pslg_sized(
                 if (!inside && !r.encroached(h)) || seg_len(&r, h) < 2.0 * r.floor {
                     continue;
                 }
+                if !r.may_split(h) {
+                    // The centre would encroach a boundary segment that must stay whole.
+                    continue;
+                }
                 if r.added >= budget {
                     outcome = Outcome::Budget;
                     break 'refine;
@@ -648,9 +736,21 @@ pub fn refine_pslg_sized(
         let v = r.insert(centre, at);
         revisit(&r, v, &mut bad, Some(&mut segments));
     }
-    let num_bad = (0..r.b.t.tris.len() as u32)
+    let mut num_bad = (0..r.b.t.tris.len() as u32)
         .filter(|&t| r.is_bad(t))
         .count();
+    if q.conforming {
+        // Segments still encroached (at the size floor, or on the boundary with boundary
+        // Steiner points off) keep the mesh from being Delaunay there: count their triangles.
+        num_bad += (0..r.b.t.twin.len() as u32)
+            .filter(|&h| {
+                r.b.is_constrained(h)
+                    && r.label[(h / 3) as usize] >= 0
+                    && r.encroached(h)
+                    && r.may_split(h)
+            })
+            .count();
+    }
     let num_small = (0..r.b.t.tris.len() as u32)
         .filter(|&t| {
             r.is_bad(t) && (r.unfixable(t) || given_up.contains(&canonical(r.b.t.tris[t as usize])))
