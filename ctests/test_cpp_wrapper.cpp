@@ -114,6 +114,16 @@ int main(int argc, char **argv) {
     CHECK(status_of([&] { umesh::order(dual.view(), UMESH_ORDERING_HILBERT); }) == UMESH_ERR_INVALID_ARGUMENT);
   }
 
+  // Adaptive refinement of an existing mesh.
+  {
+    umesh::Mesh coarse = umesh::triangulate(umesh::Pslg{{0, 0, 2, 0, 2, 1, 0, 1}, {0, 1, 1, 2, 2, 3, 3, 0}, {}, {}, {}, {}});
+    std::vector<double> bound(static_cast<std::size_t>(coarse.num_triangles()), 0.001);
+    umesh::Mesh fine = umesh::refine(coarse, bound);
+    CHECK(fine.num_triangles() >= 2000 && fine.num_vertices() > coarse.num_vertices());
+    for (int k = 0; k < 2 * coarse.num_vertices(); ++k) CHECK(fine.coords()[static_cast<std::size_t>(k)] == coarse.coords()[static_cast<std::size_t>(k)]);
+    CHECK(status_of([&] { umesh::refine(coarse, {1.0}); }) == UMESH_ERR_INVALID_ARGUMENT);
+  }
+
   // Surfaces: formats by value with markers, welding, repair, quality, connectivity.
   {
     umesh::Mesh cow = umesh::read(std::string(argv[1]) + "/meshes/cow.obj");

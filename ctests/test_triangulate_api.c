@@ -220,6 +220,74 @@ int main(int argc, char **argv) {
     }
     umesh_mesh_free(m);
   }
+  /* Adaptive refinement of an existing mesh: bounds per input triangle, vertices and segment
+     markers kept. */
+  {
+    umesh_mesh *coarse = NULL, *fine = NULL, *flat3d = NULL;
+    double *bound;
+    int32_t t, nt, nv, ok = 1, e, marked = 1;
+    umesh_refinement rep;
+    CHECK(umesh_triangulate(&p, NULL, &coarse) == UMESH_OK);
+    nt = umesh_mesh_num_triangles(coarse);
+    nv = umesh_mesh_num_vertices(coarse);
+    bound = (double *)calloc((size_t)nt, sizeof(double));
+    for (t = 0; t < nt; ++t) {
+      const int32_t *v = umesh_mesh_triangles(coarse) + 3 * t;
+      const double *c = umesh_mesh_coords(coarse);
+      bound[t] = (c[2 * v[0]] + c[2 * v[1]] + c[2 * v[2]]) / 3 < 2 ? 0.01 : 0;
+    }
+    CHECK(umesh_refine(coarse, bound, NULL, &fine) == UMESH_OK);
+    CHECK(umesh_mesh_refinement(fine, &rep) == UMESH_OK && rep.completed == 1 && rep.num_added > 50);
+    CHECK(fabs(area(fine) - 12.0) < 1e-12);
+    for (t = 0; t < nv * 2; ++t)
+      if (umesh_mesh_coords(fine)[t] != umesh_mesh_coords(coarse)[t]) ok = 0;
+    CHECK(ok);
+    for (t = 0; t < umesh_mesh_num_triangles(fine); ++t) {
+      const int32_t *v = umesh_mesh_triangles(fine) + 3 * t;
+      const double *c = umesh_mesh_coords(fine);
+      double cx = (c[2 * v[0]] + c[2 * v[1]] + c[2 * v[2]]) / 3;
+      double a = ((c[2 * v[1]] - c[2 * v[0]]) * (c[2 * v[2] + 1] - c[2 * v[0] + 1]) -
+                  (c[2 * v[1] + 1] - c[2 * v[0] + 1]) * (c[2 * v[2]] - c[2 * v[0]])) / 2;
+      double cy = (c[2 * v[0] + 1] + c[2 * v[1] + 1] + c[2 * v[2] + 1]) / 3;
+      int32_t s2;
+      /* The input triangle holding the centroid gives the bound. */
+      for (s2 = 0; s2 < nt; ++s2) {
+        const int32_t *w = umesh_mesh_triangles(coarse) + 3 * s2;
+        const double *d = umesh_mesh_coords(coarse);
+        int k, in = 1;
+        for (k = 0; k < 3; ++k) {
+          const double *p0 = d + 2 * w[k], *p1 = d + 2 * w[(k + 1) % 3];
+          if ((p1[0] - p0[0]) * (cy - p0[1]) - (p1[1] - p0[1]) * (cx - p0[0]) < 0) in = 0;
+        }
+        if (in) break;
+      }
+      if (s2 == nt || (bound[s2] > 0 && a > bound[s2] * (1 + 1e-12))) ok = 0;
+    }
+    CHECK(ok);
+    for (e = 0; e < umesh_mesh_num_constrained_edges(fine); ++e) {
+      const int32_t *ce = umesh_mesh_constrained_edges(fine) + 2 * e;
+      const double *c = umesh_mesh_coords(fine);
+      double mx = (c[2 * ce[0]] + c[2 * ce[1]]) / 2, my = (c[2 * ce[0] + 1] + c[2 * ce[1] + 1]) / 2;
+      int32_t want = my == 0 ? 1 : mx == 4 ? 2 : my == 4 ? 3 : mx == 0 ? 4 : 9;
+      if (umesh_mesh_constrained_edge_markers(fine)[e] != want) marked = 0;
+    }
+    CHECK(marked);
+    umesh_mesh_free(fine);
+    bound[0] = NAN;
+    CHECK_ERR(umesh_refine(coarse, bound, NULL, &fine), UMESH_ERR_INVALID_INPUT, "max_area[0]");
+    CHECK(fine == NULL);
+    CHECK_ERR(umesh_refine(NULL, bound, NULL, &fine), UMESH_ERR_INVALID_ARGUMENT, "mesh");
+    CHECK_ERR(umesh_refine(coarse, bound, NULL, NULL), UMESH_ERR_INVALID_ARGUMENT, "out");
+    {
+      const double xyz[] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+      const int32_t tri[] = {0, 1, 2};
+      CHECK(umesh_mesh_new(3, xyz, 3, tri, 1, &flat3d) == UMESH_OK);
+      CHECK_ERR(umesh_refine(flat3d, NULL, NULL, &fine), UMESH_ERR_INVALID_ARGUMENT, "planar");
+      umesh_mesh_free(flat3d);
+    }
+    free(bound);
+    umesh_mesh_free(coarse);
+  }
   printf("%d checks, %d failed\n", checks, failures);
   return failures == 0 ? 0 : 1;
 }

@@ -494,6 +494,73 @@ typedef struct umesh_halo_lists {
 } umesh_halo_lists;
 
 /**
+ * Options of umesh_triangulate(); fill with umesh_triangulate_options_default().
+ */
+typedef struct umesh_triangulate_options {
+  /**
+   * Quality refinement: the smallest angle allowed, degrees, in [0, 60). 0 (default): none.
+   * Ruppert's refinement provably ends up to about 20.7 degrees and works in practice to
+   * about 33; triangles in small input angles are left and reported.
+   */
+  double min_angle_deg;
+  /**
+   * The largest triangle area allowed (0, default: none). Region seeds add their own.
+   */
+  double max_area;
+  /**
+   * How many points refinement may add; -1 (default): no limit. Reaching it returns
+   * UMESH_ERR_LIMIT with the valid mesh so far.
+   */
+  int32_t max_steiner_points;
+  /**
+   * A sizing function for graded meshes, or NULL (default): the edge length wanted at
+   * (x, y); a triangle with more area than the equilateral one of that edge length at its
+   * centroid is refined (a value <= 0 or not finite means no bound there). Called from the
+   * calling thread during umesh_triangulate only, with size_user as its first argument.
+   */
+  double (*size)(void *user, double x, double y);
+  /**
+   * Passed to size as is.
+   */
+  void *size_user;
+  /**
+   * Non-zero (default): crossing segments are split at their intersection, a new point.
+   * Zero: crossing segments are UMESH_ERR_INVALID_INPUT naming both.
+   */
+  int32_t split_crossing;
+  /**
+   * Non-zero: the whole convex hull is the domain (only holes are removed), as Triangle's -c.
+   * Zero (default): the exterior, reached from the hull without crossing a segment, is removed.
+   */
+  int32_t convex_hull;
+  /**
+   * 1: holes are the regions at even nesting depth of closed segment loops; 0: holes come
+   * from the hole seeds; -1 (default): the former when there are no hole seeds.
+   */
+  int32_t auto_holes;
+  /**
+   * Non-zero: conforming Delaunay, segments split until no vertex lies in a segment's
+   * diametral circle, so the whole mesh is Delaunay. 0 (default): constrained Delaunay.
+   */
+  int32_t conforming;
+  /**
+   * Non-zero: refinement adds no point on boundary segments (Triangle's -Y); triangles it
+   * cannot then fix are counted in umesh_refinement.num_bad. 0 (default): it may.
+   */
+  int32_t no_boundary_steiner;
+  /**
+   * Called during refinement every 1024 added points with an estimate of the fraction done
+   * (never decreasing), on the calling thread, with progress_user; returning non-zero
+   * cancels (UMESH_ERR_CANCELLED, no mesh), 0 goes on. NULL (default): not called.
+   */
+  int32_t (*progress)(void *user, double fraction);
+  /**
+   * Passed to progress as is.
+   */
+  void *progress_user;
+} umesh_triangulate_options;
+
+/**
  * Options of umesh_simplify(); fill with umesh_simplify_options_default(). At least one of
  * target_triangles, target_ratio and max_error must be set; the first reached stops.
  */
@@ -792,73 +859,6 @@ typedef struct umesh_topology {
    */
   int32_t is_closed;
 } umesh_topology;
-
-/**
- * Options of umesh_triangulate(); fill with umesh_triangulate_options_default().
- */
-typedef struct umesh_triangulate_options {
-  /**
-   * Quality refinement: the smallest angle allowed, degrees, in [0, 60). 0 (default): none.
-   * Ruppert's refinement provably ends up to about 20.7 degrees and works in practice to
-   * about 33; triangles in small input angles are left and reported.
-   */
-  double min_angle_deg;
-  /**
-   * The largest triangle area allowed (0, default: none). Region seeds add their own.
-   */
-  double max_area;
-  /**
-   * How many points refinement may add; -1 (default): no limit. Reaching it returns
-   * UMESH_ERR_LIMIT with the valid mesh so far.
-   */
-  int32_t max_steiner_points;
-  /**
-   * A sizing function for graded meshes, or NULL (default): the edge length wanted at
-   * (x, y); a triangle with more area than the equilateral one of that edge length at its
-   * centroid is refined (a value <= 0 or not finite means no bound there). Called from the
-   * calling thread during umesh_triangulate only, with size_user as its first argument.
-   */
-  double (*size)(void *user, double x, double y);
-  /**
-   * Passed to size as is.
-   */
-  void *size_user;
-  /**
-   * Non-zero (default): crossing segments are split at their intersection, a new point.
-   * Zero: crossing segments are UMESH_ERR_INVALID_INPUT naming both.
-   */
-  int32_t split_crossing;
-  /**
-   * Non-zero: the whole convex hull is the domain (only holes are removed), as Triangle's -c.
-   * Zero (default): the exterior, reached from the hull without crossing a segment, is removed.
-   */
-  int32_t convex_hull;
-  /**
-   * 1: holes are the regions at even nesting depth of closed segment loops; 0: holes come
-   * from the hole seeds; -1 (default): the former when there are no hole seeds.
-   */
-  int32_t auto_holes;
-  /**
-   * Non-zero: conforming Delaunay, segments split until no vertex lies in a segment's
-   * diametral circle, so the whole mesh is Delaunay. 0 (default): constrained Delaunay.
-   */
-  int32_t conforming;
-  /**
-   * Non-zero: refinement adds no point on boundary segments (Triangle's -Y); triangles it
-   * cannot then fix are counted in umesh_refinement.num_bad. 0 (default): it may.
-   */
-  int32_t no_boundary_steiner;
-  /**
-   * Called during refinement every 1024 added points with an estimate of the fraction done
-   * (never decreasing), on the calling thread, with progress_user; returning non-zero
-   * cancels (UMESH_ERR_CANCELLED, no mesh), 0 goes on. NULL (default): not called.
-   */
-  int32_t (*progress)(void *user, double fraction);
-  /**
-   * Passed to progress as is.
-   */
-  void *progress_user;
-} umesh_triangulate_options;
 
 /**
  * A planar straight-line graph, as the caller holds it. Every array is read during the call
@@ -2098,6 +2098,29 @@ enum umesh_status umesh_interpolate_natural(const struct umesh_mesh *mesh,
                                             const double *queries,
                                             int32_t num_queries,
                                             double *out);
+
+/**
+ * Refines an existing planar mesh (adaptive refinement from a solver's error estimate): every
+ * output triangle lying in input triangle t has area at most max_area[t] (<= 0: no bound
+ * there), and the quality and size options apply as in umesh_triangulate (min_angle_deg,
+ * max_area everywhere, size, max_steiner_points, conforming, no_boundary_steiner, progress;
+ * the PSLG-only options are not used). Vertex i of the result is vertex i of the input
+ * (Steiner points follow); the boundary edges and the mesh's constrained edges (from
+ * umesh_triangulate, or marked edges) stay as unions of output edges and keep their markers;
+ * region attributes, triangle markers and vertex markers carry over (new vertices get 0).
+ *
+ * mesh: read, not changed. max_area: num_triangles doubles, or NULL for no per-triangle bound.
+ * options: NULL for the defaults. out: receives a new mesh owned by the caller
+ * (umesh_mesh_free), NULL on failure; umesh_mesh_refinement tells how refinement ended.
+ * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (mesh or out NULL, a 3D mesh, a bad option
+ * as umesh_triangulate says), UMESH_ERR_INVALID_INPUT (a clockwise or degenerate triangle, a
+ * NaN bound; named), UMESH_ERR_TOPOLOGY (a non-manifold mesh), UMESH_ERR_CANCELLED,
+ * UMESH_ERR_LIMIT (the point budget: *out holds the valid mesh so far). Reentrant.
+ */
+enum umesh_status umesh_refine(const struct umesh_mesh *mesh,
+                               const double *max_area,
+                               const struct umesh_triangulate_options *options,
+                               struct umesh_mesh **out);
 
 /**
  * The default options (no stop criterion yet: set one). Never fails.

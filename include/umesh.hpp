@@ -378,6 +378,20 @@ inline Mesh triangulate(const Pslg &g, const umesh_triangulate_options &options 
   return Mesh(h);
 }
 
+/// Refines an existing planar mesh: max_area holds one bound per triangle (empty: none; <= 0:
+/// none there), options as for triangulate. Throws with UMESH_ERR_LIMIT when the point budget
+/// stops it (the partial mesh is released).
+inline Mesh refine(const Mesh &mesh, const std::vector<double> &max_area,
+                   const umesh_triangulate_options &options = umesh_triangulate_options_default()) {
+  if (!max_area.empty() && max_area.size() != static_cast<std::size_t>(mesh.num_triangles()))
+    throw Error(UMESH_ERR_INVALID_ARGUMENT, "max_area must hold one value per triangle");
+  umesh_mesh *h = nullptr;
+  umesh_status s = umesh_refine(mesh.get(), max_area.empty() ? nullptr : max_area.data(), &options, &h);
+  Mesh result(h);
+  detail::check(s);
+  return result;
+}
+
 /// Reads a Triangle .poly file into a Pslg.
 inline Pslg read_poly(const std::string &path) {
   umesh_pslg_file *f = nullptr;

@@ -280,6 +280,47 @@ module umesh_c
     type(c_ptr) :: recv
   end type umesh_halo_lists
 
+  ! Options of umesh_triangulate(); fill with umesh_triangulate_options_default().
+  type, bind(C) :: umesh_triangulate_options
+    ! Quality refinement: the smallest angle allowed, degrees, in [0, 60). 0 (default): none.
+    ! Ruppert's refinement provably ends up to about 20.7 degrees and works in practice to
+    ! about 33; triangles in small input angles are left and reported.
+    real(c_double) :: min_angle_deg
+    ! The largest triangle area allowed (0, default: none). Region seeds add their own.
+    real(c_double) :: max_area
+    ! How many points refinement may add; -1 (default): no limit. Reaching it returns
+    ! UMESH_ERR_LIMIT with the valid mesh so far.
+    integer(c_int32_t) :: max_steiner_points
+    ! A sizing function for graded meshes, or NULL (default): the edge length wanted at
+    ! (x, y); a triangle with more area than the equilateral one of that edge length at its
+    ! centroid is refined (a value <= 0 or not finite means no bound there). Called from the
+    ! calling thread during umesh_triangulate only, with size_user as its first argument.
+    type(c_funptr) :: size
+    ! Passed to size as is.
+    type(c_ptr) :: size_user
+    ! Non-zero (default): crossing segments are split at their intersection, a new point.
+    ! Zero: crossing segments are UMESH_ERR_INVALID_INPUT naming both.
+    integer(c_int32_t) :: split_crossing
+    ! Non-zero: the whole convex hull is the domain (only holes are removed), as Triangle's -c.
+    ! Zero (default): the exterior, reached from the hull without crossing a segment, is removed.
+    integer(c_int32_t) :: convex_hull
+    ! 1: holes are the regions at even nesting depth of closed segment loops; 0: holes come
+    ! from the hole seeds; -1 (default): the former when there are no hole seeds.
+    integer(c_int32_t) :: auto_holes
+    ! Non-zero: conforming Delaunay, segments split until no vertex lies in a segment's
+    ! diametral circle, so the whole mesh is Delaunay. 0 (default): constrained Delaunay.
+    integer(c_int32_t) :: conforming
+    ! Non-zero: refinement adds no point on boundary segments (Triangle's -Y); triangles it
+    ! cannot then fix are counted in umesh_refinement.num_bad. 0 (default): it may.
+    integer(c_int32_t) :: no_boundary_steiner
+    ! Called during refinement every 1024 added points with an estimate of the fraction done
+    ! (never decreasing), on the calling thread, with progress_user; returning non-zero
+    ! cancels (UMESH_ERR_CANCELLED, no mesh), 0 goes on. NULL (default): not called.
+    type(c_funptr) :: progress
+    ! Passed to progress as is.
+    type(c_ptr) :: progress_user
+  end type umesh_triangulate_options
+
   ! Options of umesh_simplify(); fill with umesh_simplify_options_default(). At least one of
   ! target_triangles, target_ratio and max_error must be set; the first reached stops.
   type, bind(C) :: umesh_simplify_options
@@ -440,47 +481,6 @@ module umesh_c
     ! 1 when there is at least one triangle and no boundary edge, else 0.
     integer(c_int32_t) :: is_closed
   end type umesh_topology
-
-  ! Options of umesh_triangulate(); fill with umesh_triangulate_options_default().
-  type, bind(C) :: umesh_triangulate_options
-    ! Quality refinement: the smallest angle allowed, degrees, in [0, 60). 0 (default): none.
-    ! Ruppert's refinement provably ends up to about 20.7 degrees and works in practice to
-    ! about 33; triangles in small input angles are left and reported.
-    real(c_double) :: min_angle_deg
-    ! The largest triangle area allowed (0, default: none). Region seeds add their own.
-    real(c_double) :: max_area
-    ! How many points refinement may add; -1 (default): no limit. Reaching it returns
-    ! UMESH_ERR_LIMIT with the valid mesh so far.
-    integer(c_int32_t) :: max_steiner_points
-    ! A sizing function for graded meshes, or NULL (default): the edge length wanted at
-    ! (x, y); a triangle with more area than the equilateral one of that edge length at its
-    ! centroid is refined (a value <= 0 or not finite means no bound there). Called from the
-    ! calling thread during umesh_triangulate only, with size_user as its first argument.
-    type(c_funptr) :: size
-    ! Passed to size as is.
-    type(c_ptr) :: size_user
-    ! Non-zero (default): crossing segments are split at their intersection, a new point.
-    ! Zero: crossing segments are UMESH_ERR_INVALID_INPUT naming both.
-    integer(c_int32_t) :: split_crossing
-    ! Non-zero: the whole convex hull is the domain (only holes are removed), as Triangle's -c.
-    ! Zero (default): the exterior, reached from the hull without crossing a segment, is removed.
-    integer(c_int32_t) :: convex_hull
-    ! 1: holes are the regions at even nesting depth of closed segment loops; 0: holes come
-    ! from the hole seeds; -1 (default): the former when there are no hole seeds.
-    integer(c_int32_t) :: auto_holes
-    ! Non-zero: conforming Delaunay, segments split until no vertex lies in a segment's
-    ! diametral circle, so the whole mesh is Delaunay. 0 (default): constrained Delaunay.
-    integer(c_int32_t) :: conforming
-    ! Non-zero: refinement adds no point on boundary segments (Triangle's -Y); triangles it
-    ! cannot then fix are counted in umesh_refinement.num_bad. 0 (default): it may.
-    integer(c_int32_t) :: no_boundary_steiner
-    ! Called during refinement every 1024 added points with an estimate of the fraction done
-    ! (never decreasing), on the calling thread, with progress_user; returning non-zero
-    ! cancels (UMESH_ERR_CANCELLED, no mesh), 0 goes on. NULL (default): not called.
-    type(c_funptr) :: progress
-    ! Passed to progress as is.
-    type(c_ptr) :: progress_user
-  end type umesh_triangulate_options
 
   ! A planar straight-line graph, as the caller holds it. Every array is read during the call
   ! only.
@@ -1375,6 +1375,17 @@ module umesh_c
       type(c_ptr), value :: out
       integer(c_int) :: umesh_interpolate_natural
     end function umesh_interpolate_natural
+
+    ! C: enum umesh_status umesh_refine(const struct umesh_mesh *mesh, const double *max_area, const struct umesh_triangulate_options *options, struct umesh_mesh **out);
+    function umesh_refine(mesh, max_area, options, out) bind(C, name="umesh_refine")
+      import
+      implicit none
+      type(c_ptr), value :: mesh
+      type(c_ptr), value :: max_area
+      type(c_ptr), value :: options
+      type(c_ptr), value :: out
+      integer(c_int) :: umesh_refine
+    end function umesh_refine
 
     ! C: struct umesh_simplify_options umesh_simplify_options_default(void);
     function umesh_simplify_options_default() bind(C, name="umesh_simplify_options_default")

@@ -21,6 +21,7 @@ pub mod mesh;
 pub mod optimize;
 pub mod partition;
 pub mod queries;
+pub mod refine;
 pub mod simplify;
 pub mod status;
 pub mod surface;

@@ -79,7 +79,7 @@ pub struct umesh_triangulate_options {
     pub progress_user: *mut std::ffi::c_void,
 }
 
-const DEFAULT_OPTIONS: umesh_triangulate_options = umesh_triangulate_options {
+pub(crate) const DEFAULT_OPTIONS: umesh_triangulate_options = umesh_triangulate_options {
     min_angle_deg: 0.0,
     max_area: 0.0,
     max_steiner_points: -1,
@@ -106,6 +106,46 @@ pub struct umesh_refinement {
     pub num_bad: i32,
     /// Of those, triangles in small input angles (or at the size floor) that no point fixes.
     pub num_small_input_angle: i32,
+}
+
+/// The refinement bounds of the options.
+pub(crate) fn quality_options(o: &umesh_triangulate_options) -> Result<QualityOptions> {
+    let max_steiner = match o.max_steiner_points {
+        -1 => None,
+        k if k >= 0 => Some(k as usize),
+        k => {
+            return Err(Error::invalid_argument(format!(
+                "options->max_steiner_points is {k}; it must be -1 or >= 0"
+            )));
+        }
+    };
+    Ok(QualityOptions {
+        min_angle_deg: o.min_angle_deg,
+        max_area: o.max_area,
+        max_steiner,
+        conforming: o.conforming != 0,
+        no_boundary_steiner: o.no_boundary_steiner != 0,
+    })
+}
+
+/// The caller's sizing function as a closure.
+pub(crate) fn sizing_of(o: &umesh_triangulate_options) -> Option<impl Fn([f64; 2]) -> f64 + use<>> {
+    o.size.map(|f| {
+        let user = o.size_user;
+        // SAFETY: the caller's function, called as its contract says.
+        move |q: [f64; 2]| unsafe { f(user, q[0], q[1]) }
+    })
+}
+
+/// The caller's progress callback as a closure that says whether to go on.
+pub(crate) fn progress_of(
+    o: &umesh_triangulate_options,
+) -> Option<impl FnMut(f64) -> bool + use<>> {
+    o.progress.map(|f| {
+        let user = o.progress_user;
+        // SAFETY: the caller's callback, called as its contract says.
+        move |x: f64| unsafe { f(user, x) } == 0
+    })
 }
 
 /// The default options: no quality refinement, split crossings, remove the exterior, find
@@ -216,34 +256,11 @@ pub unsafe extern "C" fn umesh_triangulate(
                 || o.size.is_some()
                 || p.regions.iter().any(|r| r.max_area > 0.0);
             let (cdt, report) = if refine {
-                let max_steiner = match o.max_steiner_points {
-                    -1 => None,
-                    k if k >= 0 => Some(k as usize),
-                    k => {
-                        return Err(Error::invalid_argument(format!(
-                            "options->max_steiner_points is {k}; it must be -1 or >= 0"
-                        )));
-                    }
-                };
-                let q = QualityOptions {
-                    min_angle_deg: o.min_angle_deg,
-                    max_area: o.max_area,
-                    max_steiner,
-                    conforming: o.conforming != 0,
-                    no_boundary_steiner: o.no_boundary_steiner != 0,
-                };
-                let sizing = o.size.map(|f| {
-                    let user = o.size_user;
-                    // SAFETY: the caller's function, called as its contract says.
-                    move |q: [f64; 2]| unsafe { f(user, q[0], q[1]) }
-                });
+                let q = quality_options(&o)?;
+                let sizing = sizing_of(&o);
                 let sized: Option<&dyn Fn([f64; 2]) -> f64> =
                     sizing.as_ref().map(|f| f as &dyn Fn([f64; 2]) -> f64);
-                let mut report_progress = o.progress.map(|f| {
-                    let user = o.progress_user;
-                    // SAFETY: the caller's callback, called as its contract says.
-                    move |x: f64| unsafe { f(user, x) } == 0
-                });
+                let mut report_progress = progress_of(&o);
                 let progress = report_progress
                     .as_mut()
                     .map(|f| f as &mut dyn FnMut(f64) -> bool);

@@ -1,5 +1,6 @@
 //! Constrained Delaunay triangulation of planar straight-line graphs.
 
+pub mod adapt;
 pub mod cdt;
 pub mod demo;
 pub mod pslg;
