@@ -70,6 +70,7 @@ pub fn quality_mesh(target: usize) -> umesh::TriMesh {
             min_angle_deg: 30.0,
             max_area: area,
             max_steiner: None,
+            ..Default::default()
         };
         refine_pslg(&pslg, &CdtOptions::default(), &q)
             .expect("the demo domain meshes")
