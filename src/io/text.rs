@@ -121,15 +121,19 @@ pub fn show(token: &[u8]) -> String {
 
 /// A finite f64, or a parse error naming the line and the token.
 pub fn parse_f64(token: &[u8], line: usize, what: &str) -> Result<f64> {
-    let v: f64 = std::str::from_utf8(token)
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .ok_or_else(|| {
-            Error::parse(format!(
-                "line {line}: {what} '{}' is not a number",
-                show(token)
-            ))
-        })?;
+    // ASCII (what numbers are) is valid UTF-8; the check is cheaper than a full validation.
+    let text = if token.is_ascii() {
+        // SAFETY: every ASCII byte sequence is valid UTF-8.
+        Some(unsafe { std::str::from_utf8_unchecked(token) })
+    } else {
+        std::str::from_utf8(token).ok()
+    };
+    let v: f64 = text.and_then(|s| s.parse().ok()).ok_or_else(|| {
+        Error::parse(format!(
+            "line {line}: {what} '{}' is not a number",
+            show(token)
+        ))
+    })?;
     if !v.is_finite() {
         return Err(Error::parse(format!(
             "line {line}: {what} '{}' is not finite",
@@ -142,17 +146,23 @@ pub fn parse_f64(token: &[u8], line: usize, what: &str) -> Result<f64> {
 /// A signed integer, or a parse error naming the line and the token.
 pub fn parse_i64(token: &[u8], line: usize, what: &str) -> Result<i64> {
     // Fast path for the common case: an optional sign and up to 18 digits, which cannot
-    // overflow. Anything else goes through the standard parser for its verdict.
+    // overflow, in one pass. Anything else goes through the standard parser for its verdict.
     let (neg, digits) = match token.first() {
         Some(b'-') => (true, &token[1..]),
         Some(b'+') => (false, &token[1..]),
         _ => (false, token),
     };
-    if !digits.is_empty() && digits.len() <= 18 && digits.iter().all(u8::is_ascii_digit) {
-        let v = digits
-            .iter()
-            .fold(0i64, |acc, &d| acc * 10 + (d - b'0') as i64);
-        return Ok(if neg { -v } else { v });
+    if !digits.is_empty() && digits.len() <= 18 {
+        let mut v = 0i64;
+        let mut ok = true;
+        for &d in digits {
+            let k = d.wrapping_sub(b'0');
+            ok &= k < 10;
+            v = v.wrapping_mul(10).wrapping_add(k as i64);
+        }
+        if ok {
+            return Ok(if neg { -v } else { v });
+        }
     }
     std::str::from_utf8(token)
         .ok()
@@ -310,5 +320,21 @@ mod tests {
         assert!(e.message().starts_with("line 7:"), "{e}");
         assert!(parse_f64(b"1.2.3", 1, "x").is_err());
         assert!(parse_count(b"-1", 1, "n").is_err());
+        // The fast path hands anything but digits to the standard parser.
+        assert_eq!(
+            parse_i64(b"-123456789012345678", 1, "n").unwrap(),
+            -123456789012345678
+        );
+        assert!(parse_i64(b"99999999999999999x", 1, "n").is_err());
+        assert!(
+            parse_i64(
+                b"\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff",
+                1,
+                "n"
+            )
+            .is_err()
+        );
+        assert_eq!(parse_i64(b"+7", 1, "n").unwrap(), 7);
+        assert!(parse_f64(b"1\xe9", 1, "x").is_err());
     }
 }
