@@ -220,6 +220,31 @@ int main(int argc, char **argv) {
     }
     umesh_mesh_free(m);
   }
+  /* Vertex kinds: input points, a merged duplicate, Steiner points; they follow a reordering. */
+  {
+    const double dp[] = {0, 0, 1, 0, 1, 1, 0, 1, 1, 0};
+    int32_t ds[] = {0, 1, 1, 2, 2, 3, 3, 0};
+    umesh_pslg dq = {dp, 5, ds, 4, NULL, NULL, NULL, 0, NULL, 0};
+    umesh_mesh *km = NULL;
+    int32_t v, counts[3] = {0, 0, 0}, after[3] = {0, 0, 0};
+    const int32_t *k;
+    o = umesh_triangulate_options_default();
+    o.min_angle_deg = 30;
+    o.max_area = 0.01;
+    CHECK(umesh_triangulate(&dq, &o, &km) == UMESH_OK);
+    k = umesh_mesh_vertex_kinds(km);
+    CHECK(k != NULL && k[0] == UMESH_VERTEX_INPUT && k[3] == UMESH_VERTEX_INPUT &&
+          k[4] == UMESH_VERTEX_DUPLICATE && k[5] == UMESH_VERTEX_STEINER);
+    for (v = 0; k && v < umesh_mesh_num_vertices(km); ++v) ++counts[k[v]];
+    CHECK(counts[0] == 4 && counts[2] == 1 && counts[1] == umesh_mesh_num_vertices(km) - 5);
+    CHECK(umesh_reorder(km, UMESH_ORDERING_REVERSE_CUTHILL_MCKEE, NULL) == UMESH_OK);
+    k = umesh_mesh_vertex_kinds(km);
+    for (v = 0; k && v < umesh_mesh_num_vertices(km); ++v) ++after[k[v]];
+    CHECK(after[0] == counts[0] && after[1] == counts[1] && after[2] == counts[2]);
+    CHECK(umesh_mesh_vertex_kinds(NULL) == NULL);
+    umesh_mesh_free(km);
+  }
+
   /* Adaptive refinement of an existing mesh: bounds per input triangle, vertices and segment
      markers kept. */
   {

@@ -953,6 +953,11 @@ typedef struct umesh_voronoi_options {
 } umesh_voronoi_options;
 
 /**
+ * Where a vertex of a triangulated mesh comes from (umesh_mesh_vertex_kinds).
+ */
+typedef int32_t umesh_vertex_kind;
+
+/**
  * Edge midpoints joined to triangle centroids (the median dual).
  */
 #define UMESH_DUAL_MEDIAN 0
@@ -1122,6 +1127,21 @@ typedef struct umesh_voronoi_options {
  * Open Inventor ASCII (read only).
  */
 #define UMESH_FORMAT_INVENTOR 20
+
+/**
+ * An input point, referenced by the mesh.
+ */
+#define UMESH_VERTEX_INPUT 0
+
+/**
+ * A point the library added: where segments cross, or by refinement.
+ */
+#define UMESH_VERTEX_STEINER 1
+
+/**
+ * An input point equal to an earlier one: unreferenced, merged into that one.
+ */
+#define UMESH_VERTEX_DUPLICATE 2
 
 #ifdef __cplusplus
 extern "C" {
@@ -2390,6 +2410,13 @@ struct umesh_triangulate_options umesh_triangulate_options_default(void);
 enum umesh_status umesh_triangulate(const struct umesh_pslg *input,
                                     const struct umesh_triangulate_options *options,
                                     struct umesh_mesh **out);
+
+/**
+ * A borrowed view of one umesh_vertex_kind per vertex of a mesh from umesh_triangulate or
+ * umesh_refine (input point, Steiner point, merged duplicate); NULL for other meshes and for
+ * NULL. Valid until the mesh is changed or freed; kept right by umesh_reorder.
+ */
+const int32_t *umesh_mesh_vertex_kinds(const struct umesh_mesh *mesh);
 
 /**
  * How quality refinement of a mesh from umesh_triangulate ended.

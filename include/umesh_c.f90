@@ -145,6 +145,12 @@ module umesh_c
   integer(c_int32_t), parameter :: UMESH_FORMAT_VRML = 19
   ! Open Inventor ASCII (read only).
   integer(c_int32_t), parameter :: UMESH_FORMAT_INVENTOR = 20
+  ! An input point, referenced by the mesh.
+  integer(c_int32_t), parameter :: UMESH_VERTEX_INPUT = 0
+  ! A point the library added: where segments cross, or by refinement.
+  integer(c_int32_t), parameter :: UMESH_VERTEX_STEINER = 1
+  ! An input point equal to an earlier one: unreferenced, merged into that one.
+  integer(c_int32_t), parameter :: UMESH_VERTEX_DUPLICATE = 2
   ! The result of a fallible umesh function. 0 is success; the values are fixed and never
   ! renumbered. On failure umesh_last_error_message() says what was wrong.
   ! Success.
@@ -1618,6 +1624,14 @@ module umesh_c
       type(c_ptr), value :: out
       integer(c_int) :: umesh_triangulate
     end function umesh_triangulate
+
+    ! C: const int32_t *umesh_mesh_vertex_kinds(const struct umesh_mesh *mesh);
+    function umesh_mesh_vertex_kinds(mesh) bind(C, name="umesh_mesh_vertex_kinds")
+      import
+      implicit none
+      type(c_ptr), value :: mesh
+      type(c_ptr) :: umesh_mesh_vertex_kinds
+    end function umesh_mesh_vertex_kinds
 
     ! C: enum umesh_status umesh_mesh_refinement(const struct umesh_mesh *mesh, struct umesh_refinement *out);
     function umesh_mesh_refinement(mesh, out) bind(C, name="umesh_mesh_refinement")

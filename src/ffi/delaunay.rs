@@ -268,6 +268,12 @@ pub unsafe extern "C" fn umesh_delaunay_insert(
                 if !h.labels.vertex_markers.is_empty() {
                     h.labels.vertex_markers.push(0);
                 }
+                if let Some(c) = h.constrained.as_mut() {
+                    if !c.vertex_kinds.is_empty() {
+                        c.vertex_kinds
+                            .push(super::triangulate::UMESH_VERTEX_STEINER);
+                    }
+                }
                 // Triangles are renumbered by the insertion: per-triangle data no longer holds.
                 h.labels.triangle_markers.clear();
                 if let Some(o) = h.simplified.as_mut() {

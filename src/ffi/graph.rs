@@ -419,6 +419,13 @@ unsafe fn reorder(
                 .map(|&t| c.attributes[t as usize])
                 .collect();
         }
+        if !c.vertex_kinds.is_empty() {
+            c.vertex_kinds = r
+                .vertex_perm
+                .iter()
+                .map(|&v| c.vertex_kinds[v as usize])
+                .collect();
+        }
     }
     if let Some(o) = h.simplified.as_mut() {
         o.vertices = r

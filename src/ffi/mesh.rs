@@ -35,6 +35,8 @@ pub(crate) struct Constrained {
     pub(crate) segments: Vec<i32>,
     pub(crate) markers: Vec<i32>,
     pub(crate) attributes: Vec<f64>,
+    /// Where each vertex comes from: UMESH_VERTEX_INPUT, _STEINER or _DUPLICATE.
+    pub(crate) vertex_kinds: Vec<i32>,
 }
 
 impl umesh_mesh {

@@ -95,6 +95,22 @@ pub unsafe extern "C" fn umesh_refine(
                 }
                 _ => vec![0.0; cdt.mesh.num_triangles()],
             },
+            vertex_kinds: {
+                // The input mesh's vertices keep their kinds (input, by default); the rest
+                // are Steiner points.
+                let mut k = h
+                    .constrained
+                    .as_ref()
+                    .map(|c| c.vertex_kinds.clone())
+                    .unwrap_or_else(|| {
+                        vec![super::triangulate::UMESH_VERTEX_INPUT; m.num_vertices()]
+                    });
+                k.resize(
+                    cdt.mesh.num_vertices(),
+                    super::triangulate::UMESH_VERTEX_STEINER,
+                );
+                k
+            },
         };
         let mut out_labels = crate::io::Labels::default();
         if !h.labels.vertex_markers.is_empty() {

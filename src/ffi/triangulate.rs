@@ -290,6 +290,11 @@ pub unsafe extern "C" fn umesh_triangulate(
                 segments: cdt.edge_segment.iter().map(|&s| s as i32).collect(),
                 markers,
                 attributes: cdt.triangle_attribute,
+                vertex_kinds: vertex_kinds(
+                    cdt.mesh.num_vertices(),
+                    p.points.len(),
+                    &cdt.duplicate_of,
+                ),
             };
             Ok((cdt.mesh, cdt.duplicate_of, extra))
         })();
@@ -314,6 +319,41 @@ pub unsafe extern "C" fn umesh_triangulate(
                 Err(e)
             }
         }
+    })
+}
+
+/// Where a vertex of a triangulated mesh comes from (umesh_mesh_vertex_kinds).
+pub type umesh_vertex_kind = i32;
+/// An input point, referenced by the mesh.
+pub const UMESH_VERTEX_INPUT: umesh_vertex_kind = 0;
+/// A point the library added: where segments cross, or by refinement.
+pub const UMESH_VERTEX_STEINER: umesh_vertex_kind = 1;
+/// An input point equal to an earlier one: unreferenced, merged into that one.
+pub const UMESH_VERTEX_DUPLICATE: umesh_vertex_kind = 2;
+
+/// The kind of each of `nv` vertices whose first `inputs` are input points.
+pub(crate) fn vertex_kinds(nv: usize, inputs: usize, duplicate_of: &[u32]) -> Vec<i32> {
+    (0..nv)
+        .map(|v| {
+            if v >= inputs {
+                UMESH_VERTEX_STEINER
+            } else if duplicate_of.get(v).is_some_and(|&d| d != crate::mesh::NONE) {
+                UMESH_VERTEX_DUPLICATE
+            } else {
+                UMESH_VERTEX_INPUT
+            }
+        })
+        .collect()
+}
+
+/// A borrowed view of one umesh_vertex_kind per vertex of a mesh from umesh_triangulate or
+/// umesh_refine (input point, Steiner point, merged duplicate); NULL for other meshes and for
+/// NULL. Valid until the mesh is changed or freed; kept right by umesh_reorder.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn umesh_mesh_vertex_kinds(mesh: *const umesh_mesh) -> *const i32 {
+    // SAFETY: NULL or a live handle.
+    ffi_guard_value(std::ptr::null(), || {
+        view(unsafe { mesh.as_ref() }, |c| &c.vertex_kinds)
     })
 }
 
