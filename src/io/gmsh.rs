@@ -157,7 +157,7 @@ pub fn parse(bytes: &[u8]) -> Result<MeshFile> {
                             )));
                         }
                     };
-                    s = skip_to(bytes, at + 4, s.line());
+                    s = Stream::new_at(bytes, at + 4, s.line());
                 }
                 fmt = Some(Format {
                     version,
@@ -210,7 +210,7 @@ pub fn parse(bytes: &[u8]) -> Result<MeshFile> {
                     .iter()
                     .filter(|&&b| b == b'\n')
                     .count();
-                s = skip_to(bytes, from + k + end.len(), line + lines);
+                s = Stream::new_at(bytes, from + k + end.len(), line + lines);
                 continue;
             }
         }
@@ -244,11 +244,6 @@ pub fn parse(bytes: &[u8]) -> Result<MeshFile> {
 
 fn find(hay: &[u8], needle: &[u8]) -> Option<usize> {
     hay.windows(needle.len()).position(|w| w == needle)
-}
-
-/// A token stream resuming at byte `pos` on `line`.
-fn skip_to(bytes: &[u8], pos: usize, line: usize) -> Stream<'_> {
-    Stream::new_at(bytes, pos, line)
 }
 
 fn reader<'a>(bytes: &'a [u8], s: &Stream, f: &Format) -> Reader<'a> {

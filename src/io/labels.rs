@@ -141,8 +141,8 @@ impl MeshFile {
     }
 }
 
-/// Triangles of `tris` that name a vertex twice or are exactly repeated are not allowed in a
-/// `TriMesh`; readers of element lists reject the former with the element's number.
+/// Checks a triangle read from an element list: its vertices exist (`0..nv`) and are distinct,
+/// as a `TriMesh` needs; the error names the element through `at`.
 pub(crate) fn check_element(t: [u32; 3], nv: usize, at: impl Fn() -> String) -> Result<()> {
     if t.iter().any(|&v| v as usize >= nv) {
         return Err(Error::parse(format!(

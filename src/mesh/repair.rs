@@ -52,7 +52,7 @@ pub struct RepairReport {
     pub non_orientable_components: usize,
     /// Closed components turned outward.
     pub reversed_components: usize,
-    /// Components removed for being small, and their triangles.
+    /// Components removed for having fewer triangles than asked.
     pub removed_components: usize,
     /// Triangles in the removed components.
     pub removed_triangles: usize,
@@ -133,7 +133,6 @@ pub fn repair(mesh: &TriMesh, options: &RepairOptions) -> crate::Result<Repaired
             .map(|&c| size[c as usize] >= options.min_component_triangles)
             .collect();
         report.removed_triangles = keep.iter().filter(|&&k| !k).count();
-        let mut k = 0;
         let t_all = t;
         tris = t_all
             .iter()
@@ -141,10 +140,12 @@ pub fn repair(mesh: &TriMesh, options: &RepairOptions) -> crate::Result<Repaired
             .filter(|(_, k)| **k)
             .map(|(t, _)| *t)
             .collect();
-        t_origin.retain(|_| {
-            k += 1;
-            keep[k - 1]
-        });
+        t_origin = t_origin
+            .into_iter()
+            .zip(&keep)
+            .filter(|(_, k)| **k)
+            .map(|(t, _)| t)
+            .collect();
         // Vertices only the removed components used go too; isolated input vertices stay.
         let nv = coords.len() / dim;
         let mut used = vec![false; nv];
