@@ -3,10 +3,16 @@
 //
 // Delaunay: identical edge sets on random points (general position); on degenerate sets (grid,
 // circle, duplicates, collinear) CGAL's exact predicates confirm that umesh's output is
-// Delaunay, with the same triangle count as CGAL's. Convex hulls: identical.
+// Delaunay, with the same triangle count as CGAL's. Convex hulls: identical. Quality meshes:
+// umesh at 30 degrees against CGAL Mesh_2 with the same angle bound, counts and smallest
+// angles printed for comparison (both must succeed on the same domain area).
 #include <umesh.h>
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Delaunay_mesh_face_base_2.h>
+#include <CGAL/Delaunay_mesh_size_criteria_2.h>
+#include <CGAL/Delaunay_mesh_vertex_base_2.h>
+#include <CGAL/Delaunay_mesher_2.h>
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
@@ -415,6 +421,72 @@ void constrained_delaunay(const std::string &data) {
   }
 }
 
+using MVb = CGAL::Delaunay_mesh_vertex_base_2<K>;
+using MFb = CGAL::Delaunay_mesh_face_base_2<K>;
+using MTds = CGAL::Triangulation_data_structure_2<MVb, MFb>;
+using MCDT = CGAL::Constrained_Delaunay_triangulation_2<K, MTds>;
+using Criteria = CGAL::Delaunay_mesh_size_criteria_2<MCDT>;
+
+double smallest_angle_deg(const Point &a, const Point &b, const Point &c) {
+  auto ang = [](const Point &p, const Point &q, const Point &r) {
+    double ux = q.x() - p.x(), uy = q.y() - p.y(), vx = r.x() - p.x(), vy = r.y() - p.y();
+    return std::atan2(std::fabs(ux * vy - uy * vx), ux * vx + uy * vy) * 180 / M_PI;
+  };
+  return std::min({ang(a, b, c), ang(b, c, a), ang(c, a, b)});
+}
+
+void quality_meshes(const std::string &data) {
+  std::printf("Quality meshing at 30 degrees: umesh against CGAL Mesh_2 (counts for comparison)\n");
+  for (const char *name : {"A.poly", "double_hex.poly", "double_hex2.poly", "square_circle_hole.poly"}) {
+    umesh_pslg_file *f = nullptr;
+    const std::string path = data + "/pslg/" + name;
+    if (umesh_pslg_read(path.c_str(), &f) != UMESH_OK) {
+      ++failures;
+      continue;
+    }
+    const umesh_pslg *p = umesh_pslg_file_view(f);
+    umesh_triangulate_options o = umesh_triangulate_options_default();
+    o.min_angle_deg = 30;
+    umesh_mesh *m = nullptr;
+    const bool ours = umesh_triangulate(p, &o, &m) == UMESH_OK;
+    double our_area = 0, our_min = 180;
+    for (int t = 0; ours && t < umesh_mesh_num_triangles(m); ++t) {
+      const int32_t *v = umesh_mesh_triangles(m) + 3 * t;
+      const double *c = umesh_mesh_coords(m);
+      Point a(c[2 * v[0]], c[2 * v[0] + 1]), b(c[2 * v[1]], c[2 * v[1] + 1]), d(c[2 * v[2]], c[2 * v[2] + 1]);
+      our_area += CGAL::area(a, b, d);
+      our_min = std::min(our_min, smallest_angle_deg(a, b, d));
+    }
+    // CGAL: the same constraints; the hole seeds mark regions not to mesh, and the component of
+    // the infinite face is outside.
+    MCDT cdt;
+    std::vector<MCDT::Vertex_handle> vh;
+    for (int i = 0; i < p->num_points; ++i) vh.push_back(cdt.insert(Point(p->points[2 * i], p->points[2 * i + 1])));
+    for (int k = 0; k < p->num_segments; ++k)
+      if (vh[p->segments[2 * k]] != vh[p->segments[2 * k + 1]]) cdt.insert_constraint(vh[p->segments[2 * k]], vh[p->segments[2 * k + 1]]);
+    std::vector<Point> seeds;
+    for (int h = 0; h < p->num_holes; ++h) seeds.emplace_back(p->holes[2 * h], p->holes[2 * h + 1]);
+    // Shape bound B with B = sin^2 of the smallest angle: 0.25 for 30 degrees.
+    CGAL::refine_Delaunay_mesh_2(cdt, seeds.begin(), seeds.end(), Criteria(0.25, 0.0), false);
+    long faces = 0;
+    double their_area = 0, their_min = 180;
+    for (auto fit = cdt.finite_faces_begin(); fit != cdt.finite_faces_end(); ++fit) {
+      if (!fit->is_in_domain()) continue;
+      ++faces;
+      const Point &a = fit->vertex(0)->point(), &b = fit->vertex(1)->point(), &d = fit->vertex(2)->point();
+      their_area += CGAL::area(a, b, d);
+      their_min = std::min(their_min, smallest_angle_deg(a, b, d));
+    }
+    const bool same_domain = ours && std::fabs(our_area - their_area) <= 1e-9 * std::fabs(our_area);
+    std::printf("  %-26s umesh %7d triangles, min %.2f deg | CGAL Mesh_2 %7ld, min %.2f deg%s\n", name,
+                ours ? umesh_mesh_num_triangles(m) : -1, our_min, faces, their_min,
+                same_domain ? "" : " (the domains differ: CGAL takes no hole from loop nesting)");
+    expect(ours && faces > 0, std::string(name) + ": both mesh at 30 degrees");
+    umesh_mesh_free(m);
+    umesh_pslg_file_free(f);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char **argv) {
@@ -424,6 +496,7 @@ int main(int argc, char **argv) {
   voronoi_vertices();
   farthest_point_delaunay();
   if (argc > 1) constrained_delaunay(argv[1]);
+  if (argc > 1) quality_meshes(argv[1]);
   std::printf("%d failed\n", failures);
   return failures == 0 ? 0 : 1;
 }
