@@ -220,6 +220,37 @@ int main(int argc, char **argv) {
     }
     umesh_mesh_free(m);
   }
+  /* An airfoil in a far-field box, graded; markers 1 on the airfoil and 2 on the box. */
+  if (argc > 1) {
+    char path[1024];
+    umesh_airfoil_options ao = umesh_airfoil_options_default();
+    umesh_mesh *af = NULL;
+    umesh_refinement rep;
+    int32_t e, ones = 0, twos = 0, others = 0;
+    CHECK(ao.farfield == 20 && ao.growth == 1.2 && ao.min_angle_deg == 30 && ao.max_steiner_points == -1);
+    snprintf(path, sizeof path, "%s/airfoils/naca2412.dat", argv[1]);
+    ao.size_near = 0.01;
+    ao.growth = 1.25;
+    CHECK(umesh_airfoil_mesh(path, &ao, &af) == UMESH_OK);
+    CHECK(umesh_mesh_refinement(af, &rep) == UMESH_OK && rep.completed == 1);
+    for (e = 0; af && e < umesh_mesh_num_constrained_edges(af); ++e) {
+      int32_t mk = umesh_mesh_constrained_edge_markers(af)[e];
+      ones += mk == 1;
+      twos += mk == 2;
+      others += mk != 1 && mk != 2;
+    }
+    CHECK(ones > 100 && twos >= 4 && others == 0);
+    umesh_mesh_free(af);
+    ao.growth = 0.5;
+    CHECK_ERR(umesh_airfoil_mesh(path, &ao, &af), UMESH_ERR_INVALID_ARGUMENT, "growth");
+    CHECK(af == NULL);
+    ao = umesh_airfoil_options_default();
+    ao.farfield = 0.01;
+    CHECK_ERR(umesh_airfoil_mesh(path, &ao, &af), UMESH_ERR_INVALID_ARGUMENT, "far");
+    CHECK_ERR(umesh_airfoil_mesh("/nonexistent.dat", NULL, &af), UMESH_ERR_IO, "nonexistent");
+    CHECK_ERR(umesh_airfoil_mesh(NULL, NULL, &af), UMESH_ERR_INVALID_ARGUMENT, "path");
+  }
+
   /* Vertex kinds: input points, a merged duplicate, Steiner points; they follow a reordering. */
   {
     const double dp[] = {0, 0, 1, 0, 1, 1, 0, 1, 1, 0};

@@ -930,6 +930,32 @@ typedef struct umesh_refinement {
 } umesh_refinement;
 
 /**
+ * Options of umesh_airfoil_mesh(); fill with umesh_airfoil_options_default().
+ */
+typedef struct umesh_airfoil_options {
+  /**
+   * Half-size of the square far-field box around mid-chord, in chords (default 20).
+   */
+  double farfield;
+  /**
+   * Edge length wanted at the airfoil (default 0.005, in the file's units).
+   */
+  double size_near;
+  /**
+   * The edge length grows by growth - 1 per unit of distance from the airfoil (default 1.2).
+   */
+  double growth;
+  /**
+   * Smallest angle, degrees, in [0, 60) (default 30).
+   */
+  double min_angle_deg;
+  /**
+   * How many points refinement may add; -1 (default): no limit.
+   */
+  int32_t max_steiner_points;
+} umesh_airfoil_options;
+
+/**
  * Options of umesh_voronoi(); fill with umesh_voronoi_options_default().
  */
 typedef struct umesh_voronoi_options {
@@ -2480,6 +2506,30 @@ const struct umesh_pslg *umesh_pslg_file_view(const struct umesh_pslg_file *file
  * Releases a graph read by umesh_pslg_read; NULL is a no-op.
  */
 void umesh_pslg_file_free(struct umesh_pslg_file *file);
+
+/**
+ * The defaults: a 20-chord far field, 0.005 at the airfoil growing by 20% per unit distance,
+ * 30 degrees, no budget. Never fails.
+ */
+struct umesh_airfoil_options umesh_airfoil_options_default(void);
+
+/**
+ * Meshes an airfoil read from a Selig-format .dat file (a name line, then x y from the
+ * trailing edge over the upper surface to the leading edge and back) as a hole in a square
+ * far-field box, graded away from the airfoil and refined to the angle bound. The airfoil's
+ * segments carry marker 1, the box's marker 2 (umesh_mesh_constrained_edge_markers).
+ *
+ * path: NUL-terminated; read, not retained. options: NULL for the defaults.
+ * out: receives a new 2D mesh owned by the caller (umesh_mesh_free), NULL on failure;
+ *      umesh_mesh_refinement tells how refinement ended.
+ * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (path or out NULL, a size that is not
+ * positive, a growth below 1, a far field that does not hold the airfoil, a bad angle or
+ * budget), UMESH_ERR_IO, UMESH_ERR_PARSE (with the line), UMESH_ERR_LIMIT (the budget; *out
+ * holds the mesh so far). Reentrant.
+ */
+enum umesh_status umesh_airfoil_mesh(const char *path,
+                                     const struct umesh_airfoil_options *options,
+                                     struct umesh_mesh **out);
 
 /**
  * The message of the last failed umesh call on this thread.

@@ -525,6 +525,20 @@ module umesh_c
     integer(c_int32_t) :: num_small_input_angle
   end type umesh_refinement
 
+  ! Options of umesh_airfoil_mesh(); fill with umesh_airfoil_options_default().
+  type, bind(C) :: umesh_airfoil_options
+    ! Half-size of the square far-field box around mid-chord, in chords (default 20).
+    real(c_double) :: farfield
+    ! Edge length wanted at the airfoil (default 0.005, in the file's units).
+    real(c_double) :: size_near
+    ! The edge length grows by growth - 1 per unit of distance from the airfoil (default 1.2).
+    real(c_double) :: growth
+    ! Smallest angle, degrees, in [0, 60) (default 30).
+    real(c_double) :: min_angle_deg
+    ! How many points refinement may add; -1 (default): no limit.
+    integer(c_int32_t) :: max_steiner_points
+  end type umesh_airfoil_options
+
   ! Options of umesh_voronoi(); fill with umesh_voronoi_options_default().
   type, bind(C) :: umesh_voronoi_options
     ! One of UMESH_VORONOI_CLIP_*; default UMESH_VORONOI_CLIP_NONE.
@@ -1707,6 +1721,23 @@ module umesh_c
       implicit none
       type(c_ptr), value :: file
     end subroutine umesh_pslg_file_free
+
+    ! C: struct umesh_airfoil_options umesh_airfoil_options_default(void);
+    function umesh_airfoil_options_default() bind(C, name="umesh_airfoil_options_default")
+      import
+      implicit none
+      type(umesh_airfoil_options) :: umesh_airfoil_options_default
+    end function umesh_airfoil_options_default
+
+    ! C: enum umesh_status umesh_airfoil_mesh(const char *path, const struct umesh_airfoil_options *options, struct umesh_mesh **out);
+    function umesh_airfoil_mesh(path, options, out) bind(C, name="umesh_airfoil_mesh")
+      import
+      implicit none
+      type(c_ptr), value :: path
+      type(c_ptr), value :: options
+      type(c_ptr), value :: out
+      integer(c_int) :: umesh_airfoil_mesh
+    end function umesh_airfoil_mesh
 
     ! C: const char *umesh_last_error_message(void);
     function umesh_last_error_message() bind(C, name="umesh_last_error_message")

@@ -856,16 +856,7 @@ fn run(cli: Cli) -> Result<(), Error> {
             output,
             svg,
         } => {
-            if !(size_near > 0.0 && size_near.is_finite() && growth >= 1.0 && growth.is_finite()) {
-                return Err(Error::invalid_argument(format!(
-                    "--size-near {size_near} must be positive and --growth {growth} at least 1"
-                )));
-            }
             let (name, air) = umesh::io::airfoil::read_selig(&file)?;
-            let pslg = umesh::io::airfoil::airfoil_in_box(&air, farfield)?;
-            let size = |q: [f64; 2]| {
-                size_near + (growth - 1.0) * umesh::io::airfoil::distance_to_polygon(q, &air)
-            };
             let q = umesh::refine::quality::QualityOptions {
                 min_angle_deg: min_angle,
                 max_area: 0.0,
@@ -873,12 +864,8 @@ fn run(cli: Cli) -> Result<(), Error> {
                 ..Default::default()
             };
             let start = std::time::Instant::now();
-            let r = umesh::refine::quality::refine_pslg_sized(
-                &pslg,
-                &Default::default(),
-                &q,
-                Some(&size),
-            )?;
+            let (_, r) =
+                umesh::io::airfoil::mesh_airfoil(&air, farfield, size_near, growth, &q, None)?;
             say!(
                 "{name}: {} points on the airfoil, far field {farfield} chords: {} triangles in {:.3} s",
                 air.len(),

@@ -275,51 +275,61 @@ pub unsafe extern "C" fn umesh_triangulate(
             } else {
                 (triangulate_pslg(&p, &cdt_options)?, None)
             };
-            let markers = cdt
-                .edge_segment
-                .iter()
-                .map(|&s| p.segment_markers.get(s as usize).copied().unwrap_or(0))
-                .collect();
-            let extra = Constrained {
-                report,
-                edges: cdt
-                    .constrained_edges
-                    .iter()
-                    .flat_map(|e| [e[0] as i32, e[1] as i32])
-                    .collect(),
-                segments: cdt.edge_segment.iter().map(|&s| s as i32).collect(),
-                markers,
-                attributes: cdt.triangle_attribute,
-                vertex_kinds: vertex_kinds(
-                    cdt.mesh.num_vertices(),
-                    p.points.len(),
-                    &cdt.duplicate_of,
-                ),
-            };
-            Ok((cdt.mesh, cdt.duplicate_of, extra))
+            Ok((p, cdt, report))
         })();
         match r {
-            Ok((mesh, dup, extra)) => {
-                let budget_hit = extra.report.is_some_and(|r| r.completed == 0);
-                let h = umesh_mesh::with_duplicates(mesh, dup);
-                // SAFETY: h was just made; `out` is non-NULL.
-                unsafe {
-                    (*h).constrained = Some(extra);
-                    out.write(h);
-                }
-                if budget_hit {
-                    return Err(Error::limit(
-                        "refinement reached options->max_steiner_points; the mesh so far is in *out",
-                    ));
-                }
-                Ok(())
-            }
+            // SAFETY: `out` is non-NULL.
+            Ok((p, cdt, report)) => unsafe { put_triangulation(out, &p, cdt, report) },
             Err(e) => {
                 unsafe { out.write(std::ptr::null_mut()) };
                 Err(e)
             }
         }
     })
+}
+
+/// Writes a new handle for the triangulation of `p` to `out`, with its constrained edges,
+/// markers, attributes, vertex kinds and refinement report; `Limit` (the handle still written)
+/// when the point budget stopped refinement.
+///
+/// # Safety
+/// `out` must be non-NULL and writable.
+pub(crate) unsafe fn put_triangulation(
+    out: *mut *mut umesh_mesh,
+    p: &Pslg,
+    cdt: crate::refine::cdt::Cdt,
+    report: Option<umesh_refinement>,
+) -> Result<()> {
+    let markers = cdt
+        .edge_segment
+        .iter()
+        .map(|&s| p.segment_markers.get(s as usize).copied().unwrap_or(0))
+        .collect();
+    let extra = Constrained {
+        report,
+        edges: cdt
+            .constrained_edges
+            .iter()
+            .flat_map(|e| [e[0] as i32, e[1] as i32])
+            .collect(),
+        segments: cdt.edge_segment.iter().map(|&s| s as i32).collect(),
+        markers,
+        attributes: cdt.triangle_attribute,
+        vertex_kinds: vertex_kinds(cdt.mesh.num_vertices(), p.points.len(), &cdt.duplicate_of),
+    };
+    let budget_hit = extra.report.is_some_and(|r| r.completed == 0);
+    let h = umesh_mesh::with_duplicates(cdt.mesh, cdt.duplicate_of);
+    // SAFETY: h was just made; the caller checked `out`.
+    unsafe {
+        (*h).constrained = Some(extra);
+        out.write(h);
+    }
+    if budget_hit {
+        return Err(Error::limit(
+            "refinement reached options->max_steiner_points; the mesh so far is in *out",
+        ));
+    }
+    Ok(())
 }
 
 /// Where a vertex of a triangulated mesh comes from (umesh_mesh_vertex_kinds).
@@ -553,5 +563,82 @@ pub unsafe extern "C" fn umesh_pslg_file_free(file: *mut umesh_pslg_file) {
             // SAFETY: from Box::into_raw in umesh_pslg_read, freed once.
             drop(unsafe { Box::from_raw(file) });
         }
+    })
+}
+
+/// Options of umesh_airfoil_mesh(); fill with umesh_airfoil_options_default().
+#[repr(C)]
+#[derive(Debug, Clone, Copy)]
+pub struct umesh_airfoil_options {
+    /// Half-size of the square far-field box around mid-chord, in chords (default 20).
+    pub farfield: f64,
+    /// Edge length wanted at the airfoil (default 0.005, in the file's units).
+    pub size_near: f64,
+    /// The edge length grows by growth - 1 per unit of distance from the airfoil (default 1.2).
+    pub growth: f64,
+    /// Smallest angle, degrees, in [0, 60) (default 30).
+    pub min_angle_deg: f64,
+    /// How many points refinement may add; -1 (default): no limit.
+    pub max_steiner_points: i32,
+}
+
+const DEFAULT_AIRFOIL: umesh_airfoil_options = umesh_airfoil_options {
+    farfield: 20.0,
+    size_near: 0.005,
+    growth: 1.2,
+    min_angle_deg: 30.0,
+    max_steiner_points: -1,
+};
+
+/// The defaults: a 20-chord far field, 0.005 at the airfoil growing by 20% per unit distance,
+/// 30 degrees, no budget. Never fails.
+#[unsafe(no_mangle)]
+pub extern "C" fn umesh_airfoil_options_default() -> umesh_airfoil_options {
+    ffi_guard_value(DEFAULT_AIRFOIL, || DEFAULT_AIRFOIL)
+}
+
+/// Meshes an airfoil read from a Selig-format .dat file (a name line, then x y from the
+/// trailing edge over the upper surface to the leading edge and back) as a hole in a square
+/// far-field box, graded away from the airfoil and refined to the angle bound. The airfoil's
+/// segments carry marker 1, the box's marker 2 (umesh_mesh_constrained_edge_markers).
+///
+/// path: NUL-terminated; read, not retained. options: NULL for the defaults.
+/// out: receives a new 2D mesh owned by the caller (umesh_mesh_free), NULL on failure;
+///      umesh_mesh_refinement tells how refinement ended.
+/// Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (path or out NULL, a size that is not
+/// positive, a growth below 1, a far field that does not hold the airfoil, a bad angle or
+/// budget), UMESH_ERR_IO, UMESH_ERR_PARSE (with the line), UMESH_ERR_LIMIT (the budget; *out
+/// holds the mesh so far). Reentrant.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn umesh_airfoil_mesh(
+    path: *const std::ffi::c_char,
+    options: *const umesh_airfoil_options,
+    out: *mut *mut umesh_mesh,
+) -> umesh_status {
+    ffi_guard(|| {
+        non_null(out, "out")?;
+        unsafe { out.write(std::ptr::null_mut()) };
+        // SAFETY: the caller's string; NULL options are the defaults.
+        let path = unsafe { super::io::path_arg(path) }?;
+        let o = unsafe { options.as_ref() }
+            .copied()
+            .unwrap_or(DEFAULT_AIRFOIL);
+        let t = umesh_triangulate_options {
+            min_angle_deg: o.min_angle_deg,
+            max_steiner_points: o.max_steiner_points,
+            ..DEFAULT_OPTIONS
+        };
+        let q = quality_options(&t)?;
+        let (_, air) = crate::io::airfoil::read_selig(path)?;
+        let (pslg, r) =
+            crate::io::airfoil::mesh_airfoil(&air, o.farfield, o.size_near, o.growth, &q, None)?;
+        let report = umesh_refinement {
+            completed: (r.outcome == Outcome::Complete) as i32,
+            num_added: r.num_added as i32,
+            num_bad: r.num_bad as i32,
+            num_small_input_angle: r.num_small_input_angle as i32,
+        };
+        // SAFETY: `out` is non-NULL.
+        unsafe { put_triangulation(out, &pslg, r.cdt, Some(report)) }
     })
 }

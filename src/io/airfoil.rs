@@ -100,6 +100,38 @@ pub fn airfoil_in_box(airfoil: &[[f64; 2]], farfield: f64) -> Result<Pslg> {
     Ok(p)
 }
 
+/// Meshes an airfoil in its far-field box (see [`airfoil_in_box`]), graded: the edge length
+/// wanted is `size_near` at the airfoil and grows by `growth − 1` per unit of distance from it;
+/// `q` gives the angle bound and budget (its area bound applies too). Returns the graph and
+/// the refinement.
+///
+/// Errors: `InvalidArgument` for a size that is not positive and finite, a growth below 1, a
+/// far field that does not hold the airfoil; and those of refinement.
+pub fn mesh_airfoil(
+    airfoil: &[[f64; 2]],
+    farfield: f64,
+    size_near: f64,
+    growth: f64,
+    q: &crate::refine::quality::QualityOptions,
+    progress: Option<&mut dyn FnMut(f64) -> bool>,
+) -> Result<(Pslg, crate::refine::quality::Refined)> {
+    if !(size_near > 0.0 && size_near.is_finite() && growth >= 1.0 && growth.is_finite()) {
+        return Err(Error::invalid_argument(format!(
+            "the size near the airfoil is {size_near} and the growth {growth}; the size must be positive and the growth at least 1"
+        )));
+    }
+    let pslg = airfoil_in_box(airfoil, farfield)?;
+    let size = |p: [f64; 2]| size_near + (growth - 1.0) * distance_to_polygon(p, airfoil);
+    let r = crate::refine::quality::refine_pslg_with(
+        &pslg,
+        &Default::default(),
+        q,
+        Some(&size),
+        progress,
+    )?;
+    Ok((pslg, r))
+}
+
 /// The distance from `q` to the closed polygon `poly`.
 pub fn distance_to_polygon(q: [f64; 2], poly: &[[f64; 2]]) -> f64 {
     let mut best = f64::INFINITY;
