@@ -114,6 +114,16 @@ int main(int argc, char **argv) {
     CHECK(status_of([&] { umesh::order(dual.view(), UMESH_ORDERING_HILBERT); }) == UMESH_ERR_INVALID_ARGUMENT);
   }
 
+  // The graded airfoil mesher.
+  {
+    umesh_airfoil_options ao = umesh_airfoil_options_default();
+    ao.size_near = 0.02;
+    umesh::Mesh af = umesh::airfoil_mesh(std::string(argv[1]) + "/airfoils/naca2412.dat", ao);
+    CHECK(af.num_triangles() > 1000 && af.constrained_edges().size() > 200);
+    ao.growth = 0.5;
+    CHECK(status_of([&] { umesh::airfoil_mesh(std::string(argv[1]) + "/airfoils/naca2412.dat", ao); }) == UMESH_ERR_INVALID_ARGUMENT);
+  }
+
   // Adaptive refinement of an existing mesh.
   {
     umesh::Mesh coarse = umesh::triangulate(umesh::Pslg{{0, 0, 2, 0, 2, 1, 0, 1}, {0, 1, 1, 2, 2, 3, 3, 0}, {}, {}, {}, {}});

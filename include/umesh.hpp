@@ -392,6 +392,16 @@ inline Mesh refine(const Mesh &mesh, const std::vector<double> &max_area,
   return result;
 }
 
+/// Meshes a Selig .dat airfoil in a far-field box, graded (markers 1 on the airfoil, 2 on the
+/// box).
+inline Mesh airfoil_mesh(const std::string &path, const umesh_airfoil_options &options = umesh_airfoil_options_default()) {
+  umesh_mesh *h = nullptr;
+  umesh_status s = umesh_airfoil_mesh(path.c_str(), &options, &h);
+  Mesh result(h);
+  detail::check(s);
+  return result;
+}
+
 /// Reads a Triangle .poly file into a Pslg.
 inline Pslg read_poly(const std::string &path) {
   umesh_pslg_file *f = nullptr;
