@@ -1,11 +1,11 @@
 //! Half-edge connectivity, edge lists, vertex → triangle lists and dual control volumes.
 
-use super::guard::{ffi_guard, ffi_guard_value, index_arg, non_null};
+use super::guard::{ffi_guard, ffi_guard_value, index_arg, non_null, put_view, view_or_null};
 use super::mesh::{mesh_ref, umesh_mesh};
 use super::status::umesh_status;
 use crate::error::{Error, ErrorKind, Result};
 use crate::mesh::NONE;
-use crate::mesh::connectivity::{Connectivity, edge_list, vertex_triangle_csr};
+use crate::mesh::connectivity::{Connectivity, edge_list};
 use crate::mesh::dual::{DualKind, dual};
 
 fn to_i32(v: &[u32]) -> Result<Vec<i32>> {
@@ -59,21 +59,15 @@ pub unsafe extern "C" fn umesh_lists_offsets(lists: *const umesh_lists) -> *cons
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umesh_lists_items(lists: *const umesh_lists) -> *const i32 {
     ffi_guard_value(std::ptr::null(), || {
-        unsafe { lists.as_ref() }
-            .filter(|l| !l.items.is_empty())
-            .map_or(std::ptr::null(), |l| l.items.as_ptr())
+        unsafe { lists.as_ref() }.map_or(std::ptr::null(), |l| view_or_null(&l.items))
     })
 }
 
 /// Releases lists (NULL is a no-op).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umesh_lists_free(lists: *mut umesh_lists) {
-    ffi_guard_value((), || {
-        if !lists.is_null() {
-            // SAFETY: a pointer from this library, freed once.
-            drop(unsafe { Box::from_raw(lists) });
-        }
-    })
+    // SAFETY: NULL or a handle from this library, released once by the caller's contract.
+    ffi_guard_value((), || unsafe { super::guard::release(lists) })
 }
 
 /// The half-edge connectivity of a mesh (a snapshot: later changes to the mesh do not reach
@@ -126,12 +120,8 @@ pub unsafe extern "C" fn umesh_mesh_connectivity(
 /// Releases a connectivity (NULL is a no-op).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umesh_connectivity_free(c: *mut umesh_connectivity) {
-    ffi_guard_value((), || {
-        if !c.is_null() {
-            // SAFETY: a pointer from this library, freed once.
-            drop(unsafe { Box::from_raw(c) });
-        }
-    })
+    // SAFETY: NULL or a handle from this library, released once by the caller's contract.
+    ffi_guard_value((), || unsafe { super::guard::release(c) })
 }
 
 /// A borrowed view of the twin of each half-edge (3 per triangle), -1 on the boundary. Valid
@@ -139,9 +129,7 @@ pub unsafe extern "C" fn umesh_connectivity_free(c: *mut umesh_connectivity) {
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umesh_connectivity_twins(c: *const umesh_connectivity) -> *const i32 {
     ffi_guard_value(std::ptr::null(), || {
-        unsafe { c.as_ref() }
-            .filter(|c| !c.twins.is_empty())
-            .map_or(std::ptr::null(), |c| c.twins.as_ptr())
+        unsafe { c.as_ref() }.map_or(std::ptr::null(), |c| view_or_null(&c.twins))
     })
 }
 
@@ -151,9 +139,7 @@ pub unsafe extern "C" fn umesh_connectivity_twins(c: *const umesh_connectivity) 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umesh_connectivity_vertex_out(c: *const umesh_connectivity) -> *const i32 {
     ffi_guard_value(std::ptr::null(), || {
-        unsafe { c.as_ref() }
-            .filter(|c| !c.vertex_out.is_empty())
-            .map_or(std::ptr::null(), |c| c.vertex_out.as_ptr())
+        unsafe { c.as_ref() }.map_or(std::ptr::null(), |c| view_or_null(&c.vertex_out))
     })
 }
 
@@ -163,9 +149,7 @@ pub unsafe extern "C" fn umesh_connectivity_vertex_out(c: *const umesh_connectiv
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umesh_connectivity_neighbors(c: *const umesh_connectivity) -> *const i32 {
     ffi_guard_value(std::ptr::null(), || {
-        unsafe { c.as_ref() }
-            .filter(|c| !c.neighbors.is_empty())
-            .map_or(std::ptr::null(), |c| c.neighbors.as_ptr())
+        unsafe { c.as_ref() }.map_or(std::ptr::null(), |c| view_or_null(&c.neighbors))
     })
 }
 
@@ -262,10 +246,10 @@ pub unsafe extern "C" fn umesh_mesh_vertex_triangles(
         non_null(out, "out")?;
         unsafe { out.write(std::ptr::null_mut()) };
         let m = unsafe { mesh_ref(mesh, "mesh") }?;
-        let (off, items) = vertex_triangle_csr(m);
-        let offsets = to_i32(&off)?;
-        let items = to_i32(&items)?;
-        unsafe { out.write(Box::into_raw(Box::new(umesh_lists { offsets, items }))) };
+        let lists = umesh_lists::new(
+            crate::mesh::edges::vertex_triangles(m.triangles(), m.num_vertices()).into_iter(),
+        )?;
+        unsafe { out.write(lists) };
         Ok(())
     })
 }
@@ -326,19 +310,12 @@ pub unsafe extern "C" fn umesh_edges_view(
     ffi_guard(|| {
         non_null(edges, "edges")?;
         let e = unsafe { &*edges };
-        let put = |p: *mut *const i32, v: &Vec<i32>| {
-            if !p.is_null() {
-                let ptr = if v.is_empty() {
-                    std::ptr::null()
-                } else {
-                    v.as_ptr()
-                };
-                unsafe { p.write(ptr) };
-            }
-        };
-        put(vertices, &e.vertices);
-        put(triangles, &e.triangles);
-        put(of_triangles, &e.of_triangles);
+        // SAFETY: NULL or the caller's writable pointers.
+        unsafe {
+            put_view(vertices, &e.vertices);
+            put_view(triangles, &e.triangles);
+            put_view(of_triangles, &e.of_triangles);
+        }
         Ok(())
     })
 }
@@ -346,12 +323,8 @@ pub unsafe extern "C" fn umesh_edges_view(
 /// Releases edges (NULL is a no-op).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umesh_edges_free(edges: *mut umesh_edges) {
-    ffi_guard_value((), || {
-        if !edges.is_null() {
-            // SAFETY: a pointer from this library, freed once.
-            drop(unsafe { Box::from_raw(edges) });
-        }
-    })
+    // SAFETY: NULL or a handle from this library, released once by the caller's contract.
+    ffi_guard_value((), || unsafe { super::guard::release(edges) })
 }
 
 /// Which dual control volumes umesh_mesh_dual builds.
@@ -436,26 +409,18 @@ pub unsafe extern "C" fn umesh_dual_view(
     ffi_guard(|| {
         non_null(dual, "dual")?;
         let d = unsafe { &*dual };
-        fn put<T>(p: *mut *const T, v: &[T]) {
-            if !p.is_null() {
-                let ptr = if v.is_empty() {
-                    std::ptr::null()
-                } else {
-                    v.as_ptr()
-                };
-                // SAFETY: the caller's writable pointer.
-                unsafe { p.write(ptr) };
-            }
-        }
         if !num_edges.is_null() {
             unsafe { num_edges.write_unaligned(d.lengths.len() as i32) };
         }
-        put(areas, &d.areas);
-        put(edges, &d.edges);
-        put(face_normals, &d.normals);
-        put(face_lengths, &d.lengths);
-        put(polygon_offsets, &d.polygon_offsets);
-        put(polygon_points, &d.polygon_points);
+        // SAFETY: NULL or the caller's writable pointers.
+        unsafe {
+            put_view(areas, &d.areas);
+            put_view(edges, &d.edges);
+            put_view(face_normals, &d.normals);
+            put_view(face_lengths, &d.lengths);
+            put_view(polygon_offsets, &d.polygon_offsets);
+            put_view(polygon_points, &d.polygon_points);
+        }
         Ok(())
     })
 }
@@ -463,10 +428,6 @@ pub unsafe extern "C" fn umesh_dual_view(
 /// Releases a dual (NULL is a no-op).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umesh_dual_free(dual: *mut umesh_dual) {
-    ffi_guard_value((), || {
-        if !dual.is_null() {
-            // SAFETY: a pointer from this library, freed once.
-            drop(unsafe { Box::from_raw(dual) });
-        }
-    })
+    // SAFETY: NULL or a handle from this library, released once by the caller's contract.
+    ffi_guard_value((), || unsafe { super::guard::release(dual) })
 }

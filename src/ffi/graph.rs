@@ -213,12 +213,8 @@ pub unsafe extern "C" fn umesh_graph_view(
 /// Never fails.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umesh_graph_free(graph: *mut umesh_graph) {
-    ffi_guard_value((), || {
-        if !graph.is_null() {
-            // SAFETY: from Box::into_raw in this library, freed once.
-            drop(unsafe { Box::from_raw(graph) });
-        }
-    })
+    // SAFETY: NULL or a handle from this library, released once by the caller's contract.
+    ffi_guard_value((), || unsafe { super::guard::release(graph) })
 }
 
 /// Orders the vertices of a caller's graph.
@@ -523,12 +519,8 @@ pub unsafe extern "C" fn umesh_mesh_orient(
 /// Releases an orientation; NULL is a no-op. Never fails.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umesh_orientation_free(orientation: *mut umesh_orientation) {
-    ffi_guard_value((), || {
-        if !orientation.is_null() {
-            // SAFETY: from Box::into_raw in this library, freed once.
-            drop(unsafe { Box::from_raw(orientation) });
-        }
-    })
+    // SAFETY: NULL or a handle from this library, released once by the caller's contract.
+    ffi_guard_value((), || unsafe { super::guard::release(orientation) })
 }
 
 /// The largest out-degree of an orientation (0 for NULL). Leaves the last error unchanged.

@@ -149,6 +149,37 @@ pub(crate) fn non_null<T>(ptr: *const T, name: &str) -> Result<()> {
     Ok(())
 }
 
+/// A borrowed view of `values` for C: their address, or NULL when there are none.
+pub(crate) fn view_or_null<T>(values: &[T]) -> *const T {
+    if values.is_empty() {
+        std::ptr::null()
+    } else {
+        values.as_ptr()
+    }
+}
+
+/// Writes [`view_or_null`] of `values` through an optional out-parameter (NULL: not wanted).
+///
+/// # Safety
+/// `out` must be NULL or writable.
+pub(crate) unsafe fn put_view<T>(out: *mut *const T, values: &[T]) {
+    if !out.is_null() {
+        // SAFETY: non-NULL and writable by contract.
+        unsafe { out.write_unaligned(view_or_null(values)) };
+    }
+}
+
+/// Releases a handle made by `Box::into_raw` in this library; NULL is a no-op.
+///
+/// # Safety
+/// `ptr` must be NULL or a live handle of type `T` from this library, not used afterwards.
+pub(crate) unsafe fn release<T>(ptr: *mut T) {
+    if !ptr.is_null() {
+        // SAFETY: from Box::into_raw in this library, freed once by contract.
+        drop(unsafe { Box::from_raw(ptr) });
+    }
+}
+
 /// A copy of a caller's array that reports failure to allocate instead of aborting.
 pub(crate) fn try_copy<T: Copy>(values: &[T], name: &str) -> Result<Vec<T>> {
     let mut v = Vec::new();

@@ -201,12 +201,8 @@ pub unsafe extern "C" fn umesh_mesh_new(
 /// Never fails. Thread-safe for distinct handles.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umesh_mesh_free(mesh: *mut umesh_mesh) {
-    ffi_guard_value((), || {
-        if !mesh.is_null() {
-            // SAFETY: the handle came from Box::into_raw in this library and is freed once.
-            drop(unsafe { Box::from_raw(mesh) });
-        }
-    })
+    // SAFETY: NULL or a handle from this library, released once by the caller's contract.
+    ffi_guard_value((), || unsafe { super::guard::release(mesh) })
 }
 
 /// The number of coordinates per vertex: 2 or 3, or 0 when mesh is NULL.

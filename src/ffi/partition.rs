@@ -268,12 +268,8 @@ pub unsafe extern "C" fn umesh_schedule_new(
 /// Releases a schedule; NULL is a no-op. Never fails.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umesh_schedule_free(schedule: *mut umesh_schedule) {
-    ffi_guard_value((), || {
-        if !schedule.is_null() {
-            // SAFETY: from Box::into_raw in this library, freed once.
-            drop(unsafe { Box::from_raw(schedule) });
-        }
-    })
+    // SAFETY: NULL or a handle from this library, released once by the caller's contract.
+    ffi_guard_value((), || unsafe { super::guard::release(schedule) })
 }
 
 /// The number of rounds (0 for NULL). Leaves the last error unchanged.
@@ -485,12 +481,8 @@ pub unsafe extern "C" fn umesh_halo_new(
 /// Releases a halo set; its views become invalid. NULL is a no-op. Never fails.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umesh_halo_free(halo: *mut umesh_halo) {
-    ffi_guard_value((), || {
-        if !halo.is_null() {
-            // SAFETY: from Box::into_raw in this library, freed once.
-            drop(unsafe { Box::from_raw(halo) });
-        }
-    })
+    // SAFETY: NULL or a handle from this library, released once by the caller's contract.
+    ffi_guard_value((), || unsafe { super::guard::release(halo) })
 }
 
 unsafe fn lists(

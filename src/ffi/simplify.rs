@@ -296,10 +296,6 @@ pub unsafe extern "C" fn umesh_progressive_min_triangles(
 /// Releases a progressive mesh; NULL is a no-op. Never fails.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umesh_progressive_free(progressive: *mut umesh_progressive) {
-    ffi_guard_value((), || {
-        if !progressive.is_null() {
-            // SAFETY: from Box::into_raw in this library, freed once.
-            drop(unsafe { Box::from_raw(progressive) });
-        }
-    })
+    // SAFETY: NULL or a handle from this library, released once by the caller's contract.
+    ffi_guard_value((), || unsafe { super::guard::release(progressive) })
 }

@@ -1,6 +1,8 @@
 //! File formats by name, markers, welding, repair and quality statistics.
 
-use super::guard::{count_arg, ffi_guard, ffi_guard_value, input_slice, non_null};
+use super::guard::{
+    count_arg, ffi_guard, ffi_guard_value, input_slice, non_null, put_view, view_or_null,
+};
 use super::mesh::{handle_mut, handle_ref, mesh_ref, umesh_mesh};
 use super::status::umesh_status;
 use crate::error::{Error, Result};
@@ -130,21 +132,14 @@ pub(crate) fn labels_of(h: &umesh_mesh) -> Labels {
     l
 }
 
-fn marker_view(v: &[i32]) -> *const i32 {
-    if v.is_empty() {
-        std::ptr::null()
-    } else {
-        v.as_ptr()
-    }
-}
-
 /// A borrowed view of one int32_t marker per vertex (Triangle boundary markers, VTK point
 /// markers), or NULL when the mesh has none or mesh is NULL. Valid until the mesh is changed
 /// or freed.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umesh_mesh_vertex_markers(mesh: *const umesh_mesh) -> *const i32 {
     ffi_guard_value(std::ptr::null(), || {
-        unsafe { mesh.as_ref() }.map_or(std::ptr::null(), |h| marker_view(&h.labels.vertex_markers))
+        unsafe { mesh.as_ref() }
+            .map_or(std::ptr::null(), |h| view_or_null(&h.labels.vertex_markers))
     })
 }
 
@@ -155,7 +150,7 @@ pub unsafe extern "C" fn umesh_mesh_vertex_markers(mesh: *const umesh_mesh) -> *
 pub unsafe extern "C" fn umesh_mesh_triangle_markers(mesh: *const umesh_mesh) -> *const i32 {
     ffi_guard_value(std::ptr::null(), || {
         unsafe { mesh.as_ref() }.map_or(std::ptr::null(), |h| {
-            marker_view(&h.labels.triangle_markers)
+            view_or_null(&h.labels.triangle_markers)
         })
     })
 }
@@ -182,16 +177,11 @@ pub unsafe extern "C" fn umesh_mesh_marked_edges(
     ffi_guard(|| {
         let h = unsafe { handle_ref(mesh, "mesh") }?;
         let l = &h.labels;
-        if !edges.is_null() {
-            let p = if l.edges.is_empty() {
-                std::ptr::null()
-            } else {
-                l.edges.as_ptr().cast::<i32>()
-            };
-            unsafe { edges.write(p) };
-        }
-        if !markers.is_null() {
-            unsafe { markers.write(marker_view(&l.edge_markers)) };
+        // SAFETY: NULL or the caller's writable pointers.
+        unsafe {
+            // Vertex indices stay below 2^31 (the ABI limit), so the u32 pairs read as int32_t.
+            put_view(edges.cast::<*const u32>(), l.edges.as_flattened());
+            put_view(markers, &l.edge_markers);
         }
         Ok(())
     })

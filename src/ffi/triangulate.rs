@@ -1,6 +1,6 @@
 //! Planar straight-line graphs and their constrained Delaunay triangulation.
 
-use super::guard::{count_arg, ffi_guard, ffi_guard_value, input_slice, non_null};
+use super::guard::{count_arg, ffi_guard, ffi_guard_value, input_slice, non_null, view_or_null};
 use super::mesh::{Constrained, umesh_mesh};
 use super::status::umesh_status;
 use crate::error::{Error, Result};
@@ -449,10 +449,8 @@ pub unsafe extern "C" fn umesh_mesh_triangle_attributes(mesh: *const umesh_mesh)
 }
 
 fn view<T>(m: Option<&umesh_mesh>, f: impl Fn(&Constrained) -> &Vec<T>) -> *const T {
-    match m.and_then(|m| m.constrained.as_ref()).map(f) {
-        Some(v) if !v.is_empty() => v.as_ptr(),
-        _ => std::ptr::null(),
-    }
+    m.and_then(|m| m.constrained.as_ref())
+        .map_or(std::ptr::null(), |c| view_or_null(f(c)))
 }
 
 /// A planar straight-line graph read from a file, owned by the library.
@@ -515,20 +513,13 @@ pub unsafe extern "C" fn umesh_pslg_read(
                         num_regions: 0,
                     },
                 });
-                let opt = |v: &Vec<i32>| {
-                    if v.is_empty() {
-                        std::ptr::null()
-                    } else {
-                        v.as_ptr()
-                    }
-                };
                 f.view = umesh_pslg {
                     points: f.points.as_ptr(),
                     num_points: f.pslg.points.len() as i32,
                     segments: f.segments.as_ptr(),
                     num_segments: f.pslg.segments.len() as i32,
-                    segment_markers: opt(&f.pslg.segment_markers),
-                    point_markers: opt(&f.pslg.point_markers),
+                    segment_markers: view_or_null(&f.pslg.segment_markers),
+                    point_markers: view_or_null(&f.pslg.point_markers),
                     holes: f.holes.as_ptr(),
                     num_holes: f.pslg.holes.len() as i32,
                     regions: f.regions.as_ptr(),
@@ -558,12 +549,8 @@ pub unsafe extern "C" fn umesh_pslg_file_view(file: *const umesh_pslg_file) -> *
 /// Releases a graph read by umesh_pslg_read; NULL is a no-op.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umesh_pslg_file_free(file: *mut umesh_pslg_file) {
-    ffi_guard_value((), || {
-        if !file.is_null() {
-            // SAFETY: from Box::into_raw in umesh_pslg_read, freed once.
-            drop(unsafe { Box::from_raw(file) });
-        }
-    })
+    // SAFETY: NULL or a handle from this library, released once by the caller's contract.
+    ffi_guard_value((), || unsafe { super::guard::release(file) })
 }
 
 /// Options of umesh_airfoil_mesh(); fill with umesh_airfoil_options_default().

@@ -1,6 +1,6 @@
 //! The Voronoi diagram handle.
 
-use super::guard::{count_arg, ffi_guard, ffi_guard_value, input_slice, non_null};
+use super::guard::{count_arg, ffi_guard, ffi_guard_value, input_slice, non_null, view_or_null};
 use super::status::umesh_status;
 use crate::delaunay::voronoi::{Clip, VoronoiEdge, voronoi};
 use crate::error::{Error, Result};
@@ -158,12 +158,8 @@ pub unsafe extern "C" fn umesh_voronoi(
 /// Releases a diagram; NULL is a no-op. Its views become invalid.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umesh_voronoi_free(diagram: *mut umesh_voronoi_diagram) {
-    ffi_guard_value((), || {
-        if !diagram.is_null() {
-            // SAFETY: the pointer came from Box::into_raw in umesh_voronoi_diagram and is freed once.
-            drop(unsafe { Box::from_raw(diagram) });
-        }
-    })
+    // SAFETY: NULL or a handle from this library, released once by the caller's contract.
+    ffi_guard_value((), || unsafe { super::guard::release(diagram) })
 }
 
 /// The number of Voronoi vertices (0 for NULL).
@@ -183,7 +179,7 @@ pub unsafe extern "C" fn umesh_voronoi_vertices(
 ) -> *const f64 {
     // SAFETY: NULL or a live diagram.
     ffi_guard_value(std::ptr::null(), || {
-        unsafe { diagram.as_ref() }.map_or(std::ptr::null(), |d| view(&d.vertices))
+        unsafe { diagram.as_ref() }.map_or(std::ptr::null(), |d| view_or_null(&d.vertices))
     })
 }
 
@@ -203,7 +199,7 @@ pub unsafe extern "C" fn umesh_voronoi_num_edges(diagram: *const umesh_voronoi_d
 pub unsafe extern "C" fn umesh_voronoi_edges(diagram: *const umesh_voronoi_diagram) -> *const i32 {
     // SAFETY: NULL or a live diagram.
     ffi_guard_value(std::ptr::null(), || {
-        unsafe { diagram.as_ref() }.map_or(std::ptr::null(), |d| view(&d.edges))
+        unsafe { diagram.as_ref() }.map_or(std::ptr::null(), |d| view_or_null(&d.edges))
     })
 }
 
@@ -215,7 +211,7 @@ pub unsafe extern "C" fn umesh_voronoi_ray_directions(
 ) -> *const f64 {
     // SAFETY: NULL or a live diagram.
     ffi_guard_value(std::ptr::null(), || {
-        unsafe { diagram.as_ref() }.map_or(std::ptr::null(), |d| view(&d.rays))
+        unsafe { diagram.as_ref() }.map_or(std::ptr::null(), |d| view_or_null(&d.rays))
     })
 }
 
@@ -239,7 +235,7 @@ pub unsafe extern "C" fn umesh_voronoi_cell_vertices(
 ) -> *const i32 {
     // SAFETY: NULL or a live diagram.
     ffi_guard_value(std::ptr::null(), || {
-        unsafe { diagram.as_ref() }.map_or(std::ptr::null(), |d| view(&d.cells))
+        unsafe { diagram.as_ref() }.map_or(std::ptr::null(), |d| view_or_null(&d.cells))
     })
 }
 
@@ -252,14 +248,6 @@ pub unsafe extern "C" fn umesh_voronoi_cell_bounded(
 ) -> *const i32 {
     // SAFETY: NULL or a live diagram.
     ffi_guard_value(std::ptr::null(), || {
-        unsafe { diagram.as_ref() }.map_or(std::ptr::null(), |d| view(&d.bounded))
+        unsafe { diagram.as_ref() }.map_or(std::ptr::null(), |d| view_or_null(&d.bounded))
     })
-}
-
-fn view<T>(v: &[T]) -> *const T {
-    if v.is_empty() {
-        std::ptr::null()
-    } else {
-        v.as_ptr()
-    }
 }

@@ -240,30 +240,6 @@ pub fn edge_list(mesh: &TriMesh) -> Result<EdgeList> {
     })
 }
 
-/// Vertex → triangle lists as CSR: the triangles of vertex `v` are
-/// `items[offsets[v]..offsets[v + 1]]`, by increasing triangle.
-pub fn vertex_triangle_csr(mesh: &TriMesh) -> (Vec<u32>, Vec<u32>) {
-    let nv = mesh.num_vertices();
-    let mut offsets = vec![0u32; nv + 1];
-    for t in mesh.triangles() {
-        for &v in t {
-            offsets[v as usize + 1] += 1;
-        }
-    }
-    for v in 0..nv {
-        offsets[v + 1] += offsets[v];
-    }
-    let mut fill = offsets.clone();
-    let mut items = vec![0u32; 3 * mesh.num_triangles()];
-    for (t, tri) in mesh.triangles().iter().enumerate() {
-        for &v in tri {
-            items[fill[v as usize] as usize] = t as u32;
-            fill[v as usize] += 1;
-        }
-    }
-    (offsets, items)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -300,8 +276,8 @@ mod tests {
         let k = e.vertices.iter().position(|&v| v == [0, 4]).unwrap();
         assert_eq!(e.triangles[k], [3, 0]);
         assert_eq!(e.of_triangle[0][2], k as u32);
-        let (off, items) = vertex_triangle_csr(&fan());
-        assert_eq!(&items[off[4] as usize..off[5] as usize], &[0, 1, 2, 3]);
+        let vt = crate::mesh::edges::vertex_triangles(fan().triangles(), 5);
+        assert_eq!(vt[4], vec![0, 1, 2, 3]);
         assert!(c.one_ring(9).is_err());
     }
 
