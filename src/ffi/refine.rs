@@ -4,10 +4,8 @@ use super::guard::{ffi_guard, input_slice, non_null};
 use super::mesh::{Constrained, handle_ref, umesh_mesh};
 use super::status::umesh_status;
 use super::triangulate::{
-    DEFAULT_OPTIONS, progress_of, quality_options, sizing_of, umesh_refinement,
-    umesh_triangulate_options,
+    DEFAULT_OPTIONS, umesh_refinement, umesh_triangulate_options, with_refinement,
 };
-use crate::error::Error;
 use crate::refine::adapt::refine_mesh;
 use crate::refine::quality::Outcome;
 
@@ -49,24 +47,13 @@ pub unsafe extern "C" fn umesh_refine(
         let o = unsafe { options.as_ref() }
             .copied()
             .unwrap_or(DEFAULT_OPTIONS);
-        let q = quality_options(&o)?;
-        let sizing = sizing_of(&o);
-        let sized: Option<&dyn Fn([f64; 2]) -> f64> =
-            sizing.as_ref().map(|f| f as &dyn Fn([f64; 2]) -> f64);
-        let mut report_progress = progress_of(&o);
-        let progress = report_progress
-            .as_mut()
-            .map(|f| f as &mut dyn FnMut(f64) -> bool);
         // The constrained edges and their markers: a triangulation's, or the marked edges.
         let labels = super::surface::labels_of(h);
-        let a = refine_mesh(m, &labels.edges, bounds, &q, sized, progress)?;
+        let a = with_refinement(&o, |q, size, progress| {
+            refine_mesh(m, &labels.edges, bounds, q, size, progress)
+        })?;
         let r = &a.refined;
-        let report = umesh_refinement {
-            completed: (r.outcome == Outcome::Complete) as i32,
-            num_added: r.num_added as i32,
-            num_bad: r.num_bad as i32,
-            num_small_input_angle: r.num_small_input_angle as i32,
-        };
+        let report = umesh_refinement::from(r);
         let segment_marker = |s: u32| -> i32 {
             a.segment_source
                 .get(s as usize)
@@ -137,12 +124,8 @@ pub unsafe extern "C" fn umesh_refine(
             out.write(handle);
         }
         if budget_hit {
-            return Err(limit());
+            return Err(super::triangulate::budget_reached());
         }
         Ok(())
     })
-}
-
-fn limit() -> Error {
-    Error::limit("refinement reached options->max_steiner_points; the mesh so far is in *out")
 }

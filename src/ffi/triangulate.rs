@@ -128,24 +128,39 @@ pub(crate) fn quality_options(o: &umesh_triangulate_options) -> Result<QualityOp
     })
 }
 
-/// The caller's sizing function as a closure.
-pub(crate) fn sizing_of(o: &umesh_triangulate_options) -> Option<impl Fn([f64; 2]) -> f64 + use<>> {
-    o.size.map(|f| {
-        let user = o.size_user;
-        // SAFETY: the caller's function, called as its contract says.
-        move |q: [f64; 2]| unsafe { f(user, q[0], q[1]) }
-    })
+/// Runs `refine` with the options' bounds, sizing function and progress callback, as the
+/// refinement functions take them.
+pub(crate) fn with_refinement<R>(
+    o: &umesh_triangulate_options,
+    refine: impl FnOnce(
+        &QualityOptions,
+        Option<&dyn Fn([f64; 2]) -> f64>,
+        Option<&mut dyn FnMut(f64) -> bool>,
+    ) -> Result<R>,
+) -> Result<R> {
+    let q = quality_options(o)?;
+    let (size, size_user) = (o.size, o.size_user);
+    // SAFETY: the caller's function, called as its contract says.
+    let sizing = size.map(|f| move |q: [f64; 2]| unsafe { f(size_user, q[0], q[1]) });
+    let (progress, progress_user) = (o.progress, o.progress_user);
+    // SAFETY: the caller's callback, called as its contract says; non-zero cancels.
+    let mut going_on = progress.map(|f| move |x: f64| unsafe { f(progress_user, x) } == 0);
+    refine(
+        &q,
+        sizing.as_ref().map(|f| f as &dyn Fn([f64; 2]) -> f64),
+        going_on.as_mut().map(|f| f as &mut dyn FnMut(f64) -> bool),
+    )
 }
 
-/// The caller's progress callback as a closure that says whether to go on.
-pub(crate) fn progress_of(
-    o: &umesh_triangulate_options,
-) -> Option<impl FnMut(f64) -> bool + use<>> {
-    o.progress.map(|f| {
-        let user = o.progress_user;
-        // SAFETY: the caller's callback, called as its contract says.
-        move |x: f64| unsafe { f(user, x) } == 0
-    })
+impl From<&crate::refine::quality::Refined> for umesh_refinement {
+    fn from(r: &crate::refine::quality::Refined) -> Self {
+        umesh_refinement {
+            completed: (r.outcome == Outcome::Complete) as i32,
+            num_added: r.num_added as i32,
+            num_bad: r.num_bad as i32,
+            num_small_input_angle: r.num_small_input_angle as i32,
+        }
+    }
 }
 
 /// The default options: no quality refinement, split crossings, remove the exterior, find
@@ -256,21 +271,10 @@ pub unsafe extern "C" fn umesh_triangulate(
                 || o.size.is_some()
                 || p.regions.iter().any(|r| r.max_area > 0.0);
             let (cdt, report) = if refine {
-                let q = quality_options(&o)?;
-                let sizing = sizing_of(&o);
-                let sized: Option<&dyn Fn([f64; 2]) -> f64> =
-                    sizing.as_ref().map(|f| f as &dyn Fn([f64; 2]) -> f64);
-                let mut report_progress = progress_of(&o);
-                let progress = report_progress
-                    .as_mut()
-                    .map(|f| f as &mut dyn FnMut(f64) -> bool);
-                let r = refine_pslg_with(&p, &cdt_options, &q, sized, progress)?;
-                let report = umesh_refinement {
-                    completed: (r.outcome == Outcome::Complete) as i32,
-                    num_added: r.num_added as i32,
-                    num_bad: r.num_bad as i32,
-                    num_small_input_angle: r.num_small_input_angle as i32,
-                };
+                let r = with_refinement(&o, |q, size, progress| {
+                    refine_pslg_with(&p, &cdt_options, q, size, progress)
+                })?;
+                let report = umesh_refinement::from(&r);
                 (r.cdt, Some(report))
             } else {
                 (triangulate_pslg(&p, &cdt_options)?, None)
@@ -325,11 +329,14 @@ pub(crate) unsafe fn put_triangulation(
         out.write(h);
     }
     if budget_hit {
-        return Err(Error::limit(
-            "refinement reached options->max_steiner_points; the mesh so far is in *out",
-        ));
+        return Err(budget_reached());
     }
     Ok(())
+}
+
+/// The error of a refinement the point budget stopped (its mesh is still handed out).
+pub(crate) fn budget_reached() -> Error {
+    Error::limit("refinement reached options->max_steiner_points; the mesh so far is in *out")
 }
 
 /// Where a vertex of a triangulated mesh comes from (umesh_mesh_vertex_kinds).
@@ -619,12 +626,7 @@ pub unsafe extern "C" fn umesh_airfoil_mesh(
         let (_, air) = crate::io::airfoil::read_selig(path)?;
         let (pslg, r) =
             crate::io::airfoil::mesh_airfoil(&air, o.farfield, o.size_near, o.growth, &q, None)?;
-        let report = umesh_refinement {
-            completed: (r.outcome == Outcome::Complete) as i32,
-            num_added: r.num_added as i32,
-            num_bad: r.num_bad as i32,
-            num_small_input_angle: r.num_small_input_angle as i32,
-        };
+        let report = umesh_refinement::from(&r);
         // SAFETY: `out` is non-NULL.
         unsafe { put_triangulation(out, &pslg, r.cdt, Some(report)) }
     })
