@@ -700,26 +700,7 @@ fn run(cli: Cli) -> Result<(), Error> {
                     rep.removed_triangles
                 );
             }
-            let l = &f.labels;
-            let labels = umesh::io::Labels {
-                vertex_markers: if l.vertex_markers.is_empty() {
-                    Vec::new()
-                } else {
-                    r.vertex_origin
-                        .iter()
-                        .map(|&v| l.vertex_markers[v as usize])
-                        .collect()
-                },
-                triangle_markers: if l.triangle_markers.is_empty() {
-                    Vec::new()
-                } else {
-                    r.triangle_origin
-                        .iter()
-                        .map(|&t| l.triangle_markers[t as usize])
-                        .collect()
-                },
-                ..Default::default()
-            };
+            let labels = f.labels.gather(&r.vertex_origin, &r.triangle_origin);
             umesh::io::write_file(
                 &r.mesh,
                 &labels,

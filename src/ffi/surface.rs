@@ -7,7 +7,7 @@ use super::mesh::{handle_mut, handle_ref, mesh_ref, umesh_mesh};
 use super::status::umesh_status;
 use crate::error::{Error, Result};
 use crate::io::{Format, Labels};
-use crate::mesh::{NONE, quality, repair, weld};
+use crate::mesh::{quality, repair, weld};
 use std::ffi::c_char;
 
 /// A mesh file format (the values of umesh_mesh_read_format and umesh_mesh_write_format).
@@ -422,40 +422,7 @@ pub unsafe extern "C" fn umesh_mesh_repair(
             min_component_triangles: min,
         };
         let r = repair::repair(&h.mesh, &ro)?;
-        let l = &labels_of(h);
-        let labels = Labels {
-            vertex_markers: if l.vertex_markers.is_empty() {
-                Vec::new()
-            } else {
-                r.vertex_origin
-                    .iter()
-                    .map(|&v| l.vertex_markers[v as usize])
-                    .collect()
-            },
-            triangle_markers: if l.triangle_markers.is_empty() {
-                Vec::new()
-            } else {
-                r.triangle_origin
-                    .iter()
-                    .map(|&t| l.triangle_markers[t as usize])
-                    .collect()
-            },
-            // Marked edges keep their endpoints' first copies.
-            edges: Vec::new(),
-            edge_markers: Vec::new(),
-        };
-        let mut first = vec![NONE; h.mesh.num_vertices()];
-        for (new, &old) in r.vertex_origin.iter().enumerate().rev() {
-            first[old as usize] = new as u32;
-        }
-        let mut labels = labels;
-        for (e, &m) in l.edges.iter().zip(&l.edge_markers) {
-            let (a, b) = (first[e[0] as usize], first[e[1] as usize]);
-            if a != NONE && b != NONE && a != b {
-                labels.edges.push([a, b]);
-                labels.edge_markers.push(m);
-            }
-        }
+        let labels = labels_of(h).gather(&r.vertex_origin, &r.triangle_origin);
         h.labels = labels;
         let rep = r.report;
         super::mesh::replace_mesh(h, r.mesh);

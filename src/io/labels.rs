@@ -117,6 +117,46 @@ impl Labels {
             edge_markers,
         }
     }
+
+    /// The labels of a mesh made from this one by a repair: `vertex_origin` and
+    /// `triangle_origin` give each new vertex and triangle its old one (new → old). A vertex
+    /// split into copies gives each its marker; a marked edge goes to the first copies of its
+    /// endpoints.
+    pub fn gather(&self, vertex_origin: &[u32], triangle_origin: &[u32]) -> Labels {
+        use crate::mesh::NONE;
+        let pick = |m: &[i32], origin: &[u32]| -> Vec<i32> {
+            if m.is_empty() {
+                Vec::new()
+            } else {
+                origin.iter().map(|&o| m[o as usize]).collect()
+            }
+        };
+        let num_old = vertex_origin
+            .iter()
+            .map(|&o| o as usize + 1)
+            .max()
+            .unwrap_or(0);
+        let mut first = vec![NONE; num_old];
+        for (new, &old) in vertex_origin.iter().enumerate().rev() {
+            first[old as usize] = new as u32;
+        }
+        let at = |v: u32| first.get(v as usize).copied().unwrap_or(NONE);
+        let mut edges = Vec::new();
+        let mut edge_markers = Vec::new();
+        for (e, &m) in self.edges.iter().zip(&self.edge_markers) {
+            let (a, b) = (at(e[0]), at(e[1]));
+            if a != NONE && b != NONE && a != b {
+                edges.push([a, b]);
+                edge_markers.push(m);
+            }
+        }
+        Labels {
+            vertex_markers: pick(&self.vertex_markers, vertex_origin),
+            triangle_markers: pick(&self.triangle_markers, triangle_origin),
+            edges,
+            edge_markers,
+        }
+    }
 }
 
 /// A mesh as read from a file, with its markers and what the reader skipped.
