@@ -198,12 +198,6 @@ impl Format {
         !matches!(self, Format::Vrml | Format::Inventor)
     }
 
-    /// True when the format stores coordinates as doubles (or decimal text that reads back to
-    /// the same double): STL alone rounds to single precision.
-    pub fn is_exact(self) -> bool {
-        !matches!(self, Format::StlBinary)
-    }
-
     /// True when the format keeps vertex, triangle or edge markers.
     pub fn keeps_markers(self) -> bool {
         matches!(

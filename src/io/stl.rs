@@ -1,9 +1,8 @@
 //! STL, ASCII and binary: triangle soups, welded on read (exactly equal positions merged).
 
-use super::binary::Reader;
 use super::text::{Lines, parse_f64, show, tokens};
 use crate::error::{Error, Result};
-use crate::mesh::{MAX_COUNT, SoupWelder, TriMesh, weld};
+use crate::mesh::{MAX_COUNT, SoupWelder, TriMesh};
 use std::io::Write;
 
 /// True when `bytes` are a binary STL: the size is exactly 84 + 50 · (the count at byte 80).
@@ -26,8 +25,9 @@ pub fn parse(bytes: &[u8]) -> Result<TriMesh> {
         read_facets(&bytes[84..], n, &mut w)?;
         return Ok(w.finish().0);
     }
-    let soup = parse_ascii(bytes)?;
-    Ok(weld(&soup, 0.0, true)?.mesh)
+    let mut w = SoupWelder::with_capacity(0);
+    parse_ascii(bytes, &mut w)?;
+    Ok(w.finish().0)
 }
 
 /// Reads and welds a binary STL file by streaming its facets (the file is not held in memory),
@@ -110,53 +110,8 @@ fn read_facets(records: &[u8], n: usize, w: &mut SoupWelder) -> Result<()> {
     Ok(())
 }
 
-/// The unwelded triangle soup of an STL file, three vertices per facet.
-pub fn parse_soup(bytes: &[u8]) -> Result<TriMesh> {
-    if is_binary(bytes) {
-        parse_binary(bytes)
-    } else {
-        parse_ascii(bytes)
-    }
-}
-
-fn soup_mesh(coords: Vec<f64>) -> TriMesh {
-    let n = coords.len() / 9;
-    let tris = (0..n as u32)
-        .map(|t| [3 * t, 3 * t + 1, 3 * t + 2])
-        .collect();
-    TriMesh::from_parts_unchecked(3, coords, tris)
-}
-
-fn parse_binary(bytes: &[u8]) -> Result<TriMesh> {
-    let n = u32::from_le_bytes(bytes[80..84].try_into().unwrap()) as usize;
-    if 3 * n > MAX_COUNT {
-        return Err(Error::limit(format!(
-            "byte 80: {n} facets exceed the limit of {} triangles",
-            MAX_COUNT / 3
-        )));
-    }
-    let mut r = Reader::new(&bytes[84..], 84, false);
-    let mut coords = Vec::with_capacity(9 * n);
-    for f in 0..n {
-        r.skip(12, "a facet normal")?;
-        for k in 0..9 {
-            let at = r.offset();
-            let x = r.f32("a facet vertex")?;
-            if !x.is_finite() {
-                return Err(Error::parse(format!(
-                    "byte {at}: facet {f} vertex {} coordinate {} is not finite",
-                    k / 3,
-                    k % 3
-                )));
-            }
-            coords.push(x as f64);
-        }
-        r.skip(2, "a facet attribute")?;
-    }
-    Ok(soup_mesh(coords))
-}
-
-fn parse_ascii(bytes: &[u8]) -> Result<TriMesh> {
+/// Welds the facets of ASCII STL text into `welder`.
+fn parse_ascii(bytes: &[u8], welder: &mut SoupWelder) -> Result<()> {
     let mut lines = Lines::raw(bytes).filter(|(_, l)| tokens(l).next().is_some());
     let expect = |line: Option<(usize, &[u8])>, words: &[&[u8]], last: usize| -> Result<usize> {
         let Some((n, l)) = line else {
@@ -192,7 +147,7 @@ fn parse_ascii(bytes: &[u8]) -> Result<TriMesh> {
             show(tokens(head).next().unwrap_or(b""))
         )));
     }
-    let mut coords = Vec::new();
+    let mut facets = 0usize;
     let mut last = first;
     loop {
         let Some((n, l)) = lines.next() else {
@@ -213,7 +168,8 @@ fn parse_ascii(bytes: &[u8]) -> Result<TriMesh> {
             )));
         }
         last = expect(lines.next(), &[b"outer", b"loop"], last)?;
-        for _ in 0..3 {
+        let mut corners = [[0.0; 3]; 3];
+        for corner in &mut corners {
             let Some((m, l)) = lines.next() else {
                 return Err(Error::parse(format!(
                     "line {last}: the file ends inside a facet"
@@ -227,17 +183,19 @@ fn parse_ascii(bytes: &[u8]) -> Result<TriMesh> {
                     show(l)
                 )));
             }
-            if coords.len() / 3 >= MAX_COUNT {
-                return Err(Error::limit(format!("line {m}: too many vertices")));
-            }
             for (k, name) in ["x", "y", "z"].iter().enumerate() {
-                coords.push(parse_f64(t[k + 1], m, name)?);
+                corner[k] = parse_f64(t[k + 1], m, name)?;
             }
         }
+        facets += 1;
+        if 3 * facets > MAX_COUNT {
+            return Err(Error::limit(format!("line {last}: too many vertices")));
+        }
+        welder.push(corners);
         last = expect(lines.next(), &[b"endloop"], last)?;
         last = expect(lines.next(), &[b"endfacet"], last)?;
     }
-    Ok(soup_mesh(coords))
+    Ok(())
 }
 
 fn facet_normal(mesh: &TriMesh, t: &[u32; 3]) -> [f32; 3] {

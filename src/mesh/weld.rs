@@ -148,26 +148,9 @@ impl SoupWelder {
         }
     }
 
-    fn slot(table: &[u32], coords: &[f64], p: &[f64; 3]) -> (usize, u32) {
-        let mask = table.len() - 1;
-        let mut h: u64 = 0x9e37_79b9_7f4a_7c15;
-        for &x in p {
-            h = (h ^ key_bits(x)).wrapping_mul(0xff51_afd7_ed55_8ccd);
-            h ^= h >> 29;
-        }
-        let mut slot = (h as usize) & mask;
-        loop {
-            let w = table[slot];
-            if w == NONE || coords[3 * w as usize..3 * w as usize + 3] == p[..] {
-                return (slot, w);
-            }
-            slot = (slot + 1) & mask;
-        }
-    }
-
     fn vertex(&mut self, p: &[f64; 3]) -> u32 {
         self.corners += 1;
-        let (slot, w) = Self::slot(&self.table, &self.coords, p);
+        let (slot, w) = probe(&self.table, &self.coords, 3, p);
         if w != NONE {
             return w;
         }
@@ -183,7 +166,7 @@ impl SoupWelder {
                     self.coords[3 * v + 1],
                     self.coords[3 * v + 2],
                 ];
-                let (s, _) = Self::slot(&table, &self.coords, &q);
+                let (s, _) = probe(&table, &self.coords, 3, &q);
                 table[s] = v as u32;
             }
             self.table = table;
@@ -260,35 +243,39 @@ fn key_bits(x: f64) -> u64 {
     if x == 0.0 { 0 } else { x.to_bits() }
 }
 
+/// The slot of position `p` in an open-addressing `table` of vertex indices into `coords`
+/// (`dim` per vertex): where it is (and its vertex), or the empty slot where it would go
+/// (and `NONE`).
+fn probe(table: &[u32], coords: &[f64], dim: usize, p: &[f64]) -> (usize, u32) {
+    let mask = table.len() - 1;
+    let mut h: u64 = 0x9e37_79b9_7f4a_7c15;
+    for &x in p {
+        h = (h ^ key_bits(x)).wrapping_mul(0xff51_afd7_ed55_8ccd);
+        h ^= h >> 29;
+    }
+    let mut slot = (h as usize) & mask;
+    loop {
+        let w = table[slot];
+        if w == NONE || coords[dim * w as usize..dim * (w as usize + 1)] == *p {
+            return (slot, w);
+        }
+        slot = (slot + 1) & mask;
+    }
+}
+
 /// For each vertex, the lowest-numbered vertex at exactly its position.
 fn exact_representatives(coords: &[f64], dim: usize) -> Vec<u32> {
     let nv = coords.len() / dim;
-    let size = (2 * nv).next_power_of_two().max(16);
-    let mask = size - 1;
-    let mut table = vec![NONE; size];
+    let mut table = vec![NONE; (2 * nv).next_power_of_two().max(16)];
     let mut rep = vec![0u32; nv];
     for v in 0..nv {
-        let p = &coords[v * dim..(v + 1) * dim];
-        let mut h: u64 = 0x9e37_79b9_7f4a_7c15;
-        for &x in p {
-            h = (h ^ key_bits(x)).wrapping_mul(0xff51_afd7_ed55_8ccd);
-            h ^= h >> 29;
-        }
-        let mut slot = (h as usize) & mask;
-        loop {
-            let w = table[slot];
-            if w == NONE {
-                table[slot] = v as u32;
-                rep[v] = v as u32;
-                break;
-            }
-            let q = &coords[w as usize * dim..(w as usize + 1) * dim];
-            if p.iter().zip(q).all(|(a, b)| a == b) {
-                rep[v] = w;
-                break;
-            }
-            slot = (slot + 1) & mask;
-        }
+        let (slot, w) = probe(&table, coords, dim, &coords[v * dim..(v + 1) * dim]);
+        rep[v] = if w == NONE {
+            table[slot] = v as u32;
+            v as u32
+        } else {
+            w
+        };
     }
     rep
 }
