@@ -35,8 +35,13 @@ pub struct EdgeGroups {
 impl EdgeGroups {
     /// Groups the half-edges of `mesh`. Groups come by increasing (smaller, larger) endpoint.
     pub fn new(mesh: &TriMesh) -> Self {
-        let tris = mesh.triangles();
-        let nv = mesh.num_vertices();
+        Self::of_triangles(mesh.triangles(), mesh.num_vertices())
+    }
+
+    /// Groups the half-edges of triangles on `num_vertices` vertices (every index below it),
+    /// for code that holds triangles without a mesh.
+    pub fn of_triangles(tris: &[[u32; 3]], num_vertices: usize) -> Self {
+        let nv = num_vertices;
         let nh = tris.len() * 3;
         let low = |h: u32| origin(tris, h).min(target(tris, h));
         let high = |h: u32| origin(tris, h).max(target(tris, h));

@@ -112,13 +112,8 @@ pub fn repair(mesh: &TriMesh, options: &RepairOptions) -> crate::Result<Repaired
         report.reversed_components = comps;
     }
     if options.min_component_triangles > 0 {
-        let m = TriMesh::from_parts_unchecked(
-            dim,
-            std::mem::take(&mut coords),
-            std::mem::take(&mut tris),
-        );
-        let comp = components(&m);
-        let mut size = vec![0usize; m.num_triangles()];
+        let comp = components_of(&tris, coords.len() / dim);
+        let mut size = vec![0usize; tris.len()];
         for &c in &comp {
             size[c as usize] += 1;
         }
@@ -126,8 +121,7 @@ pub fn repair(mesh: &TriMesh, options: &RepairOptions) -> crate::Result<Repaired
             .iter()
             .filter(|&&s| s > 0 && s < options.min_component_triangles)
             .count();
-        let (_, c, t) = m.into_parts();
-        coords = c;
+        let t = std::mem::take(&mut tris);
         let keep: Vec<bool> = comp
             .iter()
             .map(|&c| size[c as usize] >= options.min_component_triangles)
@@ -186,9 +180,14 @@ pub fn repair(mesh: &TriMesh, options: &RepairOptions) -> crate::Result<Repaired
 /// Components of triangles joined across edges of exactly two triangles (as
 /// [`topology()`](super::topology()) counts them), numbered by their smallest triangle.
 pub fn components(mesh: &TriMesh) -> Vec<u32> {
-    let nt = mesh.num_triangles();
+    components_of(mesh.triangles(), mesh.num_vertices())
+}
+
+/// [`components`] of triangles on `nv` vertices.
+fn components_of(tris: &[[u32; 3]], nv: usize) -> Vec<u32> {
+    let nt = tris.len();
     let mut uf = UnionFind::new(nt);
-    for g in EdgeGroups::new(mesh).iter() {
+    for g in EdgeGroups::of_triangles(tris, nv).iter() {
         if g.len() == 2 {
             uf.union(g[0] / 3, g[1] / 3);
         }
@@ -212,8 +211,7 @@ fn make_manifold(
     // around both ends then has those triangles detached there, which the next pass's fan split
     // settles. Non-manifold edges only decrease, so the loop ends.
     loop {
-        let m = TriMesh::from_parts_unchecked(dim, std::mem::take(coords), tris.to_vec());
-        let groups = EdgeGroups::new(&m);
+        let groups = EdgeGroups::of_triangles(tris, coords.len() / dim);
         let mut fans = UnionFind::new(3 * tris.len());
         let mut cut_now = 0;
         for g in groups.iter() {
@@ -246,8 +244,6 @@ fn make_manifold(
                 }
             }
         }
-        let (_, c, _) = m.into_parts();
-        *coords = c;
         // The first fan of each vertex keeps it; each further fan gets a copy.
         let nv = coords.len() / dim;
         let mut owner = vec![NONE; nv];
@@ -281,14 +277,11 @@ fn make_manifold(
             continue;
         }
         // Fans are separate; detach what still crowds an edge.
-        let m = TriMesh::from_parts_unchecked(dim, std::mem::take(coords), tris.to_vec());
-        let crowded: Vec<Vec<u32>> = EdgeGroups::new(&m)
+        let crowded: Vec<Vec<u32>> = EdgeGroups::of_triangles(tris, coords.len() / dim)
             .iter()
             .filter(|g| g.len() > 2)
             .map(|g| g.to_vec())
             .collect();
-        let (_, c, _) = m.into_parts();
-        *coords = c;
         if crowded.is_empty() {
             break;
         }
@@ -321,8 +314,7 @@ fn make_manifold(
 /// Flips triangles so that every edge of two triangles is traversed once each way, component
 /// by component from its first triangle. Returns (flipped, non-orientable components).
 fn orient(tris: &mut [[u32; 3]], nv: usize) -> (usize, usize) {
-    let m = TriMesh::from_parts_unchecked(2, vec![0.0; 2 * nv], tris.to_vec());
-    let groups = EdgeGroups::new(&m);
+    let groups = EdgeGroups::of_triangles(tris, nv);
     let nt = tris.len();
     // Neighbours across two-triangle edges, and whether the pair agrees as stored.
     let mut adj: Vec<Vec<(u32, bool)>> = vec![Vec::new(); nt];
@@ -371,12 +363,12 @@ fn orient(tris: &mut [[u32; 3]], nv: usize) -> (usize, usize) {
 /// Reverses closed, consistently oriented components of negative signed volume. Returns
 /// (flipped triangles, reversed components).
 fn outward(coords: &[f64], tris: &mut [[u32; 3]]) -> (usize, usize) {
-    let m = TriMesh::from_parts_unchecked(3, coords.to_vec(), tris.to_vec());
-    let comp = components(&m);
+    let nv = coords.len() / 3;
+    let comp = components_of(tris, nv);
     let nt = tris.len();
     // A component is closed when each of its edges has two triangles traversing it oppositely.
     let mut closed = vec![true; nt];
-    for g in EdgeGroups::new(&m).iter() {
+    for g in EdgeGroups::of_triangles(tris, nv).iter() {
         let ok = g.len() == 2 && origin(tris, g[0]) != origin(tris, g[1]);
         if !ok {
             for &h in g {
