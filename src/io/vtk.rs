@@ -504,6 +504,68 @@ fn build(
     })
 }
 
+/// One value of a legacy VTK data block.
+#[derive(Clone, Copy)]
+enum Value {
+    /// An `int`: big-endian i32 in binary.
+    Int(i64),
+    /// A coordinate: big-endian double, or the shortest decimal that reads back exactly.
+    Coordinate(f64),
+    /// A field value: big-endian double, or its plain decimal form.
+    Field(f64),
+}
+
+/// Up to four values, the row of a data block (a point, a cell list, one scalar).
+type Row = std::iter::Take<std::array::IntoIter<Value, 4>>;
+
+fn row(values: &[Value]) -> Row {
+    let mut a = [Value::Int(0); 4];
+    a[..values.len()].copy_from_slice(values);
+    a.into_iter().take(values.len())
+}
+
+/// Writes a data block: a line per row in ASCII; big-endian values, then the newline that
+/// ends a binary block, in binary.
+fn block(
+    out: &mut impl Write,
+    binary: bool,
+    rows: impl Iterator<Item = Row>,
+) -> std::io::Result<()> {
+    let mut b: Vec<u8> = Vec::with_capacity(1 << 16);
+    for r in rows {
+        for (k, v) in r.enumerate() {
+            match (binary, v) {
+                (true, Value::Int(x)) => b.extend_from_slice(&(x as i32).to_be_bytes()),
+                (true, Value::Coordinate(x) | Value::Field(x)) => {
+                    b.extend_from_slice(&x.to_be_bytes())
+                }
+                (false, v) => {
+                    if k > 0 {
+                        b.push(b' ');
+                    }
+                    match v {
+                        Value::Int(x) => write!(b, "{x}")?,
+                        Value::Coordinate(x) => write!(b, "{x:?}")?,
+                        Value::Field(x) => write!(b, "{x}")?,
+                    }
+                }
+            }
+        }
+        if !binary {
+            b.push(b'\n');
+        }
+        if b.len() > 1 << 16 {
+            out.write_all(&b)?;
+            b.clear();
+        }
+    }
+    out.write_all(&b)?;
+    if binary {
+        writeln!(out)?;
+    }
+    Ok(())
+}
+
 /// Writes `mesh` as legacy VTK in `layout`: double points (z = 0 in 2D), triangles (cell type
 /// 5) after the marked edges (type 3 lines), markers as `SCALARS marker int`, and an optional
 /// extra per-triangle field (0 on the lines).
@@ -514,9 +576,11 @@ pub fn write(
     cell_scalars: Option<(&str, &[f64])>,
     out: &mut impl Write,
 ) -> std::io::Result<()> {
+    use Value::{Coordinate, Field, Int};
+    let bin = layout.binary;
     writeln!(out, "# vtk DataFile Version 3.0")?;
     writeln!(out, "umesh {}", env!("CARGO_PKG_VERSION"))?;
-    writeln!(out, "{}", if layout.binary { "BINARY" } else { "ASCII" })?;
+    writeln!(out, "{}", if bin { "BINARY" } else { "ASCII" })?;
     let kind = if layout.polydata {
         "POLYDATA"
     } else {
@@ -527,116 +591,39 @@ pub fn write(
     let nt = mesh.num_triangles();
     let ne = labels.edges.len();
     writeln!(out, "POINTS {nv} double")?;
-    let mut b: Vec<u8> = Vec::with_capacity(1 << 16);
-    let emit = |b: &mut Vec<u8>, out: &mut dyn Write, last: bool| -> std::io::Result<()> {
-        if b.len() > 1 << 16 || last {
-            out.write_all(b)?;
-            b.clear();
-        }
-        Ok(())
+    block(
+        out,
+        bin,
+        (0..nv).map(|v| row(&mesh.point3(v).map(Coordinate))),
+    )?;
+    // Cell lists: the count of points, then the points.
+    let edge_rows = || {
+        labels
+            .edges
+            .iter()
+            .map(|e| row(&[Int(2), Int(e[0] as i64), Int(e[1] as i64)]))
     };
-    for v in 0..nv {
-        let p = mesh.point3(v);
-        if layout.binary {
-            for x in p {
-                b.extend_from_slice(&x.to_be_bytes());
-            }
-        } else {
-            writeln!(b, "{:?} {:?} {:?}", p[0], p[1], p[2])?;
-        }
-        emit(&mut b, out, false)?;
-    }
-    emit(&mut b, out, true)?;
-    if layout.binary {
-        writeln!(out)?;
-    }
-    let int = |b: &mut Vec<u8>, x: i64| -> std::io::Result<()> {
-        if layout.binary {
-            b.extend_from_slice(&(x as i32).to_be_bytes());
-            Ok(())
-        } else {
-            write!(b, "{x} ")
-        }
-    };
-    let lists = |b: &mut Vec<u8>,
-                 out: &mut dyn Write,
-                 kw: &str,
-                 items: &mut dyn Iterator<Item = Vec<u32>>,
-                 n: usize,
-                 k: usize|
-     -> std::io::Result<()> {
-        writeln!(out, "{kw} {n} {}", n * (k + 1))?;
-        for item in items {
-            int(b, k as i64)?;
-            for v in item {
-                int(b, v as i64)?;
-            }
-            if !layout.binary {
-                b.pop();
-                b.push(b'\n');
-            }
-            emit(b, out, false)?;
-        }
-        emit(b, out, true)?;
-        if layout.binary {
-            writeln!(out)?;
-        }
-        Ok(())
+    let tri_rows = || {
+        mesh.triangles()
+            .iter()
+            .map(|t| row(&[Int(3), Int(t[0] as i64), Int(t[1] as i64), Int(t[2] as i64)]))
     };
     if layout.polydata {
         if ne > 0 {
-            lists(
-                &mut b,
-                out,
-                "LINES",
-                &mut labels.edges.iter().map(|e| e.to_vec()),
-                ne,
-                2,
-            )?;
+            writeln!(out, "LINES {ne} {}", 3 * ne)?;
+            block(out, bin, edge_rows())?;
         }
-        lists(
-            &mut b,
-            out,
-            "POLYGONS",
-            &mut mesh.triangles().iter().map(|t| t.to_vec()),
-            nt,
-            3,
-        )?;
+        writeln!(out, "POLYGONS {nt} {}", 4 * nt)?;
+        block(out, bin, tri_rows())?;
     } else {
         writeln!(out, "CELLS {} {}", ne + nt, 3 * ne + 4 * nt)?;
-        let mut all = labels
-            .edges
-            .iter()
-            .map(|e| e.to_vec())
-            .chain(mesh.triangles().iter().map(|t| t.to_vec()));
-        for item in &mut all {
-            int(&mut b, item.len() as i64)?;
-            for v in item {
-                int(&mut b, v as i64)?;
-            }
-            if !layout.binary {
-                b.pop();
-                b.push(b'\n');
-            }
-            emit(&mut b, out, false)?;
-        }
-        emit(&mut b, out, true)?;
-        if layout.binary {
-            writeln!(out)?;
-        }
+        block(out, bin, edge_rows().chain(tri_rows()))?;
         writeln!(out, "CELL_TYPES {}", ne + nt)?;
-        for c in 0..ne + nt {
-            int(&mut b, if c < ne { 3 } else { 5 })?;
-            if !layout.binary {
-                b.pop();
-                b.push(b'\n');
-            }
-            emit(&mut b, out, false)?;
-        }
-        emit(&mut b, out, true)?;
-        if layout.binary {
-            writeln!(out)?;
-        }
+        block(
+            out,
+            bin,
+            (0..ne + nt).map(|c| row(&[Int(if c < ne { 3 } else { 5 })])),
+        )?;
     }
     let cell_marked = !labels.triangle_markers.is_empty() || ne > 0;
     if cell_marked || cell_scalars.is_some() {
@@ -645,57 +632,30 @@ pub fn write(
     if cell_marked {
         writeln!(out, "SCALARS marker int 1\nLOOKUP_TABLE default")?;
         let tri = |t: usize| labels.triangle_markers.get(t).copied().unwrap_or(0);
-        for c in 0..ne + nt {
-            let m = if c < ne {
+        let m = |c: usize| {
+            if c < ne {
                 labels.edge_markers[c]
             } else {
                 tri(c - ne)
-            };
-            int(&mut b, m as i64)?;
-            if !layout.binary {
-                b.pop();
-                b.push(b'\n');
             }
-            emit(&mut b, out, false)?;
-        }
-        emit(&mut b, out, true)?;
-        if layout.binary {
-            writeln!(out)?;
-        }
+        };
+        block(out, bin, (0..ne + nt).map(|c| row(&[Int(m(c) as i64)])))?;
     }
     if let Some((name, values)) = cell_scalars {
         writeln!(out, "SCALARS {name} double 1\nLOOKUP_TABLE default")?;
-        for c in 0..ne + nt {
-            let x = if c < ne { 0.0 } else { values[c - ne] };
-            if layout.binary {
-                b.extend_from_slice(&x.to_be_bytes());
-            } else {
-                writeln!(b, "{x}")?;
-            }
-            emit(&mut b, out, false)?;
-        }
-        emit(&mut b, out, true)?;
-        if layout.binary {
-            writeln!(out)?;
-        }
+        let x = |c: usize| if c < ne { 0.0 } else { values[c - ne] };
+        block(out, bin, (0..ne + nt).map(|c| row(&[Field(x(c))])))?;
     }
     if !labels.vertex_markers.is_empty() {
         writeln!(
             out,
             "POINT_DATA {nv}\nSCALARS marker int 1\nLOOKUP_TABLE default"
         )?;
-        for &m in &labels.vertex_markers {
-            int(&mut b, m as i64)?;
-            if !layout.binary {
-                b.pop();
-                b.push(b'\n');
-            }
-            emit(&mut b, out, false)?;
-        }
-        emit(&mut b, out, true)?;
-        if layout.binary {
-            writeln!(out)?;
-        }
+        block(
+            out,
+            bin,
+            labels.vertex_markers.iter().map(|&m| row(&[Int(m as i64)])),
+        )?;
     }
     Ok(())
 }
