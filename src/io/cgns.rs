@@ -624,15 +624,10 @@ fn write_inner(mesh: &TriMesh, labels: &Labels, path: &Path) -> Result<()> {
         }
         g
     };
-    let tri_marker = |t: usize| labels.triangle_markers.get(t).copied().unwrap_or(0);
+    // Elements are numbered across sections: triangles first, then the marked edges.
     let mut next = 1 as CgSize;
-    for (m, members) in groups(&tri_marker, nt) {
-        let conn: Vec<CgSize> = members
-            .iter()
-            .flat_map(|&t| mesh.triangles()[t].map(|v| v as CgSize + 1))
-            .collect();
-        let name = CString::new(format!("Region_{m}")).unwrap();
-        let (first, last) = (next, next + members.len() as CgSize - 1);
+    let mut section = |name: &CString, ty: c_int, conn: &[CgSize], count: usize| {
+        let (first, last) = (next, next + count as CgSize - 1);
         next = last + 1;
         let mut s = 0;
         check(
@@ -642,7 +637,7 @@ fn write_inner(mesh: &TriMesh, labels: &Labels, path: &Path) -> Result<()> {
                     b,
                     z,
                     name.as_ptr(),
-                    TRI_3,
+                    ty,
                     first,
                     last,
                     0,
@@ -651,7 +646,17 @@ fn write_inner(mesh: &TriMesh, labels: &Labels, path: &Path) -> Result<()> {
                 )
             },
             "cg_section_write",
-        )?;
+        )
+        .map(|_| (first, last))
+    };
+    let tri_marker = |t: usize| labels.triangle_markers.get(t).copied().unwrap_or(0);
+    for (m, members) in groups(&tri_marker, nt) {
+        let conn: Vec<CgSize> = members
+            .iter()
+            .flat_map(|&t| mesh.triangles()[t].map(|v| v as CgSize + 1))
+            .collect();
+        let name = CString::new(format!("Region_{m}")).unwrap();
+        section(&name, TRI_3, &conn, members.len())?;
     }
     let edge_marker = |e: usize| labels.edge_markers[e];
     for (m, members) in groups(&edge_marker, labels.edges.len()) {
@@ -660,26 +665,7 @@ fn write_inner(mesh: &TriMesh, labels: &Labels, path: &Path) -> Result<()> {
             .flat_map(|&e| labels.edges[e].map(|v| v as CgSize + 1))
             .collect();
         let name = CString::new(format!("BC_{m}")).unwrap();
-        let (first, last) = (next, next + members.len() as CgSize - 1);
-        next = last + 1;
-        let mut s = 0;
-        check(
-            unsafe {
-                cg_section_write(
-                    f,
-                    b,
-                    z,
-                    name.as_ptr(),
-                    BAR_2,
-                    first,
-                    last,
-                    0,
-                    conn.as_ptr(),
-                    &mut s,
-                )
-            },
-            "cg_section_write",
-        )?;
+        let (first, last) = section(&name, BAR_2, &conn, members.len())?;
         let range = [first, last];
         let mut bc = 0;
         check(
