@@ -61,6 +61,16 @@ impl<'a> Tokens<'a> {
         Some((self.line, &self.bytes[start..self.pos]))
     }
 
+    /// Whether the next token is `what`, without reading it.
+    fn peek_is(&self, what: &[u8]) -> bool {
+        let mut ahead = Tokens {
+            bytes: self.bytes,
+            pos: self.pos,
+            line: self.line,
+        };
+        ahead.next().is_some_and(|(_, n)| n == what)
+    }
+
     fn expect(&mut self, what: &[u8]) -> Result<()> {
         match self.next() {
             Some((_, t)) if t == what => Ok(()),
@@ -203,21 +213,28 @@ fn node(t: &mut Tokens, st: &mut State, name: &[u8], def: Option<Vec<u8>>) -> Re
             Ok(())
         }
         b"IndexedFaceSet" => face_set(t, st),
-        _ => body(t, st),
+        _ => body(t, st, false),
     }
 }
 
-/// The fields and children of a node, up to its closing `}`.
-fn body(t: &mut Tokens, st: &mut State) -> Result<()> {
+/// The fields and children of a node, up to its closing `}`; or, at the top level (`top`),
+/// the whole file, which is a node body without braces.
+fn body(t: &mut Tokens, st: &mut State, top: bool) -> Result<()> {
     let mut def: Option<Vec<u8>> = None;
     loop {
-        let Some((_, w)) = t.next() else {
+        let Some((l, w)) = t.next() else {
+            if top {
+                return Ok(());
+            }
             return Err(Error::parse(format!(
                 "line {}: the file ends inside a node",
                 t.line
             )));
         };
         match w {
+            b"}" if top => {
+                return Err(Error::parse(format!("line {l}: '}}' closes nothing")));
+            }
             b"}" => return Ok(()),
             // Lists of child nodes are walked into; lists of numbers hold no node names.
             b"[" | b"]" => {}
@@ -229,15 +246,8 @@ fn body(t: &mut Tokens, st: &mut State) -> Result<()> {
             b"USE" => {
                 t.next();
             }
-            _ if w[0].is_ascii_uppercase() => {
-                let mut peek = Tokens {
-                    bytes: t.bytes,
-                    pos: t.pos,
-                    line: t.line,
-                };
-                if peek.next().is_some_and(|(_, n)| n == b"{") {
-                    node(t, st, w, def.take())?;
-                }
+            _ if w[0].is_ascii_uppercase() && t.peek_is(b"{") => {
+                node(t, st, w, def.take())?;
             }
             _ => {}
         }
@@ -366,33 +376,7 @@ pub fn parse(bytes: &[u8]) -> Result<MeshFile> {
         skipped: 0,
         faces: 0,
     };
-    // The top level is a node body without braces.
-    let mut def: Option<Vec<u8>> = None;
-    while let Some((l, w)) = t.next() {
-        match w {
-            b"DEF" => {
-                def = t.next().map(|(_, n)| n.to_vec());
-                continue;
-            }
-            b"{" => t.skip_block(b'{')?,
-            b"[" | b"]" => {}
-            b"}" => {
-                return Err(Error::parse(format!("line {l}: '}}' closes nothing")));
-            }
-            _ if w[0].is_ascii_uppercase() => {
-                let mut peek = Tokens {
-                    bytes: t.bytes,
-                    pos: t.pos,
-                    line: t.line,
-                };
-                if peek.next().is_some_and(|(_, n)| n == b"{") {
-                    node(&mut t, &mut st, w, def.take())?;
-                }
-            }
-            _ => {}
-        }
-        def = None;
-    }
+    body(&mut t, &mut st, true)?;
     let skipped = st.skipped;
     let mesh = st.soup.into_mesh()?;
     Ok(MeshFile {
