@@ -346,12 +346,8 @@ fn nodes22<'a>(
         }
         return Ok(Stream::new_at(bytes, r.offset(), s.line()));
     }
-    if n > s.remaining() {
-        return Err(Error::parse(format!(
-            "line {}: {n} nodes cannot fit in the rest of the file",
-            s.line()
-        )));
-    }
+    let at = s.line();
+    s.check_room(n, at, "nodes")?;
     c.coords.reserve(3 * n);
     for _ in 0..n {
         let l = s.line();
@@ -401,12 +397,8 @@ fn elements22<'a>(
         }
         return Ok(Stream::new_at(bytes, r.offset(), s.line()));
     }
-    if n > s.remaining() {
-        return Err(Error::parse(format!(
-            "line {}: {n} elements cannot fit in the rest of the file",
-            s.line()
-        )));
-    }
+    let at = s.line();
+    s.check_room(n, at, "elements")?;
     let mut nodes = Vec::new();
     for _ in 0..n {
         let l = s.line();
@@ -545,12 +537,8 @@ fn nodes41<'a>(
     let total = s.count("the node count")?;
     s.i64("the smallest node tag")?;
     s.i64("the largest node tag")?;
-    if total > s.remaining() {
-        return Err(Error::parse(format!(
-            "line {}: {total} nodes cannot fit in the rest of the file",
-            s.line()
-        )));
-    }
+    let at = s.line();
+    s.check_room(total, at, "nodes")?;
     c.coords.reserve(3 * total);
     for _ in 0..blocks {
         s.i64("a node block's entity dimension")?;
@@ -563,11 +551,7 @@ fn nodes41<'a>(
                 "line {l}: parametric nodes are not read"
             )));
         }
-        if n > s.remaining() {
-            return Err(Error::parse(format!(
-                "line {l}: {n} nodes cannot fit in the rest of the file"
-            )));
-        }
+        s.check_room(n, l, "nodes")?;
         let mut tags = Vec::with_capacity(n);
         for _ in 0..n {
             tags.push(s.i64("a node tag")?);
@@ -626,11 +610,7 @@ fn elements41<'a>(
         let ty = s.i64("an element block's type")?;
         let n = s.count("an element block's count")?;
         let k = nodes_of(ty, &format!("line {l}"))?;
-        if n > s.remaining() {
-            return Err(Error::parse(format!(
-                "line {l}: {n} elements cannot fit in the rest of the file"
-            )));
-        }
+        s.check_room(n, l, "elements")?;
         let physical = c.physical.get(&(dim, tag)).copied().unwrap_or(0);
         for _ in 0..n {
             let l = s.line();

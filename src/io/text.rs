@@ -298,6 +298,17 @@ impl<'a> Stream<'a> {
     pub fn remaining(&self) -> usize {
         self.bytes.len() - self.pos
     }
+
+    /// Fails, naming `line`, when `n` tokens of `what` (which a header claims) cannot be in the
+    /// rest of the text: checked before anything is sized by the claim.
+    pub fn check_room(&self, n: usize, line: usize, what: &str) -> Result<()> {
+        if n > self.remaining() {
+            return Err(Error::parse(format!(
+                "line {line}: {n} {what} cannot fit in the rest of the file"
+            )));
+        }
+        Ok(())
+    }
 }
 
 #[cfg(test)]

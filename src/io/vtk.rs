@@ -46,12 +46,8 @@ impl<'a> Data<'a> {
             self.s = Stream::new_at(self.bytes, r.offset(), line);
             Ok(v)
         } else {
-            if n > self.s.remaining() {
-                return Err(Error::parse(format!(
-                    "line {}: {n} {what} cannot fit in the rest of the file",
-                    self.s.line()
-                )));
-            }
+            let line = self.s.line();
+            self.s.check_room(n, line, what)?;
             let mut v = Vec::with_capacity(n);
             for _ in 0..n {
                 let (l, t) = self.s.token(what)?;
