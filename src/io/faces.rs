@@ -172,6 +172,21 @@ impl FaceSoup {
     }
 }
 
+/// The triangles of a triangle strip, every other one reversed so that all keep the strip's
+/// orientation; those naming a vertex twice (strips use them to turn) are left out.
+pub fn strip_triangles(strip: &[u32]) -> impl Iterator<Item = [u32; 3]> + '_ {
+    (2..strip.len()).filter_map(move |k| {
+        let (a, b, c) = (strip[k - 2], strip[k - 1], strip[k]);
+        if a == b || b == c || a == c {
+            None
+        } else if k % 2 == 0 {
+            Some([a, b, c])
+        } else {
+            Some([b, a, c])
+        }
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -390,11 +390,22 @@ fn index_list(e: &Element) -> Result<usize> {
         })
 }
 
-fn read_faces(e: &Element, src: &mut Source, soup: &mut FaceSoup) -> Result<()> {
+/// Reads the records of element `e`, skipping every property but its index list, and hands
+/// `record` each record's number, where it starts, and its indices, each checked to be a
+/// vertex of `0..nv` (or −1 when `restarts` allows it).
+fn index_records(
+    e: &Element,
+    src: &mut Source,
+    nv: usize,
+    what: &str,
+    restarts: bool,
+    mut record: impl FnMut(usize, &str, &[i64]) -> Result<()>,
+) -> Result<()> {
     let li = index_list(e)?;
-    let nv = soup.num_vertices();
-    for f in 0..e.count {
+    let mut ids: Vec<i64> = Vec::new();
+    for r in 0..e.count {
         let at = src.where_();
+        ids.clear();
         for (i, p) in e.properties.iter().enumerate() {
             if i != li {
                 src.skip(&p.kind)?;
@@ -403,69 +414,50 @@ fn read_faces(e: &Element, src: &mut Source, soup: &mut FaceSoup) -> Result<()> 
             let Kind::List { count, item } = p.kind else {
                 unreachable!("index_list returns a list")
             };
-            let k = src.list_len(count, &format!("face {f}'s vertex count"))?;
+            let k = src.list_len(count, &format!("{what} {r}'s length"))?;
             for _ in 0..k {
                 let here = src.where_();
-                let v = src.integer(item, &format!("face {f} vertex index"))?;
-                if v < 0 || v as usize >= nv {
+                let v = src.integer(item, &format!("{what} {r} vertex index"))?;
+                if !(restarts && v == -1) && (v < 0 || v as usize >= nv) {
+                    let also = if restarts { ", or -1" } else { "" };
                     return Err(Error::parse(format!(
-                        "{here}: face {f} vertex index {v} is out of range (0..{nv})"
+                        "{here}: {what} {r} vertex index {v} is out of range (0..{nv}{also})"
                     )));
                 }
-                soup.indices.push(v as u32);
+                ids.push(v);
             }
         }
-        soup.end_face(0).map_err(|e| {
-            let why = e.message().split_once(": ").map_or(e.message(), |s| s.1);
-            Error::parse(format!("{at}: face {f}: {why}"))
-        })?;
+        record(r, &at, &ids)?;
     }
     Ok(())
 }
 
+fn read_faces(e: &Element, src: &mut Source, soup: &mut FaceSoup) -> Result<()> {
+    let nv = soup.num_vertices();
+    index_records(e, src, nv, "face", false, |f, at, ids| {
+        soup.indices.extend(ids.iter().map(|&v| v as u32));
+        soup.end_face(0).map_err(|e| {
+            let why = e.message().split_once(": ").map_or(e.message(), |s| s.1);
+            Error::parse(format!("{at}: face {f}: {why}"))
+        })
+    })
+}
+
 fn read_strips(e: &Element, src: &mut Source, soup: &mut FaceSoup) -> Result<()> {
-    let li = index_list(e)?;
     let nv = soup.num_vertices();
     let mut strip: Vec<u32> = Vec::new();
-    let flush = |strip: &mut Vec<u32>, soup: &mut FaceSoup| {
-        for k in 2..strip.len() {
-            let (a, b, c) = (strip[k - 2], strip[k - 1], strip[k]);
-            if a == b || b == c || a == c {
-                continue;
+    index_records(e, src, nv, "strip", true, |_, _, ids| {
+        // −1 ends a strip; so does the end of the record.
+        for piece in ids.split(|&v| v == -1) {
+            strip.clear();
+            strip.extend(piece.iter().map(|&v| v as u32));
+            for t in super::faces::strip_triangles(&strip) {
+                soup.indices.extend_from_slice(&t);
+                soup.offsets.push(soup.indices.len());
             }
-            let t = if k % 2 == 0 { [a, b, c] } else { [b, a, c] };
-            soup.indices.extend_from_slice(&t);
-            soup.offsets.push(soup.indices.len());
         }
-        strip.clear();
-    };
-    for s in 0..e.count {
-        for (i, p) in e.properties.iter().enumerate() {
-            if i != li {
-                src.skip(&p.kind)?;
-                continue;
-            }
-            let Kind::List { count, item } = p.kind else {
-                unreachable!("index_list returns a list")
-            };
-            let k = src.list_len(count, &format!("strip {s}'s length"))?;
-            for _ in 0..k {
-                let here = src.where_();
-                let v = src.integer(item, &format!("strip {s} vertex index"))?;
-                if v == -1 {
-                    flush(&mut strip, soup);
-                } else if v < 0 || v as usize >= nv {
-                    return Err(Error::parse(format!(
-                        "{here}: strip {s} vertex index {v} is out of range (0..{nv}, or -1)"
-                    )));
-                } else {
-                    strip.push(v as u32);
-                }
-            }
-            flush(&mut strip, soup);
-        }
-    }
-    Ok(())
+        Ok(())
+    })
 }
 
 /// Writes `mesh` as PLY: `double` x y z (z = 0 for a 2D mesh) and `uchar int` face lists.

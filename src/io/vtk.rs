@@ -451,12 +451,7 @@ fn build(
                 face_cell.push(c as u32);
             }
             6 => {
-                for k in 2..vs.len() {
-                    let (a, b, d) = (vs[k - 2], vs[k - 1], vs[k]);
-                    if a == b || b == d || a == d {
-                        continue;
-                    }
-                    let t = if k % 2 == 0 { [a, b, d] } else { [b, a, d] };
+                for t in super::faces::strip_triangles(&vs) {
                     soup.indices.extend_from_slice(&t);
                     soup.end_face(0).map_err(at)?;
                     face_cell.push(c as u32);
