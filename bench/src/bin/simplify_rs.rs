@@ -40,21 +40,9 @@ fn run(tool: &str, m: &TriMesh, ratio: f64) -> TriMesh {
             );
             let tris: Vec<[u32; 3]> = out.chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect();
             // Drop the vertices no triangle uses, as the other tools do.
-            let mut map = vec![u32::MAX; m.num_vertices()];
-            let mut coords = Vec::new();
-            let tris = tris
-                .iter()
-                .map(|t| {
-                    t.map(|v| {
-                        if map[v as usize] == u32::MAX {
-                            map[v as usize] = (coords.len() / 3) as u32;
-                            coords.extend_from_slice(m.point(v as usize));
-                        }
-                        map[v as usize]
-                    })
-                })
-                .collect();
-            TriMesh::new(3, coords, tris).unwrap()
+            umesh_bench::loop_subdivision::drop_unreferenced(
+                &TriMesh::new(3, m.coords().to_vec(), tris).unwrap(),
+            )
         }
         t => panic!("unknown tool {t}"),
     }
