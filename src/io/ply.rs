@@ -4,7 +4,7 @@
 
 use super::binary::{Reader, Scalar, check_room};
 use super::faces::FaceSoup;
-use super::text::{Lines, show, tokens};
+use super::text::{Lines, Stream, show, tokens};
 use crate::error::{Error, Result};
 use crate::mesh::{MAX_COUNT, TriMesh};
 use std::io::Write;
@@ -154,34 +154,22 @@ fn parse_header(bytes: &[u8]) -> Result<Header> {
 
 /// Where the values of a data record come from: whitespace tokens or binary words.
 enum Source<'a> {
-    Text {
-        tokens: Vec<(usize, &'a [u8])>,
-        at: usize,
-    },
+    Text(Stream<'a>),
     Binary(Reader<'a>),
 }
 
 impl Source<'_> {
-    fn where_(&self) -> String {
+    fn where_(&mut self) -> String {
         match self {
-            Source::Text { tokens, at } => match tokens.get(*at) {
-                Some((line, _)) => format!("line {line}"),
-                None => format!("line {}", tokens.last().map_or(0, |t| t.0)),
-            },
+            Source::Text(s) => format!("line {}", s.line()),
             Source::Binary(r) => format!("byte {}", r.offset()),
         }
     }
 
     fn value(&mut self, t: Scalar, what: &str) -> Result<f64> {
         match self {
-            Source::Text { tokens, at } => {
-                let Some(&(line, tok)) = tokens.get(*at) else {
-                    return Err(Error::parse(format!(
-                        "line {}: the file ends in {what}",
-                        tokens.last().map_or(0, |t| t.0)
-                    )));
-                };
-                *at += 1;
+            Source::Text(s) => {
+                let (line, tok) = s.token(what)?;
                 if t.is_float() {
                     super::text::parse_f64(tok, line, what)
                 } else {
@@ -192,9 +180,17 @@ impl Source<'_> {
         }
     }
 
+    /// Bytes left: a bound on the values still to come.
+    fn room(&self) -> usize {
+        match self {
+            Source::Text(s) => s.remaining(),
+            Source::Binary(r) => r.remaining(),
+        }
+    }
+
     fn integer(&mut self, t: Scalar, what: &str) -> Result<i64> {
         match self {
-            Source::Text { .. } => {
+            Source::Text(_) => {
                 let at = self.where_();
                 let v = self.value(t, what)?;
                 if v.fract() != 0.0 {
@@ -219,11 +215,7 @@ impl Source<'_> {
     fn list_len(&mut self, t: Scalar, what: &str) -> Result<usize> {
         let at = self.where_();
         let n = self.integer(t, what)?;
-        let room = match self {
-            Source::Text { tokens, at } => tokens.len() - *at,
-            Source::Binary(r) => r.remaining(),
-        };
-        if n < 0 || n as usize > room {
+        if n < 0 || n as usize > self.room() {
             return Err(Error::parse(format!("{at}: {what} {n} is out of range")));
         }
         Ok(n as usize)
@@ -253,23 +245,11 @@ pub fn parse(bytes: &[u8]) -> Result<TriMesh> {
     let h = parse_header(bytes)?;
     let data = &bytes[h.data_start..];
     let mut src = match h.encoding {
-        Encoding::Ascii => {
-            let mut toks = Vec::new();
-            for (n, l) in Lines::raw(data) {
-                toks.extend(tokens(l).map(|t| (n + h.end_line, t)));
-            }
-            Source::Text {
-                tokens: toks,
-                at: 0,
-            }
-        }
+        Encoding::Ascii => Source::Text(Stream::new_at(bytes, h.data_start, h.end_line + 1)),
         Encoding::BinaryLittleEndian => Source::Binary(Reader::new(data, h.data_start, false)),
         Encoding::BinaryBigEndian => Source::Binary(Reader::new(data, h.data_start, true)),
     };
-    let room = match &src {
-        Source::Text { tokens, .. } => tokens.len(),
-        Source::Binary(r) => r.remaining(),
-    };
+    let room = src.room();
     let mut soup = FaceSoup::new(3);
     let mut have_vertices = false;
     for e in &h.elements {
