@@ -16,7 +16,7 @@ pub fn is_binary(bytes: &[u8]) -> bool {
 }
 
 /// Parses an STL file into a welded mesh: the soup's vertices at equal positions become one
-/// vertex, triangles that collapse or repeat are dropped (as [`weld()`] does, but while
+/// vertex, triangles that collapse or repeat are dropped (as [`weld`](crate::mesh::weld()) does, but while
 /// reading, so the soup is never stored).
 pub fn parse(bytes: &[u8]) -> Result<TriMesh> {
     if is_binary(bytes) {
