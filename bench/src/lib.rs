@@ -2,4 +2,5 @@
 pub mod graphs;
 pub mod loop_subdivision;
 pub mod points;
+pub mod pslgs;
 pub mod surface;

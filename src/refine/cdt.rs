@@ -60,8 +60,33 @@ pub(crate) struct Builder {
     /// A triangle holding each vertex.
     pub(crate) vt: Vec<u32>,
     /// Constrained edges (smaller, larger) -> input segment.
-    pub(crate) constrained: HashMap<(u32, u32), u32>,
+    pub(crate) constrained: IndexMap<(u32, u32), u32>,
 }
+
+/// A hasher for vertex-index keys: a multiply per word, its high half folded down (the map
+/// takes bucket bits from the low end). Refinement looks edges up several times per point, and
+/// these keys come from the mesh, not from an adversary, so SipHash buys nothing.
+#[derive(Default, Clone, Copy)]
+pub(crate) struct IndexHasher(u64);
+
+impl std::hash::Hasher for IndexHasher {
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.write_u32(u32::from(b));
+        }
+    }
+
+    fn write_u32(&mut self, x: u32) {
+        self.0 = (self.0.rotate_left(32) ^ u64::from(x)).wrapping_mul(0x9e37_79b9_7f4a_7c15);
+    }
+
+    fn finish(&self) -> u64 {
+        self.0 ^ (self.0 >> 32)
+    }
+}
+
+/// A map keyed by vertex indices.
+pub(crate) type IndexMap<K, V> = HashMap<K, V, std::hash::BuildHasherDefault<IndexHasher>>;
 
 pub(crate) fn key(a: u32, b: u32) -> (u32, u32) {
     (a.min(b), a.max(b))
@@ -127,8 +152,16 @@ impl Builder {
 
     /// Every half-edge leaving `v`, counter-clockwise (both ways from a boundary).
     pub(crate) fn around(&self, v: u32) -> Vec<u32> {
+        let mut out = Vec::new();
+        self.around_into(v, &mut out);
+        out
+    }
+
+    /// [`Self::around`] into a buffer (cleared first), for the hot loops of refinement.
+    pub(crate) fn around_into(&self, v: u32, out: &mut Vec<u32>) {
+        out.clear();
         let start = self.out_edge(v);
-        let mut out = vec![start];
+        out.push(start);
         let mut h = start;
         loop {
             let g = self.t.twin[prev(h) as usize];
@@ -137,7 +170,7 @@ impl Builder {
             }
             h = g;
             if h == start {
-                return out;
+                return;
             }
             out.push(h);
         }
@@ -150,14 +183,37 @@ impl Builder {
             h = next(g);
             out.push(h);
         }
-        out
     }
 
     /// The half-edge a->b, when there is one.
     pub(crate) fn find_edge(&self, a: u32, b: u32) -> Option<u32> {
-        self.around(a)
-            .into_iter()
-            .find(|&h| self.t.vert(next(h)) == b)
+        let start = self.out_edge(a);
+        let mut h = start;
+        // Clockwise around a first, then, from a boundary, counter-clockwise.
+        loop {
+            if self.t.vert(next(h)) == b {
+                return Some(h);
+            }
+            let g = self.t.twin[prev(h) as usize];
+            if g == NONE {
+                break;
+            }
+            h = g;
+            if h == start {
+                return None;
+            }
+        }
+        let mut h = start;
+        loop {
+            let g = self.t.twin[h as usize];
+            if g == NONE {
+                return None;
+            }
+            h = next(g);
+            if self.t.vert(next(h)) == b {
+                return Some(h);
+            }
+        }
     }
 
     /// Whether a and b are joined (a boundary edge has one half-edge only).
@@ -402,7 +458,7 @@ pub(crate) fn build(pslg: &Pslg, options: &CdtOptions) -> Result<Built> {
     let mut b = Builder {
         t: Triangulation::from_parts(coords, None, tris, twin),
         vt: Vec::new(),
-        constrained: HashMap::new(),
+        constrained: IndexMap::default(),
     };
     b.rebuild_vt();
 

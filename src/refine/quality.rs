@@ -12,8 +12,6 @@ use crate::error::{Error, Result};
 use crate::geom::constructions::{angle_at, circumcentre};
 use crate::geom::predicates::{incircle, orient2d};
 use crate::mesh::NONE;
-use std::cmp::Reverse;
-use std::collections::BinaryHeap;
 
 /// What to refine to.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -85,16 +83,26 @@ struct Refiner<'a> {
     label: Vec<i32>,
     pslg: &'a Pslg,
     min_angle: f64,
+    /// The squared cosine of `min_angle`.
+    cos2_min: f64,
     max_area: f64,
     /// Input points where two or more segments meet.
     junction: Vec<bool>,
     /// For each point added on a segment, the input segment; `NONE` for other points.
     on_segment: Vec<u32>,
+    /// Per vertex: whether it lies on a segment (or a constrained hull edge), so that its
+    /// edges may be constrained.
+    on_segments: Vec<bool>,
     /// No triangle with a shorter edge is split and no shorter segment piece: the input's
     /// shortest edge over 64. It bounds how fine refinement can go, so it always ends.
     floor: f64,
     added: usize,
     no_boundary_steiner: bool,
+    /// The half-edges leaving the last inserted vertex.
+    star: Vec<u32>,
+    /// Scratch lists of the cavity search.
+    cavity: Vec<u32>,
+    cavity_stack: Vec<u32>,
 }
 
 impl Refiner<'_> {
@@ -113,6 +121,26 @@ impl Refiner<'_> {
         self.b.p(v)
     }
 
+    /// The corners of three vertices (`array::map` does not inline here, and this is hot).
+    #[inline]
+    fn points(&self, [a, b, c]: [u32; 3]) -> [[f64; 2]; 3] {
+        [self.p(a), self.p(b), self.p(c)]
+    }
+
+    /// The corners of triangle t.
+    #[inline]
+    fn corners(&self, t: u32) -> [[f64; 2]; 3] {
+        self.points(self.b.t.tris[t as usize])
+    }
+
+    /// Whether the edge of half-edge h may be constrained: both ends lie on segments. Checked
+    /// before the map is asked, which most edges of a refined mesh spare it.
+    #[inline]
+    fn maybe_constrained(&self, h: u32) -> bool {
+        let on = |v: u32| self.on_segments.get(v as usize).copied().unwrap_or(false);
+        on(self.b.t.vert(h)) && on(self.b.t.vert(next(h))) && self.b.is_constrained(h)
+    }
+
     fn area_bound(&self, t: u32) -> f64 {
         let r = region_max_area(self.pslg, self.label[t as usize]);
         match (r > 0.0, self.max_area > 0.0) {
@@ -124,7 +152,7 @@ impl Refiner<'_> {
 
     /// The smallest angle of triangle t and the corner it is at.
     fn smallest(&self, t: u32) -> (f64, usize) {
-        let [a, b, c] = self.b.t.tris[t as usize].map(|v| self.p(v));
+        let [a, b, c] = self.corners(t);
         let angles = [angle_at(c, a, b), angle_at(a, b, c), angle_at(b, c, a)];
         let k = (0..3)
             .min_by(|&i, &j| angles[i].total_cmp(&angles[j]))
@@ -132,8 +160,30 @@ impl Refiner<'_> {
         (angles[k], k)
     }
 
+    /// Whether triangle t's smallest angle is below the bound. The smallest angle A is opposite
+    /// the shortest edge a, and A < bound exactly when cos A > cos bound; with the law of
+    /// cosines and both sides squared (A is at most 60 degrees, so cos A > 0), no root and no
+    /// arc tangent.
+    fn skinny(&self, t: u32) -> bool {
+        if self.min_angle <= 0.0 {
+            return false;
+        }
+        let [p, q, r] = self.corners(t);
+        let d2 = |u: [f64; 2], v: [f64; 2]| (u[0] - v[0]).powi(2) + (u[1] - v[1]).powi(2);
+        let (x, y, z) = (d2(q, r), d2(r, p), d2(p, q));
+        let (a, b, c) = if x <= y && x <= z {
+            (x, y, z)
+        } else if y <= z {
+            (y, x, z)
+        } else {
+            (z, x, y)
+        };
+        let num = b + c - a;
+        num > 0.0 && num * num > 4.0 * self.cos2_min * b * c
+    }
+
     fn area(&self, t: u32) -> f64 {
-        let [a, b, c] = self.b.t.tris[t as usize].map(|v| self.p(v));
+        let [a, b, c] = self.corners(t);
         orient2d(a, b, c) / 2.0
     }
 
@@ -142,11 +192,11 @@ impl Refiner<'_> {
             return false;
         }
         let bound = self.area_bound(t);
-        if self.smallest(t).0 < self.min_angle || (bound > 0.0 && self.area(t) > bound) {
+        if self.skinny(t) || (bound > 0.0 && self.area(t) > bound) {
             return true;
         }
         self.size.is_some_and(|f| {
-            let [a, b, c] = self.b.t.tris[t as usize].map(|v| self.p(v));
+            let [a, b, c] = self.corners(t);
             let h = f([(a[0] + b[0] + c[0]) / 3.0, (a[1] + b[1] + c[1]) / 3.0]);
             h > 0.0 && self.area(t) > h * h * 3f64.sqrt() / 4.0
         })
@@ -201,7 +251,7 @@ impl Refiner<'_> {
     }
 
     fn shortest_edge(&self, t: u32) -> f64 {
-        let [a, b, c] = self.b.t.tris[t as usize].map(|v| self.p(v));
+        let [a, b, c] = self.corners(t);
         let d = |p: [f64; 2], q: [f64; 2]| (p[0] - q[0]).hypot(p[1] - q[1]);
         d(a, b).min(d(b, c)).min(d(c, a))
     }
@@ -288,6 +338,19 @@ impl Refiner<'_> {
             .push((before as u32).min(self.b.t.tris.len() as u32 - 1));
         let t = self.b.triangle_of(i);
         self.b.vt[i as usize] = t;
+        // Every triangle the insertion changed is in the new vertex's star, so pointing its
+        // link vertices at star triangles keeps every remembered triangle valid, and
+        // `triangle_of` never has to walk.
+        let mut star = std::mem::take(&mut self.star);
+        self.b.around_into(i, &mut star);
+        for &h in &star {
+            let t = h / 3;
+            let tri = self.b.t.tris[t as usize];
+            self.b.vt[tri[1] as usize] = t;
+            self.b.vt[tri[2] as usize] = t;
+            self.b.vt[tri[0] as usize] = t;
+        }
+        self.star = star;
         self.added += 1;
         i
     }
@@ -314,6 +377,8 @@ impl Refiner<'_> {
         let m = self.insert(q, Location::OnEdge(h));
         self.on_segment.resize(m as usize + 1, NONE);
         self.on_segment[m as usize] = s;
+        self.on_segments.resize(m as usize + 1, false);
+        self.on_segments[m as usize] = true;
         self.b.constrained.insert(key(a, m), s);
         self.b.constrained.insert(key(m, b), s);
         m
@@ -321,14 +386,19 @@ impl Refiner<'_> {
 
     /// The constrained edges whose diametral circles hold `c`, among those bounding the cavity
     /// that inserting c at triangle `t` would open; and whether c lies in the domain.
-    fn encroached_by(&self, c: [f64; 2], t: u32) -> Vec<u32> {
+    fn encroached_by(&mut self, c: [f64; 2], t: u32) -> Vec<u32> {
         let mut out = Vec::new();
-        let mut seen = std::collections::HashSet::from([t]);
-        let mut stack = vec![t];
+        // Cavities hold a handful of triangles: a list beats a set.
+        let mut seen = std::mem::take(&mut self.cavity);
+        let mut stack = std::mem::take(&mut self.cavity_stack);
+        seen.clear();
+        stack.clear();
+        seen.push(t);
+        stack.push(t);
         while let Some(u) = stack.pop() {
             for h in 3 * u..3 * u + 3 {
                 let (a, b) = (self.p(self.b.t.vert(h)), self.p(self.b.t.vert(next(h))));
-                if self.b.is_constrained(h) {
+                if self.maybe_constrained(h) {
                     if (c[0] - a[0]) * (c[0] - b[0]) + (c[1] - a[1]) * (c[1] - b[1]) < 0.0 {
                         out.push(h);
                     }
@@ -338,19 +408,21 @@ impl Refiner<'_> {
                 if g == NONE || seen.contains(&(g / 3)) {
                     continue;
                 }
-                let [x, y, z] = self.b.t.tris[(g / 3) as usize].map(|v| self.p(v));
+                let [x, y, z] = self.corners(g / 3);
                 if incircle(x, y, z, c) > 0.0 {
-                    seen.insert(g / 3);
+                    seen.push(g / 3);
                     stack.push(g / 3);
                 }
             }
         }
+        self.cavity = seen;
+        self.cavity_stack = stack;
         out
     }
 
     /// The first constrained edge crossed walking from inside triangle t to point c, if any.
     fn blocking_segment(&self, t: u32, c: [f64; 2]) -> Option<u32> {
-        let [a, b, d] = self.b.t.tris[t as usize].map(|v| self.p(v));
+        let [a, b, d] = self.corners(t);
         let start = [(a[0] + b[0] + d[0]) / 3.0, (a[1] + b[1] + d[1]) / 3.0];
         let (mut u, mut came) = (t, NONE);
         for _ in 0..self.b.t.tris.len() + 8 {
@@ -370,7 +442,7 @@ impl Refiner<'_> {
             if exit == NONE {
                 return None;
             }
-            if self.b.is_constrained(exit) || self.b.t.twin[exit as usize] == NONE {
+            if self.maybe_constrained(exit) || self.b.t.twin[exit as usize] == NONE {
                 return Some(exit);
             }
             came = self.b.t.twin[exit as usize];
@@ -380,52 +452,117 @@ impl Refiner<'_> {
     }
 }
 
-/// Bad triangles, worst first: the smallest angle leads (as Triangle does), ties in the order
-/// they came.
-#[derive(Default)]
+/// Bad triangles in Shewchuk's order: by the squared length of the shortest edge, smallest
+/// first, in buckets half a power of two wide and first come first served within a bucket.
+/// Small triangles first keeps the points refinement adds from landing in regions that later
+/// splits would make finer anyway; it needs markedly fewer points at bounds above 30 degrees
+/// than worst-angle-first or largest-first (measured in bench/run_mesh.sh), and a bucket queue
+/// costs O(1) per operation.
 struct BadQueue {
-    heap: BinaryHeap<(Reverse<u64>, Reverse<u64>, [u32; 3])>,
-    seq: u64,
+    /// Each entry: the triangle's slot and its vertices then, to tell whether it still is.
+    buckets: Vec<std::collections::VecDeque<(u32, [u32; 3])>>,
+    /// No bucket below this one holds anything.
+    first: usize,
+    len: usize,
+}
+
+impl Default for BadQueue {
+    fn default() -> Self {
+        BadQueue {
+            buckets: (0..BUCKETS).map(|_| Default::default()).collect(),
+            first: BUCKETS,
+            len: 0,
+        }
+    }
+}
+
+/// Two buckets per binary exponent of a double, and one for zero and subnormals.
+const BUCKETS: usize = 2 * 2048 + 1;
+
+/// The bucket of a squared length: twice its binary exponent, plus one in the upper half
+/// (mantissa at least sqrt 2) of its octave.
+fn bucket(short2: f64) -> usize {
+    let bits = short2.to_bits();
+    let exponent = ((bits >> 52) & 0x7ff) as usize;
+    if exponent == 0 {
+        return 0;
+    }
+    let mantissa = f64::from_bits((bits & ((1u64 << 52) - 1)) | (1023u64 << 52));
+    (2 * exponent - 1 + usize::from(mantissa >= std::f64::consts::SQRT_2)).min(BUCKETS - 1)
 }
 
 impl BadQueue {
-    fn push(&mut self, r: &Refiner, tri: [u32; 3]) {
-        let [a, b, c] = tri.map(|v| r.p(v));
-        let angle = angle_at(c, a, b)
-            .min(angle_at(a, b, c))
-            .min(angle_at(b, c, a));
-        self.seq += 1;
-        self.heap
-            .push((Reverse(angle.to_bits()), Reverse(self.seq), tri));
+    /// Queues triangle t. A triangle the kernel keeps keeps its slot, so a slot holding other
+    /// vertices when popped means the triangle is gone.
+    fn push(&mut self, r: &Refiner, t: u32) {
+        let tri = r.b.t.tris[t as usize];
+        let [a, b, c] = r.points(tri);
+        let d2 = |p: [f64; 2], q: [f64; 2]| (p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2);
+        let k = bucket(d2(a, b).min(d2(b, c)).min(d2(c, a)));
+        self.buckets[k].push_back((t, tri));
+        self.first = self.first.min(k);
+        self.len += 1;
     }
 
-    fn pop(&mut self) -> Option<[u32; 3]> {
-        self.heap.pop().map(|e| e.2)
+    fn pop(&mut self) -> Option<(u32, [u32; 3])> {
+        while self.first < BUCKETS {
+            if let Some(t) = self.buckets[self.first].pop_front() {
+                self.len -= 1;
+                return Some(t);
+            }
+            self.first += 1;
+        }
+        None
     }
 
     fn is_empty(&self) -> bool {
-        self.heap.is_empty()
+        self.len == 0
     }
 
     fn len(&self) -> usize {
-        self.heap.len()
+        self.len
     }
+}
+
+/// A piece of a segment to check: its end vertices and, when known, one of its half-edges
+/// (`NONE` otherwise; checked before it is trusted).
+type Piece = (u32, u32, u32);
+
+fn pair(a: u32, b: u32) -> Piece {
+    (a.min(b), a.max(b), NONE)
+}
+
+fn piece(r: &Refiner, h: u32) -> Piece {
+    let (a, b) = (r.b.t.vert(h), r.b.t.vert(next(h)));
+    (a.min(b), a.max(b), h)
+}
+
+/// A half-edge of a piece that is still a constrained edge of the mesh.
+fn find_piece(r: &Refiner, (a, c, h): Piece) -> Option<u32> {
+    let ends = |h: u32| key(r.b.t.vert(h), r.b.t.vert(next(h)));
+    if h != NONE && (h as usize) < r.b.t.twin.len() && ends(h) == (a, c) {
+        return r.b.is_constrained(h).then_some(h);
+    }
+    if !r.b.constrained.contains_key(&(a, c)) {
+        return None;
+    }
+    r.b.find_edge(a, c).or_else(|| r.b.find_edge(c, a))
 }
 
 /// After a point `v` went in: its bad triangles to the queue and, when asked, the
 /// constrained edges around it to be checked for encroachment.
-fn revisit(r: &Refiner, v: u32, bad: &mut BadQueue, segments: Option<&mut Vec<(u32, u32)>>) {
+fn revisit(r: &Refiner, v: u32, bad: &mut BadQueue, segments: Option<&mut Vec<Piece>>) {
     let mut segments = segments;
-    for h in r.b.around(v) {
+    debug_assert!(r.star.first().is_some_and(|&h| r.b.t.vert(h) == v));
+    for &h in &r.star {
         let t = h / 3;
         if r.is_bad(t) {
-            bad.push(r, r.b.t.tris[t as usize]);
+            bad.push(r, t);
         }
         if let Some(segs) = segments.as_deref_mut() {
             for e in 3 * t..3 * t + 3 {
-                if r.b.is_constrained(e) {
-                    let (u, w) = (r.b.t.vert(e), r.b.t.vert(next(e)));
-                    segs.push((u.min(w), u.max(w)));
+                if r.maybe_constrained(e) {
+                    segs.push(piece(r, e));
                 }
             }
         }
@@ -556,6 +693,11 @@ pub fn refine_pslg_with(
         .filter(|&a| a > 0.0)
         .fold(f64::INFINITY, f64::min);
     let floor = (shortest / 64.0).min(smallest_bound.sqrt() / 16.0);
+    let mut on_segments = vec![false; b.t.pts.len() / 2];
+    for &(x, y) in b.constrained.keys() {
+        on_segments[x as usize] = true;
+        on_segments[y as usize] = true;
+    }
     let mut r = Refiner {
         size,
         floor,
@@ -563,11 +705,16 @@ pub fn refine_pslg_with(
         label,
         pslg,
         min_angle: q.min_angle_deg.to_radians(),
+        cos2_min: q.min_angle_deg.to_radians().cos().powi(2),
         max_area: q.max_area,
         junction: degree.iter().map(|&d| d >= 2).collect(),
         on_segment: Vec::new(),
+        on_segments,
         added: 0,
         no_boundary_steiner: q.no_boundary_steiner,
+        star: Vec::new(),
+        cavity: Vec::new(),
+        cavity_stack: Vec::new(),
     };
     let mut reported = 0.0f64;
     let mut first_bad = 0usize;
@@ -599,23 +746,20 @@ pub fn refine_pslg_with(
     };
     let budget = q.max_steiner.unwrap_or(usize::MAX);
     let mut outcome = Outcome::Complete;
-    let mut segments: Vec<(u32, u32)> = r.b.constrained.keys().copied().collect();
+    let mut segments: Vec<Piece> = r.b.constrained.keys().map(|&(a, c)| (a, c, NONE)).collect();
     segments.sort_unstable();
     let mut bad = BadQueue::default();
     for t in 0..r.b.t.tris.len() as u32 {
         if r.is_bad(t) {
-            bad.push(&r, r.b.t.tris[t as usize]);
+            bad.push(&r, t);
         }
     }
     // Bad triangles whose centre would go where nothing can be done at the size floor.
     let mut given_up: std::collections::HashSet<[u32; 3]> = std::collections::HashSet::new();
     'refine: loop {
         // Encroached segments first.
-        while let Some((a, c)) = segments.pop() {
-            if !r.b.constrained.contains_key(&key(a, c)) {
-                continue;
-            }
-            let Some(h) = r.b.find_edge(a, c).or_else(|| r.b.find_edge(c, a)) else {
+        while let Some(p) = segments.pop() {
+            let Some(h) = find_piece(&r, p) else {
                 continue;
             };
             if !r.encroached(h) || seg_len(&r, h) < 2.0 * r.floor || !r.may_split(h) {
@@ -628,19 +772,19 @@ pub fn refine_pslg_with(
             check_progress(&r, &bad)?;
             let (x, y) = (r.b.t.vert(h), r.b.t.vert(next(h)));
             let m = r.split_segment(h);
-            segments.push((x.min(m), x.max(m)));
-            segments.push((m.min(y), m.max(y)));
+            segments.push(pair(x, m));
+            segments.push(pair(m, y));
             revisit(&r, m, &mut bad, Some(&mut segments));
         }
         // Then one bad triangle.
-        let Some(tri) = bad.pop() else {
+        let Some((t, tri)) = bad.pop() else {
             // A last sweep catches triangles that turned bad out of sight of the queue.
             for t in 0..r.b.t.tris.len() as u32 {
                 if r.is_bad(t)
                     && !r.unfixable(t)
                     && !given_up.contains(&canonical(r.b.t.tris[t as usize]))
                 {
-                    bad.push(&r, r.b.t.tris[t as usize]);
+                    bad.push(&r, t);
                 }
             }
             if bad.is_empty() {
@@ -648,13 +792,9 @@ pub fn refine_pslg_with(
             }
             continue;
         };
-        let Some(t) =
-            r.b.find_edge(tri[0], tri[1])
-                .map(|h| h / 3)
-                .filter(|&t| r.b.t.tris[t as usize].contains(&tri[2]))
-        else {
+        if r.b.t.tris[t as usize] != tri {
             continue;
-        };
+        }
         if !r.is_bad(t) || r.unfixable(t) {
             continue;
         }
@@ -662,19 +802,19 @@ pub fn refine_pslg_with(
             outcome = Outcome::Budget;
             break;
         }
-        let [a, b2, c] = tri.map(|v| r.p(v));
+        let [a, b2, c] = r.points(tri);
         let centre = r.steiner_point(a, b2, c);
         check_progress(&r, &bad)?;
         if let Some(h) = r.blocking_segment(t, centre) {
             if r.b.is_constrained(h) && seg_len(&r, h) >= 2.0 * r.floor && r.may_split(h) {
                 let (u, w) = (r.b.t.vert(h), r.b.t.vert(next(h)));
-                segments.push((u.min(w), u.max(w)));
+                segments.push(pair(u, w));
                 // Force the split: the centre lies beyond this segment.
                 let m = r.split_segment(h);
-                segments.push((u.min(m), u.max(m)));
-                segments.push((m.min(w), m.max(w)));
+                segments.push(pair(u, m));
+                segments.push(pair(m, w));
                 revisit(&r, m, &mut bad, None);
-                bad.push(&r, tri);
+                bad.push(&r, t);
             } else {
                 given_up.insert(canonical(tri));
             }
@@ -693,17 +833,15 @@ pub fn refine_pslg_with(
         if !hit.is_empty() {
             for h in hit {
                 let (u, w) = (r.b.t.vert(h), r.b.t.vert(next(h)));
-                segments.push((u.min(w), u.max(w)));
+                segments.push(pair(u, w));
             }
             // Split them now (they are encroached by the centre, not necessarily by a vertex).
             let mut split_any = false;
-            while let Some((u, w)) = segments.pop() {
-                let Some(h) = r.b.find_edge(u, w).or_else(|| r.b.find_edge(w, u)) else {
+            while let Some(p) = segments.pop() {
+                let Some(h) = find_piece(&r, p) else {
                     continue;
                 };
-                if !r.b.is_constrained(h) {
-                    continue;
-                }
+                let (u, w) = (r.b.t.vert(h), r.b.t.vert(next(h)));
                 let (p, q2) = (r.p(u), r.p(w));
                 let inside = (centre[0] - p[0]) * (centre[0] - q2[0])
                     + (centre[1] - p[1]) * (centre[1] - q2[1])
@@ -722,12 +860,12 @@ pub fn refine_pslg_with(
                 let m = r.split_segment(h);
                 split_any = true;
                 revisit(&r, m, &mut bad, None);
-                segments.push((u.min(m), u.max(m)));
-                segments.push((m.min(w), m.max(w)));
+                segments.push(pair(u, m));
+                segments.push(pair(m, w));
             }
             // Without a split (every encroached piece at the size floor) the triangle stays.
             if split_any {
-                bad.push(&r, tri);
+                bad.push(&r, t);
             } else {
                 given_up.insert(canonical(tri));
             }

@@ -1,0 +1,86 @@
+//! The planar straight-line graphs of the meshing benchmark: a disc with a wavy rim and a
+//! ten-by-ten grid of circular holes, with as many boundary points as asked. `cdt-1e6` has a
+//! million points (the constrained triangulation case), `quality-1e5` a hundred thousand (the
+//! refinement cases: the mesh grades inward from that fine boundary).
+use std::io::Write;
+
+/// The benchmark domains, by name.
+pub const SETS: [&str; 2] = ["cdt-1e6", "quality-1e5"];
+
+/// The domain of a set: (points, segments, hole seeds).
+#[allow(clippy::type_complexity)]
+pub fn generate(name: &str) -> (Vec<[f64; 2]>, Vec<[u32; 2]>, Vec<[f64; 2]>) {
+    let (outer, per_hole) = match name {
+        "cdt-1e6" => (500_000usize, 5_000usize),
+        "quality-1e5" => (50_000, 500),
+        _ => panic!("unknown domain {name}"),
+    };
+    let mut pts = Vec::with_capacity(outer + 100 * per_hole);
+    let mut segs = Vec::with_capacity(pts.capacity());
+    let mut ring = |pts: &mut Vec<[f64; 2]>, n: usize, at: [f64; 2], r: &dyn Fn(f64) -> f64| {
+        let first = pts.len() as u32;
+        for k in 0..n {
+            let a = std::f64::consts::TAU * k as f64 / n as f64;
+            pts.push([at[0] + r(a) * a.cos(), at[1] + r(a) * a.sin()]);
+            segs.push([first + k as u32, first + ((k + 1) % n) as u32]);
+        }
+    };
+    ring(&mut pts, outer, [0.0, 0.0], &|a| {
+        1.0 + 0.03 * (13.0 * a).sin()
+    });
+    let mut holes = Vec::new();
+    for i in 0..10 {
+        for j in 0..10 {
+            let c = [-0.54 + 0.12 * i as f64, -0.54 + 0.12 * j as f64];
+            ring(&mut pts, per_hole, c, &|_| 0.035);
+            holes.push(c);
+        }
+    }
+    (pts, segs, holes)
+}
+
+/// Writes a domain as a Triangle `.poly` file (0-based, no markers).
+pub fn write_poly(
+    path: &std::path::Path,
+    (pts, segs, holes): &(Vec<[f64; 2]>, Vec<[u32; 2]>, Vec<[f64; 2]>),
+) -> std::io::Result<()> {
+    let mut f = std::io::BufWriter::new(std::fs::File::create(path)?);
+    writeln!(f, "{} 2 0 0", pts.len())?;
+    for (i, p) in pts.iter().enumerate() {
+        writeln!(f, "{i} {:?} {:?}", p[0], p[1])?;
+    }
+    writeln!(f, "{} 0", segs.len())?;
+    for (i, s) in segs.iter().enumerate() {
+        writeln!(f, "{i} {} {}", s[0], s[1])?;
+    }
+    writeln!(f, "{}", holes.len())?;
+    for (i, h) in holes.iter().enumerate() {
+        writeln!(f, "{i} {:?} {:?}", h[0], h[1])?;
+    }
+    f.flush()
+}
+
+/// The smallest angle of a mesh and the mean of its triangles' smallest angles, in degrees.
+pub fn min_angles(xy: &[f64], tris: &[[u32; 3]]) -> (f64, f64) {
+    let p = |v: u32| [xy[2 * v as usize], xy[2 * v as usize + 1]];
+    let mut lo = f64::INFINITY;
+    let mut sum = 0.0;
+    for t in tris {
+        let [a, b, c] = t.map(p);
+        let d = |u: [f64; 2], v: [f64; 2]| (u[0] - v[0]).hypot(u[1] - v[1]);
+        let (la, lb, lc) = (d(b, c), d(c, a), d(a, b));
+        // The smallest angle is opposite the shortest edge (law of cosines).
+        let (s, u, w) = if la <= lb && la <= lc {
+            (la, lb, lc)
+        } else if lb <= lc {
+            (lb, la, lc)
+        } else {
+            (lc, la, lb)
+        };
+        let cos = ((u * u + w * w - s * s) / (2.0 * u * w)).clamp(-1.0, 1.0);
+        let angle = cos.acos().to_degrees();
+        lo = lo.min(angle);
+        sum += angle;
+    }
+    (lo, sum / tris.len().max(1) as f64)
+}
