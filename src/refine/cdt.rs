@@ -221,6 +221,24 @@ impl Builder {
         self.find_edge(a, b).is_some() || self.find_edge(b, a).is_some()
     }
 
+    /// Per half-edge, whether its edge is constrained: one walk around an end of each
+    /// constrained edge, in vertex order, instead of a map look-up per half-edge (which,
+    /// for a big map, misses the cache every time).
+    pub(crate) fn constrained_half_edges(&self) -> Vec<bool> {
+        let mut flags = vec![false; self.t.twin.len()];
+        let mut keys: Vec<(u32, u32)> = self.constrained.keys().copied().collect();
+        keys.sort_unstable();
+        for (a, c) in keys {
+            for h in [self.find_edge(a, c), self.find_edge(c, a)]
+                .into_iter()
+                .flatten()
+            {
+                flags[h as usize] = true;
+            }
+        }
+        flags
+    }
+
     pub(crate) fn is_constrained(&self, h: u32) -> bool {
         self.constrained
             .contains_key(&key(self.t.vert(h), self.t.vert(next(h))))
@@ -471,7 +489,13 @@ pub(crate) fn build(pslg: &Pslg, options: &CdtOptions) -> Result<Built> {
         .collect();
     let mut steiner = 0usize;
     loop {
+        let before = steiner;
         recover(&mut b, &mut work, options, &mut steiner)?;
+        if steiner == before {
+            // Only a new point can take a constrained edge away (recovery and the Delaunay
+            // flips never flip one), so without one every recovered edge is still there.
+            break;
+        }
         // A new point exactly on another constrained edge splits it: find such edges and
         // recover their pieces (the walk meets the point on them).
         let missing: Vec<((u32, u32), u32)> = b
@@ -504,7 +528,8 @@ pub(crate) fn build(pslg: &Pslg, options: &CdtOptions) -> Result<Built> {
 /// region seed whose flood reaches it.
 pub(crate) fn domain_labels(b: &Builder, pslg: &Pslg, options: &CdtOptions) -> Result<Vec<i32>> {
     let nt = b.t.tris.len();
-    let crossing = |h: u32| b.is_constrained(h);
+    let flags = b.constrained_half_edges();
+    let crossing = |h: u32| flags[h as usize];
     let locate_seed = |q: [f64; 2], what: &str| -> Result<u32> {
         match b.t.locate(q, 0) {
             Location::Inside(t) => Ok(t),
