@@ -146,6 +146,19 @@ int main(int argc, char **argv) {
     }
     CHECK(worst >= 30.0);
     umesh_mesh_free(m);
+    /* Frontal placement and smoothing meet the same bounds. */
+    o.frontal = 1;
+    o.smoothing_passes = 2;
+    CHECK(umesh_triangulate(&p, &o, &m) == UMESH_OK);
+    CHECK(umesh_mesh_refinement(m, &rep) == UMESH_OK && rep.completed == 1 && rep.num_bad == 0);
+    CHECK(fabs(area(m) - 12.0) < 1e-9);
+    umesh_mesh_free(m);
+    o.smoothing_passes = -1;
+    CHECK_ERR(umesh_triangulate(&p, &o, &m), UMESH_ERR_INVALID_ARGUMENT, "smoothing_passes");
+    o.smoothing_passes = 101;
+    CHECK_ERR(umesh_triangulate(&p, &o, &m), UMESH_ERR_INVALID_ARGUMENT, "smoothing_passes");
+    o.frontal = 0;
+    o.smoothing_passes = 0;
     /* A budget: UMESH_ERR_LIMIT, and the mesh so far is handed over. */
     o.max_steiner_points = 5;
     m = NULL;

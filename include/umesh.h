@@ -544,6 +544,23 @@ typedef struct umesh_triangulate_options {
    */
   int32_t conforming;
   /**
+   * Non-zero: frontal point placement. A bad triangle next to a good one (or to a segment)
+   * gets its new point where it makes a near-equilateral triangle of the local size (from
+   * max_area, the region bounds or size; else the shared edge's length) on the shared
+   * edge, so rows of well-shaped triangles grow in from the boundary; a higher mean
+   * quality than off-centre insertion at a similar count. 0 (default): off-centres.
+   */
+  int32_t frontal;
+  /**
+   * Passes of smoothing of the interior points refinement added, once the bounds are met
+   * (0, default: none; at most 100). A point moves to the mean of its neighbours only when
+   * that inverts nothing, puts no triangle above a bound, encroaches no segment, raises the
+   * mean smallest angle of its triangles and keeps their smallest angle at least the lesser
+   * of its old value and min_angle_deg; Lawson flips then restore the constrained Delaunay
+   * property. Out of range: UMESH_ERR_INVALID_ARGUMENT.
+   */
+  int32_t smoothing_passes;
+  /**
    * Non-zero: refinement adds no point on boundary segments (Triangle's -Y); triangles it
    * cannot then fix are counted in umesh_refinement.num_bad. 0 (default): it may.
    */

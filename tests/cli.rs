@@ -103,6 +103,27 @@ fn info_convert_delaunay_voronoi() {
         dir.join("a.off").to_str().unwrap(),
     ]);
     assert!(text.contains("refinement complete"), "{text}");
+    let hex = data("pslg/double_hex.poly");
+    let bounds = ["mesh", &hex, "--min-angle", "30", "--max-area", "0.001"];
+    let text = ok(&[&bounds[..], &["--frontal", "--smooth", "2"]].concat());
+    assert!(
+        text.contains("refinement complete: 0 triangles off the bounds"),
+        "{text}"
+    );
+    let mean = |text: &str| -> f64 {
+        let at = text.find("mean smallest angle ").unwrap() + "mean smallest angle ".len();
+        text[at..]
+            .split_whitespace()
+            .next()
+            .unwrap()
+            .parse()
+            .unwrap()
+    };
+    let plain = ok(&bounds);
+    assert!(mean(&text) > mean(&plain), "{text}\n{plain}");
+    let bad = umesh(&["mesh", &data("pslg/A.poly"), "--smooth", "1000"]);
+    let e = String::from_utf8_lossy(&bad.stderr);
+    assert!(!bad.status.success() && e.contains("--smooth"), "{e}");
     let text = ok(&["demo", "-o", dir.to_str().unwrap()]);
     assert!(
         text.contains("refinement complete: 0 triangles off the bounds"),

@@ -411,3 +411,166 @@ fn progress_is_monotone_and_cancels() {
     .unwrap_err();
     assert_eq!(e.kind(), umesh::ErrorKind::Cancelled);
 }
+
+fn mean_min_angle(m: &umesh::TriMesh) -> f64 {
+    let p = |v: u32| [m.point(v as usize)[0], m.point(v as usize)[1]];
+    let sum: f64 = m
+        .triangles()
+        .iter()
+        .map(|t| {
+            let (a, b, c) = (p(t[0]), p(t[1]), p(t[2]));
+            angle_at(c, a, b)
+                .min(angle_at(a, b, c))
+                .min(angle_at(b, c, a))
+                .to_degrees()
+        })
+        .sum();
+    sum / m.num_triangles() as f64
+}
+
+/// Whether the refined mesh is constrained Delaunay with respect to its constrained edges.
+fn assert_constrained_delaunay(what: &str, cdt: &umesh::refine::cdt::Cdt) {
+    let cons: std::collections::HashSet<(u32, u32)> =
+        cdt.constrained_edges.iter().map(|e| (e[0], e[1])).collect();
+    let c = check_delaunay_with(&cdt.mesh, |a, b| cons.contains(&(a.min(b), a.max(b)))).unwrap();
+    assert!(c.is_delaunay(), "{what}: {c:?}");
+}
+
+/// Every bound, the covered segments, the constrained Delaunay property and the area.
+fn check_refined(
+    name: &str,
+    p: &umesh::refine::Pslg,
+    r: &umesh::refine::quality::Refined,
+    angle: f64,
+    max_area: f64,
+    want_area: f64,
+) {
+    let m = &r.cdt.mesh;
+    assert_eq!(r.outcome, Outcome::Complete, "{name}");
+    assert_eq!(r.num_bad, r.num_small_input_angle, "{name}");
+    let (area, min, biggest) = area_and_min_angle(m);
+    assert!(
+        (area - want_area).abs() <= 1e-9 * want_area,
+        "{name}: area {area}"
+    );
+    if r.num_small_input_angle == 0 {
+        assert!(min >= angle - 1e-9, "{name}: min angle {min}");
+    }
+    assert!(
+        biggest <= max_area * (1.0 + 1e-12),
+        "{name}: area {biggest}"
+    );
+    assert!(
+        segments_covered(p, &r.cdt),
+        "{name}: a segment is not covered"
+    );
+    assert_constrained_delaunay(name, &r.cdt);
+}
+
+#[test]
+fn frontal_placement_gives_better_triangles_at_a_similar_count() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/data/pslg");
+    for (name, max_area) in [
+        ("A.poly", 0.00005),
+        ("double_hex.poly", 0.0005),
+        ("square_circle_hole.poly", 0.002),
+    ] {
+        let p = umesh::io::poly::read_poly(dir.join(name)).unwrap();
+        let o = CdtOptions::default();
+        let want_area = area_and_min_angle(&triangulate_pslg(&p, &o).unwrap().mesh).0;
+        for angle in [25.0, 30.0] {
+            let q = QualityOptions {
+                min_angle_deg: angle,
+                max_area,
+                ..Default::default()
+            };
+            let plain = refine_pslg(&p, &o, &q).unwrap();
+            let frontal = refine_pslg(&p, &o, &QualityOptions { frontal: true, ..q }).unwrap();
+            let what = format!("{name} at {angle} frontal");
+            check_refined(&what, &p, &frontal, angle, max_area, want_area);
+            let (n0, n1) = (
+                plain.cdt.mesh.num_triangles(),
+                frontal.cdt.mesh.num_triangles(),
+            );
+            let (m0, m1) = (
+                mean_min_angle(&plain.cdt.mesh),
+                mean_min_angle(&frontal.cdt.mesh),
+            );
+            eprintln!("{what}: {n1} triangles, mean {m1:.2} (off-centres: {n0}, {m0:.2})");
+            assert!(m1 > m0 + 1.0, "{what}: mean smallest angle {m1} vs {m0}");
+            assert!(
+                (n1 as f64) < 1.1 * n0 as f64,
+                "{what}: {n1} triangles vs {n0}"
+            );
+        }
+        // Above 30 degrees it still meets every bound.
+        let q = QualityOptions {
+            min_angle_deg: 33.0,
+            max_area,
+            frontal: true,
+            ..Default::default()
+        };
+        let r = refine_pslg(&p, &o, &q).unwrap();
+        check_refined(
+            &format!("{name} at 33 frontal"),
+            &p,
+            &r,
+            33.0,
+            max_area,
+            want_area,
+        );
+    }
+}
+
+#[test]
+fn smoothing_raises_the_mean_angle_and_keeps_every_bound() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/data/pslg");
+    for name in ["A.poly", "double_hex.poly", "square_circle_hole.poly"] {
+        let p = umesh::io::poly::read_poly(dir.join(name)).unwrap();
+        let o = CdtOptions::default();
+        let want_area = area_and_min_angle(&triangulate_pslg(&p, &o).unwrap().mesh).0;
+        for (angle, frontal) in [(30.0, false), (33.0, false), (30.0, true)] {
+            let q = QualityOptions {
+                min_angle_deg: angle,
+                max_area: 0.001,
+                frontal,
+                ..Default::default()
+            };
+            let plain = refine_pslg(&p, &o, &q).unwrap();
+            let smooth = refine_pslg(
+                &p,
+                &o,
+                &QualityOptions {
+                    smoothing_passes: 3,
+                    ..q
+                },
+            )
+            .unwrap();
+            let what = format!("{name} at {angle}, frontal {frontal}, smoothed");
+            check_refined(&what, &p, &smooth, angle, 0.001, want_area);
+            let (m0, m1) = (
+                mean_min_angle(&plain.cdt.mesh),
+                mean_min_angle(&smooth.cdt.mesh),
+            );
+            eprintln!("{what}: mean {m1:.2} (unsmoothed {m0:.2})");
+            assert!(m1 > m0 + 0.5, "{what}: mean smallest angle {m1} vs {m0}");
+            // Input points, and every point on a segment, stay where they were.
+            let (a, b) = (&plain.cdt.mesh, &smooth.cdt.mesh);
+            for v in 0..p.points.len() {
+                assert_eq!(a.point(v), b.point(v), "{what}: input point {v} moved");
+            }
+            for e in &smooth.cdt.constrained_edges {
+                for &v in e {
+                    let q = b.point(v as usize);
+                    let on = p.segments.iter().any(|s| {
+                        let (x, y) = (p.points[s[0] as usize], p.points[s[1] as usize]);
+                        umesh::geom::predicates::orient2d(x, y, [q[0], q[1]]) == 0.0
+                            || (q[0] - x[0]).hypot(q[1] - x[1]) + (q[0] - y[0]).hypot(q[1] - y[1])
+                                <= (x[0] - y[0]).hypot(x[1] - y[1]) * (1.0 + 1e-12)
+                    });
+                    assert!(on, "{what}: segment vertex {v} left its segment");
+                }
+            }
+        }
+    }
+}

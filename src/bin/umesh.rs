@@ -126,6 +126,12 @@ enum Command {
         /// Add no point on boundary segments.
         #[arg(long)]
         no_boundary_steiner: bool,
+        /// Frontal point placement: rows of near-equilateral triangles grown from the boundary.
+        #[arg(long)]
+        frontal: bool,
+        /// Passes of smoothing of the added interior points (0: none).
+        #[arg(long, default_value_t = 0, value_parser = clap::value_parser!(u32).range(0..=100))]
+        smooth: u32,
     },
     /// Mesh an airfoil (Selig .dat) as a hole in a far-field box, graded away from it.
     Airfoil {
@@ -794,6 +800,8 @@ fn run(cli: Cli) -> Result<(), Error> {
             max_steiner,
             conforming,
             no_boundary_steiner,
+            frontal,
+            smooth,
         } => {
             let pslg = umesh::io::poly::read_poly(&poly)?;
             let options = umesh::refine::cdt::CdtOptions {
@@ -807,6 +815,8 @@ fn run(cli: Cli) -> Result<(), Error> {
                 max_steiner,
                 conforming,
                 no_boundary_steiner,
+                frontal,
+                smoothing_passes: smooth,
             };
             let r = umesh::refine::quality::refine_pslg(&pslg, &options, &q)?;
             say!(

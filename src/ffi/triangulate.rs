@@ -68,6 +68,19 @@ pub struct umesh_triangulate_options {
     /// Non-zero: conforming Delaunay, segments split until no vertex lies in a segment's
     /// diametral circle, so the whole mesh is Delaunay. 0 (default): constrained Delaunay.
     pub conforming: i32,
+    /// Non-zero: frontal point placement. A bad triangle next to a good one (or to a segment)
+    /// gets its new point where it makes a near-equilateral triangle of the local size (from
+    /// max_area, the region bounds or size; else the shared edge's length) on the shared
+    /// edge, so rows of well-shaped triangles grow in from the boundary; a higher mean
+    /// quality than off-centre insertion at a similar count. 0 (default): off-centres.
+    pub frontal: i32,
+    /// Passes of smoothing of the interior points refinement added, once the bounds are met
+    /// (0, default: none; at most 100). A point moves to the mean of its neighbours only when
+    /// that inverts nothing, puts no triangle above a bound, encroaches no segment, raises the
+    /// mean smallest angle of its triangles and keeps their smallest angle at least the lesser
+    /// of its old value and min_angle_deg; Lawson flips then restore the constrained Delaunay
+    /// property. Out of range: UMESH_ERR_INVALID_ARGUMENT.
+    pub smoothing_passes: i32,
     /// Non-zero: refinement adds no point on boundary segments (Triangle's -Y); triangles it
     /// cannot then fix are counted in umesh_refinement.num_bad. 0 (default): it may.
     pub no_boundary_steiner: i32,
@@ -89,6 +102,8 @@ pub(crate) const DEFAULT_OPTIONS: umesh_triangulate_options = umesh_triangulate_
     convex_hull: 0,
     auto_holes: -1,
     conforming: 0,
+    frontal: 0,
+    smoothing_passes: 0,
     no_boundary_steiner: 0,
     progress: None,
     progress_user: std::ptr::null_mut(),
@@ -119,12 +134,20 @@ pub(crate) fn quality_options(o: &umesh_triangulate_options) -> Result<QualityOp
             )));
         }
     };
+    if !(0..=100).contains(&o.smoothing_passes) {
+        return Err(Error::invalid_argument(format!(
+            "options->smoothing_passes is {}; it must be in [0, 100]",
+            o.smoothing_passes
+        )));
+    }
     Ok(QualityOptions {
         min_angle_deg: o.min_angle_deg,
         max_area: o.max_area,
         max_steiner,
         conforming: o.conforming != 0,
         no_boundary_steiner: o.no_boundary_steiner != 0,
+        frontal: o.frontal != 0,
+        smoothing_passes: o.smoothing_passes as u32,
     })
 }
 

@@ -30,6 +30,18 @@ pub struct QualityOptions {
     /// encroachment is tolerated, and a triangle whose new point would need such a split is
     /// left, counted among the bad ones (Triangle's `-Y`).
     pub no_boundary_steiner: bool,
+    /// Frontal point placement (Rebay's frontal Delaunay idea): a bad triangle next to a good
+    /// one (or to a segment) gets its new point on the bisector of that shared edge, where it
+    /// makes a near-equilateral triangle of the local size on it, never past the triangle's
+    /// circumcentre; triangles with no such edge get the usual off-centre. The mesh grows
+    /// inward from the boundary in rows of well-shaped triangles.
+    pub frontal: bool,
+    /// Passes of smoothing of the added interior points once the bounds are met (0: none):
+    /// each point moves to the mean of its neighbours (Laplacian) when that inverts nothing,
+    /// makes no triangle bad, encroaches no segment, raises the mean smallest angle of its
+    /// triangles and keeps their smallest angle at least the lesser of its old value and the
+    /// bound; Lawson flips then restore the constrained Delaunay property.
+    pub smoothing_passes: u32,
 }
 
 impl Default for QualityOptions {
@@ -41,6 +53,8 @@ impl Default for QualityOptions {
             max_steiner: None,
             conforming: false,
             no_boundary_steiner: false,
+            frontal: false,
+            smoothing_passes: 0,
         }
     }
 }
@@ -98,6 +112,9 @@ struct Refiner<'a> {
     floor: f64,
     added: usize,
     no_boundary_steiner: bool,
+    frontal: bool,
+    /// Input points: vertices below this index never move.
+    num_input: usize,
     /// The half-edges leaving the last inserted vertex.
     star: Vec<u32>,
     /// Scratch lists of the cavity search.
@@ -165,9 +182,11 @@ impl Refiner<'_> {
     /// cosines and both sides squared (A is at most 60 degrees, so cos A > 0), no root and no
     /// arc tangent.
     fn skinny(&self, t: u32) -> bool {
-        if self.min_angle <= 0.0 {
-            return false;
-        }
+        self.min_angle > 0.0 && self.skinny_at(t, self.cos2_min)
+    }
+
+    /// Whether triangle t's smallest angle has a squared cosine above `cos2`.
+    fn skinny_at(&self, t: u32, cos2: f64) -> bool {
         let [p, q, r] = self.corners(t);
         let d2 = |u: [f64; 2], v: [f64; 2]| (u[0] - v[0]).powi(2) + (u[1] - v[1]).powi(2);
         let (x, y, z) = (d2(q, r), d2(r, p), d2(p, q));
@@ -179,7 +198,17 @@ impl Refiner<'_> {
             (z, x, y)
         };
         let num = b + c - a;
-        num > 0.0 && num * num > 4.0 * self.cos2_min * b * c
+        num > 0.0 && num * num > 4.0 * cos2 * b * c
+    }
+
+    /// Whether frontal placement suits bad triangle t: always up to a 30-degree bound; above
+    /// it only for triangles too big but not too skinny. Where two fronts of near-equilateral
+    /// rows meet they leave triangles that a bound above 30 degrees finds skinny, and frontal
+    /// points for those chase ever shorter front edges (measured on the shared graphs: two to
+    /// ten times the triangles at 32 to 34 degrees, frontal for all or for those under 30
+    /// degrees alike), while off-centres fix them with a few points.
+    fn frontal_fits(&self, t: u32) -> bool {
+        self.min_angle <= 30f64.to_radians() || !self.skinny(t)
     }
 
     fn area(&self, t: u32) -> f64 {
@@ -288,6 +317,156 @@ impl Refiner<'_> {
         } else {
             centre
         }
+    }
+
+    /// The edge length wanted near p from the area bound of t's region, the global one and
+    /// the sizing function (the equilateral triangle of that edge has the bound's area);
+    /// `None` when nothing bounds the size there.
+    fn local_size(&self, t: u32, p: [f64; 2]) -> Option<f64> {
+        let area = self.area_bound(t);
+        let from_area = (area > 0.0).then(|| (4.0 * area / 3f64.sqrt()).sqrt());
+        let from_size = self
+            .size
+            .map(|f| f(p))
+            .filter(|h| *h > 0.0 && h.is_finite());
+        match (from_area, from_size) {
+            (Some(a), Some(b)) => Some(a.min(b)),
+            (a, b) => a.or(b),
+        }
+    }
+
+    /// Frontal placement for bad triangle t: on the bisector of its shortest front edge (one
+    /// shared with a good domain triangle, or constrained, or on the hull), at the apex of
+    /// the near-equilateral triangle of the local size on that edge (no taller than the
+    /// off-centre, which keeps the angle bound, and no farther than t's circumcentre, so the
+    /// point lies in t's circumcircle and t goes). `None` when t has no front edge or its
+    /// circumcentre is not on t's side of it.
+    fn frontal_point(&self, t: u32) -> Option<[f64; 2]> {
+        let mut best: Option<(f64, u32)> = None;
+        for h in 3 * t..3 * t + 3 {
+            let g = self.b.t.twin[h as usize];
+            let front = g == NONE
+                || self.maybe_constrained(h)
+                || self.label[(g / 3) as usize] < 0
+                || !self.is_bad(g / 3);
+            if !front {
+                continue;
+            }
+            let len = seg_len(self, h);
+            if best.is_none_or(|(l, _)| len < l) {
+                best = Some((len, h));
+            }
+        }
+        let (e, h) = best?;
+        let (a, b) = (self.p(self.b.t.vert(h)), self.p(self.b.t.vert(next(h))));
+        let c = self.p(self.b.t.vert(prev(h)));
+        let m = [(a[0] + b[0]) / 2.0, (a[1] + b[1]) / 2.0];
+        // The unit normal of a->b into t (t is counter-clockwise, so to the left).
+        let n = [-(b[1] - a[1]) / e, (b[0] - a[0]) / e];
+        let centre = circumcentre(a, b, c);
+        let q = (centre[0] - m[0]) * n[0] + (centre[1] - m[1]) * n[1];
+        if q.is_nan() || q <= 0.0 {
+            return None;
+        }
+        let half = e / 2.0;
+        // Nine tenths of the size asked for: a triangle of just the bound lands, by rounding
+        // or by the size varying across it, above it as often as not and is split again
+        // (measured: at 1.0 the mean smallest angle is 9 degrees lower, at 0.8 the count 10 %
+        // higher). With no size asked for, a gentle growth of 1.2 per row (1.0 never ends on
+        // fine boundaries; 1.5 and more lose most of the gain in quality).
+        let size = self.local_size(t, m).map(|h| 0.9 * h).unwrap_or(1.2 * e);
+        // The circle through a and b of the equilateral triangle of edge `size`, but no
+        // smaller than the one on ab as diameter; its far point on the bisector.
+        let rho = (size / 3f64.sqrt()).max(half);
+        let mut d = rho + (rho * rho - half * half).max(0.0).sqrt();
+        if self.min_angle > 0.0 {
+            d = d.min(0.95 * half / (self.min_angle / 2.0).tan());
+        }
+        let d = d.min(q);
+        Some([m[0] + d * n[0], m[1] + d * n[1]])
+    }
+
+    /// The smallest angle (radians) of the triangles around vertex v, from its star.
+    fn star_min_angle(&self, star: &[u32]) -> f64 {
+        star.iter()
+            .map(|&h| self.smallest(h / 3).0)
+            .fold(f64::INFINITY, f64::min)
+    }
+
+    fn star_mean_angle(&self, star: &[u32]) -> f64 {
+        star.iter().map(|&h| self.smallest(h / 3).0).sum::<f64>() / star.len() as f64
+    }
+
+    /// Smoothing passes over the interior points refinement added: each goes to the mean of
+    /// its neighbours when the move is harmless and helps (see
+    /// [`QualityOptions::smoothing_passes`]); then Lawson flips make the mesh constrained
+    /// Delaunay again. Returns how many moves were made.
+    fn smooth(&mut self, passes: u32) -> usize {
+        let mut moved = 0;
+        let mut touched: Vec<(u32, u32)> = Vec::new();
+        let nv = self.b.t.pts.len() / 2;
+        let mut star = Vec::new();
+        for _ in 0..passes {
+            let mut moved_now = 0;
+            for v in self.num_input as u32..nv as u32 {
+                if self.on_segments.get(v as usize).copied().unwrap_or(false) {
+                    continue;
+                }
+                self.b.around_into(v, &mut star);
+                // Interior of the domain only: a closed star of domain triangles.
+                let closed = star.iter().all(|&h| {
+                    self.b.t.twin[prev(h) as usize] != NONE && self.label[(h / 3) as usize] >= 0
+                });
+                if !closed {
+                    continue;
+                }
+                let (mut lx, mut ly) = (0.0, 0.0);
+                for &h in &star {
+                    let w = self.p(self.b.t.vert(next(h)));
+                    lx += w[0];
+                    ly += w[1];
+                }
+                let target = [lx / star.len() as f64, ly / star.len() as f64];
+                let old = self.p(v);
+                if target == old {
+                    continue;
+                }
+                let before = self.star_min_angle(&star);
+                let mean_before = self.star_mean_angle(&star);
+                let was_bad: Vec<bool> = star.iter().map(|&h| self.is_bad(h / 3)).collect();
+                self.b.t.pts[2 * v as usize] = target[0];
+                self.b.t.pts[2 * v as usize + 1] = target[1];
+                let ok = star.iter().zip(&was_bad).all(|(&h, &bad)| {
+                    let [a, b, c] = self.corners(h / 3);
+                    // The link edge opposite v, if constrained, must not be encroached.
+                    let e = next(h);
+                    orient2d(a, b, c) > 0.0
+                        && (bad || !self.is_bad(h / 3))
+                        && !(self.maybe_constrained(e) && self.encroached(e))
+                }) && {
+                    let after = self.star_min_angle(&star);
+                    after >= before.min(self.min_angle) && self.star_mean_angle(&star) > mean_before
+                };
+                if !ok {
+                    self.b.t.pts[2 * v as usize] = old[0];
+                    self.b.t.pts[2 * v as usize + 1] = old[1];
+                    continue;
+                }
+                moved_now += 1;
+                for &h in &star {
+                    let (x, y) = (self.b.t.vert(h), self.b.t.vert(next(h)));
+                    touched.push((x, y));
+                    let e = next(h);
+                    touched.push((self.b.t.vert(e), self.b.t.vert(next(e))));
+                }
+            }
+            moved += moved_now;
+            if moved_now == 0 {
+                break;
+            }
+        }
+        self.b.restore_delaunay(touched);
+        moved
     }
 
     /// Whether the constrained edge of half-edge h has a vertex in its diametral circle
@@ -712,6 +891,8 @@ pub fn refine_pslg_with(
         on_segments,
         added: 0,
         no_boundary_steiner: q.no_boundary_steiner,
+        frontal: q.frontal,
+        num_input: pslg.points.len(),
         star: Vec::new(),
         cavity: Vec::new(),
         cavity_stack: Vec::new(),
@@ -756,6 +937,7 @@ pub fn refine_pslg_with(
     }
     // Bad triangles whose centre would go where nothing can be done at the size floor.
     let mut given_up: std::collections::HashSet<[u32; 3]> = std::collections::HashSet::new();
+    let mut smoothing_left = q.smoothing_passes > 0;
     'refine: loop {
         // Encroached segments first.
         while let Some(p) = segments.pop() {
@@ -788,6 +970,11 @@ pub fn refine_pslg_with(
                 }
             }
             if bad.is_empty() {
+                if smoothing_left && r.smooth(q.smoothing_passes) > 0 {
+                    // Once; the sweep then catches what the moves and flips left bad.
+                    smoothing_left = false;
+                    continue;
+                }
                 break;
             }
             continue;
@@ -803,7 +990,10 @@ pub fn refine_pslg_with(
             break;
         }
         let [a, b2, c] = r.points(tri);
-        let centre = r.steiner_point(a, b2, c);
+        let centre = (r.frontal && r.frontal_fits(t))
+            .then(|| r.frontal_point(t))
+            .flatten()
+            .unwrap_or_else(|| r.steiner_point(a, b2, c));
         check_progress(&r, &bad)?;
         if let Some(h) = r.blocking_segment(t, centre) {
             if r.b.is_constrained(h) && seg_len(&r, h) >= 2.0 * r.floor && r.may_split(h) {
