@@ -23,3 +23,6 @@ target_link_libraries(simplify_anchors PRIVATE CGAL::CGAL Eigen3::Eigen OpenMesh
 # Surface I/O and connectivity anchors (bench/run_surface.sh): OpenMesh, CGAL Surface_mesh.
 add_executable(surface_anchors surface_anchors.cpp)
 target_link_libraries(surface_anchors PRIVATE CGAL::CGAL OpenMeshCore)
+# Meshing anchors (bench/run_mesh.sh): CGAL Constrained_Delaunay_triangulation_2 and Mesh_2.
+add_executable(cgal_mesh cgal_mesh.cpp)
+target_link_libraries(cgal_mesh PRIVATE CGAL::CGAL)

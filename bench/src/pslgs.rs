@@ -1,18 +1,21 @@
 //! The planar straight-line graphs of the meshing benchmark: a disc with a wavy rim and a
 //! ten-by-ten grid of circular holes, with as many boundary points as asked. `cdt-1e6` has a
 //! million points (the constrained triangulation case), `quality-1e5` a hundred thousand (the
-//! refinement cases: the mesh grades inward from that fine boundary).
+//! refinement cases: the mesh grades inward from that fine boundary); `graded-1e5` is the
+//! latter ten times larger, where the sizing of Triangle's built-in `-u` test (a longest
+//! squared edge of at most 0.05 (x^2 + y^2) + 0.02) bounds the interior triangles.
 use std::io::Write;
 
 /// The benchmark domains, by name.
-pub const SETS: [&str; 2] = ["cdt-1e6", "quality-1e5"];
+pub const SETS: [&str; 3] = ["cdt-1e6", "quality-1e5", "graded-1e5"];
 
 /// The domain of a set: (points, segments, hole seeds).
 #[allow(clippy::type_complexity)]
 pub fn generate(name: &str) -> (Vec<[f64; 2]>, Vec<[u32; 2]>, Vec<[f64; 2]>) {
-    let (outer, per_hole) = match name {
-        "cdt-1e6" => (500_000usize, 5_000usize),
-        "quality-1e5" => (50_000, 500),
+    let (outer, per_hole, scale) = match name {
+        "cdt-1e6" => (500_000usize, 5_000usize, 1.0),
+        "quality-1e5" => (50_000, 500, 1.0),
+        "graded-1e5" => (50_000, 500, 10.0),
         _ => panic!("unknown domain {name}"),
     };
     let mut pts = Vec::with_capacity(outer + 100 * per_hole);
@@ -21,7 +24,10 @@ pub fn generate(name: &str) -> (Vec<[f64; 2]>, Vec<[u32; 2]>, Vec<[f64; 2]>) {
         let first = pts.len() as u32;
         for k in 0..n {
             let a = std::f64::consts::TAU * k as f64 / n as f64;
-            pts.push([at[0] + r(a) * a.cos(), at[1] + r(a) * a.sin()]);
+            pts.push([
+                scale * (at[0] + r(a) * a.cos()),
+                scale * (at[1] + r(a) * a.sin()),
+            ]);
             segs.push([first + k as u32, first + ((k + 1) % n) as u32]);
         }
     };
@@ -33,7 +39,7 @@ pub fn generate(name: &str) -> (Vec<[f64; 2]>, Vec<[u32; 2]>, Vec<[f64; 2]>) {
         for j in 0..10 {
             let c = [-0.54 + 0.12 * i as f64, -0.54 + 0.12 * j as f64];
             ring(&mut pts, per_hole, c, &|_| 0.035);
-            holes.push(c);
+            holes.push([scale * c[0], scale * c[1]]);
         }
     }
     (pts, segs, holes)

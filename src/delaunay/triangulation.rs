@@ -49,6 +49,21 @@ pub struct Triangulation {
     stack: Vec<u32>,
     /// Flips performed so far.
     pub flips: u64,
+    journal: Journal,
+}
+
+/// While active, the slots an insertion changes, each saved before its first change, so that
+/// the insertion can be taken back ([`Triangulation::undo`]).
+#[derive(Debug, Clone, Default)]
+struct Journal {
+    active: bool,
+    /// The number of triangles when it began: slots from here on are new.
+    len: usize,
+    saved: Vec<(u32, [u32; 3], [u32; 3])>,
+    /// Per slot, the journal (numbered by `epoch`) that last saved it: one look-up tells
+    /// whether a slot is saved already.
+    stamp: Vec<u32>,
+    epoch: u32,
 }
 
 impl Triangulation {
@@ -73,6 +88,7 @@ impl Triangulation {
             last: 0,
             stack: Vec::new(),
             flips: 0,
+            journal: Journal::default(),
         }
     }
 
@@ -91,6 +107,7 @@ impl Triangulation {
             last: 0,
             stack: Vec::new(),
             flips: 0,
+            journal: Journal::default(),
         }
     }
 
@@ -148,6 +165,66 @@ impl Triangulation {
     #[inline(always)]
     fn set_tri(&mut self, t: u32, a: u32, b: u32, c: u32) {
         self.tris[t as usize] = [a, b, c];
+    }
+
+    /// Saves slot t for [`Self::undo`] before its first change, when a journal is kept (`NONE`
+    /// / 3 and new slots are past the journal's length and skipped). Each operation saves the
+    /// slots it will change, its own and its neighbours' whose twins it relinks, up front.
+    #[inline(always)]
+    fn save(&mut self, t: u32) {
+        let j = &self.journal;
+        if j.active && (t as usize) < j.len && j.stamp[t as usize] != j.epoch {
+            self.save_slot(t);
+        }
+    }
+
+    #[inline(never)]
+    fn save_slot(&mut self, t: u32) {
+        let j = &mut self.journal;
+        j.stamp[t as usize] = j.epoch;
+        let b = 3 * t as usize;
+        let twins = [self.twin[b], self.twin[b + 1], self.twin[b + 2]];
+        j.saved.push((t, self.tris[t as usize], twins));
+    }
+
+    /// Starts keeping what the next insertion changes, so that [`Self::undo`] can take it back.
+    pub(crate) fn begin_undoable(&mut self) {
+        let j = &mut self.journal;
+        j.active = true;
+        j.len = self.tris.len();
+        j.saved.clear();
+        if j.stamp.len() < j.len {
+            j.stamp.resize(j.len, 0);
+        }
+        j.epoch = j.epoch.wrapping_add(1);
+        if j.epoch == 0 {
+            j.stamp.fill(0);
+            j.epoch = 1;
+        }
+    }
+
+    /// Keeps what was done since [`Self::begin_undoable`].
+    pub(crate) fn commit(&mut self) {
+        self.journal.active = false;
+        self.journal.saved.clear();
+    }
+
+    /// Takes back everything done since [`Self::begin_undoable`]: every changed slot gets its
+    /// old triangle and twins, new slots go. Slot numbers are as they were, so what pointed at
+    /// triangles before points at the same ones again.
+    pub(crate) fn undo(&mut self) {
+        self.journal.active = false;
+        for k in 0..self.journal.saved.len() {
+            let (t, tri, twins) = self.journal.saved[k];
+            let b = 3 * t as usize;
+            self.tris[t as usize] = tri;
+            self.twin[b..b + 3].copy_from_slice(&twins);
+        }
+        let len = self.journal.len;
+        self.tris.truncate(len);
+        self.twin.truncate(3 * len);
+        self.last = self.last.min(len as u32 - 1);
+        self.journal.saved.clear();
     }
 
     #[inline(always)]
@@ -226,6 +303,9 @@ impl Triangulation {
         let base = 3 * t as usize;
         let [a, b, c] = self.tris[t as usize];
         let (tab, tbc, tca) = (self.twin[base], self.twin[base + 1], self.twin[base + 2]);
+        for s in [t, tbc / 3, tca / 3] {
+            self.save(s);
+        }
         let t1 = self.new_triangle(b, c, i);
         let t2 = self.new_triangle(c, a, i);
         self.tris[t as usize][2] = i; // t = (a, b, i)
@@ -245,6 +325,18 @@ impl Triangulation {
         let (a, b, c) = (self.vert(h), self.vert(next(h)), self.vert(prev(h)));
         let (tbc, tca) = (self.twin[next(h) as usize], self.twin[prev(h) as usize]);
         let g = self.twin[h as usize];
+        for s in [t, tbc / 3, tca / 3] {
+            self.save(s);
+        }
+        if g != NONE {
+            for s in [
+                g / 3,
+                self.twin[next(g) as usize] / 3,
+                self.twin[prev(g) as usize] / 3,
+            ] {
+                self.save(s);
+            }
+        }
         // t becomes (c, a, i); t1 = (b, c, i).
         self.set_tri(t, c, a, i);
         let t1 = self.new_triangle(b, c, i);
@@ -313,6 +405,7 @@ impl Triangulation {
         let q = self.p(i);
         let (a, b) = (self.vert(h), self.vert(next(h)));
         // Find the neighbours before attaching anything, while the hull is intact.
+        self.save(h / 3);
         let first = self.new_triangle(b, a, i);
         self.link(3 * first, h);
         self.stack.push(3 * first);
@@ -323,6 +416,7 @@ impl Triangulation {
         while self.orient_edge(e, q) < 0.0 {
             let (x, y) = (self.vert(e), self.vert(next(e)));
             let following = self.hull_next(e);
+            self.save(e / 3);
             let t = self.new_triangle(y, x, i);
             self.link(3 * t, e);
             self.link(3 * t + 1, open);
@@ -336,6 +430,7 @@ impl Triangulation {
         while self.orient_edge(e, q) < 0.0 {
             let (x, y) = (self.vert(e), self.vert(next(e)));
             let preceding = self.hull_prev(e);
+            self.save(e / 3);
             let t = self.new_triangle(y, x, i);
             self.link(3 * t, e);
             self.link(3 * t + 2, open);
@@ -378,6 +473,11 @@ impl Triangulation {
         let d = self.vert(prev(g));
         let (tbc, tca) = (self.twin[next(h) as usize], self.twin[prev(h) as usize]);
         let (tad, tdb) = (self.twin[next(g) as usize], self.twin[prev(g) as usize]);
+        if self.journal.active {
+            for s in [t, u, tbc / 3, tca / 3, tad / 3, tdb / 3] {
+                self.save(s);
+            }
+        }
         self.set_tri(t, a, d, c);
         self.set_tri(u, d, b, c);
         self.link(3 * t, tad);
@@ -491,5 +591,54 @@ impl View<'_> {
         (0..self.twin.len() as u32)
             .find(|&h| self.twin[h as usize] == NONE && self.orient_edge(h, q) < 0.0)
             .map(Location::Outside)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::test_rng::lcg;
+
+    /// Every insertion taken back leaves the triangulation exactly as it was, slot for slot,
+    /// whether the point fell inside a triangle, on an edge or outside the hull; a kept one
+    /// is the same as an insertion without a journal.
+    #[test]
+    fn undo_restores_every_slot() {
+        let mut s = 7u64;
+        let mut pts = vec![0.0, 0.0, 1.0, 0.0, 0.0, 1.0];
+        for _ in 0..200 {
+            pts.extend([lcg(&mut s), lcg(&mut s)]);
+        }
+        let n = pts.len() / 2;
+        let mut t = Triangulation::new(pts, None, 0, 1, 2, 4 * n);
+        for i in 3..n as u32 {
+            assert_eq!(t.insert(i), None);
+        }
+        let mut plain = t.clone();
+        let probes = [
+            [0.3, 0.3],                 // inside
+            [0.5, 0.0],                 // on the hull edge (0,0)-(1,0)
+            [1.5, 1.5],                 // outside the hull
+            [lcg(&mut s), lcg(&mut s)], // anywhere
+        ];
+        for q in probes {
+            let i = (t.pts.len() / 2) as u32;
+            t.pts.extend_from_slice(&q);
+            let at = t.locate(q, 0);
+            let (tris, twin) = (t.tris.clone(), t.twin.clone());
+            t.begin_undoable();
+            t.insert_at(i, at, |_, _| false);
+            assert_ne!(t.tris, tris, "{q:?}: the insertion changed nothing");
+            t.undo();
+            assert_eq!(t.tris, tris, "{q:?}");
+            assert_eq!(t.twin, twin, "{q:?}");
+            t.begin_undoable();
+            t.insert_at(i, at, |_, _| false);
+            t.commit();
+            plain.pts.extend_from_slice(&q);
+            plain.insert_at(i, at, |_, _| false);
+            assert_eq!(t.tris, plain.tris, "{q:?}");
+            assert_eq!(t.twin, plain.twin, "{q:?}");
+        }
     }
 }

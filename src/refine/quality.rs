@@ -10,7 +10,7 @@ use super::pslg::Pslg;
 use crate::delaunay::triangulation::{Location, next, prev};
 use crate::error::{Error, Result};
 use crate::geom::constructions::{angle_at, circumcentre};
-use crate::geom::predicates::{incircle, orient2d};
+use crate::geom::predicates::orient2d;
 use crate::mesh::NONE;
 
 /// What to refine to.
@@ -117,9 +117,6 @@ struct Refiner<'a> {
     num_input: usize,
     /// The half-edges leaving the last inserted vertex.
     star: Vec<u32>,
-    /// Scratch lists of the cavity search.
-    cavity: Vec<u32>,
-    cavity_stack: Vec<u32>,
 }
 
 impl Refiner<'_> {
@@ -498,8 +495,46 @@ impl Refiner<'_> {
         self.label.extend(parents.into_iter().take(nt - before));
     }
 
-    /// Inserts a point; returns its vertex and the triangles around it to check.
+    /// Inserts a point; returns its vertex (its star is in `self.star`).
     fn insert(&mut self, q: [f64; 2], at: Location) -> u32 {
+        let placed = self.place(q, at);
+        self.settle(placed, at)
+    }
+
+    /// Inserts a point unless it lies in the diametral circle of a constrained edge it would
+    /// see (one of its star's link edges: those of the cavity it opens); then nothing is left
+    /// changed and those edges are returned.
+    fn insert_unless_encroaching(
+        &mut self,
+        q: [f64; 2],
+        at: Location,
+    ) -> std::result::Result<u32, Vec<Piece>> {
+        self.b.t.begin_undoable();
+        let placed = self.place(q, at);
+        let hit: Vec<Piece> = self
+            .star
+            .iter()
+            .map(|&h| next(h))
+            .filter(|&e| {
+                let (a, b) = (self.p(self.b.t.vert(e)), self.p(self.b.t.vert(next(e))));
+                self.maybe_constrained(e)
+                    && (q[0] - a[0]) * (q[0] - b[0]) + (q[1] - a[1]) * (q[1] - b[1]) < 0.0
+            })
+            .map(|e| pair(self.b.t.vert(e), self.b.t.vert(next(e))))
+            .collect();
+        if !hit.is_empty() {
+            self.b.t.undo();
+            self.b.t.pts.truncate(2 * placed.0 as usize);
+            self.b.vt.truncate(placed.0 as usize);
+            return Err(hit);
+        }
+        self.b.t.commit();
+        Ok(self.settle(placed, at))
+    }
+
+    /// The kernel's part of an insertion: the point as a vertex, its star in `self.star`.
+    /// Returns the vertex, the triangle count before and the twin of a split edge.
+    fn place(&mut self, q: [f64; 2], at: Location) -> (u32, usize, u32) {
         let i = (self.b.t.pts.len() / 2) as u32;
         self.b.t.pts.extend_from_slice(&q);
         let before = self.b.t.tris.len();
@@ -511,25 +546,29 @@ impl Refiner<'_> {
         self.b
             .t
             .insert_at(i, at, |x, y| constrained.contains_key(&key(x, y)));
-        self.label_new(at, before, twin_before);
         self.b
             .vt
             .push((before as u32).min(self.b.t.tris.len() as u32 - 1));
         let t = self.b.triangle_of(i);
         self.b.vt[i as usize] = t;
+        let mut star = std::mem::take(&mut self.star);
+        self.b.around_into(i, &mut star);
+        self.star = star;
+        (i, before, twin_before)
+    }
+
+    /// The refiner's part of an insertion: labels of the new triangles, remembered triangles.
+    fn settle(&mut self, (i, before, twin_before): (u32, usize, u32), at: Location) -> u32 {
+        self.label_new(at, before, twin_before);
         // Every triangle the insertion changed is in the new vertex's star, so pointing its
         // link vertices at star triangles keeps every remembered triangle valid, and
         // `triangle_of` never has to walk.
-        let mut star = std::mem::take(&mut self.star);
-        self.b.around_into(i, &mut star);
-        for &h in &star {
-            let t = h / 3;
-            let tri = self.b.t.tris[t as usize];
-            self.b.vt[tri[1] as usize] = t;
-            self.b.vt[tri[2] as usize] = t;
-            self.b.vt[tri[0] as usize] = t;
+        for k in 0..self.star.len() {
+            let t = self.star[k] / 3;
+            for v in self.b.t.tris[t as usize] {
+                self.b.vt[v as usize] = t;
+            }
         }
-        self.star = star;
         self.added += 1;
         i
     }
@@ -561,42 +600,6 @@ impl Refiner<'_> {
         self.b.constrained.insert(key(a, m), s);
         self.b.constrained.insert(key(m, b), s);
         m
-    }
-
-    /// The constrained edges whose diametral circles hold `c`, among those bounding the cavity
-    /// that inserting c at triangle `t` would open; and whether c lies in the domain.
-    fn encroached_by(&mut self, c: [f64; 2], t: u32) -> Vec<u32> {
-        let mut out = Vec::new();
-        // Cavities hold a handful of triangles: a list beats a set.
-        let mut seen = std::mem::take(&mut self.cavity);
-        let mut stack = std::mem::take(&mut self.cavity_stack);
-        seen.clear();
-        stack.clear();
-        seen.push(t);
-        stack.push(t);
-        while let Some(u) = stack.pop() {
-            for h in 3 * u..3 * u + 3 {
-                let (a, b) = (self.p(self.b.t.vert(h)), self.p(self.b.t.vert(next(h))));
-                if self.maybe_constrained(h) {
-                    if (c[0] - a[0]) * (c[0] - b[0]) + (c[1] - a[1]) * (c[1] - b[1]) < 0.0 {
-                        out.push(h);
-                    }
-                    continue;
-                }
-                let g = self.b.t.twin[h as usize];
-                if g == NONE || seen.contains(&(g / 3)) {
-                    continue;
-                }
-                let [x, y, z] = self.corners(g / 3);
-                if incircle(x, y, z, c) > 0.0 {
-                    seen.push(g / 3);
-                    stack.push(g / 3);
-                }
-            }
-        }
-        self.cavity = seen;
-        self.cavity_stack = stack;
-        out
     }
 
     /// The first constrained edge crossed walking from inside triangle t to point c, if any.
@@ -894,8 +897,6 @@ pub fn refine_pslg_with(
         frontal: q.frontal,
         num_input: pslg.points.len(),
         star: Vec::new(),
-        cavity: Vec::new(),
-        cavity_stack: Vec::new(),
     };
     let mut reported = 0.0f64;
     let mut first_bad = 0usize;
@@ -1011,20 +1012,24 @@ pub fn refine_pslg_with(
             continue;
         }
         let at = r.b.t.locate(centre, t);
-        let containing = match at {
-            Location::Inside(u) => u,
-            Location::OnEdge(h) => h / 3,
-            Location::Vertex(_) | Location::Outside(_) => {
-                given_up.insert(canonical(tri));
+        if matches!(at, Location::Vertex(_) | Location::Outside(_)) {
+            given_up.insert(canonical(tri));
+            continue;
+        }
+        let inserted = match at {
+            // On a constrained edge: that edge is encroached.
+            Location::OnEdge(h) if r.maybe_constrained(h) => Err(vec![piece(&r, h)]),
+            _ => r.insert_unless_encroaching(centre, at),
+        };
+        let hit = match inserted {
+            Ok(v) => {
+                revisit(&r, v, &mut bad, Some(&mut segments));
                 continue;
             }
+            Err(hit) => hit,
         };
-        let hit = r.encroached_by(centre, containing);
-        if !hit.is_empty() {
-            for h in hit {
-                let (u, w) = (r.b.t.vert(h), r.b.t.vert(next(h)));
-                segments.push(pair(u, w));
-            }
+        {
+            segments.extend(hit);
             // Split them now (they are encroached by the centre, not necessarily by a vertex).
             let mut split_any = false;
             while let Some(p) = segments.pop() {
@@ -1061,8 +1066,6 @@ pub fn refine_pslg_with(
             }
             continue;
         }
-        let v = r.insert(centre, at);
-        revisit(&r, v, &mut bad, Some(&mut segments));
     }
     let mut num_bad = (0..r.b.t.tris.len() as u32)
         .filter(|&t| r.is_bad(t))

@@ -1,6 +1,6 @@
 //! umesh's side of the meshing benchmark: `mesh_rs MODE FILE.poly REPS` with MODE one of
-//! `cdt`, `q30`, `q33`, `q34`, `aDEG` (any angle), `graded` (30 degrees and the sizing of
-//! Triangle's built-in `-u` test). Prints `umesh MODE SET seconds peak_MiB triangles min_angle mean_min_angle`: the
+//! `cdt`, `q30`, `q33`, `q34`, `aDEG` (any angle), `f30` (30 degrees with frontal placement),
+//! `graded` (30 degrees and the sizing of Triangle's built-in `-u` test). Prints `umesh MODE SET seconds peak_MiB triangles min_angle mean_min_angle`: the
 //! median in-process time from the graph in memory to the mesh, over REPS runs.
 use umesh::refine::cdt::{CdtOptions, triangulate_pslg};
 use umesh::refine::quality::{QualityOptions, refine_pslg_sized};
@@ -26,10 +26,12 @@ fn main() {
         "q34" => (34.0, false),
         m if m.starts_with('a') => (m[1..].parse().unwrap(), false),
         "graded" => (30.0, true),
+        "f30" => (30.0, false),
         _ => panic!("unknown mode {mode}"),
     };
     let q = QualityOptions {
         min_angle_deg: angle,
+        frontal: mode == "f30",
         ..Default::default()
     };
     let mut times = Vec::new();
