@@ -2,6 +2,7 @@
 //! nearest-triangle queries.
 
 pub mod constructions;
+pub(crate) mod expansion;
 pub mod nearest;
 pub mod polygon;
 pub mod predicates;

@@ -12,6 +12,7 @@ use robust::Coord;
 const EPS: f64 = f64::EPSILON * 0.5; // 2^-53, the unit roundoff
 const CCW_ERR_A: f64 = (3.0 + 16.0 * EPS) * EPS;
 const ICC_ERR_A: f64 = (10.0 + 96.0 * EPS) * EPS;
+const ICC_ERR_B: f64 = (4.0 + 48.0 * EPS) * EPS;
 
 #[inline]
 fn coord(p: [f64; 2]) -> Coord<f64> {
@@ -133,7 +134,59 @@ fn incircle_exact(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2]) -> f64 {
         let (al, bl, cl) = (ax * ax + ay * ay, bx * bx + by * by, cx * cx + cy * cy);
         return al * (bx * cy - cx * by) + bl * (cx * ay - ax * cy) + cl * (ax * by - bx * ay);
     }
+    if let Some(det) = incircle_stage_b(a, b, c, d) {
+        return det;
+    }
     robust::incircle(coord(a), coord(b), coord(c), coord(d))
+}
+
+/// Shewchuk's second stage of the in-circle test: the determinant of the rounded differences
+/// `[adx, ady, bdx, bdy, cdx, cdy]`, exactly, as an expansion. Its sign is the answer when the
+/// stage's error bound proves it, or when the differences themselves were exact; `None`
+/// sends the test on to the full exact evaluation. Done here in fixed arrays: the `robust`
+/// crate zero-fills some twenty kilobytes of buffers on every call, which on cocircular input
+/// (points sampled on circles) costs more than all the rest of a triangulation.
+fn incircle_stage_b(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2]) -> Option<f64> {
+    use super::expansion::{cross, scale, sum, two_diff_tail};
+    let (adx, ady) = (a[0] - d[0], a[1] - d[1]);
+    let (bdx, bdy) = (b[0] - d[0], b[1] - d[1]);
+    let (cdx, cdy) = (c[0] - d[0], c[1] - d[1]);
+    // lift(p) * cross: (x*x + y*y) * c as x*(x*c) + y*(y*c), each an exact expansion.
+    let lifted = |x: f64, y: f64, c: &[f64], out: &mut [f64; 32]| -> usize {
+        let (mut t8, mut xx, mut yy) = ([0.0; 8], [0.0; 16], [0.0; 16]);
+        let n = scale(c, x, &mut t8);
+        let nx = scale(&t8[..n], x, &mut xx);
+        let n = scale(c, y, &mut t8);
+        let ny = scale(&t8[..n], y, &mut yy);
+        sum(&xx[..nx], &yy[..ny], out)
+    };
+    let (mut bc, mut ca, mut ab) = ([0.0; 4], [0.0; 4], [0.0; 4]);
+    let nbc = cross(bdx, cdy, cdx, bdy, &mut bc);
+    let nca = cross(cdx, ady, adx, cdy, &mut ca);
+    let nab = cross(adx, bdy, bdx, ady, &mut ab);
+    let (mut adet, mut bdet, mut cdet) = ([0.0; 32], [0.0; 32], [0.0; 32]);
+    let na = lifted(adx, ady, &bc[..nbc], &mut adet);
+    let nb = lifted(bdx, bdy, &ca[..nca], &mut bdet);
+    let nc = lifted(cdx, cdy, &ab[..nab], &mut cdet);
+    let mut abdet = [0.0; 64];
+    let nab2 = sum(&adet[..na], &bdet[..nb], &mut abdet);
+    let mut fin = [0.0; 96];
+    let n = sum(&abdet[..nab2], &cdet[..nc], &mut fin);
+    let det: f64 = fin[..n].iter().sum();
+    let permanent = ((bdx * cdy).abs() + (cdx * bdy).abs()) * (adx * adx + ady * ady)
+        + ((cdx * ady).abs() + (adx * cdy).abs()) * (bdx * bdx + bdy * bdy)
+        + ((adx * bdy).abs() + (bdx * ady).abs()) * (cdx * cdx + cdy * cdy);
+    if det.abs() >= ICC_ERR_B * permanent && det != 0.0 {
+        return Some(det);
+    }
+    // With exact differences the expansion is the determinant itself: its largest component
+    // carries the sign (and is 0 only for 0).
+    let exact = [(a, adx, ady), (b, bdx, bdy), (c, cdx, cdy)]
+        .iter()
+        .all(|&(p, dx, dy)| {
+            two_diff_tail(p[0], d[0], dx) == 0.0 && two_diff_tail(p[1], d[1], dy) == 0.0
+        });
+    exact.then(|| fin[n - 1])
 }
 
 /// The in-circle test with ties broken by symbolic perturbation, for distinct points `a`, `b`,
@@ -222,6 +275,41 @@ mod tests {
         assert_eq!(incircle(a, b, c, [1.0, 1.0]), 0.0);
         let near = [1.0, f64::from_bits(1.0f64.to_bits() - 1)];
         assert!(incircle(a, b, c, near) > 0.0);
+    }
+
+    #[test]
+    fn the_expansion_stage_agrees_with_exact_arithmetic_on_circles() {
+        // Points sampled on circles (nearly cocircular: the first stage cannot decide), moved by
+        // a few ulps or not, at several centres and scales, against robust's exact answer; and
+        // the stage itself, wherever it answers.
+        let mut seed = 5u64;
+        let mut u = || crate::test_rng::lcg(&mut seed);
+        let sign = |x: f64| (x > 0.0) as i8 - (x < 0.0) as i8;
+        let (mut decided, mut total) = (0, 0);
+        for (centre, radius) in [([0.0, 0.0], 1.0), ([0.3, -7.1], 0.035), ([1e3, 2e3], 1e-3)] {
+            for _ in 0..3000 {
+                let mut p = || {
+                    let t = std::f64::consts::TAU * u();
+                    [centre[0] + radius * t.cos(), centre[1] + radius * t.sin()]
+                };
+                let (a, b, c, mut d) = (p(), p(), p(), p());
+                if u() < 0.5 {
+                    d[0] = f64::from_bits(d[0].to_bits().wrapping_add((u() * 8.0) as u64));
+                }
+                if robust::orient2d(coord(a), coord(b), coord(c)) == 0.0 {
+                    continue;
+                }
+                let e = sign(robust::incircle(coord(a), coord(b), coord(c), coord(d)));
+                assert_eq!(sign(incircle(a, b, c, d)), e, "{a:?} {b:?} {c:?} {d:?}");
+                total += 1;
+                if let Some(x) = incircle_stage_b(a, b, c, d) {
+                    decided += 1;
+                    assert_eq!(sign(x), e, "stage B: {a:?} {b:?} {c:?} {d:?}");
+                }
+            }
+        }
+        // The stage is worth having only if it settles most of these.
+        assert!(decided * 2 > total, "{decided} of {total}");
     }
 
     #[test]
