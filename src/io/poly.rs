@@ -34,15 +34,20 @@ impl<'a> Rows<'a> {
         }
     }
 
-    fn row(&mut self, what: &str) -> Result<(usize, Vec<&'a [u8]>)> {
+    /// The next non-empty line; `what` names it for the error (made only when there is one:
+    /// formatting a name per line was most of the time of reading a big file).
+    fn row<S: std::fmt::Display>(
+        &mut self,
+        what: impl FnOnce() -> S,
+    ) -> Result<(usize, Vec<&'a [u8]>)> {
         self.lines
             .next()
-            .ok_or_else(|| Error::parse(format!("the file ends before the {what}")))
+            .ok_or_else(|| Error::parse(format!("the file ends before the {}", what())))
     }
 }
 
 fn read_points(rows: &mut Rows, pslg: &mut Pslg) -> Result<i64> {
-    let (hl, h) = rows.row("point count")?;
+    let (hl, h) = rows.row(|| "point count")?;
     let n = parse_count(h[0], hl, "point count")?;
     let attributes = h
         .get(2)
@@ -57,7 +62,7 @@ fn read_points(rows: &mut Rows, pslg: &mut Pslg) -> Result<i64> {
     }
     let mut first = 0;
     for k in 0..n {
-        let (l, t) = rows.row(&format!("point {k} of {n}"))?;
+        let (l, t) = rows.row(|| format!("point {k} of {n}"))?;
         if t.len() < 3 + attributes + markers.min(1) {
             return Err(Error::parse(format!(
                 "line {l}: point {k} has {} values",
@@ -112,13 +117,13 @@ pub fn parse_poly(bytes: &[u8], node: impl FnOnce() -> Result<Vec<u8>>) -> Resul
         }
         Ok(i as u32)
     };
-    let (sl, sh) = rows.row("segment count")?;
+    let (sl, sh) = rows.row(|| "segment count")?;
     let ns = parse_count(sh[0], sl, "segment count")?;
     let seg_markers = sh
         .get(1)
         .map_or(Ok(0), |t| parse_count(t, sl, "segment marker count"))?;
     for k in 0..ns {
-        let (l, t) = rows.row(&format!("segment {k} of {ns}"))?;
+        let (l, t) = rows.row(|| format!("segment {k} of {ns}"))?;
         if t.len() < 3 + seg_markers.min(1) {
             return Err(Error::parse(format!(
                 "line {l}: segment {k} has {} values",
@@ -134,7 +139,7 @@ pub fn parse_poly(bytes: &[u8], node: impl FnOnce() -> Result<Vec<u8>>) -> Resul
     if let Some((hl, hh)) = rows.lines.next() {
         let nh = parse_count(hh[0], hl, "hole count")?;
         for k in 0..nh {
-            let (l, t) = rows.row(&format!("hole {k} of {nh}"))?;
+            let (l, t) = rows.row(|| format!("hole {k} of {nh}"))?;
             if t.len() < 3 {
                 return Err(Error::parse(format!(
                     "line {l}: hole {k} needs an index and x y"
@@ -147,7 +152,7 @@ pub fn parse_poly(bytes: &[u8], node: impl FnOnce() -> Result<Vec<u8>>) -> Resul
     if let Some((rl, rh)) = rows.lines.next() {
         let nr = parse_count(rh[0], rl, "region count")?;
         for k in 0..nr {
-            let (l, t) = rows.row(&format!("region {k} of {nr}"))?;
+            let (l, t) = rows.row(|| format!("region {k} of {nr}"))?;
             if t.len() < 5 {
                 return Err(Error::parse(format!(
                     "line {l}: region {k} needs an index, x y, attribute and area"

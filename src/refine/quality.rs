@@ -516,9 +516,10 @@ impl Refiner<'_> {
             .iter()
             .map(|&h| next(h))
             .filter(|&e| {
+                // The geometry first: it rules out almost every edge without a map look-up.
                 let (a, b) = (self.p(self.b.t.vert(e)), self.p(self.b.t.vert(next(e))));
-                self.maybe_constrained(e)
-                    && (q[0] - a[0]) * (q[0] - b[0]) + (q[1] - a[1]) * (q[1] - b[1]) < 0.0
+                (q[0] - a[0]) * (q[0] - b[0]) + (q[1] - a[1]) * (q[1] - b[1]) < 0.0
+                    && self.maybe_constrained(e)
             })
             .map(|e| pair(self.b.t.vert(e), self.b.t.vert(next(e))))
             .collect();
@@ -736,14 +737,20 @@ fn find_piece(r: &Refiner, (a, c, h): Piece) -> Option<u32> {
 fn revisit(r: &Refiner, v: u32, bad: &mut BadQueue, segments: Option<&mut Vec<Piece>>) {
     let mut segments = segments;
     debug_assert!(r.star.first().is_some_and(|&h| r.b.t.vert(h) == v));
+    // Only the link edges, and the edges at v when v lies on a segment, can be constrained.
+    let on_segment = r.on_segments.get(v as usize).copied().unwrap_or(false);
     for &h in &r.star {
         let t = h / 3;
         if r.is_bad(t) {
             bad.push(r, t);
         }
         if let Some(segs) = segments.as_deref_mut() {
-            for e in 3 * t..3 * t + 3 {
-                if r.maybe_constrained(e) {
+            let link = next(h);
+            if r.maybe_constrained(link) {
+                segs.push(piece(r, link));
+            }
+            for e in [h, prev(h)] {
+                if on_segment && r.maybe_constrained(e) {
                     segs.push(piece(r, e));
                 }
             }
