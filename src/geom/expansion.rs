@@ -75,37 +75,40 @@ pub(crate) fn scale(e: &[f64], b: f64, h: &mut [f64]) -> usize {
 }
 
 /// e + f, exactly, into `h` (at least their lengths together); returns h's length. Zero
-/// components are dropped.
+/// components are dropped. Components merge smallest magnitude first (Shewchuk's fast
+/// expansion sum, with Two-Sum throughout, which needs no ordering of its operands).
 pub(crate) fn sum(e: &[f64], f: &[f64], h: &mut [f64]) -> usize {
     let (mut i, mut j, mut n) = (0, 0, 0);
-    // Components are taken smallest magnitude first from either list.
-    let take_e =
-        |i: usize, j: usize| j >= f.len() || (i < e.len() && (f[j] > e[i]) == (f[j] > -e[i]));
-    if e.is_empty() && f.is_empty() {
-        h[0] = 0.0;
-        return 1;
-    }
-    let mut q = if take_e(i, j) {
-        i += 1;
-        e[i - 1]
-    } else {
-        j += 1;
-        f[j - 1]
-    };
-    while i < e.len() || j < f.len() {
-        let x = if take_e(i, j) {
-            i += 1;
-            e[i - 1]
+    let mut q = 0.0;
+    let mut started = false;
+    let mut add = |x: f64, q: &mut f64, n: &mut usize, h: &mut [f64]| {
+        if started {
+            let (s, low) = two_sum(*q, x);
+            if low != 0.0 {
+                h[*n] = low;
+                *n += 1;
+            }
+            *q = s;
         } else {
-            j += 1;
-            f[j - 1]
-        };
-        let (s, low) = two_sum(q, x);
-        if low != 0.0 {
-            h[n] = low;
-            n += 1;
+            *q = x;
+            started = true;
         }
-        q = s;
+    };
+    while i < e.len() && j < f.len() {
+        let (a, b) = (e[i], f[j]);
+        if (b > a) == (b > -a) {
+            add(a, &mut q, &mut n, h);
+            i += 1;
+        } else {
+            add(b, &mut q, &mut n, h);
+            j += 1;
+        }
+    }
+    for &x in &e[i..] {
+        add(x, &mut q, &mut n, h);
+    }
+    for &x in &f[j..] {
+        add(x, &mut q, &mut n, h);
     }
     if q != 0.0 || n == 0 {
         h[n] = q;
