@@ -230,6 +230,11 @@ impl Refiner<'_> {
 
     /// A triangle whose smallest angle is between two segments at an input point.
     fn in_small_input_angle(&self, t: u32) -> bool {
+        let junction = |v: u32| self.junction.get(v as usize).copied().unwrap_or(false);
+        if !self.b.t.tris[t as usize].into_iter().any(junction) {
+            // No corner at a junction of segments (most triangles): no angle to measure.
+            return false;
+        }
         let (angle, k) = self.smallest(t);
         if angle >= self.min_angle {
             return false;
@@ -248,6 +253,11 @@ impl Refiner<'_> {
     /// chase the angle down to the apex.
     fn in_shell_of_small_angle(&self, t: u32) -> bool {
         let tri = self.b.t.tris[t as usize];
+        let on = |v: u32| self.on_segment.get(v as usize).is_some_and(|&s| s != NONE);
+        if tri.into_iter().filter(|&v| on(v)).count() < 2 {
+            // The shortest edge cannot join two points on segments.
+            return false;
+        }
         let len = |a: u32, b: u32| {
             let (p, q) = (self.p(a), self.p(b));
             (p[0] - q[0]).hypot(p[1] - q[1])
@@ -276,17 +286,17 @@ impl Refiner<'_> {
         small && (du - dw).abs() <= 0.05 * du.max(dw)
     }
 
-    fn shortest_edge(&self, t: u32) -> f64 {
+    fn shortest_edge_squared(&self, t: u32) -> f64 {
         let [a, b, c] = self.corners(t);
-        let d = |p: [f64; 2], q: [f64; 2]| (p[0] - q[0]).hypot(p[1] - q[1]);
-        d(a, b).min(d(b, c)).min(d(c, a))
+        let d2 = |p: [f64; 2], q: [f64; 2]| (p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2);
+        d2(a, b).min(d2(b, c)).min(d2(c, a))
     }
 
     /// A bad triangle that refinement leaves alone.
     fn unfixable(&self, t: u32) -> bool {
-        self.in_small_input_angle(t)
+        self.shortest_edge_squared(t) < self.floor * self.floor
+            || self.in_small_input_angle(t)
             || self.in_shell_of_small_angle(t)
-            || self.shortest_edge(t) < self.floor
     }
 
     /// Where a bad triangle's point goes: its circumcentre, or, when that is farther from the
