@@ -34,7 +34,8 @@ pub struct QualityOptions {
     /// one (or to a segment) gets its new point on the bisector of that shared edge, where it
     /// makes a near-equilateral triangle of the local size on it, never past the triangle's
     /// circumcentre; triangles with no such edge get the usual off-centre. The mesh grows
-    /// inward from the boundary in rows of well-shaped triangles.
+    /// inward from the boundary in rows of well-shaped triangles. Above a 30-degree bound
+    /// only triangles too big and not skinny get frontal points.
     pub frontal: bool,
     /// Passes of smoothing of the added interior points once the bounds are met (0: none):
     /// each point moves to the mean of its neighbours (Laplacian) when that inverts nothing,
