@@ -133,32 +133,31 @@ fn random_graphs_end_without_a_budget_and_report_what_they_leave() {
             convex_hull: true,
             ..Default::default()
         };
-        let q = QualityOptions {
-            min_angle_deg: 28.0,
-            max_area: 0.0,
-            max_steiner: None,
-            ..Default::default()
-        };
-        let res = refine_pslg(&p, &o, &q).unwrap();
-        assert_eq!(res.outcome, Outcome::Complete, "round {round}");
-        assert_eq!(
-            res.num_bad, res.num_small_input_angle,
-            "round {round}: every triangle left is accounted for"
-        );
-        let hull_area = area_and_min_angle(&triangulate_pslg(&p, &o).unwrap().mesh).0;
-        assert!(
-            (area_and_min_angle(&res.cdt.mesh).0 - hull_area).abs() < 1e-9,
-            "round {round}"
-        );
-        let cons: std::collections::HashSet<(u32, u32)> = res
-            .cdt
-            .constrained_edges
-            .iter()
-            .map(|e| (e[0], e[1]))
-            .collect();
-        let c = check_delaunay_with(&res.cdt.mesh, |a, b| cons.contains(&(a.min(b), a.max(b))))
-            .unwrap();
-        assert!(c.is_delaunay(), "round {round}: {c:?}");
+        // Off-centres, frontal points, and either smoothed.
+        for (frontal, smoothing_passes) in [(false, 0), (true, 0), (false, 2), (true, 2)] {
+            let q = QualityOptions {
+                min_angle_deg: 28.0,
+                max_area: 0.0,
+                max_steiner: None,
+                frontal,
+                smoothing_passes,
+                ..Default::default()
+            };
+            let what = format!("round {round}, frontal {frontal}, {smoothing_passes} passes");
+            let res = refine_pslg(&p, &o, &q).unwrap();
+            assert_eq!(res.outcome, Outcome::Complete, "{what}");
+            assert_eq!(
+                res.num_bad, res.num_small_input_angle,
+                "{what}: every triangle left is accounted for"
+            );
+            let hull_area = area_and_min_angle(&triangulate_pslg(&p, &o).unwrap().mesh).0;
+            assert!(
+                (area_and_min_angle(&res.cdt.mesh).0 - hull_area).abs() < 1e-9,
+                "{what}"
+            );
+            assert!(segments_covered(&p, &res.cdt), "{what}");
+            assert_constrained_delaunay(&what, &res.cdt);
+        }
     }
 }
 
@@ -170,56 +169,66 @@ fn airfoils_in_a_box_graded() {
         let (_, air) = read_selig(dir.join(format!("{name}.dat"))).unwrap();
         let p = airfoil_in_box(&air, 20.0).unwrap();
         let size = |q: [f64; 2]| 0.01 + 0.2 * distance_to_polygon(q, &air);
-        let q = QualityOptions {
-            min_angle_deg: 28.0,
-            max_area: 0.0,
-            max_steiner: Some(500_000),
-            ..Default::default()
-        };
-        let r =
-            umesh::refine::quality::refine_pslg_sized(&p, &CdtOptions::default(), &q, Some(&size))
-                .unwrap();
-        assert_eq!(r.outcome, Outcome::Complete, "{name}");
-        assert_eq!(r.num_bad, r.num_small_input_angle, "{name}");
-        let m = &r.cdt.mesh;
-        // The domain: the box less the airfoil, from their polygons alone.
-        let poly_area = |pts: &[[f64; 2]]| {
-            (0..pts.len())
-                .map(|i| {
-                    pts[i][0] * pts[(i + 1) % pts.len()][1]
-                        - pts[i][1] * pts[(i + 1) % pts.len()][0]
-                })
-                .sum::<f64>()
-                .abs()
-                / 2.0
-        };
-        let (lo, hi) = air
-            .iter()
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), q| {
-                (a.min(q[0]), b.max(q[0]))
-            });
-        let want = (40.0 * (hi - lo)).powi(2) - poly_area(&air);
-        let (area, min, _) = area_and_min_angle(m);
-        assert!(
-            (area - want).abs() <= 1e-9 * want,
-            "{name}: {area} vs {want}"
-        );
-        if r.num_small_input_angle == 0 {
-            assert!(min >= 28.0 - 1e-9, "{name}: {min}");
+        // Off-centres, and frontal points with smoothing: the grading holds either way.
+        for frontal in [false, true] {
+            let q = QualityOptions {
+                min_angle_deg: 28.0,
+                max_area: 0.0,
+                max_steiner: Some(500_000),
+                frontal,
+                smoothing_passes: if frontal { 2 } else { 0 },
+                ..Default::default()
+            };
+            let name = format!("{name}, frontal {frontal}");
+            let r = umesh::refine::quality::refine_pslg_sized(
+                &p,
+                &CdtOptions::default(),
+                &q,
+                Some(&size),
+            )
+            .unwrap();
+            assert_eq!(r.outcome, Outcome::Complete, "{name}");
+            assert_eq!(r.num_bad, r.num_small_input_angle, "{name}");
+            let m = &r.cdt.mesh;
+            // The domain: the box less the airfoil, from their polygons alone.
+            let poly_area = |pts: &[[f64; 2]]| {
+                (0..pts.len())
+                    .map(|i| {
+                        pts[i][0] * pts[(i + 1) % pts.len()][1]
+                            - pts[i][1] * pts[(i + 1) % pts.len()][0]
+                    })
+                    .sum::<f64>()
+                    .abs()
+                    / 2.0
+            };
+            let (lo, hi) = air
+                .iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), q| {
+                    (a.min(q[0]), b.max(q[0]))
+                });
+            let want = (40.0 * (hi - lo)).powi(2) - poly_area(&air);
+            let (area, min, _) = area_and_min_angle(m);
+            assert!(
+                (area - want).abs() <= 1e-9 * want,
+                "{name}: {area} vs {want}"
+            );
+            if r.num_small_input_angle == 0 {
+                assert!(min >= 28.0 - 1e-9, "{name}: {min}");
+            }
+            // Graded: no triangle bigger than the equilateral one of the size at its centroid.
+            for t in m.triangles() {
+                let pt = |v: u32| [m.point(v as usize)[0], m.point(v as usize)[1]];
+                let (a, b, c) = (pt(t[0]), pt(t[1]), pt(t[2]));
+                let ar = ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])) / 2.0;
+                let h = size([(a[0] + b[0] + c[0]) / 3.0, (a[1] + b[1] + c[1]) / 3.0]);
+                assert!(ar <= h * h * 3f64.sqrt() / 4.0 * (1.0 + 1e-12), "{name}");
+            }
+            eprintln!(
+                "{name}: {} triangles, min angle {min:.2}, {} small-angle triangles",
+                m.num_triangles(),
+                r.num_small_input_angle
+            );
         }
-        // Graded: no triangle bigger than the equilateral one of the size at its centroid.
-        for t in m.triangles() {
-            let pt = |v: u32| [m.point(v as usize)[0], m.point(v as usize)[1]];
-            let (a, b, c) = (pt(t[0]), pt(t[1]), pt(t[2]));
-            let ar = ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])) / 2.0;
-            let h = size([(a[0] + b[0] + c[0]) / 3.0, (a[1] + b[1] + c[1]) / 3.0]);
-            assert!(ar <= h * h * 3f64.sqrt() / 4.0 * (1.0 + 1e-12), "{name}");
-        }
-        eprintln!(
-            "{name}: {} triangles, min angle {min:.2}, {} small-angle triangles",
-            m.num_triangles(),
-            r.num_small_input_angle
-        );
     }
 }
 
