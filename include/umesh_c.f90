@@ -318,8 +318,8 @@ module umesh_c
     integer(c_int32_t) :: conforming
     ! Non-zero: frontal point placement. A bad triangle next to a good one (or to a segment)
     ! gets its new point where it makes a near-equilateral triangle of the local size (from
-    ! max_area, the region bounds or size; else the shared edge's length) on the shared
-    ! edge, so rows of well-shaped triangles grow in from the boundary; a higher mean
+    ! max_area, the region bounds or size; else 1.2 times the shared edge's length) on the
+    ! shared edge, so rows of well-shaped triangles grow in from the boundary; a higher mean
     ! quality than off-centre insertion at a similar count. Above a 30-degree min_angle_deg
     ! only triangles too big and not skinny get frontal points (the rest off-centres, which
     ! need far fewer points there). 0 (default): off-centres.
