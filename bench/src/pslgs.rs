@@ -65,28 +65,3 @@ pub fn write_poly(
     }
     f.flush()
 }
-
-/// The smallest angle of a mesh and the mean of its triangles' smallest angles, in degrees.
-pub fn min_angles(xy: &[f64], tris: &[[u32; 3]]) -> (f64, f64) {
-    let p = |v: u32| [xy[2 * v as usize], xy[2 * v as usize + 1]];
-    let mut lo = f64::INFINITY;
-    let mut sum = 0.0;
-    for t in tris {
-        let [a, b, c] = t.map(p);
-        let d = |u: [f64; 2], v: [f64; 2]| (u[0] - v[0]).hypot(u[1] - v[1]);
-        let (la, lb, lc) = (d(b, c), d(c, a), d(a, b));
-        // The smallest angle is opposite the shortest edge (law of cosines).
-        let (s, u, w) = if la <= lb && la <= lc {
-            (la, lb, lc)
-        } else if lb <= lc {
-            (lb, la, lc)
-        } else {
-            (lc, la, lb)
-        };
-        let cos = ((u * u + w * w - s * s) / (2.0 * u * w)).clamp(-1.0, 1.0);
-        let angle = cos.acos().to_degrees();
-        lo = lo.min(angle);
-        sum += angle;
-    }
-    (lo, sum / tris.len().max(1) as f64)
-}

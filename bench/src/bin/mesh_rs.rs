@@ -54,7 +54,8 @@ fn main() {
         mesh = Some(m);
     }
     let m = mesh.unwrap();
-    let (lo, mean) = umesh_bench::pslgs::min_angles(m.coords(), m.triangles());
+    let (q, _) = umesh::mesh::quality::quality(&m, false);
+    let (lo, mean) = (q.min_angle, q.mean_min_angle);
     let set = std::path::Path::new(path)
         .file_stem()
         .unwrap()
