@@ -106,8 +106,8 @@ struct Refiner<'a> {
     /// For each point added on a segment, the input segment; `NONE` for other points.
     on_segment: Vec<u32>,
     /// Per vertex: whether it lies on a segment (or a constrained hull edge), so that its
-    /// edges may be constrained.
-    on_segments: Vec<bool>,
+    /// edges may be constrained; see [`Self::on_segments`].
+    segment_vertex: Vec<bool>,
     /// No triangle with a shorter edge is split and no shorter segment piece: the input's
     /// shortest edge over 64. It bounds how fine refinement can go, so it always ends.
     floor: f64,
@@ -152,8 +152,18 @@ impl Refiner<'_> {
     /// before the map is asked, which most edges of a refined mesh spare it.
     #[inline]
     fn maybe_constrained(&self, h: u32) -> bool {
-        let on = |v: u32| self.on_segments.get(v as usize).copied().unwrap_or(false);
-        on(self.b.t.vert(h)) && on(self.b.t.vert(next(h))) && self.b.is_constrained(h)
+        self.on_segments(self.b.t.vert(h))
+            && self.on_segments(self.b.t.vert(next(h)))
+            && self.b.is_constrained(h)
+    }
+
+    /// Whether vertex v lies on a segment or a constrained hull edge (input point or split).
+    #[inline]
+    fn on_segments(&self, v: u32) -> bool {
+        self.segment_vertex
+            .get(v as usize)
+            .copied()
+            .unwrap_or(false)
     }
 
     fn area_bound(&self, t: u32) -> f64 {
@@ -180,11 +190,9 @@ impl Refiner<'_> {
     /// cosines and both sides squared (A is at most 60 degrees, so cos A > 0), no root and no
     /// arc tangent.
     fn skinny(&self, t: u32) -> bool {
-        self.min_angle > 0.0 && self.skinny_at(t, self.cos2_min)
-    }
-
-    /// Whether triangle t's smallest angle has a squared cosine above `cos2`.
-    fn skinny_at(&self, t: u32, cos2: f64) -> bool {
+        if self.min_angle <= 0.0 {
+            return false;
+        }
         let [p, q, r] = self.corners(t);
         let d2 = |u: [f64; 2], v: [f64; 2]| (u[0] - v[0]).powi(2) + (u[1] - v[1]).powi(2);
         let (x, y, z) = (d2(q, r), d2(r, p), d2(p, q));
@@ -196,7 +204,7 @@ impl Refiner<'_> {
             (z, x, y)
         };
         let num = b + c - a;
-        num > 0.0 && num * num > 4.0 * cos2 * b * c
+        num > 0.0 && num * num > 4.0 * self.cos2_min * b * c
     }
 
     /// Whether frontal placement suits bad triangle t: always up to a 30-degree bound; above
@@ -394,15 +402,15 @@ impl Refiner<'_> {
         Some([m[0] + d * n[0], m[1] + d * n[1]])
     }
 
-    /// The smallest angle (radians) of the triangles around vertex v, from its star.
-    fn star_min_angle(&self, star: &[u32]) -> f64 {
-        star.iter()
-            .map(|&h| self.smallest(h / 3).0)
-            .fold(f64::INFINITY, f64::min)
-    }
-
-    fn star_mean_angle(&self, star: &[u32]) -> f64 {
-        star.iter().map(|&h| self.smallest(h / 3).0).sum::<f64>() / star.len() as f64
+    /// The smallest and the mean smallest angle (radians) of the triangles of a star.
+    fn star_angles(&self, star: &[u32]) -> (f64, f64) {
+        let (mut min, mut sum) = (f64::INFINITY, 0.0);
+        for &h in star {
+            let a = self.smallest(h / 3).0;
+            min = min.min(a);
+            sum += a;
+        }
+        (min, sum / star.len() as f64)
     }
 
     /// Smoothing passes over the interior points refinement added: each goes to the mean of
@@ -415,66 +423,74 @@ impl Refiner<'_> {
         let nv = self.b.t.pts.len() / 2;
         let mut star = Vec::new();
         for _ in 0..passes {
-            let mut moved_now = 0;
+            let before = moved;
             for v in self.num_input as u32..nv as u32 {
-                if self.on_segments.get(v as usize).copied().unwrap_or(false) {
+                if self.on_segments(v) {
                     continue;
                 }
                 self.b.around_into(v, &mut star);
-                // Interior of the domain only: a closed star of domain triangles.
-                let closed = star.iter().all(|&h| {
-                    self.b.t.twin[prev(h) as usize] != NONE && self.label[(h / 3) as usize] >= 0
-                });
-                if !closed {
+                if !self.smooth_vertex(v, &star) {
                     continue;
                 }
-                let (mut lx, mut ly) = (0.0, 0.0);
+                moved += 1;
                 for &h in &star {
-                    let w = self.p(self.b.t.vert(next(h)));
-                    lx += w[0];
-                    ly += w[1];
-                }
-                let target = [lx / star.len() as f64, ly / star.len() as f64];
-                let old = self.p(v);
-                if target == old {
-                    continue;
-                }
-                let before = self.star_min_angle(&star);
-                let mean_before = self.star_mean_angle(&star);
-                let was_bad: Vec<bool> = star.iter().map(|&h| self.is_bad(h / 3)).collect();
-                self.b.t.pts[2 * v as usize] = target[0];
-                self.b.t.pts[2 * v as usize + 1] = target[1];
-                let ok = star.iter().zip(&was_bad).all(|(&h, &bad)| {
-                    let [a, b, c] = self.corners(h / 3);
-                    // The link edge opposite v, if constrained, must not be encroached.
-                    let e = next(h);
-                    orient2d(a, b, c) > 0.0
-                        && (bad || !self.is_bad(h / 3))
-                        && !(self.maybe_constrained(e) && self.encroached(e))
-                }) && {
-                    let after = self.star_min_angle(&star);
-                    after >= before.min(self.min_angle) && self.star_mean_angle(&star) > mean_before
-                };
-                if !ok {
-                    self.b.t.pts[2 * v as usize] = old[0];
-                    self.b.t.pts[2 * v as usize + 1] = old[1];
-                    continue;
-                }
-                moved_now += 1;
-                for &h in &star {
-                    let (x, y) = (self.b.t.vert(h), self.b.t.vert(next(h)));
-                    touched.push((x, y));
-                    let e = next(h);
-                    touched.push((self.b.t.vert(e), self.b.t.vert(next(e))));
+                    for e in [h, next(h)] {
+                        touched.push((self.b.t.vert(e), self.b.t.vert(next(e))));
+                    }
                 }
             }
-            moved += moved_now;
-            if moved_now == 0 {
+            if moved == before {
                 break;
             }
         }
         self.b.restore_delaunay(touched);
         moved
+    }
+
+    /// Moves interior vertex v (its star given) to its neighbours' mean when that is harmless
+    /// and helps; whether it moved.
+    fn smooth_vertex(&mut self, v: u32, star: &[u32]) -> bool {
+        // Interior of the domain only: a closed star of domain triangles.
+        let closed = star
+            .iter()
+            .all(|&h| self.b.t.twin[prev(h) as usize] != NONE && self.label[(h / 3) as usize] >= 0);
+        if !closed {
+            return false;
+        }
+        let (mut lx, mut ly) = (0.0, 0.0);
+        for &h in star {
+            let w = self.p(self.b.t.vert(next(h)));
+            lx += w[0];
+            ly += w[1];
+        }
+        let target = [lx / star.len() as f64, ly / star.len() as f64];
+        let old = self.p(v);
+        if target == old {
+            return false;
+        }
+        let (min_before, mean_before) = self.star_angles(star);
+        let was_bad: Vec<bool> = star.iter().map(|&h| self.is_bad(h / 3)).collect();
+        let set = |r: &mut Self, p: [f64; 2]| {
+            r.b.t.pts[2 * v as usize] = p[0];
+            r.b.t.pts[2 * v as usize + 1] = p[1];
+        };
+        set(self, target);
+        let harmless = star.iter().zip(&was_bad).all(|(&h, &bad)| {
+            let [a, b, c] = self.corners(h / 3);
+            // The link edge opposite v, if constrained, must not be encroached.
+            let e = next(h);
+            orient2d(a, b, c) > 0.0
+                && (bad || !self.is_bad(h / 3))
+                && !(self.maybe_constrained(e) && self.encroached(e))
+        });
+        let helps = harmless && {
+            let (min_after, mean_after) = self.star_angles(star);
+            min_after >= min_before.min(self.min_angle) && mean_after > mean_before
+        };
+        if !helps {
+            set(self, old);
+        }
+        helps
     }
 
     /// Whether the constrained edge of half-edge h has a vertex in its diametral circle
@@ -607,8 +623,8 @@ impl Refiner<'_> {
         let m = self.insert(q, Location::OnEdge(h));
         self.on_segment.resize(m as usize + 1, NONE);
         self.on_segment[m as usize] = s;
-        self.on_segments.resize(m as usize + 1, false);
-        self.on_segments[m as usize] = true;
+        self.segment_vertex.resize(m as usize + 1, false);
+        self.segment_vertex[m as usize] = true;
         self.b.constrained.insert(key(a, m), s);
         self.b.constrained.insert(key(m, b), s);
         m
@@ -749,7 +765,7 @@ fn revisit(r: &Refiner, v: u32, bad: &mut BadQueue, segments: Option<&mut Vec<Pi
     let mut segments = segments;
     debug_assert!(r.star.first().is_some_and(|&h| r.b.t.vert(h) == v));
     // Only the link edges, and the edges at v when v lies on a segment, can be constrained.
-    let on_segment = r.on_segments.get(v as usize).copied().unwrap_or(false);
+    let on_segment = r.on_segments(v);
     for &h in &r.star {
         let t = h / 3;
         if r.is_bad(t) {
@@ -893,10 +909,10 @@ pub fn refine_pslg_with(
         .filter(|&a| a > 0.0)
         .fold(f64::INFINITY, f64::min);
     let floor = (shortest / 64.0).min(smallest_bound.sqrt() / 16.0);
-    let mut on_segments = vec![false; b.t.pts.len() / 2];
+    let mut segment_vertex = vec![false; b.t.pts.len() / 2];
     for &(x, y) in b.constrained.keys() {
-        on_segments[x as usize] = true;
-        on_segments[y as usize] = true;
+        segment_vertex[x as usize] = true;
+        segment_vertex[y as usize] = true;
     }
     let mut r = Refiner {
         size,
@@ -909,7 +925,7 @@ pub fn refine_pslg_with(
         max_area: q.max_area,
         junction: degree.iter().map(|&d| d >= 2).collect(),
         on_segment: Vec::new(),
-        on_segments,
+        segment_vertex,
         added: 0,
         no_boundary_steiner: q.no_boundary_steiner,
         frontal: q.frontal,
