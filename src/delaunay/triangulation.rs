@@ -473,10 +473,8 @@ impl Triangulation {
         let d = self.vert(prev(g));
         let (tbc, tca) = (self.twin[next(h) as usize], self.twin[prev(h) as usize]);
         let (tad, tdb) = (self.twin[next(g) as usize], self.twin[prev(g) as usize]);
-        if self.journal.active {
-            for s in [t, u, tbc / 3, tca / 3, tad / 3, tdb / 3] {
-                self.save(s);
-            }
+        for s in [t, u, tbc / 3, tca / 3, tad / 3, tdb / 3] {
+            self.save(s);
         }
         self.set_tri(t, a, d, c);
         self.set_tri(u, d, b, c);
