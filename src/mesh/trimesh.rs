@@ -215,55 +215,98 @@ impl TriMesh {
     }
 }
 
-/// Twins by a counting sort of the half-edges on their smaller endpoint: each bucket then holds
-/// both half-edges of each of its edges, tagged with the other endpoint and the direction, so
-/// the pairing is a scan of short contiguous runs. Anything unusual (an edge of more than two
-/// half-edges, or two the same way) falls back to the edge grouping, which names the edge.
+/// Twins by a counting sort of half the half-edges on their smaller endpoint, so the pairing
+/// is a scan of short contiguous runs. Anything unusual (an edge of more than two half-edges,
+/// or two the same way) falls back to the edge grouping, which names the edge.
 fn build_twins(mesh: &TriMesh) -> Result<Vec<u32>> {
-    const UP: u32 = 1 << 31;
+    // Only the half-edges running from the larger endpoint to the smaller ("down") go into
+    // buckets, one per smaller endpoint; each "up" half-edge then looks for its twin in the
+    // bucket of its origin. That halves the scatter and the memory of a sort of every
+    // half-edge. Anything not two opposite half-edges (a third on an edge, or two the same
+    // way round) shows as a taken or doubled match, or as a repeated edge among the few left
+    // unmatched, and goes to the general grouping, which names the edge.
     let tris = mesh.triangles();
     let nv = mesh.num_vertices();
     let nh = 3 * tris.len();
+    if nh >= 1 << 31 {
+        // The tag bit below needs it free in every half-edge index.
+        return build_twins_grouped(mesh);
+    }
     let flat = tris.as_flattened();
+    let next = |h: usize| if h % 3 == 2 { h - 2 } else { h + 1 };
     let mut start = vec![0u32; nv + 1];
     for t in tris {
         for i in 0..3 {
-            start[t[i].min(t[(i + 1) % 3]) as usize + 1] += 1;
+            let (a, b) = (t[i], t[(i + 1) % 3]);
+            if a > b {
+                start[b as usize + 1] += 1;
+            }
         }
     }
     for v in 0..nv {
         start[v + 1] += start[v];
     }
-    // Entry: (other endpoint | UP when the half-edge runs from the smaller one, half-edge).
-    let mut out = vec![(0u32, 0u32); nh];
-    {
-        let mut fill = start.clone();
-        for (h, &a) in flat.iter().enumerate() {
-            let b = flat[if h % 3 == 2 { h - 2 } else { h + 1 }];
-            let (lo, key) = if a < b { (a, b | UP) } else { (b, a) };
-            let s = &mut fill[lo as usize];
-            out[*s as usize] = (key, h as u32);
+    // Entry: (origin of the down half-edge, the half-edge), in the bucket of its target.
+    let mut down = vec![(0u32, 0u32); start[nv] as usize];
+    for (h, &a) in flat.iter().enumerate() {
+        let b = flat[next(h)];
+        if a > b {
+            let s = &mut start[b as usize];
+            down[*s as usize] = (a, h as u32);
             *s += 1;
         }
     }
+    // Each bucket's fill moved its start to the next bucket's; shift back.
+    for v in (1..=nv).rev() {
+        start[v] = start[v - 1];
+    }
+    start[0] = 0;
+    // A matched down half-edge is tagged in its bucket entry, which the scan has just read,
+    // rather than tested in `twin`, which would be a cache miss per edge; its twin is written
+    // in a later pass of stores alone.
+    const TAKEN: u32 = 1 << 31;
     let mut twin = vec![NONE; nh];
-    for v in 0..nv {
-        let run = &out[start[v] as usize..start[v + 1] as usize];
-        for (i, &(ki, hi)) in run.iter().enumerate() {
-            let other = ki & !UP;
-            let mut partner = NONE;
-            for (j, &(kj, hj)) in run.iter().enumerate() {
-                if j == i || kj & !UP != other {
-                    continue;
-                }
-                if kj == ki || partner != NONE {
-                    // Same way round, or a third half-edge on the edge.
+    let mut unmatched: Vec<(u32, u32)> = Vec::new();
+    for (h, &a) in flat.iter().enumerate() {
+        let b = flat[next(h)];
+        if a > b {
+            continue;
+        }
+        let bucket = &mut down[start[a as usize] as usize..start[a as usize + 1] as usize];
+        let mut found = None;
+        for (k, &(o, _)) in bucket.iter().enumerate() {
+            if o == b {
+                if found.is_some() {
                     return build_twins_grouped(mesh);
                 }
-                partner = hj;
+                found = Some(k);
             }
-            twin[hi as usize] = partner;
         }
+        match found {
+            None => unmatched.push((a, b)),
+            Some(k) if bucket[k].1 & TAKEN != 0 => return build_twins_grouped(mesh),
+            Some(k) => {
+                twin[h] = bucket[k].1;
+                bucket[k].1 |= TAKEN;
+            }
+        }
+    }
+    for (h, &a) in flat.iter().enumerate() {
+        let d = twin[h];
+        if a < flat[next(h)] && d != NONE {
+            twin[d as usize] = h as u32;
+        }
+    }
+    for v in 0..nv {
+        for &(o, d) in &down[start[v] as usize..start[v + 1] as usize] {
+            if d & TAKEN == 0 {
+                unmatched.push((v as u32, o));
+            }
+        }
+    }
+    unmatched.sort_unstable();
+    if unmatched.windows(2).any(|w| w[0] == w[1]) {
+        return build_twins_grouped(mesh);
     }
     Ok(twin)
 }
@@ -377,5 +420,57 @@ mod tests {
         );
         let e = TriMesh::new(2, c, vec![[0, 2, 2]]).unwrap_err();
         assert!(e.message().contains("triangle 0 repeats"), "{e}");
+    }
+
+    /// Every way two, three or four triangles can meet on an edge, in both index orders: the
+    /// fast pairing agrees with the general grouping, twins or error.
+    #[test]
+    fn pairing_agrees_with_the_grouping() {
+        let c = vec![0.0; 3 * 8];
+        // Triangles on the edge (0, 1): each is 0 1 x (up) or 1 0 x (down), x in 2..8.
+        let mut cases = 0;
+        for n in 1..=4usize {
+            for mask in 0..1u32 << n {
+                let mut tris: Vec<[u32; 3]> = (0..n)
+                    .map(|k| {
+                        let x = 2 + k as u32;
+                        if mask >> k & 1 == 1 {
+                            [0, 1, x]
+                        } else {
+                            [1, 0, x]
+                        }
+                    })
+                    .collect();
+                for swap in [false, true] {
+                    if swap {
+                        // The same meshes with the edge's endpoints exchanged in numbering.
+                        for t in &mut tris {
+                            for v in t.iter_mut() {
+                                *v = match *v {
+                                    0 => 1,
+                                    1 => 0,
+                                    x => x,
+                                };
+                            }
+                        }
+                    }
+                    let m = TriMesh::new(3, c.clone(), tris.clone()).unwrap();
+                    let fast = build_twins(&m);
+                    let general = build_twins_grouped(&m);
+                    match (&fast, &general) {
+                        (Ok(a), Ok(b)) => assert_eq!(a, b, "{tris:?}"),
+                        (Err(a), Err(b)) => assert_eq!(a.message(), b.message()),
+                        _ => panic!("{tris:?}: {fast:?} against {general:?}"),
+                    }
+                    cases += 1;
+                }
+            }
+        }
+        assert_eq!(cases, 60);
+        // Two opposite triangles are twins; two the same way round are not.
+        let m = TriMesh::new(3, c.clone(), vec![[0, 1, 2], [1, 0, 3]]).unwrap();
+        assert_eq!(m.twins().unwrap(), &[3, NONE, NONE, 0, NONE, NONE]);
+        let m = TriMesh::new(3, c, vec![[0, 1, 2], [0, 1, 3]]).unwrap();
+        assert_eq!(m.twins().unwrap_err().kind(), ErrorKind::Topology);
     }
 }
