@@ -12,10 +12,15 @@ pub struct FaceSoup {
     pub dim: usize,
     /// `dim` values per vertex.
     pub coords: Vec<f64>,
-    /// Face `f` is `indices[offsets[f]..offsets[f + 1]]`.
-    pub offsets: Vec<usize>,
-    /// Vertex indices of all faces, checked to be in range.
+    /// Vertex indices of all faces, checked to be in range; a reader pushes a face's indices
+    /// here, then calls [`end_face`](Self::end_face).
     pub indices: Vec<u32>,
+    /// Face `f` is `indices[offsets[f]..offsets[f + 1]]`; empty while every face is a
+    /// triangle (face `f` is then `indices[3 * f..3 * f + 3]`), which spares a word per face
+    /// of the common all-triangle file.
+    offsets: Vec<usize>,
+    /// Faces ended so far.
+    num_faces: usize,
 }
 
 impl FaceSoup {
@@ -24,8 +29,9 @@ impl FaceSoup {
         FaceSoup {
             dim,
             coords: Vec::new(),
-            offsets: vec![0],
             indices: Vec::new(),
+            offsets: Vec::new(),
+            num_faces: 0,
         }
     }
 
@@ -49,7 +55,7 @@ impl FaceSoup {
     /// dropped (a closing vertex equal to the first, say); fewer than three distinct vertices or
     /// a vertex met twice is a parse error on `line`.
     pub fn end_face(&mut self, line: usize) -> Result<()> {
-        let start = *self.offsets.last().unwrap();
+        let start = self.offsets.last().copied().unwrap_or(3 * self.num_faces);
         let mut k = start;
         for i in start..self.indices.len() {
             if k > start && self.indices[k - 1] == self.indices[i] {
@@ -79,8 +85,23 @@ impl FaceSoup {
                 )));
             }
         }
-        self.offsets.push(self.indices.len());
+        if face.len() > 3 && self.offsets.is_empty() {
+            self.offsets = (0..=self.num_faces).map(|f| 3 * f).collect();
+        }
+        if !self.offsets.is_empty() {
+            self.offsets.push(self.indices.len());
+        }
+        self.num_faces += 1;
         Ok(())
+    }
+
+    /// Appends a triangle known to have three distinct vertices in range.
+    pub fn push_triangle(&mut self, t: [u32; 3]) {
+        self.indices.extend_from_slice(&t);
+        if !self.offsets.is_empty() {
+            self.offsets.push(self.indices.len());
+        }
+        self.num_faces += 1;
     }
 
     /// The triangle mesh: triangles stay as they are; larger faces are split into triangles
@@ -97,16 +118,20 @@ impl FaceSoup {
     }
 
     fn build(mut self, track: bool) -> Result<(TriMesh, Vec<u32>)> {
-        let nf = self.offsets.len() - 1;
+        let nf = self.num_faces;
         let face = |s: &FaceSoup, f: usize| s.offsets[f]..s.offsets[f + 1];
-        let num_tris: usize = (0..nf).map(|f| face(&self, f).len() - 2).sum();
+        let polygons = !self.offsets.is_empty();
+        let num_tris: usize = if polygons {
+            (0..nf).map(|f| face(&self, f).len() - 2).sum()
+        } else {
+            nf
+        };
         if num_tris > MAX_COUNT {
             return Err(Error::limit(format!(
                 "{num_tris} triangles exceed the limit of {MAX_COUNT}"
             )));
         }
         let mut tris: Vec<[u32; 3]> = Vec::with_capacity(num_tris);
-        let polygons = (0..nf).any(|f| face(&self, f).len() > 3);
         if !polygons {
             tris.extend(self.indices.chunks_exact(3).map(|c| [c[0], c[1], c[2]]));
             let from = if track {

@@ -294,6 +294,13 @@ pub fn read_file_format(path: impl AsRef<Path>, format: Format) -> Result<MeshFi
                 .map_err(|e| e.context(format!("'{}'", ele_path.display())))
         }
         Format::Cgns => read_cgns(path).map_err(context),
+        Format::Obj => Ok(MeshFile::plain(obj::read(path).map_err(|e| {
+            if e.kind() == ErrorKind::Io {
+                e
+            } else {
+                context(e)
+            }
+        })?)),
         Format::StlBinary | Format::StlAscii => {
             Ok(MeshFile::plain(stl::read(path).map_err(|e| {
                 if e.kind() == ErrorKind::Io {

@@ -6,6 +6,7 @@ use super::text::{Lines, parse_f64, parse_i64, show, tokens};
 use crate::error::{Error, Result};
 use crate::mesh::TriMesh;
 use std::io::Write;
+use std::path::Path;
 
 /// Statements of the OBJ format that carry nothing a triangle mesh keeps.
 const SKIPPED: &[&[u8]] = &[
@@ -64,98 +65,145 @@ fn resolve(token: &[u8], count: usize, line: usize, what: &str) -> Result<u32> {
 /// else 3D (a two-coordinate vertex then gets z = 0). Faces with more than three vertices are
 /// split as [`FaceSoup::into_mesh`] says. A line ending in `\` continues on the next.
 pub fn parse(bytes: &[u8]) -> Result<TriMesh> {
-    let mut soup = FaceSoup::new(3);
-    let mut all_2d = true;
-    let (mut num_vt, mut num_vn) = (0usize, 0usize);
-    let mut lines = Lines::new(bytes);
-    let mut joined: Vec<u8> = Vec::new();
-    while let Some((number, mut line)) = lines.next() {
-        if line.last() == Some(&b'\\') {
-            joined.clear();
-            joined.extend_from_slice(&line[..line.len() - 1]);
-            for (_, more) in lines.by_ref() {
-                joined.push(b' ');
-                if more.last() == Some(&b'\\') {
-                    joined.extend_from_slice(&more[..more.len() - 1]);
-                } else {
-                    joined.extend_from_slice(more);
-                    break;
-                }
-            }
-            line = &joined;
+    let mut r = Reader::new();
+    r.lines(bytes, 0)?;
+    r.finish()
+}
+
+/// [`parse`] of the file at `path`, read a few megabytes at a time so that the file is never
+/// held whole beside the mesh. Errors: `Io` when it cannot be read, else those of `parse`.
+pub fn read(path: &Path) -> Result<TriMesh> {
+    read_in_pieces(path, 4 << 20)
+}
+
+fn read_in_pieces(path: &Path, piece: usize) -> Result<TriMesh> {
+    let mut r = Reader::new();
+    let mut line = 0;
+    super::text::for_each_line_chunk_of(path, piece, |chunk| {
+        line = r.lines(chunk, line)?;
+        Ok(())
+    })?;
+    r.finish()
+}
+
+/// What an OBJ parse has gathered so far; lines come in whole (a continued line whole too).
+struct Reader {
+    soup: FaceSoup,
+    all_2d: bool,
+    num_vt: usize,
+    num_vn: usize,
+    joined: Vec<u8>,
+}
+
+impl Reader {
+    fn new() -> Self {
+        Reader {
+            soup: FaceSoup::new(3),
+            all_2d: true,
+            num_vt: 0,
+            num_vn: 0,
+            joined: Vec::new(),
         }
-        let mut tok = tokens(line);
-        let Some(key) = tok.next() else { continue };
-        match key {
-            b"v" => {
-                let mut p = [0.0; 3];
-                let mut n = 0;
-                for t in tok.by_ref().take(3) {
-                    p[n] = parse_f64(t, number, "coordinate")?;
-                    n += 1;
+    }
+
+    /// Parses the lines of `bytes`, numbered on from `line`; returns the last line's number.
+    fn lines(&mut self, bytes: &[u8], line: usize) -> Result<usize> {
+        let soup = &mut self.soup;
+        let joined = &mut self.joined;
+        let mut lines = Lines::new(bytes).numbered_after(line);
+        while let Some((number, mut line)) = lines.next() {
+            if line.last() == Some(&b'\\') {
+                joined.clear();
+                joined.extend_from_slice(&line[..line.len() - 1]);
+                for (_, more) in lines.by_ref() {
+                    joined.push(b' ');
+                    if more.last() == Some(&b'\\') {
+                        joined.extend_from_slice(&more[..more.len() - 1]);
+                    } else {
+                        joined.extend_from_slice(more);
+                        break;
+                    }
                 }
-                if n < 2 {
-                    return Err(Error::parse(format!(
-                        "line {number}: a vertex needs 3 coordinates, found {n}"
-                    )));
-                }
-                // A weight or a colour may follow; they are checked, then dropped.
-                let extra = tok.try_fold(0usize, |k, t| {
-                    parse_f64(t, number, "vertex value").map(|_| k + 1)
-                })?;
-                if n == 3 || extra > 0 {
-                    all_2d = false;
-                }
-                soup.push_vertex(&p, number)?;
+                line = joined;
             }
-            b"f" | b"fo" => {
-                let nv = soup.num_vertices();
-                let mut count = 0;
-                for t in tok {
-                    let mut parts = t.split(|&b| b == b'/');
-                    let v = parts.next().unwrap_or_default();
-                    soup.indices.push(resolve(v, nv, number, "vertex index")?);
-                    if let Some(vt) = parts.next().filter(|p| !p.is_empty()) {
-                        resolve(vt, num_vt, number, "texture index")?;
+            let mut tok = tokens(line);
+            let Some(key) = tok.next() else { continue };
+            match key {
+                b"v" => {
+                    let mut p = [0.0; 3];
+                    let mut n = 0;
+                    for t in tok.by_ref().take(3) {
+                        p[n] = parse_f64(t, number, "coordinate")?;
+                        n += 1;
                     }
-                    if let Some(vn) = parts.next().filter(|p| !p.is_empty()) {
-                        resolve(vn, num_vn, number, "normal index")?;
-                    }
-                    if parts.next().is_some() {
+                    if n < 2 {
                         return Err(Error::parse(format!(
-                            "line {number}: malformed face corner '{}'",
-                            show(t)
+                            "line {number}: a vertex needs 3 coordinates, found {n}"
                         )));
                     }
-                    count += 1;
+                    // A weight or a colour may follow; they are checked, then dropped.
+                    let extra = tok.try_fold(0usize, |k, t| {
+                        parse_f64(t, number, "vertex value").map(|_| k + 1)
+                    })?;
+                    if n == 3 || extra > 0 {
+                        self.all_2d = false;
+                    }
+                    soup.push_vertex(&p, number)?;
                 }
-                if count < 3 {
+                b"f" | b"fo" => {
+                    let nv = soup.num_vertices();
+                    let mut count = 0;
+                    for t in tok {
+                        let mut parts = t.split(|&b| b == b'/');
+                        let v = parts.next().unwrap_or_default();
+                        soup.indices.push(resolve(v, nv, number, "vertex index")?);
+                        if let Some(vt) = parts.next().filter(|p| !p.is_empty()) {
+                            resolve(vt, self.num_vt, number, "texture index")?;
+                        }
+                        if let Some(vn) = parts.next().filter(|p| !p.is_empty()) {
+                            resolve(vn, self.num_vn, number, "normal index")?;
+                        }
+                        if parts.next().is_some() {
+                            return Err(Error::parse(format!(
+                                "line {number}: malformed face corner '{}'",
+                                show(t)
+                            )));
+                        }
+                        count += 1;
+                    }
+                    if count < 3 {
+                        return Err(Error::parse(format!(
+                            "line {number}: a face needs at least 3 vertices, found {count}"
+                        )));
+                    }
+                    soup.end_face(number)?;
+                }
+                b"vt" => self.num_vt += 1,
+                b"vn" => self.num_vn += 1,
+                k if SKIPPED.contains(&k) => {}
+                k => {
                     return Err(Error::parse(format!(
-                        "line {number}: a face needs at least 3 vertices, found {count}"
+                        "line {number}: unknown statement '{}'",
+                        show(k)
                     )));
                 }
-                soup.end_face(number)?;
-            }
-            b"vt" => num_vt += 1,
-            b"vn" => num_vn += 1,
-            k if SKIPPED.contains(&k) => {}
-            k => {
-                return Err(Error::parse(format!(
-                    "line {number}: unknown statement '{}'",
-                    show(k)
-                )));
             }
         }
+        Ok(lines.number())
     }
-    if all_2d && soup.num_vertices() > 0 {
-        soup.coords = soup
-            .coords
-            .chunks_exact(3)
-            .flat_map(|p| [p[0], p[1]])
-            .collect();
-        soup.dim = 2;
+
+    fn finish(mut self) -> Result<TriMesh> {
+        let soup = &mut self.soup;
+        if self.all_2d && soup.num_vertices() > 0 {
+            soup.coords = soup
+                .coords
+                .chunks_exact(3)
+                .flat_map(|p| [p[0], p[1]])
+                .collect();
+            soup.dim = 2;
+        }
+        self.soup.into_mesh()
     }
-    soup.into_mesh()
 }
 
 /// Writes `mesh` as OBJ: `v x y z` lines (z = 0 for a 2D mesh, for other readers' sake) with
@@ -235,5 +283,35 @@ mod tests {
         let mut buf = Vec::new();
         write(&m, &mut buf).unwrap();
         assert_eq!(parse(&buf).unwrap(), m);
+    }
+
+    /// Reading the file a few bytes at a time gives what parsing it whole gives, continued
+    /// lines, comments, CRLF and a missing last newline included, and errors name the same
+    /// line.
+    #[test]
+    fn reading_in_pieces_equals_parsing_whole() {
+        let dir = std::env::temp_dir().join(format!("umesh-obj-pieces-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let good: &[u8] = b"# a comment \\\nv 0 0 0\r\nv 1 0 0 # x\nv 0 1 0\nv 1 1 \\#c\n 0\n\
+            f 1 \\\r\n 2 \\\n 3\nvt 0 0\nf 2 4 3/1";
+        let bad: &[u8] = b"v 0 0 0\nv 1 0 0\nv 0 1 \\\n0\nf 1 \\\n 2 \\\n 5\n";
+        let whole = parse(good).unwrap();
+        let whole_err = parse(bad).unwrap_err();
+        assert_eq!(whole.num_triangles(), 2);
+        let (pg, pb) = (dir.join("good.obj"), dir.join("bad.obj"));
+        std::fs::write(&pg, good).unwrap();
+        std::fs::write(&pb, bad).unwrap();
+        for piece in [1, 2, 3, 5, 8, 13, 1000] {
+            let m = read_in_pieces(&pg, piece).unwrap();
+            assert_eq!(
+                (m.coords(), m.triangles()),
+                (whole.coords(), whole.triangles()),
+                "piece {piece}"
+            );
+            let e = read_in_pieces(&pb, piece).unwrap_err();
+            assert_eq!(e.message(), whole_err.message(), "piece {piece}");
+        }
+        assert!(whole_err.message().starts_with("line 5:"), "{whole_err}");
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 }

@@ -432,8 +432,7 @@ fn read_strips(e: &Element, src: &mut Source, soup: &mut FaceSoup) -> Result<()>
             strip.clear();
             strip.extend(piece.iter().map(|&v| v as u32));
             for t in super::faces::strip_triangles(&strip) {
-                soup.indices.extend_from_slice(&t);
-                soup.offsets.push(soup.indices.len());
+                soup.push_triangle(t);
             }
         }
         Ok(())

@@ -29,6 +29,13 @@ impl<'a> Lines<'a> {
         }
     }
 
+    /// The same lines numbered on from `number` (the first is `number + 1`), for a buffer
+    /// that continues one whose last line was `number`.
+    pub fn numbered_after(mut self, number: usize) -> Self {
+        self.number = number;
+        self
+    }
+
     /// The byte offset of `rest()` within the buffer the lines started from.
     pub fn consumed(&self, start: &[u8]) -> usize {
         start.len() - self.rest.len()
@@ -78,6 +85,86 @@ impl<'a> Iterator for Lines<'a> {
         }
         Some((self.number, line))
     }
+}
+
+/// Calls `f` on the file at `path` in pieces of a few megabytes, each ending at the end of a
+/// line (the last may end without one) that does not end in `\\` (a continued line stays in
+/// one piece), so that a reader of lines never holds the whole file. Errors: `Io` naming the
+/// path, or what `f` returns.
+pub fn for_each_line_chunk(
+    path: &std::path::Path,
+    f: impl FnMut(&[u8]) -> Result<()>,
+) -> Result<()> {
+    for_each_line_chunk_of(path, 4 << 20, f)
+}
+
+/// [`for_each_line_chunk`] reading `piece` bytes at a time.
+pub(crate) fn for_each_line_chunk_of(
+    path: &std::path::Path,
+    piece: usize,
+    mut f: impl FnMut(&[u8]) -> Result<()>,
+) -> Result<()> {
+    use std::io::Read;
+    let io = |e: std::io::Error| {
+        Error::new(
+            crate::ErrorKind::Io,
+            format!("cannot read '{}': {e}", path.display()),
+        )
+    };
+    let mut file = std::fs::File::open(path).map_err(io)?;
+    let mut buf: Vec<u8> = Vec::with_capacity(piece);
+    let mut eof = false;
+    while !eof {
+        // Fill up to a piece past what is kept over, growing for a line longer than a piece.
+        let want = buf.len() + piece;
+        while buf.len() < want {
+            let len = buf.len();
+            buf.resize(want, 0);
+            let n = file.read(&mut buf[len..]);
+            match n {
+                Ok(0) => {
+                    buf.truncate(len);
+                    eof = true;
+                    break;
+                }
+                Ok(n) => buf.truncate(len + n),
+                Err(e) if e.kind() == std::io::ErrorKind::Interrupted => buf.truncate(len),
+                Err(e) => return Err(io(e)),
+            }
+        }
+        let end = if eof {
+            buf.len()
+        } else {
+            line_chunk_end(&buf).unwrap_or(0)
+        };
+        if end > 0 {
+            f(&buf[..end])?;
+            buf.drain(..end);
+        }
+    }
+    Ok(())
+}
+
+/// The length of the longest prefix of `buf` that ends with a newline whose line, read as
+/// [`Lines`] reads it (comment cut, `\r` dropped), does not end in `\\`.
+fn line_chunk_end(buf: &[u8]) -> Option<usize> {
+    let mut end = buf.len();
+    while let Some(nl) = buf[..end].iter().rposition(|&b| b == b'\n') {
+        let from = buf[..nl]
+            .iter()
+            .rposition(|&b| b == b'\n')
+            .map_or(0, |i| i + 1);
+        let mut line = &buf[from..nl];
+        if let Some(c) = line.iter().position(|&b| b == b'#') {
+            line = &line[..c];
+        }
+        let line = line.strip_suffix(b"\r").unwrap_or(line);
+        if line.last() != Some(&b'\\') {
+            return Some(nl + 1);
+        }
+        end = nl;
+    }
+    None
 }
 
 /// The first position of byte `a` or byte `b`, eight bytes at a time (the bit trick finds a
