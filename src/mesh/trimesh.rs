@@ -232,68 +232,61 @@ fn build_twins(mesh: &TriMesh) -> Result<Vec<u32>> {
         // The tag bit below needs it free in every half-edge index.
         return build_twins_grouped(mesh);
     }
-    let flat = tris.as_flattened();
-    let next = |h: usize| if h % 3 == 2 { h - 2 } else { h + 1 };
-    let mut start = vec![0u32; nv + 1];
+    // The half-edges of triangle t, h = 3t + i from corner i to corner i + 1, unrolled.
+    let sides = |t: &[u32; 3]| [(t[0], t[1]), (t[1], t[2]), (t[2], t[0])];
+    // Whether a half-edge runs down is as good as random, so the two passes that sort the
+    // down ones are branch-free: an up half-edge adds zero, and is written to a spare entry
+    // past the end through the spare counter `start[nv + 1]`.
+    let mut start = vec![0u32; nv + 2];
     for t in tris {
-        for i in 0..3 {
-            let (a, b) = (t[i], t[(i + 1) % 3]);
-            if a > b {
-                start[b as usize + 1] += 1;
-            }
+        for (a, b) in sides(t) {
+            start[b as usize + 1] += (a > b) as u32;
         }
     }
     for v in 0..nv {
         start[v + 1] += start[v];
     }
+    let num_down = start[nv] as usize;
+    start[nv + 1] = num_down as u32;
     // Entry: (origin of the down half-edge, the half-edge), in the bucket of its target.
-    let mut down = vec![(0u32, 0u32); start[nv] as usize];
-    for (h, &a) in flat.iter().enumerate() {
-        let b = flat[next(h)];
-        if a > b {
-            let s = &mut start[b as usize];
-            down[*s as usize] = (a, h as u32);
-            *s += 1;
+    let mut down = vec![(0u32, 0u32); num_down + 1];
+    for (t, tri) in tris.iter().enumerate() {
+        for (i, (a, b)) in sides(tri).into_iter().enumerate() {
+            let is_down = a > b;
+            let slot = if is_down { b as usize } else { nv + 1 };
+            let s = &mut start[slot];
+            down[*s as usize] = (a, (3 * t + i) as u32);
+            *s += is_down as u32;
         }
     }
+    down.truncate(num_down);
     // Each bucket's fill moved its start to the next bucket's; shift back.
     for v in (1..=nv).rev() {
         start[v] = start[v - 1];
     }
     start[0] = 0;
     // A matched down half-edge is tagged in its bucket entry, which the scan has just read,
-    // rather than tested in `twin`, which would be a cache miss per edge; its twin is written
-    // in a later pass of stores alone.
+    // rather than tested in `twin`, which would be a cache miss per edge.
     const TAKEN: u32 = 1 << 31;
     let mut twin = vec![NONE; nh];
     let mut unmatched: Vec<(u32, u32)> = Vec::new();
-    for (h, &a) in flat.iter().enumerate() {
-        let b = flat[next(h)];
-        if a > b {
-            continue;
-        }
-        let bucket = &mut down[start[a as usize] as usize..start[a as usize + 1] as usize];
-        let mut found = None;
-        for (k, &(o, _)) in bucket.iter().enumerate() {
-            if o == b {
-                if found.is_some() {
-                    return build_twins_grouped(mesh);
-                }
-                found = Some(k);
+    for (t, tri) in tris.iter().enumerate() {
+        for (i, (a, b)) in sides(tri).into_iter().enumerate() {
+            if a > b {
+                continue;
             }
-        }
-        match found {
-            None => unmatched.push((a, b)),
-            Some(k) if bucket[k].1 & TAKEN != 0 => return build_twins_grouped(mesh),
-            Some(k) => {
-                twin[h] = bucket[k].1;
-                bucket[k].1 |= TAKEN;
+            let h = 3 * t + i;
+            let bucket = &mut down[start[a as usize] as usize..start[a as usize + 1] as usize];
+            let Some(k) = bucket.iter().position(|e| e.0 == b) else {
+                unmatched.push((a, b));
+                continue;
+            };
+            let d = bucket[k].1;
+            if d & TAKEN != 0 || bucket[k + 1..].iter().any(|e| e.0 == b) {
+                return build_twins_grouped(mesh);
             }
-        }
-    }
-    for (h, &a) in flat.iter().enumerate() {
-        let d = twin[h];
-        if a < flat[next(h)] && d != NONE {
+            bucket[k].1 |= TAKEN;
+            twin[h] = d;
             twin[d as usize] = h as u32;
         }
     }
