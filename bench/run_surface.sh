@@ -4,7 +4,7 @@
 # Surface_mesh on the same files in the same run. Each measurement runs in a process of its own,
 # so its peak resident memory is its own. Inputs: the bunny (69k triangles) and bunny-loop2 (the
 # bunny Loop-subdivided twice, 1.1 million triangles, made here), each also as an STL soup.
-# Usage: bench/run_surface.sh [REPS]   (needs libcgal-dev, libopenmesh-dev)
+# Usage: bench/run_surface.sh [REPS]  (the bunny runs 5 x REPS times)   (needs libcgal-dev, libopenmesh-dev)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 reps=${1:-3}
@@ -25,12 +25,16 @@ done
 printf '%-12s %-10s %10s %10s %10s %9s %9s %9s %8s %8s %8s\n' mesh task umesh_s openmesh_s cgal_s \
   "OM/umesh" "CGAL/um" "umB/tri" "OMB/tri" "CGB/tri" faces
 for m in bunny bunny-loop2; do
+  # The bunny's runs take milliseconds: five times the repetitions, for every tool alike, keep
+  # their medians clear of the first, cold runs.
+  n=$reps
+  [ "$m" = bunny ] && n=$((5 * reps))
   for task in read-build arrays weld; do
     f="$work/$m.obj"
     [ "$task" = weld ] && f="$work/$m.stl"
-    read -r ut um un < <("$rs" "$task" "$f" "$reps")
-    read -r ot om on < <("$cpp" openmesh "$task" "$f" "$reps" 2>/dev/null | tail -1)
-    read -r ct cm cn < <("$cpp" cgal "$task" "$f" "$reps" | tail -1)
+    read -r ut um un < <("$rs" "$task" "$f" "$n")
+    read -r ot om on < <("$cpp" openmesh "$task" "$f" "$n" 2>/dev/null | tail -1)
+    read -r ct cm cn < <("$cpp" cgal "$task" "$f" "$n" | tail -1)
     python3 - "$m" "$task" "$ut" "$um" "$un" "$ot" "$om" "$on" "$ct" "$cm" "$cn" <<'PY'
 import sys
 m, task, ut, um, un, ot, om, on, ct, cm, cn = sys.argv[1:]
