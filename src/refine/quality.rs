@@ -571,9 +571,12 @@ impl Refiner<'_> {
             _ => NONE,
         };
         let constrained = &self.b.constrained;
-        self.b
-            .t
-            .insert_at(i, at, |x, y| constrained.contains_key(&key(x, y)));
+        let on = &self.segment_vertex;
+        // Both ends on segments first: most links of a refined mesh spare the map.
+        let on = |v: u32| on.get(v as usize).copied().unwrap_or(false);
+        self.b.t.insert_at(i, at, |x, y| {
+            on(x) && on(y) && constrained.contains_key(&key(x, y))
+        });
         self.b
             .vt
             .push((before as u32).min(self.b.t.tris.len() as u32 - 1));
