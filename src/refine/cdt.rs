@@ -93,6 +93,7 @@ pub(crate) fn key(a: u32, b: u32) -> (u32, u32) {
 }
 
 impl Builder {
+    #[inline(always)]
     pub(crate) fn p(&self, v: u32) -> [f64; 2] {
         self.t.p(v)
     }

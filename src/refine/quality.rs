@@ -132,18 +132,21 @@ impl Refiner<'_> {
         g != NONE && inside(h / 3) && inside(g / 3)
     }
 
+    #[inline(always)]
     fn p(&self, v: u32) -> [f64; 2] {
         self.b.p(v)
     }
 
     /// The corners of three vertices (`array::map` does not inline here, and this is hot).
-    #[inline]
+    /// Always inlined: called, it returns the corners through the stack in 8-byte stores
+    /// that the caller's 16-byte loads cannot forward from, a stall per triangle tested.
+    #[inline(always)]
     fn points(&self, [a, b, c]: [u32; 3]) -> [[f64; 2]; 3] {
         [self.p(a), self.p(b), self.p(c)]
     }
 
     /// The corners of triangle t.
-    #[inline]
+    #[inline(always)]
     fn corners(&self, t: u32) -> [[f64; 2]; 3] {
         self.points(self.b.t.tris[t as usize])
     }
