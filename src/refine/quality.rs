@@ -636,8 +636,10 @@ impl Refiner<'_> {
         m
     }
 
-    /// The first constrained edge crossed walking from inside triangle t to point c, if any.
-    fn blocking_segment(&self, t: u32, c: [f64; 2]) -> Option<u32> {
+    /// The first constrained edge crossed walking from inside triangle t to point c, or, when
+    /// none is, the triangle where the walk ends: it holds c, so that locating c from there
+    /// costs no second walk.
+    fn blocking_segment(&self, t: u32, c: [f64; 2]) -> std::result::Result<u32, u32> {
         let [a, b, d] = self.corners(t);
         let start = [(a[0] + b[0] + d[0]) / 3.0, (a[1] + b[1] + d[1]) / 3.0];
         let (mut u, mut came) = (t, NONE);
@@ -656,15 +658,15 @@ impl Refiner<'_> {
                 }
             }
             if exit == NONE {
-                return None;
+                return Ok(u);
             }
             if self.maybe_constrained(exit) || self.b.t.twin[exit as usize] == NONE {
-                return Some(exit);
+                return Err(exit);
             }
             came = self.b.t.twin[exit as usize];
             u = came / 3;
         }
-        None
+        Ok(t)
     }
 }
 
@@ -1036,22 +1038,25 @@ pub fn refine_pslg_with(
             .flatten()
             .unwrap_or_else(|| r.steiner_point(a, b2, c));
         check_progress(&r, &bad)?;
-        if let Some(h) = r.blocking_segment(t, centre) {
-            if r.b.is_constrained(h) && seg_len(&r, h) >= 2.0 * r.floor && r.may_split(h) {
-                let (u, w) = (r.b.t.vert(h), r.b.t.vert(next(h)));
-                segments.push(pair(u, w));
-                // Force the split: the centre lies beyond this segment.
-                let m = r.split_segment(h);
-                segments.push(pair(u, m));
-                segments.push(pair(m, w));
-                revisit(&r, m, &mut bad, None);
-                bad.push(&r, t);
-            } else {
-                given_up.insert(canonical(tri));
+        let near = match r.blocking_segment(t, centre) {
+            Ok(u) => u,
+            Err(h) => {
+                if r.b.is_constrained(h) && seg_len(&r, h) >= 2.0 * r.floor && r.may_split(h) {
+                    let (u, w) = (r.b.t.vert(h), r.b.t.vert(next(h)));
+                    segments.push(pair(u, w));
+                    // Force the split: the centre lies beyond this segment.
+                    let m = r.split_segment(h);
+                    segments.push(pair(u, m));
+                    segments.push(pair(m, w));
+                    revisit(&r, m, &mut bad, None);
+                    bad.push(&r, t);
+                } else {
+                    given_up.insert(canonical(tri));
+                }
+                continue;
             }
-            continue;
-        }
-        let at = r.b.t.locate(centre, t);
+        };
+        let at = r.b.t.locate(centre, near);
         if matches!(at, Location::Vertex(_) | Location::Outside(_)) {
             given_up.insert(canonical(tri));
             continue;
