@@ -106,7 +106,9 @@ pub fn incircle(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2]) -> f64 {
     let permanent = (bdxcdy.abs() + cdxbdy.abs()) * alift
         + (cdxady.abs() + adxcdy.abs()) * blift
         + (adxbdy.abs() + bdxady.abs()) * clift;
-    if det.abs() > ICC_ERR_A * permanent {
+    // The bound holds while no product underflows; above 1e-270 the permanent dwarfs
+    // whatever underflow could lose (below 2^-1070 a term).
+    if det.abs() > ICC_ERR_A * permanent && permanent > 1e-270 {
         return det;
     }
     incircle_exact(a, b, c, d)
@@ -116,6 +118,35 @@ pub fn incircle(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2]) -> f64 {
 #[cold]
 #[inline(never)]
 fn incircle_exact(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2]) -> f64 {
+    let (adx, ady) = (a[0] - d[0], a[1] - d[1]);
+    let (bdx, bdy) = (b[0] - d[0], b[1] - d[1]);
+    let (cdx, cdy) = (c[0] - d[0], c[1] - d[1]);
+    // Products of four differences leave the range of doubles below about 2^-255 or above
+    // 2^255, and the expansions would lose their exactness: the points are first scaled by a
+    // power of two (which changes no sign) so the largest difference is about 1, wherever that
+    // scaling is exact for every coordinate.
+    let m = [adx, ady, bdx, bdy, cdx, cdy]
+        .iter()
+        .fold(0.0f64, |m, x| m.max(x.abs()));
+    if m != 0.0 && m.is_finite() && !(1e-60..=1e60).contains(&m) {
+        let e = m.log2().floor() as i32;
+        let (k1, k2) = (2f64.powi(-e / 2), 2f64.powi(-e + e / 2));
+        let s = |p: [f64; 2]| p.map(|x| x * k1 * k2);
+        let (sa, sb, sc, sd) = (s(a), s(b), s(c), s(d));
+        let back = |p: [f64; 2], q: [f64; 2]| {
+            p.iter()
+                .zip(q)
+                .all(|(&x, y)| y.is_finite() && (y / k2) / k1 == x && (x == 0.0) == (y == 0.0))
+        };
+        if back(a, sa) && back(b, sb) && back(c, sc) && back(d, sd) {
+            return incircle_in_range(sa, sb, sc, sd);
+        }
+    }
+    incircle_in_range(a, b, c, d)
+}
+
+/// [`incircle_exact`] for points whose differences keep the products in range.
+fn incircle_in_range(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2]) -> f64 {
     let (adx, ady) = (a[0] - d[0], a[1] - d[1]);
     let (bdx, bdy) = (b[0] - d[0], b[1] - d[1]);
     let (cdx, cdy) = (c[0] - d[0], c[1] - d[1]);
@@ -134,10 +165,101 @@ fn incircle_exact(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2]) -> f64 {
         let (al, bl, cl) = (ax * ax + ay * ay, bx * bx + by * by, cx * cx + cy * cy);
         return al * (bx * cy - cx * by) + bl * (cx * ay - ax * cy) + cl * (ax * by - bx * ay);
     }
+    // Rounding-free differences (each one's error term is zero) make the determinant of the
+    // differences the determinant itself.
+    let exact = {
+        use super::expansion::two_diff_tail;
+        [(a, adx, ady), (b, bdx, bdy), (c, cdx, cdy)]
+            .iter()
+            .all(|&(p, dx, dy)| {
+                two_diff_tail(p[0], d[0], dx) == 0.0 && two_diff_tail(p[1], d[1], dy) == 0.0
+            })
+    };
+    if exact && let Some(sign) = incircle_wide([adx, ady, bdx, bdy, cdx, cdy]) {
+        return sign;
+    }
     if let Some(det) = incircle_stage_b(a, b, c, d) {
         return det;
     }
     robust::incircle(coord(a), coord(b), coord(c), coord(d))
+}
+
+/// The sign (as -1, 0 or 1) of the in-circle determinant of exact differences
+/// `[ax, ay, bx, by, cx, cy]`, in integers: scaled by a power of two to integers of at most 62
+/// bits (when their magnitudes lie within ten binary orders of each other, as those of near
+/// neighbours do), squares and cross products fit in `i128` and the three products of a lift
+/// and a cross product in 256 bits. A few dozen integer operations where the expansions of
+/// the second stage take some thousand; `None` when the spread is too wide.
+fn incircle_wide(v: [f64; 6]) -> Option<f64> {
+    let exponent = |x: f64| ((x.to_bits() >> 52) & 0x7ff) as i32;
+    let (mut lo, mut hi) = (i32::MAX, i32::MIN);
+    for &x in &v {
+        if x != 0.0 {
+            let e = exponent(x);
+            if e == 0 {
+                return None;
+            }
+            lo = lo.min(e);
+            hi = hi.max(e);
+        }
+    }
+    if hi == i32::MIN {
+        return Some(0.0);
+    }
+    // Every component is a multiple of the ulp of the smallest, 2^(lo - 1075); the largest
+    // is below 2^(hi - 1022). Scaled by 2^(1075 - lo) they are integers below 2^(hi - lo + 53).
+    if hi - lo > 9 {
+        return None;
+    }
+    // The shift lies in -971..=1074: two halves, each a normal power of two, both at most 1
+    // or both at least 1, so the product passes no overflow or underflow on the way.
+    let shift = 1075 - lo;
+    let half = shift / 2;
+    let f1 = f64::from_bits(((1023 + half) as u64) << 52);
+    let f2 = f64::from_bits(((1023 + shift - half) as u64) << 52);
+    let n = v.map(|x| (x * f1 * f2) as i64 as i128);
+    let [ax, ay, bx, by, cx, cy] = n;
+    let (al, bl, cl) = (ax * ax + ay * ay, bx * bx + by * by, cx * cx + cy * cy);
+    let (bc, ca, ab) = (bx * cy - cx * by, cx * ay - ax * cy, ax * by - bx * ay);
+    let det = add256(add256(mul256(al, bc), mul256(bl, ca)), mul256(cl, ab));
+    Some(if det == [0; 4] {
+        0.0
+    } else if (det[3] as i64) < 0 {
+        -1.0
+    } else {
+        1.0
+    })
+}
+
+/// a * b in 256-bit two's complement, little-endian 64-bit limbs.
+fn mul256(a: i128, b: i128) -> [u64; 4] {
+    let (ua, ub) = (a.unsigned_abs(), b.unsigned_abs());
+    let (a0, a1) = (ua as u64 as u128, (ua >> 64) as u64 as u128);
+    let (b0, b1) = (ub as u64 as u128, (ub >> 64) as u64 as u128);
+    let (p00, p01, p10, p11) = (a0 * b0, a0 * b1, a1 * b0, a1 * b1);
+    // Middle column: the high half of p00 and the low halves of p01 and p10.
+    let mid = (p00 >> 64) + (p01 as u64 as u128) + (p10 as u64 as u128);
+    let l0 = p00 as u64;
+    let l1 = mid as u64;
+    let top = p11 + (p01 >> 64) + (p10 >> 64) + (mid >> 64);
+    let m = [l0, l1, top as u64, (top >> 64) as u64];
+    if (a < 0) != (b < 0) { neg256(m) } else { m }
+}
+
+fn neg256(x: [u64; 4]) -> [u64; 4] {
+    add256(x.map(|w| !w), [1, 0, 0, 0])
+}
+
+fn add256(x: [u64; 4], y: [u64; 4]) -> [u64; 4] {
+    let mut out = [0u64; 4];
+    let mut carry = false;
+    for i in 0..4 {
+        let (s, c1) = x[i].overflowing_add(y[i]);
+        let (s, c2) = s.overflowing_add(carry as u64);
+        out[i] = s;
+        carry = c1 || c2;
+    }
+    out
 }
 
 /// Shewchuk's second stage of the in-circle test: the determinant of the rounded differences
@@ -313,6 +435,56 @@ mod tests {
     }
 
     #[test]
+    fn the_integer_stage_agrees_with_exact_arithmetic() {
+        // Six differences (taken from d = 0, so exact) of random mantissas over up to ten
+        // binary orders, and points nearly on small circles, against robust's exact answer;
+        // wider spreads are left to the expansions.
+        let mut seed = 11u64;
+        let mut u = || crate::test_rng::lcg(&mut seed);
+        let sign = |x: f64| (x > 0.0) as i8 - (x < 0.0) as i8;
+        let mut answered = 0;
+        for k in 0..20000 {
+            let v: [f64; 6] = if k % 2 == 0 {
+                let spread = (u() * 12.0) as i32;
+                let base = (u() * 200.0) as i32 - 100;
+                std::array::from_fn(|_| {
+                    let m = 1.0 + u();
+                    let e = base + (u() * (spread + 1) as f64) as i32;
+                    let x = m * 2f64.powi(e);
+                    if u() < 0.5 { -x } else { x }
+                })
+            } else {
+                // Three points and the origin on a circle through it, a few ulps off.
+                let r = 2f64.powi((u() * 40.0) as i32 - 20);
+                let c = [r * 0.6, r * 0.8];
+                let mut p = || {
+                    let t = std::f64::consts::TAU * u();
+                    [c[0] + r * t.cos(), c[1] + r * t.sin()]
+                };
+                let (a, b, mut d) = (p(), p(), p());
+                d[1] = f64::from_bits(d[1].to_bits().wrapping_add((u() * 4.0) as u64));
+                [a[0], a[1], b[0], b[1], d[0], d[1]]
+            };
+            let (a, b, c) = ([v[0], v[1]], [v[2], v[3]], [v[4], v[5]]);
+            let e = sign(robust::incircle(
+                coord(a),
+                coord(b),
+                coord(c),
+                coord([0.0, 0.0]),
+            ));
+            if let Some(x) = incircle_wide(v) {
+                answered += 1;
+                assert_eq!(sign(x), e, "{v:?}");
+            }
+            assert_eq!(sign(incircle(a, b, c, [0.0, 0.0])), e, "{v:?}");
+        }
+        assert!(answered > 10000, "{answered}");
+        // Exact zeros: a square's corners.
+        assert_eq!(incircle_wide([1.0, 0.0, 1.0, 1.0, 0.0, 1.0]), Some(0.0));
+        assert_eq!(incircle_wide([0.0; 6]), Some(0.0));
+    }
+
+    #[test]
     fn the_small_grid_stage_agrees_with_exact_arithmetic() {
         // Lattice points at several scales, ties and near-ties, against robust's exact answer.
         let mut seed = 11u64;
@@ -327,7 +499,18 @@ mod tests {
                 let mut p = || [r(9) as f64 * scale - 4.0 * scale, r(9) as f64 * scale];
                 let (a, b, c, d) = (p(), p(), p(), p());
                 let sign = |x: f64| (x > 0.0) as i8 - (x < 0.0) as i8;
-                let e = robust::incircle(coord(a), coord(b), coord(c), coord(d));
+                // The reference's products of four coordinates would underflow at 1e-150 and
+                // overflow at 1e150: it gets the points scaled by a power of two (exactly, so
+                // with the same answer) into range.
+                let k = if scale < 1e-100 {
+                    2f64.powi(500)
+                } else if scale > 1e100 {
+                    2f64.powi(-500)
+                } else {
+                    1.0
+                };
+                let up = |p: [f64; 2]| coord([p[0] * k, p[1] * k]);
+                let e = robust::incircle(up(a), up(b), up(c), up(d));
                 assert_eq!(
                     sign(incircle(a, b, c, d)),
                     sign(e),
