@@ -185,11 +185,14 @@ fn incircle_in_range(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2]) -> f64 
 }
 
 /// The sign (as -1, 0 or 1) of the in-circle determinant of exact differences
-/// `[ax, ay, bx, by, cx, cy]`, in integers: scaled by a power of two to integers of at most 62
-/// bits (when their magnitudes lie within ten binary orders of each other, as those of near
-/// neighbours do), squares and cross products fit in `i128` and the three products of a lift
-/// and a cross product in 256 bits. A few dozen integer operations where the expansions of
-/// the second stage take some thousand; `None` when the spread is too wide.
+/// `[ax, ay, bx, by, cx, cy]`, in integers: scaled by a power of two, they are integers of
+/// 53 bits plus the spread of their binary orders. Within ten orders (most near neighbours)
+/// squares and cross products fit in `i128` and the three products of a lift and a cross
+/// product in 256 bits; up to 64 orders (neighbours along a nearly straight run, whose
+/// differences across the run are far smaller than along it) the inputs fit in `i128`, the
+/// squares and cross products in 256 bits and the products in 512. A few dozen to a few
+/// hundred integer operations where the expansions of the second stage take some thousands;
+/// `None` past 64 orders.
 fn incircle_wide(v: [f64; 6]) -> Option<f64> {
     let exponent = |x: f64| ((x.to_bits() >> 52) & 0x7ff) as i32;
     let (mut lo, mut hi) = (i32::MAX, i32::MIN);
@@ -208,7 +211,7 @@ fn incircle_wide(v: [f64; 6]) -> Option<f64> {
     }
     // Every component is a multiple of the ulp of the smallest, 2^(lo - 1075); the largest
     // is below 2^(hi - 1022). Scaled by 2^(1075 - lo) they are integers below 2^(hi - lo + 53).
-    if hi - lo > 9 {
+    if hi - lo > 64 {
         return None;
     }
     // The shift lies in -971..=1074: two halves, each a normal power of two, both at most 1
@@ -217,21 +220,73 @@ fn incircle_wide(v: [f64; 6]) -> Option<f64> {
     let half = shift / 2;
     let f1 = f64::from_bits(((1023 + half) as u64) << 52);
     let f2 = f64::from_bits(((1023 + shift - half) as u64) << 52);
-    let n = v.map(|x| (x * f1 * f2) as i64 as i128);
+    let n = v.map(|x| (x * f1 * f2) as i128);
     let [ax, ay, bx, by, cx, cy] = n;
-    let (al, bl, cl) = (ax * ax + ay * ay, bx * bx + by * by, cx * cx + cy * cy);
-    let (bc, ca, ab) = (bx * cy - cx * by, cx * ay - ax * cy, ax * by - bx * ay);
-    let det = add256(add256(mul256(al, bc), mul256(bl, ca)), mul256(cl, ab));
-    Some(if det == [0; 4] {
-        0.0
-    } else if (det[3] as i64) < 0 {
-        -1.0
-    } else {
-        1.0
-    })
+    let sign = |zero: bool, negative: bool| {
+        if zero {
+            0.0
+        } else if negative {
+            -1.0
+        } else {
+            1.0
+        }
+    };
+    if hi - lo <= 9 {
+        // Below 2^62: squares and crosses below 2^125.
+        let (al, bl, cl) = (ax * ax + ay * ay, bx * bx + by * by, cx * cx + cy * cy);
+        let (bc, ca, ab) = (bx * cy - cx * by, cx * ay - ax * cy, ax * by - bx * ay);
+        let det = add256(add256(mul256(al, bc), mul256(bl, ca)), mul256(cl, ab));
+        return Some(sign(det == [0; 4], (det[3] as i64) < 0));
+    }
+    // Below 2^117: squares and crosses below 2^235, their products below 2^470.
+    let lift = |x: i128, y: i128| add256(mul256(x, x), mul256(y, y));
+    let cross = |p: i128, q: i128, r: i128, t: i128| add256(mul256(p, q), neg256(mul256(r, t)));
+    let (al, bl, cl) = (lift(ax, ay), lift(bx, by), lift(cx, cy));
+    let (bc, ca, ab) = (
+        cross(bx, cy, cx, by),
+        cross(cx, ay, ax, cy),
+        cross(ax, by, bx, ay),
+    );
+    let det = add512(add512(mul512(al, bc), mul512(bl, ca)), mul512(cl, ab));
+    Some(sign(det == [0; 8], (det[7] as i64) < 0))
 }
 
-/// a * b in 256-bit two's complement, little-endian 64-bit limbs.
+/// a * b of 256-bit two's complement numbers below 2^254 in magnitude, in 512 bits.
+fn mul512(a: [u64; 4], b: [u64; 4]) -> [u64; 8] {
+    let negative = |x: &[u64; 4]| (x[3] as i64) < 0;
+    let (na, nb) = (negative(&a), negative(&b));
+    let ma = if na { neg256(a) } else { a };
+    let mb = if nb { neg256(b) } else { b };
+    let mut r = [0u64; 8];
+    for i in 0..4 {
+        let mut carry: u128 = 0;
+        for j in 0..4 {
+            let t = ma[i] as u128 * mb[j] as u128 + r[i + j] as u128 + carry;
+            r[i + j] = t as u64;
+            carry = t >> 64;
+        }
+        r[i + 4] = carry as u64;
+    }
+    if na != nb {
+        add512(r.map(|w| !w), [1, 0, 0, 0, 0, 0, 0, 0])
+    } else {
+        r
+    }
+}
+
+fn add512(x: [u64; 8], y: [u64; 8]) -> [u64; 8] {
+    let mut out = [0u64; 8];
+    let mut carry = false;
+    for i in 0..8 {
+        let (s, c1) = x[i].overflowing_add(y[i]);
+        let (s, c2) = s.overflowing_add(carry as u64);
+        out[i] = s;
+        carry = c1 || c2;
+    }
+    out
+}
+
+/// a * b in 256-bit two's complement, little-endian 64-bit limbs (|a|, |b| < 2^127).
 fn mul256(a: i128, b: i128) -> [u64; 4] {
     let (ua, ub) = (a.unsigned_abs(), b.unsigned_abs());
     let (a0, a1) = (ua as u64 as u128, (ua >> 64) as u64 as u128);
@@ -444,8 +499,23 @@ mod tests {
         let sign = |x: f64| (x > 0.0) as i8 - (x < 0.0) as i8;
         let mut answered = 0;
         for k in 0..20000 {
-            let v: [f64; 6] = if k % 2 == 0 {
-                let spread = (u() * 12.0) as i32;
+            let v: [f64; 6] = if k % 3 == 2 {
+                // Points of a circle of radius 2^20 to 2^40 through the origin, near it: a
+                // nearly straight run, whose y differences are far below its x differences.
+                let r = 2f64.powi(20 + (u() * 20.0) as i32);
+                let mut p = || {
+                    let x = 2.0 * u() - 1.0;
+                    [x, r - (r * r - x * x).sqrt()]
+                };
+                let (a, b, mut c) = (p(), p(), p());
+                c[1] = f64::from_bits(c[1].to_bits().wrapping_add((u() * 4.0) as u64));
+                [a[0], a[1], b[0], b[1], c[0], c[1]]
+            } else if k % 3 == 0 {
+                let spread = if k % 4 == 0 {
+                    (u() * 12.0) as i32
+                } else {
+                    (u() * 70.0) as i32
+                };
                 let base = (u() * 200.0) as i32 - 100;
                 std::array::from_fn(|_| {
                     let m = 1.0 + u();
@@ -465,6 +535,11 @@ mod tests {
                 d[1] = f64::from_bits(d[1].to_bits().wrapping_add((u() * 4.0) as u64));
                 [a[0], a[1], b[0], b[1], d[0], d[1]]
             };
+            // Products with a subnormal underflow in every floating-point evaluation,
+            // the reference's too.
+            if v.iter().any(|x| *x != 0.0 && x.abs() < 1e-60) {
+                continue;
+            }
             let (a, b, c) = ([v[0], v[1]], [v[2], v[3]], [v[4], v[5]]);
             let e = sign(robust::incircle(
                 coord(a),
@@ -478,7 +553,7 @@ mod tests {
             }
             assert_eq!(sign(incircle(a, b, c, [0.0, 0.0])), e, "{v:?}");
         }
-        assert!(answered > 10000, "{answered}");
+        assert!(answered > 15000, "{answered}");
         // Exact zeros: a square's corners.
         assert_eq!(incircle_wide([1.0, 0.0, 1.0, 1.0, 0.0, 1.0]), Some(0.0));
         assert_eq!(incircle_wide([0.0; 6]), Some(0.0));
