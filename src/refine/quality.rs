@@ -981,6 +981,8 @@ pub fn refine_pslg_with(
     // Bad triangles whose centre would go where nothing can be done at the size floor.
     let mut given_up: std::collections::HashSet<[u32; 3]> = std::collections::HashSet::new();
     let mut smoothing_left = q.smoothing_passes > 0;
+    // What the sweep that ended the refinement found left (bad beyond repair).
+    let mut swept: Option<usize> = None;
     'refine: loop {
         // Encroached segments first.
         while let Some(p) = segments.pop() {
@@ -1004,12 +1006,14 @@ pub fn refine_pslg_with(
         // Then one bad triangle.
         let Some((t, tri)) = bad.pop() else {
             // A last sweep catches triangles that turned bad out of sight of the queue.
+            let mut left = 0;
             for t in 0..r.b.t.tris.len() as u32 {
-                if r.is_bad(t)
-                    && !r.unfixable(t)
-                    && !given_up.contains(&canonical(r.b.t.tris[t as usize]))
-                {
-                    bad.push(&r, t);
+                if r.is_bad(t) {
+                    if !r.unfixable(t) && !given_up.contains(&canonical(r.b.t.tris[t as usize])) {
+                        bad.push(&r, t);
+                    } else {
+                        left += 1;
+                    }
                 }
             }
             if bad.is_empty() {
@@ -1018,6 +1022,7 @@ pub fn refine_pslg_with(
                     smoothing_left = false;
                     continue;
                 }
+                swept = Some(left);
                 break;
             }
             continue;
@@ -1112,9 +1117,24 @@ pub fn refine_pslg_with(
             continue;
         }
     }
-    let mut num_bad = (0..r.b.t.tris.len() as u32)
-        .filter(|&t| r.is_bad(t))
-        .count();
+    // A sweep that ended the refinement has counted what is left, all of it beyond repair;
+    // otherwise one pass counts (every pass over the triangles misses the cache on their
+    // corners).
+    let (mut num_bad, num_small) = swept.map_or_else(
+        || {
+            let (mut all, mut small) = (0, 0);
+            for t in 0..r.b.t.tris.len() as u32 {
+                if r.is_bad(t) {
+                    all += 1;
+                    if r.unfixable(t) || given_up.contains(&canonical(r.b.t.tris[t as usize])) {
+                        small += 1;
+                    }
+                }
+            }
+            (all, small)
+        },
+        |n| (n, n),
+    );
     if q.conforming {
         // Segments still encroached (at the size floor, or on the boundary with boundary
         // Steiner points off) keep the mesh from being Delaunay there: count their triangles.
@@ -1127,11 +1147,6 @@ pub fn refine_pslg_with(
             })
             .count();
     }
-    let num_small = (0..r.b.t.tris.len() as u32)
-        .filter(|&t| {
-            r.is_bad(t) && (r.unfixable(t) || given_up.contains(&canonical(r.b.t.tris[t as usize])))
-        })
-        .count();
     let added = r.added;
     let Refiner { b, label, .. } = r;
     let cdt = finish(b, &label, pslg, dup, steiner);
