@@ -341,6 +341,11 @@ fn check_counts(nv: usize, nt: usize) -> Result<()> {
 
 /// Every coordinate finite; the message names the vertex and the axis.
 pub(crate) fn check_coords(dim: usize, coords: &[f64]) -> Result<()> {
+    // Folded without a branch (which vectorises), then searched only when something is not
+    // finite.
+    if !coords.iter().fold(false, |w, c| w | !c.is_finite()) {
+        return Ok(());
+    }
     if let Some(i) = coords.iter().position(|c| !c.is_finite()) {
         return Err(Error::invalid_input(format!(
             "vertex {} has a non-finite {} coordinate ({})",
@@ -354,6 +359,19 @@ pub(crate) fn check_coords(dim: usize, coords: &[f64]) -> Result<()> {
 
 /// Every index below `nv` and no triangle with a repeated vertex.
 pub(crate) fn check_triangles(nv: usize, tris: &[[u32; 3]]) -> Result<()> {
+    // One branch-free pass tells whether anything is wrong; only then is the first culprit
+    // looked for, to be named.
+    let wrong = tris.iter().fold(false, |w, t| {
+        w | (t[0] as usize >= nv)
+            | (t[1] as usize >= nv)
+            | (t[2] as usize >= nv)
+            | (t[0] == t[1])
+            | (t[1] == t[2])
+            | (t[0] == t[2])
+    });
+    if !wrong {
+        return Ok(());
+    }
     for (t, tri) in tris.iter().enumerate() {
         for (c, &v) in tri.iter().enumerate() {
             if v as usize >= nv {
