@@ -131,26 +131,34 @@ pub struct Simplified {
 }
 
 /// A heap entry: cost, then the edge and the version stamps of its ends when priced.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
 struct Entry {
-    cost: f64,
-    a: u32,
-    b: u32,
+    /// Least cost first, ties by edge (for determinism), as one integer: the order of
+    /// `f64::total_cmp` on the cost, then the edge's ends, so that each of the heap's many
+    /// comparisons is one integer compare.
+    rank: std::cmp::Reverse<u128>,
     sa: u32,
     sb: u32,
 }
-impl Eq for Entry {}
-impl Ord for Entry {
-    fn cmp(&self, o: &Self) -> std::cmp::Ordering {
-        // Least cost first; ties by edge for determinism.
-        o.cost
-            .total_cmp(&self.cost)
-            .then((o.a, o.b).cmp(&(self.a, self.b)))
+
+impl Entry {
+    fn new(cost: f64, a: u32, b: u32, sa: u32, sb: u32) -> Self {
+        let bits = cost.to_bits();
+        let sortable = if bits >> 63 == 1 {
+            !bits
+        } else {
+            bits | 1 << 63
+        };
+        Entry {
+            rank: std::cmp::Reverse((sortable as u128) << 64 | (a as u128) << 32 | b as u128),
+            sa,
+            sb,
+        }
     }
-}
-impl PartialOrd for Entry {
-    fn partial_cmp(&self, o: &Self) -> Option<std::cmp::Ordering> {
-        Some(self.cmp(o))
+
+    fn ends(&self) -> (u32, u32) {
+        let r = self.rank.0;
+        ((r >> 32) as u32, r as u32)
     }
 }
 
@@ -940,13 +948,13 @@ fn run(
     let push = |s: &State, heap: &mut BinaryHeap<Entry>, a: u32, b: u32| {
         let (a, b) = key(a, b);
         if let Some(p) = s.plan(a, b) {
-            heap.push(Entry {
-                cost: p.cost,
+            heap.push(Entry::new(
+                p.cost,
                 a,
                 b,
-                sa: s.stamp[a as usize],
-                sb: s.stamp[b as usize],
-            });
+                s.stamp[a as usize],
+                s.stamp[b as usize],
+            ));
         }
     };
     for g in EdgeGroups::new(mesh).iter() {
@@ -964,14 +972,15 @@ fn run(
             break;
         }
         let Some(e) = heap.pop() else { break };
-        if s.removed[e.a as usize]
-            || s.removed[e.b as usize]
-            || s.stamp[e.a as usize] != e.sa
-            || s.stamp[e.b as usize] != e.sb
+        let (a, b) = e.ends();
+        if s.removed[a as usize]
+            || s.removed[b as usize]
+            || s.stamp[a as usize] != e.sa
+            || s.stamp[b as usize] != e.sb
         {
             continue;
         }
-        let Some(plan) = s.plan(e.a, e.b) else {
+        let Some(plan) = s.plan(a, b) else {
             continue;
         };
         if plan.error > max_error {
