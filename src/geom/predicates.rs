@@ -2,10 +2,13 @@
 //!
 //! Each first evaluates the determinant in floating point and returns its sign when Shewchuk's
 //! error bound proves it right; ties on lattices (integer grids and their power-of-two
-//! scalings) are then settled exactly in doubles, and only the remaining uncertain cases go to
-//! the adaptive exact evaluation of the `robust` crate. No epsilon decides anything. Like that
-//! evaluation, the predicates are exact while coordinate differences stay between about 1e-75
-//! and 1e75 in magnitude (products of four of them neither underflow nor overflow).
+//! scalings) are then settled exactly in doubles, the in-circle test's rounding-free
+//! differences in wide integers, and only the remaining uncertain cases go to adaptive exact
+//! expansions (Shewchuk's second stage, then the `robust` crate). No epsilon decides anything.
+//! The orientation test is exact while coordinate differences stay between about 1e-150 and
+//! 1e150 in magnitude (products of two neither underflow nor overflow); the in-circle test
+//! first scales tiny or huge inputs by a power of two, and is then exact while its
+//! differences lie within about 1e-75 of the largest (products of four stay in range).
 
 use robust::Coord;
 
@@ -53,11 +56,15 @@ pub fn orient2d(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> f64 {
 #[cold]
 #[inline(never)]
 fn orient2d_exact(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> f64 {
+    use super::expansion::two_diff_tail;
     let d = [a[0] - c[0], a[1] - c[1], b[0] - c[0], b[1] - c[1]];
-    // Exact differences on a coarse common grid: the products and their difference are exact.
-    if (a[0] - d[0] == c[0] && a[1] - d[1] == c[1] && b[0] - d[2] == c[0] && b[1] - d[3] == c[1])
-        && let Some(d) = on_small_grid::<4>(d, 1 << 25)
-    {
+    // Rounding-free differences (zero error terms; `p - (p - q) == q` is not proof of that) on
+    // a coarse common grid: the products and their difference are exact.
+    let exact = two_diff_tail(a[0], c[0], d[0]) == 0.0
+        && two_diff_tail(a[1], c[1], d[1]) == 0.0
+        && two_diff_tail(b[0], c[0], d[2]) == 0.0
+        && two_diff_tail(b[1], c[1], d[3]) == 0.0;
+    if exact && let Some(d) = on_small_grid::<4>(d, 1 << 25) {
         return d[0] * d[3] - d[1] * d[2];
     }
     robust::orient2d(coord(a), coord(b), coord(c))
@@ -150,23 +157,8 @@ fn incircle_in_range(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2]) -> f64 
     let (adx, ady) = (a[0] - d[0], a[1] - d[1]);
     let (bdx, bdy) = (b[0] - d[0], b[1] - d[1]);
     let (cdx, cdy) = (c[0] - d[0], c[1] - d[1]);
-    // Exact differences with at most 12 significant bits on a common grid: every product and
-    // sum below stays under 2^53, so the determinant is exact.
-    let exact_differences = a[0] - adx == d[0]
-        && a[1] - ady == d[1]
-        && b[0] - bdx == d[0]
-        && b[1] - bdy == d[1]
-        && c[0] - cdx == d[0]
-        && c[1] - cdy == d[1];
-    if exact_differences
-        && let Some([ax, ay, bx, by, cx, cy]) =
-            on_small_grid([adx, ady, bdx, bdy, cdx, cdy], 1 << 12)
-    {
-        let (al, bl, cl) = (ax * ax + ay * ay, bx * bx + by * by, cx * cx + cy * cy);
-        return al * (bx * cy - cx * by) + bl * (cx * ay - ax * cy) + cl * (ax * by - bx * ay);
-    }
-    // Rounding-free differences (each one's error term is zero) make the determinant of the
-    // differences the determinant itself.
+    // Rounding-free differences (each one's error term is zero; `p - (p - q) == q` is not
+    // proof of that) make the determinant of the differences the determinant itself.
     let exact = {
         use super::expansion::two_diff_tail;
         [(a, adx, ady), (b, bdx, bdy), (c, cdx, cdy)]
@@ -175,6 +167,15 @@ fn incircle_in_range(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2]) -> f64 
                 two_diff_tail(p[0], d[0], dx) == 0.0 && two_diff_tail(p[1], d[1], dy) == 0.0
             })
     };
+    // At most 12 significant bits on a common grid: every product and sum below stays under
+    // 2^53, so the determinant is exact in doubles.
+    if exact
+        && let Some([ax, ay, bx, by, cx, cy]) =
+            on_small_grid([adx, ady, bdx, bdy, cdx, cdy], 1 << 12)
+    {
+        let (al, bl, cl) = (ax * ax + ay * ay, bx * bx + by * by, cx * cx + cy * cy);
+        return al * (bx * cy - cx * by) + bl * (cx * ay - ax * cy) + cl * (ax * by - bx * ay);
+    }
     if exact && let Some(sign) = incircle_wide([adx, ady, bdx, bdy, cdx, cdy]) {
         return sign;
     }
@@ -487,6 +488,22 @@ mod tests {
         }
         // The stage is worth having only if it settles most of these.
         assert!(decided * 2 > total, "{decided} of {total}");
+    }
+
+    /// A difference that rounds can still give back its operand, `p - (p - q) == q`: with
+    /// p = 2^-60 and q = -1, p - q rounds to 1 and 2^-60 - 1 rounds to -1. Such differences
+    /// must not pass for exact (they once made these points collinear and cocircular).
+    #[test]
+    fn a_rounded_difference_is_not_taken_for_exact() {
+        let e = 2f64.powi(-60);
+        let (a, b, c, d) = ([e, 1.0], [0.0, 1.0], [-1.0, 0.0], [1.0, 0.0]);
+        let sign = |x: f64| (x > 0.0) as i8 - (x < 0.0) as i8;
+        let o = robust::orient2d(coord(a), coord(b), coord(c));
+        assert!(o > 0.0);
+        assert_eq!(sign(orient2d(a, b, c)), 1);
+        let i = robust::incircle(coord(a), coord(b), coord(c), coord(d));
+        assert_ne!(i, 0.0);
+        assert_eq!(sign(incircle(a, b, c, d)), sign(i));
     }
 
     #[test]
