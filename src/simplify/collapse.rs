@@ -1001,6 +1001,19 @@ fn run(
         for x in s.neighbours(k) {
             push(&s, &mut heap, k, x);
         }
+        // Every collapse leaves the entries of its edges stale in the heap; they would each
+        // be popped in turn, a pass down a heap far larger than the mesh left. Dropping them
+        // all once the heap holds some three entries per live edge keeps it near the mesh's
+        // size at linear cost overall, and changes nothing popped (the order is total).
+        if heap.len() > 4 * count.max(4096) {
+            heap.retain(|e| {
+                let (a, b) = e.ends();
+                !s.removed[a as usize]
+                    && !s.removed[b as usize]
+                    && s.stamp[a as usize] == e.sa
+                    && s.stamp[b as usize] == e.sb
+            });
+        }
     }
     let result = super::run::assemble(
         dim,
