@@ -964,6 +964,8 @@ fn run(
     let mut count = nt;
     let mut error = 0.0f64;
     let mut collapses = 0;
+    // The heap's size after its last pass that dropped stale entries.
+    let mut kept = heap.len();
     let mut reporter = super::run::Reporter::new(nt, goal);
     let mut cancelled = false;
     while count > goal {
@@ -1003,9 +1005,11 @@ fn run(
         }
         // Every collapse leaves the entries of its edges stale in the heap; they would each
         // be popped in turn, a pass down a heap far larger than the mesh left. Dropping them
-        // all once the heap holds some three entries per live edge keeps it near the mesh's
-        // size at linear cost overall, and changes nothing popped (the order is total).
-        if heap.len() > 4 * count.max(4096) {
+        // all once the heap holds two entries per remaining triangle keeps it near the mesh's
+        // size (a fifth faster on the bunny than at four), and changes nothing popped (the
+        // order is total). At least count / 2 pushes between two passes, against at most
+        // some 3 * count live entries kept, bound their cost per push.
+        if heap.len() > 2 * count.max(4096) && heap.len() >= kept + count / 2 {
             heap.retain(|e| {
                 let (a, b) = e.ends();
                 !s.removed[a as usize]
@@ -1013,6 +1017,7 @@ fn run(
                     && s.stamp[a as usize] == e.sa
                     && s.stamp[b as usize] == e.sb
             });
+            kept = heap.len();
         }
     }
     let result = super::run::assemble(
