@@ -241,13 +241,45 @@ impl State<'_> {
         n
     }
 
-    /// The triangles holding both `a` and `b`.
-    fn shared(&self, a: u32, b: u32) -> Vec<u32> {
-        self.vt[a as usize]
-            .iter()
-            .copied()
-            .filter(|&t| self.tris[t as usize].contains(&b))
-            .collect()
+    /// How many triangles hold both `a` and `b`, counted up to three.
+    fn shared_count(&self, a: u32, b: u32) -> usize {
+        let mut n = 0;
+        for &t in &self.vt[a as usize] {
+            if self.tris[t as usize].contains(&b) {
+                n += 1;
+                if n == 3 {
+                    break;
+                }
+            }
+        }
+        n
+    }
+
+    /// The vertices both `a` and `b` are joined to, counted with the per-vertex marks (no
+    /// allocation: this runs for every candidate collapse).
+    fn common_neighbours(&self, a: u32, b: u32) -> usize {
+        let mut marks = self.marks.borrow_mut();
+        // Two fresh epochs, both at most the newest, so that no later use mistakes a mark of
+        // these for its own: one for a's neighbours, the next for those already counted.
+        marks.1 = marks.1.wrapping_add(2);
+        let epoch = marks.1.wrapping_sub(1);
+        for &t in &self.vt[a as usize] {
+            for &x in &self.tris[t as usize] {
+                if x != a {
+                    marks.0[x as usize] = epoch;
+                }
+            }
+        }
+        let mut common = 0;
+        for &t in &self.vt[b as usize] {
+            for &x in &self.tris[t as usize] {
+                if x != b && marks.0[x as usize] == epoch {
+                    marks.0[x as usize] = epoch.wrapping_add(1);
+                    common += 1;
+                }
+            }
+        }
+        common
     }
 
     fn normal(&self, t: [u32; 3], moved: u32, to: [f64; 3], gone: u32) -> [f64; 3] {
@@ -434,19 +466,23 @@ impl State<'_> {
 
     fn valid(&self, p: &Plan) -> bool {
         let (k, r) = (p.keep, p.remove);
-        let shared = self.shared(k, r);
-        if shared.is_empty() || shared.len() > 2 {
+        let mut held = [0u32; 2];
+        let mut num_shared = 0;
+        for &t in &self.vt[k as usize] {
+            if self.tris[t as usize].contains(&r) {
+                if num_shared == 2 {
+                    return false;
+                }
+                held[num_shared] = t;
+                num_shared += 1;
+            }
+        }
+        let shared = &held[..num_shared];
+        if shared.is_empty() {
             return false;
         }
         // Link condition: the common neighbours are exactly the vertices opposite the edge.
-        let mut nk = self.neighbours(k);
-        nk.sort_unstable();
-        let common = self
-            .neighbours(r)
-            .into_iter()
-            .filter(|x| nk.binary_search(x).is_ok())
-            .count();
-        if common != shared.len() {
+        if self.common_neighbours(k, r) != shared.len() {
             return false;
         }
         // Remeshing: no edge may come out longer than the bound.
@@ -461,11 +497,11 @@ impl State<'_> {
             }
         }
         // A dying triangle on a non-manifold edge would change how the sheets there join.
-        for &t in &shared {
+        for &t in shared {
             let tri = self.tris[t as usize];
             for i in 0..3 {
                 let (a, b) = (tri[i], tri[(i + 1) % 3]);
-                if key(a, b) != key(k, r) && self.shared(a, b).len() > 2 {
+                if key(a, b) != key(k, r) && self.shared_count(a, b) > 2 {
                     return false;
                 }
             }
@@ -474,7 +510,7 @@ impl State<'_> {
         if shared.len() == 1 {
             let t = self.tris[shared[0] as usize];
             let w = *t.iter().find(|&&x| x != k && x != r).unwrap();
-            if self.shared(k, w).len() == 1 && self.shared(r, w).len() == 1 {
+            if self.shared_count(k, w) == 1 && self.shared_count(r, w) == 1 {
                 return false;
             }
         }
