@@ -295,8 +295,10 @@ impl State<'_> {
 
     fn plan(&self, a: u32, b: u32) -> Option<Plan> {
         let (ai, bi) = (a as usize, b as usize);
-        let line = self.lines.contains(&key(a, b));
         let (ca, cb) = (self.constrained[ai], self.constrained[bi]);
+        // Both ends of a line are constrained (a collapse carries a line only to a kept end
+        // that is), so most edges spare the set its hashing.
+        let line = ca && cb && self.lines.contains(&key(a, b));
         if ca && cb && !line {
             return None; // would join two constrained lines, or pinch the boundary
         }
