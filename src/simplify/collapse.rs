@@ -575,22 +575,29 @@ impl State<'_> {
 
     fn apply(&mut self, p: &Plan) -> usize {
         let (k, r) = (p.keep, p.remove);
-        // Constrained edges of the removed vertex will run from the kept one.
-        let carried: Vec<u32> = self
-            .neighbours(r)
-            .into_iter()
-            .filter(|&x| self.lines.contains(&key(r, x)))
-            .collect();
+        // Constrained edges of the removed vertex will run from the kept one (only a
+        // constrained vertex has any, and only to constrained ones).
+        let carried: Vec<u32> = if self.constrained[r as usize] {
+            self.neighbours(r)
+                .into_iter()
+                .filter(|&x| self.constrained[x as usize] && self.lines.contains(&key(r, x)))
+                .collect()
+        } else {
+            Vec::new()
+        };
         let mut died = 0;
-        let moved: Vec<u32> = self.vt[r as usize].clone();
+        let moved: Vec<u32> = std::mem::take(&mut self.vt[r as usize]);
+        let logging = self.log.is_some();
         let (mut changed, mut dead) = (Vec::new(), Vec::new());
-        for t in moved {
+        for &t in &moved {
             let tri = &mut self.tris[t as usize];
             if tri.contains(&k) {
                 if self.alive[t as usize] {
                     self.alive[t as usize] = false;
                     died += 1;
-                    dead.push((t, *tri));
+                    if logging {
+                        dead.push((t, *tri));
+                    }
                 }
             } else {
                 for v in tri.iter_mut() {
@@ -599,9 +606,13 @@ impl State<'_> {
                     }
                 }
                 self.vt[k as usize].push(t);
-                changed.push(t);
+                if logging {
+                    changed.push(t);
+                }
             }
         }
+        // Put back for the neighbour pass below; cleared after it.
+        self.vt[r as usize] = moved;
         if let Some(log) = self.log.as_mut() {
             log.push(Record {
                 keep: k,
