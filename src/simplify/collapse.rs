@@ -224,11 +224,22 @@ fn key(a: u32, b: u32) -> (u32, u32) {
     (a.min(b), a.max(b))
 }
 
+/// Takes `n` fresh epochs of the per-vertex marks and returns the newest; before the counter
+/// would wrap (some 4e9 queries, on meshes of about 1e8 triangles), every mark is cleared, so
+/// that no old mark can meet a new epoch.
+fn fresh_epochs(marks: &mut (Vec<u32>, u32), n: u32) -> u32 {
+    if marks.1 > u32::MAX - n {
+        marks.0.fill(0);
+        marks.1 = 0;
+    }
+    marks.1 += n;
+    marks.1
+}
+
 impl State<'_> {
     fn neighbours(&self, v: u32) -> Vec<u32> {
         let mut marks = self.marks.borrow_mut();
-        marks.1 = marks.1.wrapping_add(1);
-        let epoch = marks.1;
+        let epoch = fresh_epochs(&mut marks, 1);
         let mut n: Vec<u32> = Vec::new();
         for &t in &self.vt[v as usize] {
             for &x in &self.tris[t as usize] {
@@ -261,8 +272,7 @@ impl State<'_> {
         let mut marks = self.marks.borrow_mut();
         // Two fresh epochs, both at most the newest, so that no later use mistakes a mark of
         // these for its own: one for a's neighbours, the next for those already counted.
-        marks.1 = marks.1.wrapping_add(2);
-        let epoch = marks.1.wrapping_sub(1);
+        let epoch = fresh_epochs(&mut marks, 2) - 1;
         for &t in &self.vt[a as usize] {
             for &x in &self.tris[t as usize] {
                 if x != a {
@@ -274,7 +284,7 @@ impl State<'_> {
         for &t in &self.vt[b as usize] {
             for &x in &self.tris[t as usize] {
                 if x != b && marks.0[x as usize] == epoch {
-                    marks.0[x as usize] = epoch.wrapping_add(1);
+                    marks.0[x as usize] = epoch + 1;
                     common += 1;
                 }
             }
@@ -1170,6 +1180,19 @@ fn check_options(mesh: &TriMesh, o: &SimplifyOptions) -> Result<()> {
 
 #[cfg(test)]
 mod tests {
+    /// Near the end of the counter every mark is cleared, so the next epochs meet no old
+    /// mark; elsewhere epochs only grow.
+    #[test]
+    fn epochs_never_wrap_onto_old_marks() {
+        let mut marks = (vec![u32::MAX - 1, 7, 0], u32::MAX - 1);
+        assert_eq!(super::fresh_epochs(&mut marks, 2), 2);
+        assert_eq!(marks.0, vec![0, 0, 0]);
+        assert_eq!(super::fresh_epochs(&mut marks, 1), 3);
+        let mut marks = (vec![5], 10);
+        assert_eq!(super::fresh_epochs(&mut marks, 2), 12);
+        assert_eq!(marks.0, vec![5]);
+    }
+
     use super::*;
 
     fn grid(w: usize, h: usize, bump: f64) -> TriMesh {
