@@ -1,9 +1,10 @@
 //! Exact orientation and in-circle predicates.
 //!
 //! Each first evaluates the determinant in floating point and returns its sign when Shewchuk's
-//! error bound proves it right; ties on lattices (integer grids and their power-of-two
-//! scalings) are then settled exactly in doubles, the in-circle test's rounding-free
-//! differences in wide integers, and only the remaining uncertain cases go to adaptive exact
+//! error bound proves it right; the orientation test's ties on lattices (integer grids and
+//! their power-of-two scalings) are then settled exactly in doubles, the in-circle test's
+//! rounding-free differences (lattice ties among them) in wide integers, and only the
+//! remaining uncertain cases go to adaptive exact
 //! expansions (Shewchuk's second stage, then the `robust` crate). No epsilon decides anything.
 //! The orientation test is exact while coordinate differences stay between about 1e-150 and
 //! 1e150 in magnitude (products of two neither underflow nor overflow); the in-circle test
@@ -125,16 +126,12 @@ pub fn incircle(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2]) -> f64 {
 #[cold]
 #[inline(never)]
 fn incircle_exact(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2]) -> f64 {
-    let (adx, ady) = (a[0] - d[0], a[1] - d[1]);
-    let (bdx, bdy) = (b[0] - d[0], b[1] - d[1]);
-    let (cdx, cdy) = (c[0] - d[0], c[1] - d[1]);
     // Products of four differences leave the range of doubles below about 2^-255 or above
     // 2^255, and the expansions would lose their exactness: the points are first scaled by a
     // power of two (which changes no sign) so the largest difference is about 1, wherever that
     // scaling is exact for every coordinate.
-    let m = [adx, ady, bdx, bdy, cdx, cdy]
-        .iter()
-        .fold(0.0f64, |m, x| m.max(x.abs()));
+    let (v, exact) = differences(a, b, c, d);
+    let m = v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
     if m != 0.0 && m.is_finite() && !(1e-60..=1e60).contains(&m) {
         let e = m.log2().floor() as i32;
         let (k1, k2) = (2f64.powi(-e / 2), 2f64.powi(-e + e / 2));
@@ -146,40 +143,40 @@ fn incircle_exact(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2]) -> f64 {
                 .all(|(&x, y)| y.is_finite() && (y / k2) / k1 == x && (x == 0.0) == (y == 0.0))
         };
         if back(a, sa) && back(b, sb) && back(c, sc) && back(d, sd) {
-            return incircle_in_range(sa, sb, sc, sd);
+            let (v, exact) = differences(sa, sb, sc, sd);
+            return incircle_in_range([sa, sb, sc, sd], v, exact);
         }
     }
-    incircle_in_range(a, b, c, d)
+    incircle_in_range([a, b, c, d], v, exact)
 }
 
-/// [`incircle_exact`] for points whose differences keep the products in range.
-fn incircle_in_range(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2]) -> f64 {
-    let (adx, ady) = (a[0] - d[0], a[1] - d[1]);
-    let (bdx, bdy) = (b[0] - d[0], b[1] - d[1]);
-    let (cdx, cdy) = (c[0] - d[0], c[1] - d[1]);
-    // Rounding-free differences (each one's error term is zero; `p - (p - q) == q` is not
-    // proof of that) make the determinant of the differences the determinant itself.
-    let exact = {
-        use super::expansion::two_diff_tail;
-        [(a, adx, ady), (b, bdx, bdy), (c, cdx, cdy)]
-            .iter()
-            .all(|&(p, dx, dy)| {
-                two_diff_tail(p[0], d[0], dx) == 0.0 && two_diff_tail(p[1], d[1], dy) == 0.0
-            })
-    };
-    // At most 12 significant bits on a common grid: every product and sum below stays under
-    // 2^53, so the determinant is exact in doubles.
-    if exact
-        && let Some([ax, ay, bx, by, cx, cy]) =
-            on_small_grid([adx, ady, bdx, bdy, cdx, cdy], 1 << 12)
-    {
-        let (al, bl, cl) = (ax * ax + ay * ay, bx * bx + by * by, cx * cx + cy * cy);
-        return al * (bx * cy - cx * by) + bl * (cx * ay - ax * cy) + cl * (ax * by - bx * ay);
-    }
-    if exact && let Some(sign) = incircle_wide([adx, ady, bdx, bdy, cdx, cdy]) {
+/// The in-circle test's differences `[adx, ady, bdx, bdy, cdx, cdy]` (from `d`), and whether
+/// they are free of rounding (each one's error term is zero; `p - (p - q) == q` is not proof
+/// of that), which makes the determinant of the differences the determinant itself.
+fn differences(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2]) -> ([f64; 6], bool) {
+    use super::expansion::two_diff_tail;
+    let v = [
+        a[0] - d[0],
+        a[1] - d[1],
+        b[0] - d[0],
+        b[1] - d[1],
+        c[0] - d[0],
+        c[1] - d[1],
+    ];
+    let exact = [a, b, c].iter().enumerate().all(|(k, p)| {
+        two_diff_tail(p[0], d[0], v[2 * k]) == 0.0 && two_diff_tail(p[1], d[1], v[2 * k + 1]) == 0.0
+    });
+    (v, exact)
+}
+
+/// [`incircle_exact`] for points whose differences `v` (see [`differences`]) keep the
+/// products in range: rounding-free differences in integers (which settles lattice ties as
+/// well), then the expansions.
+fn incircle_in_range([a, b, c, d]: [[f64; 2]; 4], v: [f64; 6], exact: bool) -> f64 {
+    if exact && let Some(sign) = incircle_wide(v) {
         return sign;
     }
-    if let Some(det) = incircle_stage_b(a, b, c, d) {
+    if let Some(det) = incircle_stage_b(v, exact) {
         return det;
     }
     robust::incircle(coord(a), coord(b), coord(c), coord(d))
@@ -236,19 +233,19 @@ fn incircle_wide(v: [f64; 6]) -> Option<f64> {
         // Below 2^62: squares and crosses below 2^125.
         let (al, bl, cl) = (ax * ax + ay * ay, bx * bx + by * by, cx * cx + cy * cy);
         let (bc, ca, ab) = (bx * cy - cx * by, cx * ay - ax * cy, ax * by - bx * ay);
-        let det = add256(add256(mul256(al, bc), mul256(bl, ca)), mul256(cl, ab));
+        let det = add(add(mul256(al, bc), mul256(bl, ca)), mul256(cl, ab));
         return Some(sign(det == [0; 4], (det[3] as i64) < 0));
     }
     // Below 2^117: squares and crosses below 2^235, their products below 2^470.
-    let lift = |x: i128, y: i128| add256(mul256(x, x), mul256(y, y));
-    let cross = |p: i128, q: i128, r: i128, t: i128| add256(mul256(p, q), neg256(mul256(r, t)));
+    let lift = |x: i128, y: i128| add(mul256(x, x), mul256(y, y));
+    let cross = |p: i128, q: i128, r: i128, t: i128| add(mul256(p, q), neg(mul256(r, t)));
     let (al, bl, cl) = (lift(ax, ay), lift(bx, by), lift(cx, cy));
     let (bc, ca, ab) = (
         cross(bx, cy, cx, by),
         cross(cx, ay, ax, cy),
         cross(ax, by, bx, ay),
     );
-    let det = add512(add512(mul512(al, bc), mul512(bl, ca)), mul512(cl, ab));
+    let det = add(add(mul512(al, bc), mul512(bl, ca)), mul512(cl, ab));
     Some(sign(det == [0; 8], (det[7] as i64) < 0))
 }
 
@@ -256,8 +253,8 @@ fn incircle_wide(v: [f64; 6]) -> Option<f64> {
 fn mul512(a: [u64; 4], b: [u64; 4]) -> [u64; 8] {
     let negative = |x: &[u64; 4]| (x[3] as i64) < 0;
     let (na, nb) = (negative(&a), negative(&b));
-    let ma = if na { neg256(a) } else { a };
-    let mb = if nb { neg256(b) } else { b };
+    let ma = if na { neg(a) } else { a };
+    let mb = if nb { neg(b) } else { b };
     let mut r = [0u64; 8];
     for i in 0..4 {
         let mut carry: u128 = 0;
@@ -268,23 +265,7 @@ fn mul512(a: [u64; 4], b: [u64; 4]) -> [u64; 8] {
         }
         r[i + 4] = carry as u64;
     }
-    if na != nb {
-        add512(r.map(|w| !w), [1, 0, 0, 0, 0, 0, 0, 0])
-    } else {
-        r
-    }
-}
-
-fn add512(x: [u64; 8], y: [u64; 8]) -> [u64; 8] {
-    let mut out = [0u64; 8];
-    let mut carry = false;
-    for i in 0..8 {
-        let (s, c1) = x[i].overflowing_add(y[i]);
-        let (s, c2) = s.overflowing_add(carry as u64);
-        out[i] = s;
-        carry = c1 || c2;
-    }
-    out
+    if na != nb { neg(r) } else { r }
 }
 
 /// a * b in 256-bit two's complement, little-endian 64-bit limbs (|a|, |b| < 2^127).
@@ -299,17 +280,21 @@ fn mul256(a: i128, b: i128) -> [u64; 4] {
     let l1 = mid as u64;
     let top = p11 + (p01 >> 64) + (p10 >> 64) + (mid >> 64);
     let m = [l0, l1, top as u64, (top >> 64) as u64];
-    if (a < 0) != (b < 0) { neg256(m) } else { m }
+    if (a < 0) != (b < 0) { neg(m) } else { m }
 }
 
-fn neg256(x: [u64; 4]) -> [u64; 4] {
-    add256(x.map(|w| !w), [1, 0, 0, 0])
+/// -x in two's complement of N little-endian 64-bit limbs.
+fn neg<const N: usize>(x: [u64; N]) -> [u64; N] {
+    let mut one = [0u64; N];
+    one[0] = 1;
+    add(x.map(|w| !w), one)
 }
 
-fn add256(x: [u64; 4], y: [u64; 4]) -> [u64; 4] {
-    let mut out = [0u64; 4];
+/// x + y in two's complement of N little-endian 64-bit limbs (wrapping).
+fn add<const N: usize>(x: [u64; N], y: [u64; N]) -> [u64; N] {
+    let mut out = [0u64; N];
     let mut carry = false;
-    for i in 0..4 {
+    for i in 0..N {
         let (s, c1) = x[i].overflowing_add(y[i]);
         let (s, c2) = s.overflowing_add(carry as u64);
         out[i] = s;
@@ -319,16 +304,14 @@ fn add256(x: [u64; 4], y: [u64; 4]) -> [u64; 4] {
 }
 
 /// Shewchuk's second stage of the in-circle test: the determinant of the rounded differences
-/// `[adx, ady, bdx, bdy, cdx, cdy]`, exactly, as an expansion. Its sign is the answer when the
+/// `v` (see [`differences`]), exactly, as an expansion. Its sign is the answer when the
 /// stage's error bound proves it, or when the differences themselves were exact; `None`
 /// sends the test on to the full exact evaluation. Done here in fixed arrays: the `robust`
 /// crate zero-fills some twenty kilobytes of buffers on every call, which on cocircular input
 /// (points sampled on circles) costs more than all the rest of a triangulation.
-fn incircle_stage_b(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2]) -> Option<f64> {
-    use super::expansion::{cross, scale, sum, two_diff_tail};
-    let (adx, ady) = (a[0] - d[0], a[1] - d[1]);
-    let (bdx, bdy) = (b[0] - d[0], b[1] - d[1]);
-    let (cdx, cdy) = (c[0] - d[0], c[1] - d[1]);
+fn incircle_stage_b(v: [f64; 6], exact: bool) -> Option<f64> {
+    use super::expansion::{cross, scale, sum};
+    let [adx, ady, bdx, bdy, cdx, cdy] = v;
     // lift(p) * cross: (x*x + y*y) * c as x*(x*c) + y*(y*c), each an exact expansion.
     let lifted = |x: f64, y: f64, c: &[f64], out: &mut [f64; 32]| -> usize {
         let (mut t8, mut xx, mut yy) = ([0.0; 8], [0.0; 16], [0.0; 16]);
@@ -359,11 +342,6 @@ fn incircle_stage_b(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2]) -> Optio
     }
     // With exact differences the expansion is the determinant itself: its largest component
     // carries the sign (and is 0 only for 0).
-    let exact = [(a, adx, ady), (b, bdx, bdy), (c, cdx, cdy)]
-        .iter()
-        .all(|&(p, dx, dy)| {
-            two_diff_tail(p[0], d[0], dx) == 0.0 && two_diff_tail(p[1], d[1], dy) == 0.0
-        });
     exact.then(|| fin[n - 1])
 }
 
@@ -480,7 +458,8 @@ mod tests {
                 let e = sign(robust::incircle(coord(a), coord(b), coord(c), coord(d)));
                 assert_eq!(sign(incircle(a, b, c, d)), e, "{a:?} {b:?} {c:?} {d:?}");
                 total += 1;
-                if let Some(x) = incircle_stage_b(a, b, c, d) {
+                let (v, exact) = differences(a, b, c, d);
+                if let Some(x) = incircle_stage_b(v, exact) {
                     decided += 1;
                     assert_eq!(sign(x), e, "stage B: {a:?} {b:?} {c:?} {d:?}");
                 }
