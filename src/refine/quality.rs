@@ -163,10 +163,7 @@ impl Refiner<'_> {
     /// Whether vertex v lies on a segment or a constrained hull edge (input point or split).
     #[inline]
     fn on_segments(&self, v: u32) -> bool {
-        self.segment_vertex
-            .get(v as usize)
-            .copied()
-            .unwrap_or(false)
+        flag(&self.segment_vertex, v)
     }
 
     fn area_bound(&self, t: u32) -> f64 {
@@ -242,7 +239,7 @@ impl Refiner<'_> {
 
     /// A triangle whose smallest angle is between two segments at an input point.
     fn in_small_input_angle(&self, t: u32) -> bool {
-        let junction = |v: u32| self.junction.get(v as usize).copied().unwrap_or(false);
+        let junction = |v: u32| flag(&self.junction, v);
         if !self.b.t.tris[t as usize].into_iter().any(junction) {
             // No corner at a junction of segments (most triangles): no angle to measure.
             return false;
@@ -500,8 +497,7 @@ impl Refiner<'_> {
     /// (an apex of its triangles strictly inside).
     fn encroached(&self, h: u32) -> bool {
         let (a, b) = (self.p(self.b.t.vert(h)), self.p(self.b.t.vert(next(h))));
-        let inside =
-            |q: [f64; 2]| (q[0] - a[0]) * (q[0] - b[0]) + (q[1] - a[1]) * (q[1] - b[1]) < 0.0;
+        let inside = |q: [f64; 2]| in_diametral_circle(q, a, b);
         let g = self.b.t.twin[h as usize];
         inside(self.p(self.b.t.vert(prev(h))))
             || (g != NONE && inside(self.p(self.b.t.vert(prev(g)))))
@@ -548,8 +544,7 @@ impl Refiner<'_> {
             .filter(|&e| {
                 // The geometry first: it rules out almost every edge without a map look-up.
                 let (a, b) = (self.p(self.b.t.vert(e)), self.p(self.b.t.vert(next(e))));
-                (q[0] - a[0]) * (q[0] - b[0]) + (q[1] - a[1]) * (q[1] - b[1]) < 0.0
-                    && self.maybe_constrained(e)
+                in_diametral_circle(q, a, b) && self.maybe_constrained(e)
             })
             .map(|e| pair(self.b.t.vert(e), self.b.t.vert(next(e))))
             .collect();
@@ -576,7 +571,7 @@ impl Refiner<'_> {
         let constrained = &self.b.constrained;
         let on = &self.segment_vertex;
         // Both ends on segments first: most links of a refined mesh spare the map.
-        let on = |v: u32| on.get(v as usize).copied().unwrap_or(false);
+        let on = |v: u32| flag(on, v);
         self.b.t.insert_at(i, at, |x, y| {
             on(x) && on(y) && constrained.contains_key(&key(x, y))
         });
@@ -765,6 +760,24 @@ fn find_piece(r: &Refiner, (a, c, h): Piece) -> Option<u32> {
         return None;
     }
     r.b.find_edge(a, c).or_else(|| r.b.find_edge(c, a))
+}
+
+/// A per-vertex flag, false past the end (vertices added since the flags were sized).
+#[inline(always)]
+fn flag(flags: &[bool], v: u32) -> bool {
+    flags.get(v as usize).copied().unwrap_or(false)
+}
+
+/// Whether q lies strictly inside the circle with diameter ab (the angle aqb is obtuse).
+#[inline(always)]
+fn in_diametral_circle(q: [f64; 2], a: [f64; 2], b: [f64; 2]) -> bool {
+    (q[0] - a[0]) * (q[0] - b[0]) + (q[1] - a[1]) * (q[1] - b[1]) < 0.0
+}
+
+/// Whether a bad triangle is beyond repair: in a small input angle or at the size floor, or
+/// given up because its point would land where nothing can be done.
+fn beyond_repair(r: &Refiner, given_up: &std::collections::HashSet<[u32; 3]>, t: u32) -> bool {
+    r.unfixable(t) || given_up.contains(&canonical(r.b.t.tris[t as usize]))
 }
 
 /// After a point `v` went in: its bad triangles to the queue and, when asked, the
@@ -1009,10 +1022,10 @@ pub fn refine_pslg_with(
             let mut left = 0;
             for t in 0..r.b.t.tris.len() as u32 {
                 if r.is_bad(t) {
-                    if !r.unfixable(t) && !given_up.contains(&canonical(r.b.t.tris[t as usize])) {
-                        bad.push(&r, t);
-                    } else {
+                    if beyond_repair(&r, &given_up, t) {
                         left += 1;
+                    } else {
+                        bad.push(&r, t);
                     }
                 }
             }
@@ -1078,43 +1091,37 @@ pub fn refine_pslg_with(
             }
             Err(hit) => hit,
         };
-        {
-            segments.extend(hit);
-            // Split them now (they are encroached by the centre, not necessarily by a vertex).
-            let mut split_any = false;
-            while let Some(p) = segments.pop() {
-                let Some(h) = find_piece(&r, p) else {
-                    continue;
-                };
-                let (u, w) = (r.b.t.vert(h), r.b.t.vert(next(h)));
-                let (p, q2) = (r.p(u), r.p(w));
-                let inside = (centre[0] - p[0]) * (centre[0] - q2[0])
-                    + (centre[1] - p[1]) * (centre[1] - q2[1])
-                    < 0.0;
-                if (!inside && !r.encroached(h)) || seg_len(&r, h) < 2.0 * r.floor {
-                    continue;
-                }
-                if !r.may_split(h) {
-                    // The centre would encroach a boundary segment that must stay whole.
-                    continue;
-                }
-                if r.added >= budget {
-                    outcome = Outcome::Budget;
-                    break 'refine;
-                }
-                let m = r.split_segment(h);
-                split_any = true;
-                revisit(&r, m, &mut bad, None);
-                segments.push(pair(u, m));
-                segments.push(pair(m, w));
+        segments.extend(hit);
+        // Split them now (they are encroached by the centre, not necessarily by a vertex).
+        let mut split_any = false;
+        while let Some(p) = segments.pop() {
+            let Some(h) = find_piece(&r, p) else {
+                continue;
+            };
+            let (u, w) = (r.b.t.vert(h), r.b.t.vert(next(h)));
+            let inside = in_diametral_circle(centre, r.p(u), r.p(w));
+            if (!inside && !r.encroached(h)) || seg_len(&r, h) < 2.0 * r.floor {
+                continue;
             }
-            // Without a split (every encroached piece at the size floor) the triangle stays.
-            if split_any {
-                bad.push(&r, t);
-            } else {
-                given_up.insert(canonical(tri));
+            if !r.may_split(h) {
+                // The centre would encroach a boundary segment that must stay whole.
+                continue;
             }
-            continue;
+            if r.added >= budget {
+                outcome = Outcome::Budget;
+                break 'refine;
+            }
+            let m = r.split_segment(h);
+            split_any = true;
+            revisit(&r, m, &mut bad, None);
+            segments.push(pair(u, m));
+            segments.push(pair(m, w));
+        }
+        // Without a split (every encroached piece at the size floor) the triangle stays.
+        if split_any {
+            bad.push(&r, t);
+        } else {
+            given_up.insert(canonical(tri));
         }
     }
     // A sweep that ended the refinement has counted what is left, all of it beyond repair;
@@ -1126,7 +1133,7 @@ pub fn refine_pslg_with(
             for t in 0..r.b.t.tris.len() as u32 {
                 if r.is_bad(t) {
                     all += 1;
-                    if r.unfixable(t) || given_up.contains(&canonical(r.b.t.tris[t as usize])) {
+                    if beyond_repair(&r, &given_up, t) {
                         small += 1;
                     }
                 }
