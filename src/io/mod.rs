@@ -279,6 +279,14 @@ pub fn read_file(path: impl AsRef<Path>) -> Result<MeshFile> {
 pub fn read_file_format(path: impl AsRef<Path>, format: Format) -> Result<MeshFile> {
     let path = path.as_ref();
     let context = |e: Error| e.context(format!("'{}'", path.display()));
+    // The readers that open the file themselves name it in their `Io` errors already.
+    let context_unless_io = |e: Error| {
+        if e.kind() == ErrorKind::Io {
+            e
+        } else {
+            context(e)
+        }
+    };
     match format {
         Format::Triangle => {
             let ele_path = path.with_extension("ele");
@@ -294,21 +302,9 @@ pub fn read_file_format(path: impl AsRef<Path>, format: Format) -> Result<MeshFi
                 .map_err(|e| e.context(format!("'{}'", ele_path.display())))
         }
         Format::Cgns => read_cgns(path).map_err(context),
-        Format::Obj => Ok(MeshFile::plain(obj::read(path).map_err(|e| {
-            if e.kind() == ErrorKind::Io {
-                e
-            } else {
-                context(e)
-            }
-        })?)),
+        Format::Obj => Ok(MeshFile::plain(obj::read(path).map_err(context_unless_io)?)),
         Format::StlBinary | Format::StlAscii => {
-            Ok(MeshFile::plain(stl::read(path).map_err(|e| {
-                if e.kind() == ErrorKind::Io {
-                    e
-                } else {
-                    context(e)
-                }
-            })?))
+            Ok(MeshFile::plain(stl::read(path).map_err(context_unless_io)?))
         }
         _ => {
             let bytes = read_bytes(path)?;
@@ -334,12 +330,15 @@ fn no_cgns() -> Error {
 
 /// A whole file's bytes; `Io` naming the path when it cannot be read.
 pub fn read_bytes(path: &Path) -> Result<Vec<u8>> {
-    std::fs::read(path).map_err(|e| {
-        Error::new(
-            ErrorKind::Io,
-            format!("cannot read '{}': {e}", path.display()),
-        )
-    })
+    std::fs::read(path).map_err(|e| read_error(path, e))
+}
+
+/// The `Io` error of a file that cannot be read, naming it.
+pub(crate) fn read_error(path: &Path, e: std::io::Error) -> Error {
+    Error::new(
+        ErrorKind::Io,
+        format!("cannot read '{}': {e}", path.display()),
+    )
 }
 
 /// Writes `mesh` to `path`, its format chosen by extension. Errors: `InvalidArgument` for an

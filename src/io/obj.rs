@@ -73,13 +73,13 @@ pub fn parse(bytes: &[u8]) -> Result<TriMesh> {
 /// [`parse`] of the file at `path`, read a few megabytes at a time so that the file is never
 /// held whole beside the mesh. Errors: `Io` when it cannot be read, else those of `parse`.
 pub fn read(path: &Path) -> Result<TriMesh> {
-    read_in_pieces(path, 4 << 20)
+    read_in_pieces(path, super::text::LINE_CHUNK)
 }
 
 fn read_in_pieces(path: &Path, piece: usize) -> Result<TriMesh> {
     let mut r = Reader::new();
     let mut line = 0;
-    super::text::for_each_line_chunk_of(path, piece, |chunk| {
+    super::text::for_each_line_chunk(path, piece, |chunk| {
         line = r.lines(chunk, line)?;
         Ok(())
     })?;
@@ -108,8 +108,8 @@ impl Reader {
 
     /// Parses the lines of `bytes`, numbered on from `line`; returns the last line's number.
     fn lines(&mut self, bytes: &[u8], line: usize) -> Result<usize> {
-        let soup = &mut self.soup;
-        let joined = &mut self.joined;
+        // Taken out for the loop, so that a joined line can be handed to `statement`.
+        let mut joined = std::mem::take(&mut self.joined);
         let mut lines = Lines::new(bytes).numbered_after(line);
         while let Some((number, mut line)) = lines.next() {
             if line.last() == Some(&b'\\') {
@@ -124,72 +124,90 @@ impl Reader {
                         break;
                     }
                 }
-                line = joined;
+                line = &joined;
             }
-            let mut tok = tokens(line);
-            let Some(key) = tok.next() else { continue };
-            match key {
-                b"v" => {
-                    let mut p = [0.0; 3];
-                    let mut n = 0;
-                    for t in tok.by_ref().take(3) {
-                        p[n] = parse_f64(t, number, "coordinate")?;
-                        n += 1;
-                    }
-                    if n < 2 {
-                        return Err(Error::parse(format!(
-                            "line {number}: a vertex needs 3 coordinates, found {n}"
-                        )));
-                    }
-                    // A weight or a colour may follow; they are checked, then dropped.
-                    let extra = tok.try_fold(0usize, |k, t| {
-                        parse_f64(t, number, "vertex value").map(|_| k + 1)
-                    })?;
-                    if n == 3 || extra > 0 {
-                        self.all_2d = false;
-                    }
-                    soup.push_vertex(&p, number)?;
-                }
-                b"f" | b"fo" => {
-                    let nv = soup.num_vertices();
-                    let mut count = 0;
-                    for t in tok {
-                        let mut parts = t.split(|&b| b == b'/');
-                        let v = parts.next().unwrap_or_default();
-                        soup.indices.push(resolve(v, nv, number, "vertex index")?);
-                        if let Some(vt) = parts.next().filter(|p| !p.is_empty()) {
-                            resolve(vt, self.num_vt, number, "texture index")?;
-                        }
-                        if let Some(vn) = parts.next().filter(|p| !p.is_empty()) {
-                            resolve(vn, self.num_vn, number, "normal index")?;
-                        }
-                        if parts.next().is_some() {
-                            return Err(Error::parse(format!(
-                                "line {number}: malformed face corner '{}'",
-                                show(t)
-                            )));
-                        }
-                        count += 1;
-                    }
-                    if count < 3 {
-                        return Err(Error::parse(format!(
-                            "line {number}: a face needs at least 3 vertices, found {count}"
-                        )));
-                    }
-                    soup.end_face(number)?;
-                }
-                b"vt" => self.num_vt += 1,
-                b"vn" => self.num_vn += 1,
-                k if SKIPPED.contains(&k) => {}
-                k => {
-                    return Err(Error::parse(format!(
-                        "line {number}: unknown statement '{}'",
-                        show(k)
-                    )));
-                }
-            }
+            self.statement(number, line)?;
         }
+        self.joined = joined;
         Ok(lines.number())
+    }
+
+    /// One whole (joined) line, `number` for messages.
+    fn statement(&mut self, number: usize, line: &[u8]) -> Result<()> {
+        let mut tok = tokens(line);
+        let Some(key) = tok.next() else {
+            return Ok(());
+        };
+        match key {
+            b"v" => self.vertex(number, tok),
+            b"f" | b"fo" => self.face(number, tok),
+            b"vt" => {
+                self.num_vt += 1;
+                Ok(())
+            }
+            b"vn" => {
+                self.num_vn += 1;
+                Ok(())
+            }
+            k if SKIPPED.contains(&k) => Ok(()),
+            k => Err(Error::parse(format!(
+                "line {number}: unknown statement '{}'",
+                show(k)
+            ))),
+        }
+    }
+
+    fn vertex<'a>(&mut self, number: usize, mut tok: impl Iterator<Item = &'a [u8]>) -> Result<()> {
+        let mut p = [0.0; 3];
+        let mut n = 0;
+        for t in tok.by_ref().take(3) {
+            p[n] = parse_f64(t, number, "coordinate")?;
+            n += 1;
+        }
+        if n < 2 {
+            return Err(Error::parse(format!(
+                "line {number}: a vertex needs 3 coordinates, found {n}"
+            )));
+        }
+        // A weight or a colour may follow; they are checked, then dropped.
+        let extra = tok.try_fold(0usize, |k, t| {
+            parse_f64(t, number, "vertex value").map(|_| k + 1)
+        })?;
+        if n == 3 || extra > 0 {
+            self.all_2d = false;
+        }
+        self.soup.push_vertex(&p, number)
+    }
+
+    fn face<'a>(&mut self, number: usize, tok: impl Iterator<Item = &'a [u8]>) -> Result<()> {
+        let nv = self.soup.num_vertices();
+        let mut count = 0;
+        for t in tok {
+            let mut parts = t.split(|&b| b == b'/');
+            let v = parts.next().unwrap_or_default();
+            self.soup
+                .indices
+                .push(resolve(v, nv, number, "vertex index")?);
+            if let Some(vt) = parts.next().filter(|p| !p.is_empty()) {
+                resolve(vt, self.num_vt, number, "texture index")?;
+            }
+            if let Some(vn) = parts.next().filter(|p| !p.is_empty()) {
+                resolve(vn, self.num_vn, number, "normal index")?;
+            }
+            if parts.next().is_some() {
+                return Err(Error::parse(format!(
+                    "line {number}: malformed face corner '{}'",
+                    show(t)
+                )));
+            }
+            count += 1;
+        }
+        if count < 3 {
+            return Err(Error::parse(format!(
+                "line {number}: a face needs at least 3 vertices, found {count}"
+            )));
+        }
+        self.soup.end_face(number)
     }
 
     fn finish(mut self) -> Result<TriMesh> {

@@ -34,12 +34,7 @@ pub fn parse(bytes: &[u8]) -> Result<TriMesh> {
 /// or parses an ASCII one.
 pub fn read(path: &std::path::Path) -> Result<TriMesh> {
     use std::io::Read;
-    let io = |e: std::io::Error| {
-        Error::new(
-            crate::ErrorKind::Io,
-            format!("cannot read '{}': {e}", path.display()),
-        )
-    };
+    let io = |e| super::read_error(path, e);
     let mut file = std::fs::File::open(path).map_err(io)?;
     let len = file.metadata().map_err(io)?.len();
     let mut head = [0u8; 84];

@@ -87,51 +87,30 @@ impl<'a> Iterator for Lines<'a> {
     }
 }
 
-/// Calls `f` on the file at `path` in pieces of a few megabytes, each ending at the end of a
-/// line (the last may end without one) that does not end in `\\` (a continued line stays in
-/// one piece), so that a reader of lines never holds the whole file. Errors: `Io` naming the
-/// path, or what `f` returns.
-pub fn for_each_line_chunk(
-    path: &std::path::Path,
-    f: impl FnMut(&[u8]) -> Result<()>,
-) -> Result<()> {
-    for_each_line_chunk_of(path, 4 << 20, f)
-}
+/// The size of the pieces line readers take a file in: a few megabytes.
+pub const LINE_CHUNK: usize = 4 << 20;
 
-/// [`for_each_line_chunk`] reading `piece` bytes at a time.
-pub(crate) fn for_each_line_chunk_of(
+/// Calls `f` on the file at `path` in pieces of about `piece` bytes (see [`LINE_CHUNK`]),
+/// each ending at the end of a line (the last may end without one) that does not end in `\\`
+/// (a continued line stays in one piece), so that a reader of lines never holds the whole
+/// file. Errors: `Io` naming the path, or what `f` returns.
+pub fn for_each_line_chunk(
     path: &std::path::Path,
     piece: usize,
     mut f: impl FnMut(&[u8]) -> Result<()>,
 ) -> Result<()> {
     use std::io::Read;
-    let io = |e: std::io::Error| {
-        Error::new(
-            crate::ErrorKind::Io,
-            format!("cannot read '{}': {e}", path.display()),
-        )
-    };
+    let io = |e| super::read_error(path, e);
     let mut file = std::fs::File::open(path).map_err(io)?;
     let mut buf: Vec<u8> = Vec::with_capacity(piece);
-    let mut eof = false;
-    while !eof {
-        // Fill up to a piece past what is kept over, growing for a line longer than a piece.
-        let want = buf.len() + piece;
-        while buf.len() < want {
-            let len = buf.len();
-            buf.resize(want, 0);
-            let n = file.read(&mut buf[len..]);
-            match n {
-                Ok(0) => {
-                    buf.truncate(len);
-                    eof = true;
-                    break;
-                }
-                Ok(n) => buf.truncate(len + n),
-                Err(e) if e.kind() == std::io::ErrorKind::Interrupted => buf.truncate(len),
-                Err(e) => return Err(io(e)),
-            }
-        }
+    loop {
+        // Another piece after what is kept over (which grows for a line longer than one);
+        // `read_to_end` on `take` stops at the piece or the end of the file.
+        let n = (&mut file)
+            .take(piece as u64)
+            .read_to_end(&mut buf)
+            .map_err(io)?;
+        let eof = n < piece;
         let end = if eof {
             buf.len()
         } else {
@@ -141,8 +120,10 @@ pub(crate) fn for_each_line_chunk_of(
             f(&buf[..end])?;
             buf.drain(..end);
         }
+        if eof {
+            return Ok(());
+        }
     }
-    Ok(())
 }
 
 /// The length of the longest prefix of `buf` that ends with a newline whose line, read as
