@@ -160,6 +160,15 @@ impl Entry {
         let r = self.rank.0;
         ((r >> 32) as u32, r as u32)
     }
+
+    /// Whether the entry still prices its edge: both ends there and unchanged since.
+    fn is_current(&self, s: &State) -> bool {
+        let (a, b) = self.ends();
+        !s.removed[a as usize]
+            && !s.removed[b as usize]
+            && s.stamp[a as usize] == self.sa
+            && s.stamp[b as usize] == self.sb
+    }
 }
 
 /// A priced collapse: `remove` merges into `keep`, which goes to `pos`.
@@ -1033,14 +1042,10 @@ fn run(
             break;
         }
         let Some(e) = heap.pop() else { break };
-        let (a, b) = e.ends();
-        if s.removed[a as usize]
-            || s.removed[b as usize]
-            || s.stamp[a as usize] != e.sa
-            || s.stamp[b as usize] != e.sb
-        {
+        if !e.is_current(&s) {
             continue;
         }
+        let (a, b) = e.ends();
         let Some(plan) = s.plan(a, b) else {
             continue;
         };
@@ -1069,13 +1074,7 @@ fn run(
         // order is total). At least count / 2 pushes between two passes, against at most
         // some 3 * count live entries kept, bound their cost per push.
         if heap.len() > 2 * count.max(4096) && heap.len() >= kept + count / 2 {
-            heap.retain(|e| {
-                let (a, b) = e.ends();
-                !s.removed[a as usize]
-                    && !s.removed[b as usize]
-                    && s.stamp[a as usize] == e.sa
-                    && s.stamp[b as usize] == e.sb
-            });
+            heap.retain(|e| e.is_current(&s));
             kept = heap.len();
         }
     }
@@ -1180,20 +1179,20 @@ fn check_options(mesh: &TriMesh, o: &SimplifyOptions) -> Result<()> {
 
 #[cfg(test)]
 mod tests {
+    use super::*;
+
     /// Near the end of the counter every mark is cleared, so the next epochs meet no old
     /// mark; elsewhere epochs only grow.
     #[test]
     fn epochs_never_wrap_onto_old_marks() {
         let mut marks = (vec![u32::MAX - 1, 7, 0], u32::MAX - 1);
-        assert_eq!(super::fresh_epochs(&mut marks, 2), 2);
+        assert_eq!(fresh_epochs(&mut marks, 2), 2);
         assert_eq!(marks.0, vec![0, 0, 0]);
-        assert_eq!(super::fresh_epochs(&mut marks, 1), 3);
+        assert_eq!(fresh_epochs(&mut marks, 1), 3);
         let mut marks = (vec![5], 10);
-        assert_eq!(super::fresh_epochs(&mut marks, 2), 12);
+        assert_eq!(fresh_epochs(&mut marks, 2), 12);
         assert_eq!(marks.0, vec![5]);
     }
-
-    use super::*;
 
     fn grid(w: usize, h: usize, bump: f64) -> TriMesh {
         let mut c = Vec::new();
