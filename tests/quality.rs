@@ -60,14 +60,7 @@ fn shared_pslgs_reach_the_bounds() {
             if r.num_small_input_angle == 0 {
                 assert!(min >= angle - 1e-9, "{name} at {angle}: min angle {min}");
             }
-            let cons: std::collections::HashSet<(u32, u32)> = r
-                .cdt
-                .constrained_edges
-                .iter()
-                .map(|e| (e[0], e[1]))
-                .collect();
-            let c = check_delaunay_with(m, |a, b| cons.contains(&(a.min(b), a.max(b)))).unwrap();
-            assert!(c.is_delaunay(), "{name} at {angle}: {c:?}");
+            assert_constrained_delaunay(&format!("{name} at {angle}"), &r.cdt);
             eprintln!(
                 "{name} at {angle} deg: {} triangles, min angle {min:.2}, {} added",
                 m.num_triangles(),
