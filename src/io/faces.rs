@@ -88,16 +88,19 @@ impl FaceSoup {
         if face.len() > 3 && self.offsets.is_empty() {
             self.offsets = (0..=self.num_faces).map(|f| 3 * f).collect();
         }
-        if !self.offsets.is_empty() {
-            self.offsets.push(self.indices.len());
-        }
-        self.num_faces += 1;
+        self.close_face();
         Ok(())
     }
 
     /// Appends a triangle known to have three distinct vertices in range.
     pub fn push_triangle(&mut self, t: [u32; 3]) {
         self.indices.extend_from_slice(&t);
+        self.close_face();
+    }
+
+    /// Counts the face whose indices end the list (and records where it ends, once a polygon
+    /// made the offsets necessary).
+    fn close_face(&mut self) {
         if !self.offsets.is_empty() {
             self.offsets.push(self.indices.len());
         }
