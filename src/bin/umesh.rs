@@ -130,7 +130,7 @@ enum Command {
         #[arg(long)]
         frontal: bool,
         /// Passes of smoothing of the added interior points (0: none).
-        #[arg(long, default_value_t = 0, value_parser = clap::value_parser!(u32).range(0..=100))]
+        #[arg(long, default_value_t = 0, value_parser = clap::value_parser!(u32).range(0..=umesh::refine::quality::MAX_SMOOTHING_PASSES as i64))]
         smooth: u32,
     },
     /// Mesh an airfoil (Selig .dat) as a hole in a far-field box, graded away from it.

@@ -136,9 +136,10 @@ pub(crate) fn quality_options(o: &umesh_triangulate_options) -> Result<QualityOp
             )));
         }
     };
-    if !(0..=100).contains(&o.smoothing_passes) {
+    let max_passes = crate::refine::quality::MAX_SMOOTHING_PASSES;
+    if !(0..=max_passes as i32).contains(&o.smoothing_passes) {
         return Err(Error::invalid_argument(format!(
-            "options->smoothing_passes is {}; it must be in [0, 100]",
+            "options->smoothing_passes is {}; it must be in [0, {max_passes}]",
             o.smoothing_passes
         )));
     }

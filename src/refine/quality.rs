@@ -13,6 +13,10 @@ use crate::geom::constructions::{angle_at, circumcentre};
 use crate::geom::predicates::orient2d;
 use crate::mesh::NONE;
 
+/// The most smoothing passes the C API and the command line accept
+/// ([`QualityOptions::smoothing_passes`]).
+pub const MAX_SMOOTHING_PASSES: u32 = 100;
+
 /// What to refine to.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct QualityOptions {
