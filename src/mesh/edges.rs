@@ -111,7 +111,17 @@ impl EdgeGroups {
 
 /// The triangles of each of `num_vertices` vertices, by increasing triangle.
 pub fn vertex_triangles(tris: &[[u32; 3]], num_vertices: usize) -> Vec<Vec<u32>> {
-    let mut vt: Vec<Vec<u32>> = vec![Vec::new(); num_vertices];
+    // Counted first, so that each list is allocated once at its size.
+    let mut count = vec![0u32; num_vertices];
+    for tri in tris {
+        for &v in tri {
+            count[v as usize] += 1;
+        }
+    }
+    let mut vt: Vec<Vec<u32>> = count
+        .iter()
+        .map(|&n| Vec::with_capacity(n as usize))
+        .collect();
     for (t, tri) in tris.iter().enumerate() {
         for &v in tri {
             vt[v as usize].push(t as u32);

@@ -130,6 +130,16 @@ impl TriMesh {
         Ok(self.twin.get_or_init(|| t))
     }
 
+    /// The twins as [`TriMesh::twins`] gives them, from the cache or built without filling it
+    /// (for a pass that needs them once and should leave no memory with the mesh); `None`
+    /// where `twins` errs.
+    pub(crate) fn twins_once(&self) -> Option<std::borrow::Cow<'_, [u32]>> {
+        match self.twin.get() {
+            Some(t) => Some(std::borrow::Cow::Borrowed(t)),
+            None => build_twins(self).ok().map(std::borrow::Cow::Owned),
+        }
+    }
+
     /// The first triangle that is clockwise or degenerate by the exact orientation test, for a
     /// 2D mesh (always `None` in 3D); cached.
     pub fn first_non_ccw_triangle(&self) -> Option<u32> {

@@ -249,7 +249,8 @@ impl State<'_> {
     fn neighbours(&self, v: u32) -> Vec<u32> {
         let mut marks = self.marks.borrow_mut();
         let epoch = fresh_epochs(&mut marks, 1);
-        let mut n: Vec<u32> = Vec::new();
+        // A fan of k triangles has at most k + 1 vertices besides v (on a manifold).
+        let mut n: Vec<u32> = Vec::with_capacity(self.vt[v as usize].len() + 1);
         for &t in &self.vt[v as usize] {
             for &x in &self.tris[t as usize] {
                 if x != v && marks.0[x as usize] != epoch {
@@ -368,7 +369,8 @@ impl State<'_> {
                     remove,
                     pos: p,
                     cost,
-                    error: qe.eval(p).sqrt(),
+                    // Set below, for the chosen point only.
+                    error: 0.0,
                 });
             }
         };
@@ -396,10 +398,10 @@ impl State<'_> {
                     consider(a, b, pa);
                 } else if fixed_b {
                     consider(b, a, pb);
+                } else if let Some(p) = q.minimiser() {
+                    // The quadric's least value: no point on the edge prices lower.
+                    consider(a, b, p);
                 } else {
-                    if let Some(p) = q.minimiser() {
-                        consider(a, b, p);
-                    }
                     let mid = [
                         0.5 * (pa[0] + pb[0]),
                         0.5 * (pa[1] + pb[1]),
@@ -410,6 +412,9 @@ impl State<'_> {
                     consider(a, b, mid);
                 }
             }
+        }
+        if let Some(p) = best.as_mut() {
+            p.error = qe.eval(p.pos).sqrt();
         }
         if self.o.criterion == Criterion::Distance {
             if let Some(p) = best.as_mut() {
@@ -536,7 +541,8 @@ impl State<'_> {
             }
         }
         // The triangles that stay: no duplicate, no fold-over, no degeneracy, shape kept.
-        let mut after: Vec<[u32; 3]> = Vec::new();
+        let mut after: Vec<[u32; 3]> =
+            Vec::with_capacity(self.vt[k as usize].len() + self.vt[r as usize].len());
         for &t in self.vt[k as usize].iter().chain(&self.vt[r as usize]) {
             let tri = self.tris[t as usize];
             if tri.contains(&k) && tri.contains(&r) {
@@ -608,6 +614,7 @@ impl State<'_> {
         let moved: Vec<u32> = std::mem::take(&mut self.vt[r as usize]);
         let logging = self.log.is_some();
         let (mut changed, mut dead) = (Vec::new(), Vec::new());
+        self.vt[k as usize].reserve(moved.len());
         for &t in &moved {
             let tri = &mut self.tris[t as usize];
             if tri.contains(&k) {
@@ -673,7 +680,7 @@ impl State<'_> {
     /// The vertices of the triangles that held the removed vertex (their lists lose the dead
     /// triangles).
     fn neighbours_of_removed(&self, r: u32) -> Vec<u32> {
-        let mut n = Vec::new();
+        let mut n = Vec::with_capacity(self.vt[r as usize].len() + 1);
         for &t in &self.vt[r as usize] {
             for &x in &self.tris[t as usize] {
                 if x != r && !n.contains(&x) {
@@ -925,7 +932,8 @@ fn run(
     let mut lines: HashSet<(u32, u32)> = HashSet::new();
     let mut line_count = vec![0u32; nv];
     let mut on_boundary = vec![false; nv];
-    for g in EdgeGroups::new(mesh).iter() {
+    let twins = mesh.twins_once();
+    for_each_edge(mesh, twins.as_deref(), |g| {
         let (a, b) = (origin(&tris, g[0]), target(&tris, g[0]));
         let is_line = match g.len() {
             1 => {
@@ -968,7 +976,7 @@ fn run(
                 }
             }
         }
-    }
+    });
     for v in 0..nv {
         // Corners of feature lines, and ends of open ones, stay.
         if constrained[v] && line_count[v] != 2 {
@@ -978,7 +986,7 @@ fn run(
             locked[v] = true;
         }
     }
-    lock_pinched(&tris, &vt, &mut locked);
+    lock_pinched(&tris, twins.as_deref(), &vt, &mut locked);
 
     let goal = super::run::goal(o, nt);
     let max_error = super::run::max_error(o, diag);
@@ -1012,23 +1020,24 @@ fn run(
         },
         lengths,
     };
-    let mut heap: BinaryHeap<Entry> = BinaryHeap::new();
-    let push = |s: &State, heap: &mut BinaryHeap<Entry>, a: u32, b: u32| {
+    let entry = |s: &State, a: u32, b: u32| {
         let (a, b) = key(a, b);
-        if let Some(p) = s.plan(a, b) {
-            heap.push(Entry::new(
-                p.cost,
-                a,
-                b,
-                s.stamp[a as usize],
-                s.stamp[b as usize],
-            ));
+        s.plan(a, b)
+            .map(|p| Entry::new(p.cost, a, b, s.stamp[a as usize], s.stamp[b as usize]))
+    };
+    let mut first = Vec::with_capacity(3 * nt / 2 + 3);
+    for_each_edge(mesh, twins.as_deref(), |g| {
+        first.extend(entry(&s, origin(&s.tris, g[0]), target(&s.tris, g[0])));
+    });
+    drop(twins);
+    // Heapified at once, in linear time.
+    let mut heap = BinaryHeap::from(first);
+    let push = |s: &State, heap: &mut BinaryHeap<Entry>, a: u32, b: u32| {
+        // Not `extend`, which would sift the heap's whole tail.
+        if let Some(e) = entry(s, a, b) {
+            heap.push(e);
         }
     };
-    for g in EdgeGroups::new(mesh).iter() {
-        let (a, b) = (origin(&s.tris, g[0]), target(&s.tris, g[0]));
-        push(&s, &mut heap, a, b);
-    }
     let mut count = nt;
     let mut error = 0.0f64;
     let mut collapses = 0;
@@ -1092,9 +1101,15 @@ fn run(
 
 /// Locks the vertices whose triangles form more than one fan (pinch points): the link
 /// condition assumes a disk or half-disk around each vertex.
-fn lock_pinched(tris: &[[u32; 3]], vt: &[Vec<u32>], locked: &mut [bool]) {
+fn lock_pinched(tris: &[[u32; 3]], twins: Option<&[u32]>, vt: &[Vec<u32>], locked: &mut [bool]) {
     for (v, ts) in vt.iter().enumerate() {
         if ts.len() < 2 || locked[v] {
+            continue;
+        }
+        if let Some(twin) = twins {
+            if fan_size(tris, twin, v as u32, ts[0]) != ts.len() {
+                locked[v] = true;
+            }
             continue;
         }
         let mut uf = UnionFind::new(ts.len());
@@ -1114,6 +1129,55 @@ fn lock_pinched(tris: &[[u32; 3]], vt: &[Vec<u32>], locked: &mut [bool]) {
         if (1..ts.len() as u32).any(|i| uf.find(i) != root) {
             locked[v] = true;
         }
+    }
+}
+
+/// The number of triangles in the fan around `v` that holds triangle `t`: rotating through
+/// twins one way until the fan closes or meets the boundary, then the other way.
+fn fan_size(tris: &[[u32; 3]], twin: &[u32], v: u32, t: u32) -> usize {
+    let corner = |t: u32| tris[t as usize].iter().position(|&x| x == v).unwrap() as u32;
+    let mut n = 1;
+    // Out of v: half-edge 3t + i; into v: 3t + (i + 2) % 3. An edge out of v is one into v
+    // in the triangle across it, and the other way round.
+    let mut at = t;
+    loop {
+        let across = twin[(3 * at + corner(at)) as usize];
+        if across == crate::mesh::NONE {
+            break;
+        }
+        at = across / 3;
+        if at == t {
+            return n;
+        }
+        n += 1;
+    }
+    let mut at = t;
+    loop {
+        let across = twin[(3 * at + (corner(at) + 2) % 3) as usize];
+        if across == crate::mesh::NONE {
+            return n;
+        }
+        at = across / 3;
+        n += 1;
+    }
+}
+
+/// Calls `f` with the half-edges of every undirected edge: from the twins (one or two, by
+/// half-edge), or from the edge grouping where the mesh has none (a non-manifold edge, or
+/// two triangles that turn the same way across one).
+fn for_each_edge(mesh: &TriMesh, twins: Option<&[u32]>, mut f: impl FnMut(&[u32])) {
+    match twins {
+        Some(twin) => {
+            for (h, &t) in twin.iter().enumerate() {
+                let h = h as u32;
+                if t == crate::mesh::NONE {
+                    f(&[h]);
+                } else if h < t {
+                    f(&[h, t]);
+                }
+            }
+        }
+        None => EdgeGroups::new(mesh).iter().for_each(f),
     }
 }
 
@@ -1192,6 +1256,57 @@ mod tests {
         let mut marks = (vec![5], 10);
         assert_eq!(fresh_epochs(&mut marks, 2), 12);
         assert_eq!(marks.0, vec![5]);
+    }
+
+    /// The fan walk through twins and the grouping of a vertex's triangles by shared edges lock
+    /// the same vertices: the apex where two fans touch, and no other, on closed, open and
+    /// pinched surfaces.
+    #[test]
+    fn pinch_points_by_fan_walk_agree_with_the_grouping() {
+        // Two square pyramids without bases, sharing their apex 0: a pinch point.
+        let mut c = vec![0.0, 0.0, 0.0];
+        let mut t = Vec::new();
+        for (side, z) in [(0u32, 1.0), (1, -1.0)] {
+            let base = 1 + 4 * side;
+            for i in 0..4u32 {
+                let a = std::f64::consts::FRAC_PI_2 * i as f64;
+                c.extend([a.cos(), a.sin(), z]);
+                let (p, q) = (base + i, base + (i + 1) % 4);
+                t.push(if side == 0 { [0, p, q] } else { [0, q, p] });
+            }
+        }
+        let pinched = TriMesh::new(3, c, t).unwrap();
+        let open = grid(4, 4, 0.3);
+        let octahedron = TriMesh::new(
+            3,
+            vec![
+                1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0, 0.0,
+                0.0, -1.0,
+            ],
+            vec![
+                [0, 2, 4],
+                [2, 1, 4],
+                [1, 3, 4],
+                [3, 0, 4],
+                [2, 0, 5],
+                [1, 2, 5],
+                [3, 1, 5],
+                [0, 3, 5],
+            ],
+        )
+        .unwrap();
+        for (m, expect) in [(&pinched, Some(0)), (&open, None), (&octahedron, None)] {
+            let tris = m.triangles();
+            let vt = crate::mesh::edges::vertex_triangles(tris, m.num_vertices());
+            let twins = m.twins_once().expect("consistent surfaces have twins");
+            let mut by_walk = vec![false; m.num_vertices()];
+            let mut by_grouping = vec![false; m.num_vertices()];
+            lock_pinched(tris, Some(&twins), &vt, &mut by_walk);
+            lock_pinched(tris, None, &vt, &mut by_grouping);
+            assert_eq!(by_walk, by_grouping);
+            let locked: Vec<usize> = (0..by_walk.len()).filter(|&v| by_walk[v]).collect();
+            assert_eq!(locked, expect.into_iter().collect::<Vec<_>>());
+        }
     }
 
     fn grid(w: usize, h: usize, bump: f64) -> TriMesh {
