@@ -651,8 +651,24 @@ impl State<'_> {
             });
         }
 
+        // Only the corners of the triangles that died list them: k, r and the vertices across
+        // the edge.
         let alive = &self.alive;
-        for x in self.neighbours_of_removed(r) {
+        let mut across = [u32::MAX; 2];
+        let mut more = Vec::new();
+        for &t in &self.vt[r as usize] {
+            if !alive[t as usize] {
+                let w = self.tris[t as usize]
+                    .into_iter()
+                    .find(|&x| x != k && x != r)
+                    .expect("a live triangle has three corners");
+                match across.iter_mut().find(|x| **x == u32::MAX) {
+                    Some(slot) => *slot = w,
+                    None => more.push(w),
+                }
+            }
+        }
+        for x in across.into_iter().filter(|&x| x != u32::MAX).chain(more) {
             self.vt[x as usize].retain(|&t| alive[t as usize]);
         }
         self.vt[k as usize].retain(|&t| alive[t as usize]);
@@ -675,20 +691,6 @@ impl State<'_> {
         self.stamp[k as usize] += 1;
         self.stamp[r as usize] += 1;
         died
-    }
-
-    /// The vertices of the triangles that held the removed vertex (their lists lose the dead
-    /// triangles).
-    fn neighbours_of_removed(&self, r: u32) -> Vec<u32> {
-        let mut n = Vec::with_capacity(self.vt[r as usize].len() + 1);
-        for &t in &self.vt[r as usize] {
-            for &x in &self.tris[t as usize] {
-                if x != r && !n.contains(&x) {
-                    n.push(x);
-                }
-            }
-        }
-        n
     }
 }
 
