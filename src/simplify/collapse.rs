@@ -161,13 +161,11 @@ impl Entry {
         ((r >> 32) as u32, r as u32)
     }
 
-    /// Whether the entry still prices its edge: both ends there and unchanged since.
+    /// Whether the entry still prices its edge: both ends unchanged since (a removed vertex's
+    /// stamp moved on as it went, and no entry is pushed for it after).
     fn is_current(&self, s: &State) -> bool {
         let (a, b) = self.ends();
-        !s.removed[a as usize]
-            && !s.removed[b as usize]
-            && s.stamp[a as usize] == self.sa
-            && s.stamp[b as usize] == self.sb
+        s.stamp[a as usize] == self.sa && s.stamp[b as usize] == self.sb
     }
 }
 
@@ -190,8 +188,8 @@ struct State<'a> {
     vt: Vec<Vec<u32>>,
     q: Vec<Quadric>,
     qe: Vec<Quadric>,
+    /// Moves on whenever a vertex moves or goes: heap entries remember their ends' stamps.
     stamp: Vec<u32>,
-    removed: Vec<bool>,
     locked: Vec<bool>,
     /// On the boundary or on a feature line.
     constrained: Vec<bool>,
@@ -313,7 +311,9 @@ impl State<'_> {
         cross(sub(p(t[1]), p(t[0])), sub(p(t[2]), p(t[0])))
     }
 
-    fn plan(&self, a: u32, b: u32) -> Option<Plan> {
+    /// The best collapse of edge (a, b), if any may happen there; its error only `with_error`
+    /// (a heap entry needs the cost alone).
+    fn plan(&self, a: u32, b: u32, with_error: bool) -> Option<Plan> {
         let (ai, bi) = (a as usize, b as usize);
         let (ca, cb) = (self.constrained[ai], self.constrained[bi]);
         // Both ends of a line are constrained (a collapse carries a line only to a kept end
@@ -323,7 +323,13 @@ impl State<'_> {
             return None; // would join two constrained lines, or pinch the boundary
         }
         let q = self.q[ai].add(&self.q[bi]);
-        let qe = self.qe[ai].add(&self.qe[bi]);
+        let error_at = |p: [f64; 3]| {
+            if with_error {
+                self.qe[ai].add(&self.qe[bi]).eval(p).sqrt()
+            } else {
+                0.0
+            }
+        };
         let mut best: Option<Plan> = None;
         let (pa, pb) = (self.pos[ai], self.pos[bi]);
         if let Some((shortest, _)) = self.lengths {
@@ -353,7 +359,7 @@ impl State<'_> {
                 remove,
                 pos,
                 cost: len2,
-                error: qe.eval(pos).sqrt(),
+                error: error_at(pos),
             });
         }
         // Where quadrics tie (flat or uniformly curved regions), shorter edges go first: without
@@ -414,7 +420,7 @@ impl State<'_> {
             }
         }
         if let Some(p) = best.as_mut() {
-            p.error = qe.eval(p.pos).sqrt();
+            p.error = error_at(p.pos);
         }
         if self.o.criterion == Criterion::Distance {
             if let Some(p) = best.as_mut() {
@@ -683,7 +689,6 @@ impl State<'_> {
         self.q[k as usize] = self.q[k as usize].add(&self.q[r as usize]);
         self.qe[k as usize] = self.qe[k as usize].add(&self.qe[r as usize]);
         self.constrained[k as usize] |= self.constrained[r as usize];
-        self.removed[r as usize] = true;
         if !self.absorbed.is_empty() {
             let moved = std::mem::take(&mut self.absorbed[r as usize]);
             self.absorbed[k as usize].extend(moved);
@@ -1002,7 +1007,6 @@ fn run(
         q,
         qe,
         stamp: vec![0; nv],
-        removed: vec![false; nv],
         locked,
         constrained,
         lines,
@@ -1024,7 +1028,7 @@ fn run(
     };
     let entry = |s: &State, a: u32, b: u32| {
         let (a, b) = key(a, b);
-        s.plan(a, b)
+        s.plan(a, b, false)
             .map(|p| Entry::new(p.cost, a, b, s.stamp[a as usize], s.stamp[b as usize]))
     };
     let mut first = Vec::with_capacity(3 * nt / 2 + 3);
@@ -1057,7 +1061,7 @@ fn run(
             continue;
         }
         let (a, b) = e.ends();
-        let Some(plan) = s.plan(a, b) else {
+        let Some(plan) = s.plan(a, b, true) else {
             continue;
         };
         if plan.error > max_error {
