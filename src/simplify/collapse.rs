@@ -2,10 +2,10 @@
 //!
 //! Every edge gets the cost of collapsing it: the error quadric of its two ends, evaluated at
 //! the best position (the quadric's minimiser, or the better end or midpoint when that is
-//! ill-conditioned), or at the kept end for half-edge collapses. A binary heap holds the costs;
-//! an entry is stale when either end has changed since it was pushed (a version stamp per
-//! vertex), and after a collapse only the edges of the kept vertex are priced again, so the
-//! whole run costs O(N log N).
+//! ill-conditioned), or at the kept end for half-edge collapses. A heap (4-ary, for the caches:
+//! see [`super::heap`]) holds the costs; an entry is stale when either end has changed since it
+//! was pushed (each vertex remembers when it last changed), and after a collapse only the edges
+//! of the kept vertex are priced again, so the whole run costs O(N log N).
 //!
 //! A collapse happens only when it keeps the mesh valid: the link condition (the two ends
 //! share exactly the neighbours opposite the edge, so the graph stays simple and manifold), no
@@ -18,6 +18,7 @@
 // Several arrays indexed by the same vertex are walked together.
 #![allow(clippy::needless_range_loop)]
 
+use super::heap::{Entry, Heap};
 use super::quadric::Quadric;
 use crate::error::{Error, Result};
 use crate::geom::predicates::orient2d;
@@ -25,7 +26,7 @@ use crate::geom::vec3::{closest_on_triangle, cross, dot, is_crease, min_angle, n
 use crate::graph::UnionFind;
 use crate::mesh::TriMesh;
 use crate::mesh::edges::{EdgeGroups, origin, target};
-use std::collections::{BinaryHeap, HashSet};
+use std::collections::HashSet;
 
 /// The weight of an edge's squared length in its cost: negligible against any real quadric
 /// error, decisive between equal ones.
@@ -130,45 +131,6 @@ pub struct Simplified {
     pub num_collapses: usize,
 }
 
-/// A heap entry: cost, then the edge and the version stamps of its ends when priced.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
-struct Entry {
-    /// Least cost first, ties by edge (for determinism), as one integer: the order of
-    /// `f64::total_cmp` on the cost, then the edge's ends, so that each of the heap's many
-    /// comparisons is one integer compare.
-    rank: std::cmp::Reverse<u128>,
-    sa: u32,
-    sb: u32,
-}
-
-impl Entry {
-    fn new(cost: f64, a: u32, b: u32, sa: u32, sb: u32) -> Self {
-        let bits = cost.to_bits();
-        let sortable = if bits >> 63 == 1 {
-            !bits
-        } else {
-            bits | 1 << 63
-        };
-        Entry {
-            rank: std::cmp::Reverse((sortable as u128) << 64 | (a as u128) << 32 | b as u128),
-            sa,
-            sb,
-        }
-    }
-
-    fn ends(&self) -> (u32, u32) {
-        let r = self.rank.0;
-        ((r >> 32) as u32, r as u32)
-    }
-
-    /// Whether the entry still prices its edge: both ends unchanged since (a removed vertex's
-    /// stamp moved on as it went, and no entry is pushed for it after).
-    fn is_current(&self, s: &State) -> bool {
-        let (a, b) = self.ends();
-        s.stamp[a as usize] == self.sa && s.stamp[b as usize] == self.sb
-    }
-}
-
 /// A priced collapse: `remove` merges into `keep`, which goes to `pos`.
 #[derive(Debug, Clone, Copy)]
 struct Plan {
@@ -188,8 +150,11 @@ struct State<'a> {
     vt: Vec<Vec<u32>>,
     q: Vec<Quadric>,
     qe: Vec<Quadric>,
-    /// Moves on whenever a vertex moves or goes: heap entries remember their ends' stamps.
-    stamp: Vec<u32>,
+    /// The number of collapses made when each vertex last moved or went; a heap entry priced
+    /// before that is out of date.
+    changed_at: Vec<u32>,
+    /// Collapses made.
+    time: u32,
     locked: Vec<bool>,
     /// On the boundary or on a feature line.
     constrained: Vec<bool>,
@@ -244,6 +209,12 @@ fn fresh_epochs(marks: &mut (Vec<u32>, u32), n: u32) -> u32 {
 }
 
 impl State<'_> {
+    /// Whether a heap entry still prices its edge: neither end changed since (a removed
+    /// vertex changed as it went, and no entry names it after).
+    fn is_current(&self, e: &Entry) -> bool {
+        self.changed_at[e.a as usize] <= e.time && self.changed_at[e.b as usize] <= e.time
+    }
+
     fn neighbours(&self, v: u32) -> Vec<u32> {
         let mut marks = self.marks.borrow_mut();
         let epoch = fresh_epochs(&mut marks, 1);
@@ -693,8 +664,9 @@ impl State<'_> {
             let moved = std::mem::take(&mut self.absorbed[r as usize]);
             self.absorbed[k as usize].extend(moved);
         }
-        self.stamp[k as usize] += 1;
-        self.stamp[r as usize] += 1;
+        self.time += 1;
+        self.changed_at[k as usize] = self.time;
+        self.changed_at[r as usize] = self.time;
         died
     }
 }
@@ -1006,7 +978,8 @@ fn run(
         vt,
         q,
         qe,
-        stamp: vec![0; nv],
+        changed_at: vec![0; nv],
+        time: 0,
         locked,
         constrained,
         lines,
@@ -1026,10 +999,13 @@ fn run(
         },
         lengths,
     };
+    // Costs relative to the squared diagonal, for the heap's single-precision order at any
+    // scale of coordinates.
+    let inv_diag = if diag > 0.0 { 1.0 / diag } else { 1.0 };
     let entry = |s: &State, a: u32, b: u32| {
         let (a, b) = key(a, b);
         s.plan(a, b, false)
-            .map(|p| Entry::new(p.cost, a, b, s.stamp[a as usize], s.stamp[b as usize]))
+            .map(|p| Entry::new(p.cost * inv_diag * inv_diag, a, b, s.time))
     };
     let mut first = Vec::with_capacity(3 * nt / 2 + 3);
     for_each_edge(mesh, twins.as_deref(), |g| {
@@ -1037,9 +1013,8 @@ fn run(
     });
     drop(twins);
     // Heapified at once, in linear time.
-    let mut heap = BinaryHeap::from(first);
-    let push = |s: &State, heap: &mut BinaryHeap<Entry>, a: u32, b: u32| {
-        // Not `extend`, which would sift the heap's whole tail.
+    let mut heap = Heap::from_vec(first);
+    let push = |s: &State, heap: &mut Heap, a: u32, b: u32| {
         if let Some(e) = entry(s, a, b) {
             heap.push(e);
         }
@@ -1057,10 +1032,10 @@ fn run(
             break;
         }
         let Some(e) = heap.pop() else { break };
-        if !e.is_current(&s) {
+        if !s.is_current(&e) {
             continue;
         }
-        let (a, b) = e.ends();
+        let (a, b) = (e.a, e.b);
         let Some(plan) = s.plan(a, b, true) else {
             continue;
         };
@@ -1089,7 +1064,7 @@ fn run(
         // order is total). At least count / 2 pushes between two passes, against at most
         // some 3 * count live entries kept, bound their cost per push.
         if heap.len() > 2 * count.max(4096) && heap.len() >= kept + count / 2 {
-            heap.retain(|e| e.is_current(&s));
+            heap.retain(|e| s.is_current(e));
             kept = heap.len();
         }
     }

@@ -2,6 +2,7 @@
 //! removal, with validity and feature constraints.
 
 pub mod collapse;
+mod heap;
 pub mod quadric;
 pub mod removal;
 mod run;

@@ -1,0 +1,162 @@
+//! The simplifier's priority queue: a 4-ary min-heap of 16-byte entries, so that a node's
+//! children share one or two cache lines and a pop walks half the levels of a binary heap.
+//! On a million-triangle mesh the queue holds millions of entries, far beyond the caches, and
+//! a binary heap's pop was a quarter of the run.
+
+/// A queued collapse: its cost as an ordered integer, the edge's ends, and the number of
+/// collapses made when it was priced (it is out of date once either end changed after that).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) struct Entry {
+    key: u32,
+    pub a: u32,
+    pub b: u32,
+    pub time: u32,
+}
+
+impl Entry {
+    /// An entry for edge (a, b) priced at `cost` (not negative, not NaN) after `time`
+    /// collapses. The cost keeps single precision in the order: collapses whose costs agree to
+    /// seven digits are taken in either order.
+    pub fn new(cost: f64, a: u32, b: u32, time: u32) -> Self {
+        debug_assert!(cost >= 0.0 || cost.is_infinite(), "cost {cost}");
+        // Non-negative floats order as their bits do.
+        let key = (cost.max(0.0) as f32).to_bits();
+        Entry { key, a, b, time }
+    }
+}
+
+const ARITY: usize = 4;
+
+/// A min-heap of entries by cost.
+#[derive(Debug, Default)]
+pub(super) struct Heap {
+    v: Vec<Entry>,
+}
+
+impl Heap {
+    /// A heap of `entries`, built in linear time.
+    pub fn from_vec(entries: Vec<Entry>) -> Self {
+        let mut h = Heap { v: entries };
+        h.heapify();
+        h
+    }
+
+    pub fn len(&self) -> usize {
+        self.v.len()
+    }
+
+    pub fn push(&mut self, e: Entry) {
+        self.v.push(e);
+        let mut i = self.v.len() - 1;
+        while i > 0 {
+            let parent = (i - 1) / ARITY;
+            if self.v[parent].key <= e.key {
+                break;
+            }
+            self.v[i] = self.v[parent];
+            i = parent;
+        }
+        self.v[i] = e;
+    }
+
+    /// The cheapest entry, removed.
+    pub fn pop(&mut self) -> Option<Entry> {
+        let last = self.v.pop()?;
+        if self.v.is_empty() {
+            return Some(last);
+        }
+        let top = self.v[0];
+        self.sift_down(0, last);
+        Some(top)
+    }
+
+    /// Keeps only the entries `keep` accepts, and rebuilds the heap.
+    pub fn retain(&mut self, keep: impl FnMut(&Entry) -> bool) {
+        self.v.retain(keep);
+        self.heapify();
+    }
+
+    fn heapify(&mut self) {
+        let n = self.v.len();
+        if n < 2 {
+            return;
+        }
+        for i in (0..=(n - 2) / ARITY).rev() {
+            let e = self.v[i];
+            self.sift_down(i, e);
+        }
+    }
+
+    /// Places `e` at `i` or below, moving smaller children up.
+    fn sift_down(&mut self, mut i: usize, e: Entry) {
+        let n = self.v.len();
+        loop {
+            let first = ARITY * i + 1;
+            if first >= n {
+                break;
+            }
+            let end = (first + ARITY).min(n);
+            let mut best = first;
+            for c in first + 1..end {
+                if self.v[c].key < self.v[best].key {
+                    best = c;
+                }
+            }
+            if self.v[best].key >= e.key {
+                break;
+            }
+            self.v[i] = self.v[best];
+            i = best;
+        }
+        self.v[i] = e;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Pops come out by cost whatever the pushes, pops and retains in between, against a
+    /// sorted list of the same costs.
+    #[test]
+    fn pops_come_by_cost() {
+        let mut seed = 12345u64;
+        let mut rand = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            seed
+        };
+        let first: Vec<Entry> = (0..1000)
+            .map(|i| Entry::new((rand() % 500) as f64 * 0.25, i, 0, 0))
+            .collect();
+        let mut reference: Vec<u32> = first.iter().map(|e| e.key).collect();
+        let mut h = Heap::from_vec(first);
+        let mut popped = Vec::new();
+        for round in 0..3000u32 {
+            match rand() % 3 {
+                0 => {
+                    let e = Entry::new((rand() % 700) as f64 * 0.5, round, 1, 0);
+                    reference.push(e.key);
+                    h.push(e);
+                }
+                _ => {
+                    reference.sort_unstable();
+                    let want = (!reference.is_empty()).then(|| reference.remove(0));
+                    let got = h.pop().map(|e| e.key);
+                    assert_eq!(got, want);
+                    popped.extend(got);
+                }
+            }
+            if round % 500 == 0 {
+                h.retain(|e| e.a % 3 != 0);
+                reference = h.v.iter().map(|e| e.key).collect();
+            }
+        }
+        assert_eq!(h.len(), reference.len());
+        // Costs order as the floats do, infinity last.
+        assert!(Entry::new(1e-300, 0, 0, 0).key < Entry::new(1e-30, 0, 0, 0).key);
+        assert!(Entry::new(3.0, 0, 0, 0).key < Entry::new(f64::INFINITY, 0, 0, 0).key);
+        assert!(!popped.is_empty());
+    }
+}
