@@ -8,8 +8,8 @@
 //! of the kept vertex are priced again, so the whole run costs O(N log N).
 //!
 //! A collapse happens only when it keeps the mesh valid: the link condition (the two ends
-//! share exactly the neighbours opposite the edge, so the graph stays simple and manifold), no
-//! duplicate triangle, no triangle whose normal turns by more than the bound or that becomes
+//! share exactly the neighbours opposite the edge, and no edge between those two bounds a
+//! triangle with each end, so the graph stays simple and manifold), no triangle whose normal turns by more than the bound or that becomes
 //! degenerate (in 2D, exact orientation tests), no boundary loop shrinking to a triangle, and
 //! the constraints: boundary and feature vertices stay on their lines (or never move when
 //! locked), two constrained vertices are joined only along a constrained edge, corners and
@@ -488,6 +488,26 @@ impl State<'_> {
         if self.common_neighbours(k, r) != shared.len() {
             return false;
         }
+        // And on edges: with triangles (k, w1, w2) and (r, w1, w2) both there, across the two
+        // triangles of the edge, the collapse would make one triangle twice (a tetrahedron).
+        if let &[s1, s2] = shared {
+            let across = |t: u32| {
+                self.tris[t as usize]
+                    .into_iter()
+                    .find(|&x| x != k && x != r)
+                    .expect("a live triangle has three corners")
+            };
+            let (w1, w2) = (across(s1), across(s2));
+            let spans = |v: u32| {
+                self.vt[v as usize].iter().any(|&t| {
+                    let tri = self.tris[t as usize];
+                    tri.contains(&w1) && tri.contains(&w2)
+                })
+            };
+            if spans(k) && spans(r) {
+                return false;
+            }
+        }
         // Remeshing: no edge may come out longer than the bound.
         if let Some((_, longest)) = self.lengths {
             for x in self.neighbours(k).into_iter().chain(self.neighbours(r)) {
@@ -518,17 +538,12 @@ impl State<'_> {
             }
         }
         // The triangles that stay: no duplicate, no fold-over, no degeneracy, shape kept.
-        let mut after: Vec<[u32; 3]> =
-            Vec::with_capacity(self.vt[k as usize].len() + self.vt[r as usize].len());
         for &t in self.vt[k as usize].iter().chain(&self.vt[r as usize]) {
             let tri = self.tris[t as usize];
             if tri.contains(&k) && tri.contains(&r) {
                 continue;
             }
             let new_tri = tri.map(|v| if v == r { k } else { v });
-            let mut sorted = new_tri;
-            sorted.sort_unstable();
-            after.push(sorted);
             let old = self.normal(tri, u32::MAX, [0.0; 3], u32::MAX);
             if self.planar {
                 let q = |v: u32| {
@@ -570,9 +585,7 @@ impl State<'_> {
                 }
             }
         }
-        // No two of the triangles left may be the same triangle.
-        after.sort_unstable();
-        after.windows(2).all(|w| w[0] != w[1])
+        true
     }
 
     fn apply(&mut self, p: &Plan) -> usize {
@@ -1288,6 +1301,56 @@ mod tests {
             let locked: Vec<usize> = (0..by_walk.len()).filter(|&v| by_walk[v]).collect();
             assert_eq!(locked, expect.into_iter().collect::<Vec<_>>());
         }
+    }
+
+    /// A tetrahedron's edges pass the link condition on vertices, but any collapse would fold
+    /// it to one triangle twice: nothing collapses, with either operator; an octahedron loses
+    /// vertices down to a tetrahedron and no further.
+    #[test]
+    fn a_tetrahedron_is_as_simple_as_a_closed_surface_gets() {
+        let tetrahedron = TriMesh::new(
+            3,
+            vec![0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0],
+            vec![[0, 2, 1], [0, 1, 3], [1, 2, 3], [0, 3, 2]],
+        )
+        .unwrap();
+        for operator in [Operator::EdgeCollapse, Operator::HalfEdgeCollapse] {
+            let o = SimplifyOptions {
+                target_triangles: 2,
+                operator,
+                ..Default::default()
+            };
+            let s = simplify(&tetrahedron, &o).unwrap();
+            assert_eq!(s.num_collapses, 0);
+            assert_eq!(s.mesh.num_triangles(), 4);
+        }
+        let octahedron = TriMesh::new(
+            3,
+            vec![
+                1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0, 0.0,
+                0.0, -1.0,
+            ],
+            vec![
+                [0, 2, 4],
+                [2, 1, 4],
+                [1, 3, 4],
+                [3, 0, 4],
+                [2, 0, 5],
+                [1, 2, 5],
+                [3, 1, 5],
+                [0, 3, 5],
+            ],
+        )
+        .unwrap();
+        let o = SimplifyOptions {
+            target_triangles: 2,
+            max_normal_deviation_deg: 180.0,
+            ..Default::default()
+        };
+        let s = simplify(&octahedron, &o).unwrap();
+        let t = crate::topology(&s.mesh);
+        assert!(s.mesh.num_triangles() >= 4, "{}", s.mesh.num_triangles());
+        assert!(t.is_manifold && t.genus == Some(0) && t.num_boundary_loops == 0);
     }
 
     fn grid(w: usize, h: usize, bump: f64) -> TriMesh {
