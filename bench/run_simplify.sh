@@ -29,7 +29,7 @@ for mesh in stanford-bunny fandisk rocker-arm bunny-loop2; do
   n=$reps
   if [ "$mesh" = bunny-loop2 ]; then file="$big"; n=1; fi
   for ratio in 0.1 0.01; do
-    for tool in umesh umesh-features meshopt; do
+    for tool in umesh umesh-shape umesh-features meshopt; do
       out="$work/simplified/$mesh-$ratio-$tool.obj"
       s=$("$rs" run "$tool" "$file" "$ratio" "$n" "$out")
       "$rs" measure "$tool" "$file" "$out" "$s" >> "$results"
@@ -47,7 +47,7 @@ done
 python3 - "$results" <<'PY'
 import sys
 rows = [l.split() for l in open(sys.argv[1]) if l.strip()]
-print(f"{'mesh':16} {'target':>6} {'tool':15} {'tris':>7} {'seconds':>8} {'Hausdorff%':>10} {'RMS%':>8} {'minang':>6} {'inv':>4} topology")
+print(f"{'mesh':16} {'target':>6} {'tool':15} {'tris':>7} {'seconds':>8} {'Hausdorff%':>10} {'RMS%':>8} {'minang':>6} {'inv':>4} {'topology':8} new<5deg")
 groups = {}
 for r in rows:
     groups.setdefault((r[1], round(float(r[2]), 2) if float(r[2]) > 0.05 else 0.01), []).append(r)
@@ -55,8 +55,10 @@ for (mesh, _), rs in groups.items():
     target = "10%" if float(rs[0][2]) > 0.05 else "1%"
     by = {r[0]: r for r in rs}
     for r in rs:
-        print(f"{mesh:16} {target:>6} {r[0]:15} {r[3]:>7} {float(r[4]):8.4f} {float(r[5]):10.4f} {float(r[6]):8.5f} {float(r[7]):6.2f} {r[8]:>4} {r[9]}")
-    u = by["umesh"]
-    print(f"{mesh:16} {target:>6} umesh: Hausdorff / CGAL-GH {float(u[5]) / float(by['cgal-gh'][5]):.2f}, "
-          f"RMS / CGAL-LT {float(u[6]) / float(by['cgal-lt'][6]):.2f}, time / meshopt {float(u[4]) / float(by['meshopt'][4]):.1f}\n")
+        print(f"{mesh:16} {target:>6} {r[0]:15} {r[3]:>7} {float(r[4]):8.4f} {float(r[5]):10.4f} {float(r[6]):8.5f} {float(r[7]):6.2f} {r[8]:>4} {r[9]:8} {r[10]}")
+    for name in ["umesh", "umesh-shape"]:
+        u = by[name]
+        print(f"{mesh:16} {target:>6} {name}: Hausdorff / CGAL-GH {float(u[5]) / float(by['cgal-gh'][5]):.2f}, "
+              f"RMS / CGAL-LT {float(u[6]) / float(by['cgal-lt'][6]):.2f}, time / meshopt {float(u[4]) / float(by['meshopt'][4]):.1f}")
+    print()
 PY

@@ -67,6 +67,42 @@ impl Surface {
             .fold(180.0, f64::min)
     }
 
+    /// Triangles of `other` with an angle under `bound_deg` where this surface has none: no
+    /// triangle of this surface with such an angle has its centroid within the longest edge
+    /// of the other's triangle from that triangle's centroid.
+    pub fn new_slivers(&self, other: &Surface, bound_deg: f64) -> usize {
+        let slivers = |s: &Surface| -> Vec<(P, f64)> {
+            s.grid
+                .triangles()
+                .iter()
+                .map(|tri| tri.map(|v| s.grid.points()[v as usize]))
+                .filter(|&p| min_angle(p).to_degrees() < bound_deg)
+                .map(|[a, b, c]| {
+                    let centroid = [
+                        (a[0] + b[0] + c[0]) / 3.0,
+                        (a[1] + b[1] + c[1]) / 3.0,
+                        (a[2] + b[2] + c[2]) / 3.0,
+                    ];
+                    let longest2 = [sub(a, b), sub(b, c), sub(c, a)]
+                        .iter()
+                        .map(|&e| dot(e, e))
+                        .fold(0.0, f64::max);
+                    (centroid, longest2)
+                })
+                .collect()
+        };
+        let here = slivers(self);
+        slivers(other)
+            .into_iter()
+            .filter(|&(c, longest2)| {
+                !here.iter().any(|&(h, _)| {
+                    let d = sub(h, c);
+                    dot(d, d) <= longest2
+                })
+            })
+            .count()
+    }
+
     /// Triangles of `other` facing against the triangle of this surface nearest their centroid.
     pub fn inverted(&self, other: &Surface) -> usize {
         other

@@ -1,15 +1,18 @@
 //! The simplification benchmark's Rust side.
 //!
 //! `simplify_rs run TOOL MESH RATIO REPS OUT`: simplifies MESH (OBJ) to RATIO of its triangles
-//! with TOOL (umesh, umesh-features, meshopt), median in-process time of REPS runs, and writes
-//! the result to OUT (OBJ).
+//! with TOOL (umesh: default options; umesh-features: creases above 40 degrees kept;
+//! umesh-shape: no collapse makes a triangle's smallest angle fall below 5 degrees; meshopt),
+//! median in-process time of REPS runs, and writes the result to OUT (OBJ).
 //! `simplify_rs big-bunny BUNNY OUT`: writes bunny-loop2 (the bunny without unreferenced
 //! vertices, Loop-subdivided twice) to OUT.
 //! `simplify_rs measure TOOL MESH RESULT SECONDS`: prints `TOOL MESH RATIO TRIANGLES SECONDS
-//! HAUSDORFF% RMS% MIN_ANGLE INVERTED TOPOLOGY`, the errors sampled both ways relative to the
-//! input's bounding-box diagonal, the smallest angle in degrees, the triangles facing against
-//! the input triangle nearest their centroid, and whether genus, boundary loops and components
-//! are kept ("kept" or "changed"). Every tool's result is measured by this one program.
+//! HAUSDORFF% RMS% MIN_ANGLE INVERTED TOPOLOGY SLIVERS`, the errors sampled both ways relative
+//! to the input's bounding-box diagonal, the smallest angle in degrees, the triangles facing
+//! against the input triangle nearest their centroid, whether genus, boundary loops and
+//! components are kept ("kept" or "changed"), and the triangles with an angle under 5 degrees
+//! where the input has none (no input triangle with one within the triangle's longest edge).
+//! Every tool's result is measured by this one program.
 use umesh::TriMesh;
 use umesh_bench::points::median;
 use umesh_bench::surface::{Surface, compare};
@@ -17,10 +20,13 @@ use umesh_bench::surface::{Surface, compare};
 fn run(tool: &str, m: &TriMesh, ratio: f64) -> TriMesh {
     let target = (ratio * m.num_triangles() as f64).ceil() as usize;
     match tool {
-        "umesh" | "umesh-features" => {
+        "umesh" | "umesh-features" | "umesh-shape" => {
             let o = umesh::simplify::SimplifyOptions {
                 target_triangles: target,
                 feature_angle_deg: if tool == "umesh-features" { 40.0 } else { 0.0 },
+                // The shape guard for finite-element use: no collapse makes a triangle's
+                // smallest angle fall below 5 degrees, unless it was smaller already.
+                min_angle_deg: if tool == "umesh-shape" { 5.0 } else { 0.0 },
                 ..Default::default()
             };
             umesh::simplify::simplify(m, &o).unwrap().mesh
@@ -97,7 +103,7 @@ fn main() {
                 .to_string_lossy()
                 .into_owned();
             println!(
-                "{} {name} {:.3} {} {seconds:.4} {:.4} {:.5} {:.2} {} {}",
+                "{} {name} {:.3} {} {seconds:.4} {:.4} {:.5} {:.2} {} {} {}",
                 a[2],
                 result.num_triangles() as f64 / input.num_triangles() as f64,
                 result.num_triangles(),
@@ -105,7 +111,8 @@ fn main() {
                 100.0 * c.rms,
                 sr.min_angle_deg(),
                 si.inverted(&sr),
-                if kept { "kept" } else { "changed" }
+                if kept { "kept" } else { "changed" },
+                si.new_slivers(&sr, 5.0)
             );
         }
         c => panic!("unknown command {c}"),
