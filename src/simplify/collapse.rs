@@ -141,23 +141,31 @@ struct Plan {
     error: f64,
 }
 
+/// What pricing a collapse reads of a vertex, in one place: two vertices' cache lines per
+/// price rather than eight (on a million-triangle mesh the prices wait on memory).
+#[derive(Debug, Clone, Copy)]
+struct Vert {
+    q: Quadric,
+    pos: [f64; 3],
+    locked: bool,
+    /// On the boundary or on a feature line.
+    constrained: bool,
+}
+
 struct State<'a> {
     o: &'a SimplifyOptions,
     planar: bool,
-    pos: Vec<[f64; 3]>,
+    /// Each vertex's pricing data, together.
+    v: Vec<Vert>,
     tris: Vec<[u32; 3]>,
     alive: Vec<bool>,
     vt: Vec<Vec<u32>>,
-    q: Vec<Quadric>,
     qe: Vec<Quadric>,
     /// The number of collapses made when each vertex last moved or went; a heap entry priced
     /// before that is out of date.
     changed_at: Vec<u32>,
     /// Collapses made.
     time: u32,
-    locked: Vec<bool>,
-    /// On the boundary or on a feature line.
-    constrained: Vec<bool>,
     /// Boundary and feature edges, (low, high).
     lines: HashSet<(u32, u32)>,
     cos_dev: f64,
@@ -276,7 +284,7 @@ impl State<'_> {
             if v == moved || v == gone {
                 to
             } else {
-                self.pos[v as usize]
+                self.v[v as usize].pos
             }
         };
         cross(sub(p(t[1]), p(t[0])), sub(p(t[2]), p(t[0])))
@@ -286,14 +294,14 @@ impl State<'_> {
     /// (a heap entry needs the cost alone).
     fn plan(&self, a: u32, b: u32, with_error: bool) -> Option<Plan> {
         let (ai, bi) = (a as usize, b as usize);
-        let (ca, cb) = (self.constrained[ai], self.constrained[bi]);
+        let (ca, cb) = (self.v[ai].constrained, self.v[bi].constrained);
         // Both ends of a line are constrained (a collapse carries a line only to a kept end
         // that is), so most edges spare the set its hashing.
         let line = ca && cb && self.lines.contains(&key(a, b));
         if ca && cb && !line {
             return None; // would join two constrained lines, or pinch the boundary
         }
-        let q = self.q[ai].add(&self.q[bi]);
+        let q = self.v[ai].q.add(&self.v[bi].q);
         let error_at = |p: [f64; 3]| {
             if with_error {
                 self.qe[ai].add(&self.qe[bi]).eval(p).sqrt()
@@ -302,15 +310,15 @@ impl State<'_> {
             }
         };
         let mut best: Option<Plan> = None;
-        let (pa, pb) = (self.pos[ai], self.pos[bi]);
+        let (pa, pb) = (self.v[ai].pos, self.v[bi].pos);
         if let Some((shortest, _)) = self.lengths {
             let d = sub(pa, pb);
             let len2 = dot(d, d);
-            if len2 >= shortest * shortest || (self.locked[ai] && self.locked[bi]) {
+            if len2 >= shortest * shortest || (self.v[ai].locked && self.v[bi].locked) {
                 return None;
             }
-            let fixed_a = self.locked[ai] || (ca && !cb);
-            let fixed_b = self.locked[bi] || (cb && !ca);
+            let fixed_a = self.v[ai].locked || (ca && !cb);
+            let fixed_b = self.v[bi].locked || (cb && !ca);
             let (keep, remove, pos) = match (fixed_a, fixed_b) {
                 (true, true) => return None,
                 (true, false) => (a, b, pa),
@@ -352,17 +360,17 @@ impl State<'_> {
             }
         };
         // Which end may be removed, and which may move.
-        let fixed_a = self.locked[ai] || (ca && !cb);
-        let fixed_b = self.locked[bi] || (cb && !ca);
-        if self.locked[ai] && self.locked[bi] {
+        let fixed_a = self.v[ai].locked || (ca && !cb);
+        let fixed_b = self.v[bi].locked || (cb && !ca);
+        if self.v[ai].locked && self.v[bi].locked {
             return None;
         }
         match self.o.operator {
             Operator::HalfEdgeCollapse => {
-                if !self.locked[bi] && (!cb || ca) {
+                if !self.v[bi].locked && (!cb || ca) {
                     consider(a, b, pa);
                 }
-                if !self.locked[ai] && (!ca || cb) {
+                if !self.v[ai].locked && (!ca || cb) {
                     consider(b, a, pb);
                 }
             }
@@ -413,7 +421,7 @@ impl State<'_> {
                 if v == k || v == r {
                     pos
                 } else {
-                    self.pos[v as usize]
+                    self.v[v as usize].pos
                 }
             })
         };
@@ -512,7 +520,7 @@ impl State<'_> {
         if let Some((_, longest)) = self.lengths {
             for x in self.neighbours(k).into_iter().chain(self.neighbours(r)) {
                 if x != k && x != r {
-                    let d = sub(self.pos[x as usize], p.pos);
+                    let d = sub(self.v[x as usize].pos, p.pos);
                     if dot(d, d) > longest * longest {
                         return false;
                     }
@@ -550,7 +558,7 @@ impl State<'_> {
                     if v == k || v == r {
                         [p.pos[0], p.pos[1]]
                     } else {
-                        [self.pos[v as usize][0], self.pos[v as usize][1]]
+                        [self.v[v as usize].pos[0], self.v[v as usize].pos[1]]
                     }
                 };
                 let o = orient2d(q(new_tri[0]), q(new_tri[1]), q(new_tri[2]));
@@ -574,7 +582,7 @@ impl State<'_> {
                         if moved && (v == k || v == r) {
                             p.pos
                         } else {
-                            self.pos[v as usize]
+                            self.v[v as usize].pos
                         }
                     })
                 };
@@ -592,10 +600,10 @@ impl State<'_> {
         let (k, r) = (p.keep, p.remove);
         // Constrained edges of the removed vertex will run from the kept one (only a
         // constrained vertex has any, and only to constrained ones).
-        let carried: Vec<u32> = if self.constrained[r as usize] {
+        let carried: Vec<u32> = if self.v[r as usize].constrained {
             self.neighbours(r)
                 .into_iter()
-                .filter(|&x| self.constrained[x as usize] && self.lines.contains(&key(r, x)))
+                .filter(|&x| self.v[x as usize].constrained && self.lines.contains(&key(r, x)))
                 .collect()
         } else {
             Vec::new()
@@ -633,8 +641,8 @@ impl State<'_> {
             log.push(Record {
                 keep: k,
                 remove: r,
-                keep_before: self.pos[k as usize],
-                remove_at: self.pos[r as usize],
+                keep_before: self.v[k as usize].pos,
+                remove_at: self.v[r as usize].pos,
                 changed,
                 dead,
                 count_after: 0,
@@ -669,10 +677,10 @@ impl State<'_> {
                 self.lines.insert(key(k, x));
             }
         }
-        self.pos[k as usize] = p.pos;
-        self.q[k as usize] = self.q[k as usize].add(&self.q[r as usize]);
+        self.v[k as usize].pos = p.pos;
+        self.v[k as usize].q = self.v[k as usize].q.add(&self.v[r as usize].q);
         self.qe[k as usize] = self.qe[k as usize].add(&self.qe[r as usize]);
-        self.constrained[k as usize] |= self.constrained[r as usize];
+        self.v[k as usize].constrained |= self.v[r as usize].constrained;
         if !self.absorbed.is_empty() {
             let moved = std::mem::take(&mut self.absorbed[r as usize]);
             self.absorbed[k as usize].extend(moved);
@@ -985,16 +993,20 @@ fn run(
     let mut s = State {
         o,
         planar,
-        pos,
+        v: (0..nv)
+            .map(|i| Vert {
+                q: q[i],
+                pos: pos[i],
+                locked: locked[i],
+                constrained: constrained[i],
+            })
+            .collect(),
         tris,
         alive: vec![true; nt],
         vt,
-        q,
         qe,
         changed_at: vec![0; nv],
         time: 0,
-        locked,
-        constrained,
         lines,
         cos_dev: o.max_normal_deviation_deg.to_radians().cos(),
         input_normal: normals,
@@ -1081,9 +1093,10 @@ fn run(
             kept = heap.len();
         }
     }
+    let pos: Vec<[f64; 3]> = s.v.iter().map(|v| v.pos).collect();
     let result = super::run::assemble(
         dim,
-        &s.pos,
+        &pos,
         &s.tris,
         &s.alive,
         &s.vt,
