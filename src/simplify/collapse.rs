@@ -171,7 +171,9 @@ struct State<'a> {
     cos_dev: f64,
     /// The input normal of each triangle slot: a triangle keeps its slot through collapses, so
     /// this is the input surface's orientation where it lies.
-    input_normal: Vec<[f64; 3]>,
+    /// Unit length in single precision: it only ever gives the sign of a dot product with a
+    /// turned normal, and half the memory is half the cache misses on a large mesh.
+    input_normal: Vec<[f32; 3]>,
     /// The collapses made, when a progressive record is wanted.
     log: Option<Vec<Record>>,
     /// Per-vertex marks for neighbour sets (epoch-stamped, so clearing is O(1)).
@@ -572,7 +574,7 @@ impl State<'_> {
                     return false;
                 }
                 // Small turns add up: never past a right angle from the input either.
-                if dot(new, self.input_normal[t as usize]) <= 0.0 {
+                if dot(new, self.input_normal[t as usize].map(f64::from)) <= 0.0 {
                     return false;
                 }
             }
@@ -1009,7 +1011,17 @@ fn run(
         time: 0,
         lines,
         cos_dev: o.max_normal_deviation_deg.to_radians().cos(),
-        input_normal: normals,
+        input_normal: normals
+            .iter()
+            .map(|&n| {
+                let l = norm(n);
+                if l > 0.0 {
+                    n.map(|x| (x / l) as f32)
+                } else {
+                    [0.0; 3]
+                }
+            })
+            .collect(),
         log: record.then(Vec::new),
         marks: std::cell::RefCell::new((vec![0; nv], 0)),
         absorbed: if o.criterion == Criterion::Distance {
