@@ -152,6 +152,11 @@ struct Vert {
     constrained: bool,
 }
 
+/// A vertex's triangles, held inline up to a valence of eight (most vertices, through the
+/// whole run), so that walking a fan reads one list where it sits rather than through a
+/// pointer.
+type Fan = smallvec::SmallVec<[u32; 8]>;
+
 struct State<'a> {
     o: &'a SimplifyOptions,
     planar: bool,
@@ -159,7 +164,8 @@ struct State<'a> {
     v: Vec<Vert>,
     tris: Vec<[u32; 3]>,
     alive: Vec<bool>,
-    vt: Vec<Vec<u32>>,
+    /// The triangles around each vertex.
+    vt: Vec<Fan>,
     qe: Vec<Quadric>,
     /// The number of collapses made when each vertex last moved or went; a heap entry priced
     /// before that is out of date.
@@ -611,7 +617,7 @@ impl State<'_> {
             Vec::new()
         };
         let mut died = 0;
-        let moved: Vec<u32> = std::mem::take(&mut self.vt[r as usize]);
+        let moved: Fan = std::mem::take(&mut self.vt[r as usize]);
         let logging = self.log.is_some();
         let (mut changed, mut dead) = (Vec::new(), Vec::new());
         self.vt[k as usize].reserve(moved.len());
@@ -669,9 +675,9 @@ impl State<'_> {
             }
         }
         for x in across.into_iter().filter(|&x| x != u32::MAX).chain(more) {
-            self.vt[x as usize].retain(|&t| alive[t as usize]);
+            self.vt[x as usize].retain(|t| alive[*t as usize]);
         }
-        self.vt[k as usize].retain(|&t| alive[t as usize]);
+        self.vt[k as usize].retain(|t| alive[*t as usize]);
         self.vt[r as usize].clear();
         for x in carried {
             self.lines.remove(&key(r, x));
@@ -894,7 +900,12 @@ fn run(
     let planar = dim == 2;
     let diag = super::run::bbox_diagonal(&pos);
     let tris: Vec<[u32; 3]> = mesh.triangles().to_vec();
-    let vt = crate::mesh::edges::vertex_triangles(&tris, nv);
+    let mut vt: Vec<Fan> = vec![Fan::new(); nv];
+    for (t, tri) in tris.iter().enumerate() {
+        for &v in tri {
+            vt[v as usize].push(t as u32);
+        }
+    }
     // Per-vertex quadrics of the triangles' planes.
     let mut q = vec![Quadric::default(); nv];
     let mut qe = vec![Quadric::default(); nv];
@@ -1120,7 +1131,12 @@ fn run(
 
 /// Locks the vertices whose triangles form more than one fan (pinch points): the link
 /// condition assumes a disk or half-disk around each vertex.
-fn lock_pinched(tris: &[[u32; 3]], twins: Option<&[u32]>, vt: &[Vec<u32>], locked: &mut [bool]) {
+fn lock_pinched<F: std::ops::Deref<Target = [u32]>>(
+    tris: &[[u32; 3]],
+    twins: Option<&[u32]>,
+    vt: &[F],
+    locked: &mut [bool],
+) {
     for (v, ts) in vt.iter().enumerate() {
         if ts.len() < 2 || locked[v] {
             continue;

@@ -84,12 +84,12 @@ pub(crate) fn relative(error: f64, diag: f64) -> f64 {
 
 /// The result: the vertices that still have triangles, in input order, and the live triangle
 /// slots in order, with the relative `error` reached.
-pub(crate) fn assemble(
+pub(crate) fn assemble<F: std::ops::Deref<Target = [u32]>>(
     dim: usize,
     pos: &[P3],
     tris: &[[u32; 3]],
     alive: &[bool],
-    vt: &[Vec<u32>],
+    vt: &[F],
     error: f64,
     operations: usize,
 ) -> Simplified {
