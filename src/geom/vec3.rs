@@ -60,6 +60,18 @@ pub fn min_angle(p: [P3; 3]) -> f64 {
     m
 }
 
+/// The cosine of a triangle's smallest angle (the largest of its corners' cosines): the
+/// smallest angle is below θ exactly when this is above cos θ, so shapes compare without an
+/// arc cosine (a degenerate triangle gives 1).
+pub fn smallest_angle_cos(p: [P3; 3]) -> f64 {
+    let mut m = f64::NEG_INFINITY;
+    for i in 0..3 {
+        let (a, b) = (sub(p[(i + 1) % 3], p[i]), sub(p[(i + 2) % 3], p[i]));
+        m = m.max(dot(a, b) / (dot(a, a) * dot(b, b)).sqrt());
+    }
+    m
+}
+
 /// The point of triangle abc closest to p (Ericson's region tests).
 pub fn closest_on_triangle(p: P3, a: P3, b: P3, c: P3) -> P3 {
     let (ab, ac, ap) = (sub(b, a), sub(c, a), sub(p, a));
@@ -105,6 +117,29 @@ pub fn closest_on_triangle(p: P3, a: P3, b: P3, c: P3) -> P3 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The smallest angle's cosine is the cosine of `min_angle`, on triangles from needles to
+    /// equilateral ones, and a degenerate triangle has cosine 1.
+    #[test]
+    fn smallest_angle_cosine_matches_the_angle() {
+        let mut seed = 99u64;
+        let mut rand = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        for i in 0..2000 {
+            let squash = 10f64.powi(-(i % 8));
+            let p = [0, 1, 2].map(|_| [rand(), rand() * squash, rand()]);
+            let (c, a) = (smallest_angle_cos(p), min_angle(p));
+            assert!((c - a.cos()).abs() < 1e-9, "{p:?}: {c} against cos {a}");
+        }
+        let flat = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [2.0, 0.0, 0.0]];
+        assert_eq!(smallest_angle_cos(flat), 1.0);
+        let equilateral = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.5, 0.75f64.sqrt(), 0.0]];
+        assert!((smallest_angle_cos(equilateral) - 0.5).abs() < 1e-15);
+    }
 
     #[test]
     fn closest_points_in_each_region() {

@@ -22,7 +22,9 @@ use super::heap::{Entry, Heap};
 use super::quadric::Quadric;
 use crate::error::{Error, Result};
 use crate::geom::predicates::orient2d;
-use crate::geom::vec3::{closest_on_triangle, cross, dot, is_crease, min_angle, norm, sub};
+use crate::geom::vec3::{
+    closest_on_triangle, cross, dot, is_crease, norm, smallest_angle_cos, sub,
+};
 use crate::graph::UnionFind;
 use crate::mesh::TriMesh;
 use crate::mesh::edges::{EdgeGroups, origin, target};
@@ -175,6 +177,8 @@ struct State<'a> {
     /// Boundary and feature edges, (low, high).
     lines: HashSet<(u32, u32)>,
     cos_dev: f64,
+    /// The cosine of the smallest angle a collapse may make.
+    cos_min_angle: f64,
     /// The input normal of each triangle slot: a triangle keeps its slot through collapses, so
     /// this is the input surface's orientation where it lies.
     /// Unit length in single precision: it only ever gives the sign of a dot product with a
@@ -553,7 +557,7 @@ impl State<'_> {
                 return false;
             }
         }
-        // The triangles that stay: no duplicate, no fold-over, no degeneracy, shape kept.
+        // The triangles that stay: no fold-over, no degeneracy, shape kept.
         for &t in self.vt[k as usize].iter().chain(&self.vt[r as usize]) {
             let tri = self.tris[t as usize];
             if tri.contains(&k) && tri.contains(&r) {
@@ -594,9 +598,10 @@ impl State<'_> {
                         }
                     })
                 };
-                let before = min_angle(pts(tri, false)).to_degrees();
-                let now = min_angle(pts(new_tri, true)).to_degrees();
-                if now < self.o.min_angle_deg && now < before {
+                // Angles compared by their cosines, which fall as the angles grow.
+                let before = smallest_angle_cos(pts(tri, false));
+                let now = smallest_angle_cos(pts(new_tri, true));
+                if now > self.cos_min_angle && now > before {
                     return false;
                 }
             }
@@ -1022,6 +1027,7 @@ fn run(
         time: 0,
         lines,
         cos_dev: o.max_normal_deviation_deg.to_radians().cos(),
+        cos_min_angle: o.min_angle_deg.to_radians().cos(),
         input_normal: normals
             .iter()
             .map(|&n| {
