@@ -3,7 +3,7 @@
 //! Every edge gets the cost of collapsing it: the error quadric of its two ends, evaluated at
 //! the best position (the quadric's minimiser, or the better end or midpoint when that is
 //! ill-conditioned), or at the kept end for half-edge collapses. A heap (4-ary, for the caches:
-//! see [`super::heap`]) holds the costs; an entry is stale when either end has changed since it
+//! see the `heap` module) holds the costs; an entry is stale when either end has changed since it
 //! was pushed (each vertex remembers when it last changed), and after a collapse only the edges
 //! of the kept vertex are priced again, so the whole run costs O(N log N).
 //!
