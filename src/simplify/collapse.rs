@@ -176,6 +176,8 @@ struct State<'a> {
     time: u32,
     /// Boundary and feature edges, (low, high).
     lines: HashSet<(u32, u32)>,
+    /// Every edge has one or two triangles (the input had twins).
+    two_per_edge: bool,
     cos_dev: f64,
     /// The cosine of the smallest angle a collapse may make.
     cos_min_angle: f64,
@@ -539,8 +541,9 @@ impl State<'_> {
                 }
             }
         }
-        // A dying triangle on a non-manifold edge would change how the sheets there join.
-        for &t in shared {
+        // A dying triangle on a non-manifold edge would change how the sheets there join (no
+        // collapse makes such an edge, so a mesh with twins has none).
+        for &t in shared.iter().filter(|_| !self.two_per_edge) {
             let tri = self.tris[t as usize];
             for i in 0..3 {
                 let (a, b) = (tri[i], tri[(i + 1) % 3]);
@@ -1026,6 +1029,7 @@ fn run(
         changed_at: vec![0; nv],
         time: 0,
         lines,
+        two_per_edge: twins.is_some(),
         cos_dev: o.max_normal_deviation_deg.to_radians().cos(),
         cos_min_angle: o.min_angle_deg.to_radians().cos(),
         input_normal: normals
