@@ -178,6 +178,8 @@ struct State<'a> {
     lines: HashSet<(u32, u32)>,
     /// Every edge has one or two triangles (the input had twins).
     two_per_edge: bool,
+    /// Edge collapse by quadric cost, outside remeshing: the common case `plan` takes first.
+    plain_pricing: bool,
     cos_dev: f64,
     /// The cosine of the smallest angle a collapse may make.
     cos_min_angle: f64,
@@ -308,6 +310,26 @@ impl State<'_> {
     /// (a heap entry needs the cost alone).
     fn plan(&self, a: u32, b: u32, with_error: bool) -> Option<Plan> {
         let (ai, bi) = (a as usize, b as usize);
+        // Most edges, most of the run: two free ends whose quadric has a least point, which is
+        // then the plan (as the general path below finds it, with fewer tests on the way).
+        let (va, vb) = (&self.v[ai], &self.v[bi]);
+        if self.plain_pricing && !(va.constrained | vb.constrained | va.locked | vb.locked) {
+            let q = va.q.add(&vb.q);
+            if let Some(p) = q.minimiser() {
+                let d = sub(va.pos, vb.pos);
+                return Some(Plan {
+                    keep: a,
+                    remove: b,
+                    pos: p,
+                    cost: q.eval(p) + TIE_BREAK * dot(d, d),
+                    error: if with_error {
+                        self.qe[ai].add(&self.qe[bi]).eval(p).sqrt()
+                    } else {
+                        0.0
+                    },
+                });
+            }
+        }
         let (ca, cb) = (self.v[ai].constrained, self.v[bi].constrained);
         // Both ends of a line are constrained (a collapse carries a line only to a kept end
         // that is), so most edges spare the set its hashing.
@@ -1030,6 +1052,9 @@ fn run(
         time: 0,
         lines,
         two_per_edge: twins.is_some(),
+        plain_pricing: o.operator == Operator::EdgeCollapse
+            && o.criterion == Criterion::Quadric
+            && lengths.is_none(),
         cos_dev: o.max_normal_deviation_deg.to_radians().cos(),
         cos_min_angle: o.min_angle_deg.to_radians().cos(),
         input_normal: normals
