@@ -41,9 +41,16 @@ impl<'a> Connectivity<'a> {
     /// it the same way (the message names the edge): half-edges need a manifold, consistently
     /// oriented mesh (see `repair`).
     pub fn new(mesh: &'a TriMesh) -> Result<Self> {
-        let twin = mesh.twins()?;
-        let tris = mesh.triangles();
-        let nv = mesh.num_vertices();
+        Ok(Self::from_twins(
+            mesh.triangles(),
+            mesh.num_vertices(),
+            mesh.twins()?,
+        ))
+    }
+
+    /// The connectivity of triangles on `nv` vertices whose twins the caller holds (built
+    /// with [`TriMesh::twins`] or without filling its cache).
+    pub(crate) fn from_twins(tris: &'a [[u32; 3]], nv: usize, twin: &'a [u32]) -> Self {
         let mut vertex_out = vec![NONE; nv];
         let mut degree = vec![0u32; nv];
         for (h, &v) in tris.as_flattened().iter().enumerate() {
@@ -53,12 +60,12 @@ impl<'a> Connectivity<'a> {
                 vertex_out[v] = h as u32;
             }
         }
-        Ok(Connectivity {
+        Connectivity {
             tris,
             twin,
             vertex_out: Cow::Owned(vertex_out),
             degree: Cow::Owned(degree),
-        })
+        }
     }
 
     /// The connectivity of `mesh` from the arrays an earlier [`Connectivity::new`] of the same
@@ -127,30 +134,16 @@ impl<'a> Connectivity<'a> {
             )));
         }
         let mut ring = Ring::default();
-        let start = self.vertex_out[v];
-        if start == NONE {
-            return Ok(ring);
-        }
         let tris = self.tris;
-        let mut h = start;
-        loop {
+        let mut last = NONE;
+        for h in self.fan(v) {
             ring.vertices.push(target(tris, h));
             ring.triangles.push(h / 3);
-            // The previous half-edge of the triangle ends at v; its twin leaves v next.
-            let prev = next(next(h));
-            let t = self.twin[prev as usize];
-            if t == NONE {
-                ring.boundary = true;
-                ring.vertices.push(origin(tris, prev));
-                break;
-            }
-            if t == start {
-                break;
-            }
-            h = t;
-            if ring.triangles.len() > self.degree[v] as usize {
-                break;
-            }
+            last = h;
+        }
+        if last != NONE && self.twin[next(next(last)) as usize] == NONE {
+            ring.boundary = true;
+            ring.vertices.push(origin(tris, next(next(last))));
         }
         if ring.triangles.len() != self.degree[v] as usize {
             return Err(Error::new(
@@ -162,6 +155,31 @@ impl<'a> Connectivity<'a> {
             ));
         }
         Ok(ring)
+    }
+
+    /// Whether `v`'s triangles form one fan (an isolated vertex's none do too).
+    pub fn is_one_fan(&self, v: usize) -> bool {
+        self.fan(v).count() == self.degree[v] as usize
+    }
+
+    /// The half-edges out of `v` counter-clockwise from its first one, through the fan that
+    /// holds it: until the fan closes or meets the boundary, and never more than `v`'s
+    /// triangles (a vertex of several fans walks one of them).
+    fn fan(&self, v: usize) -> impl Iterator<Item = u32> + '_ {
+        let start = self.vertex_out[v];
+        let mut h = start;
+        let mut left = self.degree[v] as usize;
+        std::iter::from_fn(move || {
+            if h == NONE || left == 0 {
+                return None;
+            }
+            let out = h;
+            left -= 1;
+            // The previous half-edge of the triangle ends at v; its twin leaves v next.
+            let t = self.twin[next(next(h)) as usize];
+            h = if t == start { NONE } else { t };
+            Some(out)
+        })
     }
 
     /// Every boundary loop as its vertices in order (the mesh's interior on the left of each

@@ -1172,14 +1172,14 @@ fn lock_pinched<F: std::ops::Deref<Target = [u32]>>(
     vt: &[F],
     locked: &mut [bool],
 ) {
+    let fans =
+        twins.map(|t| crate::mesh::connectivity::Connectivity::from_twins(tris, vt.len(), t));
     for (v, ts) in vt.iter().enumerate() {
         if ts.len() < 2 || locked[v] {
             continue;
         }
-        if let Some(twin) = twins {
-            if fan_size(tris, twin, v as u32, ts[0]) != ts.len() {
-                locked[v] = true;
-            }
+        if let Some(c) = &fans {
+            locked[v] |= !c.is_one_fan(v);
             continue;
         }
         let mut uf = UnionFind::new(ts.len());
@@ -1199,36 +1199,6 @@ fn lock_pinched<F: std::ops::Deref<Target = [u32]>>(
         if (1..ts.len() as u32).any(|i| uf.find(i) != root) {
             locked[v] = true;
         }
-    }
-}
-
-/// The number of triangles in the fan around `v` that holds triangle `t`: rotating through
-/// twins one way until the fan closes or meets the boundary, then the other way.
-fn fan_size(tris: &[[u32; 3]], twin: &[u32], v: u32, t: u32) -> usize {
-    let corner = |t: u32| tris[t as usize].iter().position(|&x| x == v).unwrap() as u32;
-    let mut n = 1;
-    // Out of v: half-edge 3t + i; into v: 3t + (i + 2) % 3. An edge out of v is one into v
-    // in the triangle across it, and the other way round.
-    let mut at = t;
-    loop {
-        let across = twin[(3 * at + corner(at)) as usize];
-        if across == crate::mesh::NONE {
-            break;
-        }
-        at = across / 3;
-        if at == t {
-            return n;
-        }
-        n += 1;
-    }
-    let mut at = t;
-    loop {
-        let across = twin[(3 * at + (corner(at) + 2) % 3) as usize];
-        if across == crate::mesh::NONE {
-            return n;
-        }
-        at = across / 3;
-        n += 1;
     }
 }
 
