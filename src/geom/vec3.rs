@@ -123,12 +123,7 @@ mod tests {
     #[test]
     fn smallest_angle_cosine_matches_the_angle() {
         let mut seed = 99u64;
-        let mut rand = move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
-        };
+        let mut rand = move || crate::test_rng::lcg(&mut seed) - 0.5;
         for i in 0..2000 {
             let squash = 10f64.powi(-(i % 8));
             let p = [0, 1, 2].map(|_| [rand(), rand() * squash, rand()]);

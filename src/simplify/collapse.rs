@@ -1317,24 +1317,7 @@ mod tests {
         }
         let pinched = TriMesh::new(3, c, t).unwrap();
         let open = grid(4, 4, 0.3);
-        let octahedron = TriMesh::new(
-            3,
-            vec![
-                1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0, 0.0,
-                0.0, -1.0,
-            ],
-            vec![
-                [0, 2, 4],
-                [2, 1, 4],
-                [1, 3, 4],
-                [3, 0, 4],
-                [2, 0, 5],
-                [1, 2, 5],
-                [3, 1, 5],
-                [0, 3, 5],
-            ],
-        )
-        .unwrap();
+        let octahedron = octahedron();
         for (m, expect) in [(&pinched, Some(0)), (&open, None), (&octahedron, None)] {
             let tris = m.triangles();
             let vt = crate::mesh::edges::vertex_triangles(tris, m.num_vertices());
@@ -1370,7 +1353,20 @@ mod tests {
             assert_eq!(s.num_collapses, 0);
             assert_eq!(s.mesh.num_triangles(), 4);
         }
-        let octahedron = TriMesh::new(
+        let octahedron = octahedron();
+        let o = SimplifyOptions {
+            target_triangles: 2,
+            max_normal_deviation_deg: 180.0,
+            ..Default::default()
+        };
+        let s = simplify(&octahedron, &o).unwrap();
+        let t = crate::topology(&s.mesh);
+        assert!(s.mesh.num_triangles() >= 4, "{}", s.mesh.num_triangles());
+        assert!(t.is_manifold && t.genus == Some(0) && t.num_boundary_loops == 0);
+    }
+
+    fn octahedron() -> TriMesh {
+        TriMesh::new(
             3,
             vec![
                 1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0, 0.0,
@@ -1387,16 +1383,7 @@ mod tests {
                 [0, 3, 5],
             ],
         )
-        .unwrap();
-        let o = SimplifyOptions {
-            target_triangles: 2,
-            max_normal_deviation_deg: 180.0,
-            ..Default::default()
-        };
-        let s = simplify(&octahedron, &o).unwrap();
-        let t = crate::topology(&s.mesh);
-        assert!(s.mesh.num_triangles() >= 4, "{}", s.mesh.num_triangles());
-        assert!(t.is_manifold && t.genus == Some(0) && t.num_boundary_loops == 0);
+        .unwrap()
     }
 
     fn grid(w: usize, h: usize, bump: f64) -> TriMesh {

@@ -121,12 +121,7 @@ mod tests {
     #[test]
     fn pops_come_by_cost() {
         let mut seed = 12345u64;
-        let mut rand = move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            seed
-        };
+        let mut rand = move || (crate::test_rng::lcg(&mut seed) * 4096.0) as u64;
         let first: Vec<Entry> = (0..1000)
             .map(|i| Entry::new((rand() % 500) as f64 * 0.25, i, 0, 0))
             .collect();
