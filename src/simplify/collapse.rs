@@ -233,6 +233,14 @@ fn fresh_epochs(marks: &mut (Vec<u32>, u32), n: u32) -> u32 {
 }
 
 impl State<'_> {
+    /// The corner of triangle `t` (which holds edge (k, r)) across that edge.
+    fn across(&self, t: u32, k: u32, r: u32) -> u32 {
+        self.tris[t as usize]
+            .into_iter()
+            .find(|&x| x != k && x != r)
+            .expect("a live triangle has three corners")
+    }
+
     /// Whether a heap entry still prices its edge: neither end changed since (a removed
     /// vertex changed as it went, and no entry names it after).
     fn is_current(&self, e: &Entry) -> bool {
@@ -312,6 +320,13 @@ impl State<'_> {
         let (ai, bi) = (a as usize, b as usize);
         // Most edges, most of the run: two free ends whose quadric has a least point, which is
         // then the plan (as the general path below finds it, with fewer tests on the way).
+        let error_at = |p: [f64; 3]| {
+            if with_error {
+                self.qe[ai].add(&self.qe[bi]).eval(p).sqrt()
+            } else {
+                0.0
+            }
+        };
         let (va, vb) = (&self.v[ai], &self.v[bi]);
         if self.plain_pricing && !(va.constrained | vb.constrained | va.locked | vb.locked) {
             let q = va.q.add(&vb.q);
@@ -322,11 +337,7 @@ impl State<'_> {
                     remove: b,
                     pos: p,
                     cost: q.eval(p) + TIE_BREAK * dot(d, d),
-                    error: if with_error {
-                        self.qe[ai].add(&self.qe[bi]).eval(p).sqrt()
-                    } else {
-                        0.0
-                    },
+                    error: error_at(p),
                 });
             }
         }
@@ -338,13 +349,6 @@ impl State<'_> {
             return None; // would join two constrained lines, or pinch the boundary
         }
         let q = self.v[ai].q.add(&self.v[bi].q);
-        let error_at = |p: [f64; 3]| {
-            if with_error {
-                self.qe[ai].add(&self.qe[bi]).eval(p).sqrt()
-            } else {
-                0.0
-            }
-        };
         let mut best: Option<Plan> = None;
         let (pa, pb) = (self.v[ai].pos, self.v[bi].pos);
         if let Some((shortest, _)) = self.lengths {
@@ -535,13 +539,7 @@ impl State<'_> {
         // And on edges: with triangles (k, w1, w2) and (r, w1, w2) both there, across the two
         // triangles of the edge, the collapse would make one triangle twice (a tetrahedron).
         if let &[s1, s2] = shared {
-            let across = |t: u32| {
-                self.tris[t as usize]
-                    .into_iter()
-                    .find(|&x| x != k && x != r)
-                    .expect("a live triangle has three corners")
-            };
-            let (w1, w2) = (across(s1), across(s2));
+            let (w1, w2) = (self.across(s1, k, r), self.across(s2, k, r));
             let spans = |v: u32| {
                 self.vt[v as usize].iter().any(|&t| {
                     let tri = self.tris[t as usize];
@@ -576,8 +574,7 @@ impl State<'_> {
         }
         // A boundary loop of three edges would vanish.
         if shared.len() == 1 {
-            let t = self.tris[shared[0] as usize];
-            let w = *t.iter().find(|&&x| x != k && x != r).unwrap();
+            let w = self.across(shared[0], k, r);
             if self.shared_count(k, w) == 1 && self.shared_count(r, w) == 1 {
                 return false;
             }
@@ -689,22 +686,13 @@ impl State<'_> {
 
         // Only the corners of the triangles that died list them: k, r and the vertices across
         // the edge.
+        let across: smallvec::SmallVec<[u32; 2]> = self.vt[r as usize]
+            .iter()
+            .filter(|&&t| !self.alive[t as usize])
+            .map(|&t| self.across(t, k, r))
+            .collect();
         let alive = &self.alive;
-        let mut across = [u32::MAX; 2];
-        let mut more = Vec::new();
-        for &t in &self.vt[r as usize] {
-            if !alive[t as usize] {
-                let w = self.tris[t as usize]
-                    .into_iter()
-                    .find(|&x| x != k && x != r)
-                    .expect("a live triangle has three corners");
-                match across.iter_mut().find(|x| **x == u32::MAX) {
-                    Some(slot) => *slot = w,
-                    None => more.push(w),
-                }
-            }
-        }
-        for x in across.into_iter().filter(|&x| x != u32::MAX).chain(more) {
+        for x in across {
             self.vt[x as usize].retain(|t| alive[*t as usize]);
         }
         self.vt[k as usize].retain(|t| alive[*t as usize]);
