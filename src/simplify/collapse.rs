@@ -2,23 +2,25 @@
 //!
 //! Every edge gets the cost of collapsing it: the error quadric of its two ends, evaluated at
 //! the best position (the quadric's minimiser, or the better end or midpoint when that is
-//! ill-conditioned), or at the kept end for half-edge collapses. A heap (4-ary, for the caches:
-//! see the `heap` module) holds the costs; an entry is stale when either end has changed since it
-//! was pushed (each vertex remembers when it last changed), and after a collapse only the edges
-//! of the kept vertex are priced again, so the whole run costs O(N log N).
+//! ill-conditioned), or at the kept end for half-edge collapses. A queue (a small 4-ary heap of
+//! the cheapest entries and a list of the rest: see the `heap` module) holds the costs; an
+//! entry is stale when either end has changed since it was pushed (each vertex remembers when
+//! it last changed), and after a collapse only the edges of the kept vertex are priced again,
+//! so the whole run costs O(N log N).
 //!
 //! A collapse happens only when it keeps the mesh valid: the link condition (the two ends
 //! share exactly the neighbours opposite the edge, and no edge between those two bounds a
-//! triangle with each end, so the graph stays simple and manifold), no triangle whose normal turns by more than the bound or that becomes
-//! degenerate (in 2D, exact orientation tests), no boundary loop shrinking to a triangle, and
-//! the constraints: boundary and feature vertices stay on their lines (or never move when
-//! locked), two constrained vertices are joined only along a constrained edge, corners and
-//! the caller's locked vertices never move. Genus and boundary loops are therefore kept.
+//! triangle with each end, so the graph stays simple and manifold), no triangle whose normal
+//! turns by more than the bound or that becomes degenerate (in 2D, exact orientation tests),
+//! no boundary loop shrinking to a triangle, and the constraints: boundary and feature
+//! vertices stay on their lines (or never move when locked), two constrained vertices are
+//! joined only along a constrained edge, corners and the caller's locked vertices never move.
+//! Genus and boundary loops are therefore kept.
 
 // Several arrays indexed by the same vertex are walked together.
 #![allow(clippy::needless_range_loop)]
 
-use super::heap::{Entry, Heap};
+use super::heap::{Entry, Queue};
 use super::quadric::Quadric;
 use crate::error::{Error, Result};
 use crate::geom::predicates::orient2d;
@@ -303,23 +305,33 @@ impl State<'_> {
         common
     }
 
-    fn normal(&self, t: [u32; 3], moved: u32, to: [f64; 3], gone: u32) -> [f64; 3] {
-        let p = |v: u32| {
-            if v == moved || v == gone {
-                to
-            } else {
-                self.v[v as usize].pos
-            }
-        };
-        cross(sub(p(t[1]), p(t[0])), sub(p(t[2]), p(t[0])))
+    /// The cost of the best collapse of edge (a, b), if any may happen there: what a queue
+    /// entry holds. The common case (see `plan`) skips building a plan.
+    fn cost(&self, a: u32, b: u32) -> Option<f64> {
+        match self.plain_plan(a, b) {
+            Some((_, cost)) => Some(cost),
+            None => self.plan(a, b, false).map(|p| p.cost),
+        }
+    }
+
+    /// Most edges, most of the run: two free ends whose quadric has a least point, which is
+    /// then the best position and its cost (as `plan`'s general path finds them, with fewer
+    /// tests on the way). None where the general path must decide.
+    fn plain_plan(&self, a: u32, b: u32) -> Option<([f64; 3], f64)> {
+        let (va, vb) = (&self.v[a as usize], &self.v[b as usize]);
+        if !self.plain_pricing || va.constrained | vb.constrained | va.locked | vb.locked {
+            return None;
+        }
+        let q = va.q.add(&vb.q);
+        let p = q.minimiser()?;
+        let d = sub(va.pos, vb.pos);
+        Some((p, q.eval(p) + TIE_BREAK * dot(d, d)))
     }
 
     /// The best collapse of edge (a, b), if any may happen there; its error only `with_error`
     /// (a heap entry needs the cost alone).
     fn plan(&self, a: u32, b: u32, with_error: bool) -> Option<Plan> {
         let (ai, bi) = (a as usize, b as usize);
-        // Most edges, most of the run: two free ends whose quadric has a least point, which is
-        // then the plan (as the general path below finds it, with fewer tests on the way).
         let error_at = |p: [f64; 3]| {
             if with_error {
                 self.qe[ai].add(&self.qe[bi]).eval(p).sqrt()
@@ -327,19 +339,14 @@ impl State<'_> {
                 0.0
             }
         };
-        let (va, vb) = (&self.v[ai], &self.v[bi]);
-        if self.plain_pricing && !(va.constrained | vb.constrained | va.locked | vb.locked) {
-            let q = va.q.add(&vb.q);
-            if let Some(p) = q.minimiser() {
-                let d = sub(va.pos, vb.pos);
-                return Some(Plan {
-                    keep: a,
-                    remove: b,
-                    pos: p,
-                    cost: q.eval(p) + TIE_BREAK * dot(d, d),
-                    error: error_at(p),
-                });
-            }
+        if let Some((pos, cost)) = self.plain_plan(a, b) {
+            return Some(Plan {
+                keep: a,
+                remove: b,
+                pos,
+                cost,
+                error: error_at(pos),
+            });
         }
         let (ca, cb) = (self.v[ai].constrained, self.v[bi].constrained);
         // Both ends of a line are constrained (a collapse carries a line only to a kept end
@@ -579,52 +586,48 @@ impl State<'_> {
                 return false;
             }
         }
-        // The triangles that stay: no fold-over, no degeneracy, shape kept.
-        for &t in self.vt[k as usize].iter().chain(&self.vt[r as usize]) {
-            let tri = self.tris[t as usize];
-            if tri.contains(&k) && tri.contains(&r) {
-                continue;
-            }
-            let new_tri = tri.map(|v| if v == r { k } else { v });
-            let old = self.normal(tri, u32::MAX, [0.0; 3], u32::MAX);
-            if self.planar {
-                let q = |v: u32| {
-                    if v == k || v == r {
-                        [p.pos[0], p.pos[1]]
-                    } else {
-                        [self.v[v as usize].pos[0], self.v[v as usize].pos[1]]
+        // The triangles that stay: no fold-over, no degeneracy, shape kept. Each is walked from
+        // its corner at the end whose fan holds it, which moves to `p.pos`; its other two
+        // corners stay (a triangle with both ends dies).
+        for c in [k, r] {
+            let pc = self.v[c as usize].pos;
+            for &t in &self.vt[c as usize] {
+                let tri = self.tris[t as usize];
+                if tri.contains(&k) && tri.contains(&r) {
+                    continue;
+                }
+                let i = tri
+                    .iter()
+                    .position(|&v| v == c)
+                    .expect("a fan's triangle holds it");
+                let px = self.v[tri[(i + 1) % 3] as usize].pos;
+                let py = self.v[tri[(i + 2) % 3] as usize].pos;
+                if self.planar {
+                    let flat = |p: [f64; 3]| [p[0], p[1]];
+                    let before = orient2d(flat(pc), flat(px), flat(py));
+                    let now = orient2d(flat(p.pos), flat(px), flat(py));
+                    if now == 0.0 || (now > 0.0) != (before > 0.0) {
+                        return false;
                     }
-                };
-                let o = orient2d(q(new_tri[0]), q(new_tri[1]), q(new_tri[2]));
-                if o == 0.0 || (o > 0.0) != (old[2] > 0.0) {
-                    return false;
+                } else {
+                    let old = cross(sub(px, pc), sub(py, pc));
+                    let new = cross(sub(px, p.pos), sub(py, p.pos));
+                    let (ln, lo) = (norm(new), norm(old));
+                    if ln.is_nan() || ln == 0.0 || dot(new, old) <= self.cos_dev * ln * lo {
+                        return false;
+                    }
+                    // Small turns add up: never past a right angle from the input either.
+                    if dot(new, self.input_normal[t as usize].map(f64::from)) <= 0.0 {
+                        return false;
+                    }
                 }
-            } else {
-                let new = self.normal(new_tri, k, p.pos, r);
-                let (ln, lo) = (norm(new), norm(old));
-                if ln.is_nan() || ln == 0.0 || dot(new, old) <= self.cos_dev * ln * lo {
-                    return false;
-                }
-                // Small turns add up: never past a right angle from the input either.
-                if dot(new, self.input_normal[t as usize].map(f64::from)) <= 0.0 {
-                    return false;
-                }
-            }
-            if self.o.min_angle_deg > 0.0 {
-                let pts = |t: [u32; 3], moved: bool| {
-                    t.map(|v| {
-                        if moved && (v == k || v == r) {
-                            p.pos
-                        } else {
-                            self.v[v as usize].pos
-                        }
-                    })
-                };
-                // Angles compared by their cosines, which fall as the angles grow.
-                let before = smallest_angle_cos(pts(tri, false));
-                let now = smallest_angle_cos(pts(new_tri, true));
-                if now > self.cos_min_angle && now > before {
-                    return false;
+                if self.o.min_angle_deg > 0.0 {
+                    // Angles compared by their cosines, which fall as the angles grow.
+                    let before = smallest_angle_cos([pc, px, py]);
+                    let now = smallest_angle_cos([p.pos, px, py]);
+                    if now > self.cos_min_angle && now > before {
+                        return false;
+                    }
                 }
             }
         }
@@ -1075,26 +1078,25 @@ fn run(
     let inv_diag = if diag > 0.0 { 1.0 / diag } else { 1.0 };
     let entry = |s: &State, a: u32, b: u32| {
         let (a, b) = key(a, b);
-        s.plan(a, b, false)
-            .map(|p| Entry::new(p.cost * inv_diag * inv_diag, a, b, s.time))
+        s.cost(a, b)
+            .map(|c| Entry::new(c * inv_diag * inv_diag, a, b, s.time))
     };
     let mut first = Vec::with_capacity(3 * nt / 2 + 3);
     for_each_edge(mesh, twins.as_deref(), |g| {
         first.extend(entry(&s, origin(&s.tris, g[0]), target(&s.tris, g[0])));
     });
     drop(twins);
-    // Heapified at once, in linear time.
-    let mut heap = Heap::from_vec(first);
-    let push = |s: &State, heap: &mut Heap, a: u32, b: u32| {
+    let mut queue = Queue::new(first);
+    let push = |s: &State, queue: &mut Queue, a: u32, b: u32| {
         if let Some(e) = entry(s, a, b) {
-            heap.push(e);
+            queue.push(e);
         }
     };
     let mut count = nt;
     let mut error = 0.0f64;
     let mut collapses = 0;
-    // The heap's size after its last pass that dropped stale entries.
-    let mut kept = heap.len();
+    // The queue's size after its last pass that dropped stale entries.
+    let mut kept = queue.len();
     let mut reporter = super::run::Reporter::new(nt, goal);
     let mut cancelled = false;
     while count > goal {
@@ -1102,7 +1104,9 @@ fn run(
             cancelled = true;
             break;
         }
-        let Some(e) = heap.pop() else { break };
+        let Some(e) = queue.pop(|e| s.is_current(e)) else {
+            break;
+        };
         if !s.is_current(&e) {
             continue;
         }
@@ -1111,7 +1115,7 @@ fn run(
             continue;
         };
         if plan.error > max_error {
-            // The errors grow along the heap only roughly (costs may be weighted): skip this
+            // The errors grow along the queue only roughly (costs may be weighted): skip this
             // one and keep looking.
             continue;
         }
@@ -1126,17 +1130,15 @@ fn run(
         error = error.max(plan.error);
         let k = plan.keep;
         for x in s.neighbours(k) {
-            push(&s, &mut heap, k, x);
+            push(&s, &mut queue, k, x);
         }
-        // Every collapse leaves the entries of its edges stale in the heap; they would each
-        // be popped in turn, a pass down a heap far larger than the mesh left. Dropping them
-        // all once the heap holds two entries per remaining triangle keeps it near the mesh's
-        // size (a fifth faster on the bunny than at four), and changes nothing popped (the
-        // order is total). At least count / 2 pushes between two passes, against at most
+        // Every collapse leaves the entries of its edges stale in the queue. Dropping them
+        // all once it holds two entries per remaining triangle keeps it near the mesh's size
+        // (a fifth faster on the bunny than at four), and changes nothing popped. At least count / 2 pushes between two passes, against at most
         // some 3 * count live entries kept, bound their cost per push.
-        if heap.len() > 2 * count.max(4096) && heap.len() >= kept + count / 2 {
-            heap.retain(|e| s.is_current(e));
-            kept = heap.len();
+        if queue.len() > 2 * count.max(4096) && queue.len() >= kept + count / 2 {
+            queue.retain(|e| s.is_current(e));
+            kept = queue.len();
         }
     }
     let pos: Vec<[f64; 3]> = s.v.iter().map(|v| v.pos).collect();

@@ -27,6 +27,95 @@ impl Entry {
 
 const ARITY: usize = 4;
 
+/// The simplifier's queue: a small heap of the cheap entries and an unordered list of the rest.
+///
+/// Most entries never reach the front: they go stale first (an end collapses) or the run
+/// stops before their cost. Kept in a heap, each would cost a sift on the way in and a share
+/// of the passes that drop stale entries, in a heap too large for the caches. Here an entry
+/// at or above the bound goes on the list, and the heap, all of whose entries are below the
+/// bound, stays small; when it empties, the list's current entries are kept and its cheapest
+/// eighth moves in, which raises the bound. Pops come in the same order as from one heap.
+#[derive(Debug, Default)]
+pub(super) struct Queue {
+    heap: Heap,
+    /// Entries whose keys are at least `bound`.
+    rest: Vec<Entry>,
+    bound: u32,
+}
+
+impl Queue {
+    /// A queue of `entries`.
+    pub fn new(entries: Vec<Entry>) -> Self {
+        let mut q = Queue {
+            heap: Heap::default(),
+            rest: entries,
+            bound: 0,
+        };
+        q.refill(|_| true);
+        q
+    }
+
+    /// Entries held, current or not.
+    pub fn len(&self) -> usize {
+        self.heap.len() + self.rest.len()
+    }
+
+    pub fn push(&mut self, e: Entry) {
+        if e.key < self.bound {
+            self.heap.push(e);
+        } else {
+            self.rest.push(e);
+        }
+    }
+
+    /// The cheapest entry, removed; `current` tells which of the list's entries are worth
+    /// keeping when the heap is refilled.
+    pub fn pop(&mut self, mut current: impl FnMut(&Entry) -> bool) -> Option<Entry> {
+        loop {
+            if let Some(e) = self.heap.pop() {
+                return Some(e);
+            }
+            if self.rest.is_empty() {
+                return None;
+            }
+            self.refill(&mut current);
+        }
+    }
+
+    /// Keeps only the entries `keep` accepts.
+    pub fn retain(&mut self, mut keep: impl FnMut(&Entry) -> bool) {
+        self.rest.retain(&mut keep);
+        self.heap.retain(keep);
+    }
+
+    /// Moves the cheapest eighth of the list's current entries (at least a few thousand, so
+    /// that small runs refill seldom) into the heap, every entry of the same key with them.
+    fn refill(&mut self, current: impl FnMut(&Entry) -> bool) {
+        self.rest.retain(current);
+        let n = self.rest.len();
+        if n == 0 {
+            return;
+        }
+        let m = (n / 8).max(4096).min(n);
+        let (_, nth, _) = self.rest.select_nth_unstable_by_key(m - 1, |e| e.key);
+        let last = nth.key;
+        // The list's order is free, so the moved entries are swapped to its end.
+        let mut i = 0;
+        let mut end = n;
+        while i < end {
+            if self.rest[i].key <= last {
+                end -= 1;
+                self.rest.swap(i, end);
+            } else {
+                i += 1;
+            }
+        }
+        let moved = self.rest.split_off(end);
+        self.heap = Heap::from_vec(moved);
+        self.bound = last.saturating_add(1);
+    }
+}
+
 /// A min-heap of entries by cost.
 #[derive(Debug, Default)]
 pub(super) struct Heap {
@@ -115,6 +204,8 @@ impl Heap {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::cmp::Reverse;
+    use std::collections::BinaryHeap;
 
     /// Pops come out by cost whatever the pushes, pops and retains in between, against a
     /// sorted list of the same costs.
@@ -153,5 +244,57 @@ mod tests {
         assert!(Entry::new(1e-300, 0, 0, 0).key < Entry::new(1e-30, 0, 0, 0).key);
         assert!(Entry::new(3.0, 0, 0, 0).key < Entry::new(f64::INFINITY, 0, 0, 0).key);
         assert!(!popped.is_empty());
+    }
+
+    /// The queue pops what a sorted list of its current entries gives first, through pushes
+    /// above and below its bound, refills that drop stale entries, and retains.
+    #[test]
+    fn queue_pops_like_a_sorted_list() {
+        let mut seed = 777u64;
+        let mut rand = move || (crate::test_rng::lcg(&mut seed) * 65536.0) as u64;
+        // An entry is stale when its `time` is odd; the reference never holds those.
+        let stale = |e: &Entry| e.time % 2 == 1;
+        let first: Vec<Entry> = (0..20000)
+            .map(|i| Entry::new((rand() % 5000) as f64, i, 0, (rand() % 4 == 0) as u32))
+            .collect();
+        let mut reference: BinaryHeap<Reverse<u32>> = first
+            .iter()
+            .filter(|e| !stale(e))
+            .map(|e| Reverse(e.key))
+            .collect();
+        let mut q = Queue::new(first);
+        let mut pops = 0;
+        for round in 0..60000u32 {
+            if rand() % 2 == 0 {
+                // Costs drift upwards, as collapse costs do, with some below the bound.
+                let cost = (rand() % 5000 + u64::from(round) / 8) as f64;
+                let e = Entry::new(cost, round, 1, (rand() % 5 == 0) as u32);
+                if !stale(&e) {
+                    reference.push(Reverse(e.key));
+                }
+                q.push(e);
+            } else {
+                let got = loop {
+                    match q.pop(|e| !stale(e)) {
+                        Some(e) if stale(&e) => continue,
+                        other => break other.map(|e| e.key),
+                    }
+                };
+                assert_eq!(got, reference.pop().map(|r| r.0), "pop {pops}");
+                pops += 1;
+            }
+            if round % 20000 == 19999 {
+                q.retain(|e| !stale(e) && e.a % 7 != 0);
+                reference = q
+                    .heap
+                    .v
+                    .iter()
+                    .chain(&q.rest)
+                    .map(|e| Reverse(e.key))
+                    .collect();
+            }
+        }
+        assert!(q.len() >= reference.len());
+        assert!(pops > 20000);
     }
 }
