@@ -27,26 +27,38 @@ impl Entry {
 
 const ARITY: usize = 4;
 
-/// The simplifier's queue: a small heap of the cheap entries and an unordered list of the rest.
+/// The simplifier's queue: the cheap entries sorted, a small heap of the cheap ones pushed
+/// since, and an unordered list of the rest.
 ///
 /// Most entries never reach the front: they go stale first (an end collapses) or the run
 /// stops before their cost. Kept in a heap, each would cost a sift on the way in and a share
 /// of the passes that drop stale entries, in a heap too large for the caches. Here an entry
-/// at or above the bound goes on the list, and the heap, all of whose entries are below the
-/// bound, stays small; when it empties, the list's current entries are kept and its cheapest
-/// eighth moves in, which raises the bound. Pops come in the same order as from one heap.
+/// at or above the bound goes on the list; below it, into the heap. When both the sorted run
+/// and the heap are empty, the list's current entries are kept and its cheapest eighth (by a
+/// histogram of the keys' leading bits) is sorted into the run, which raises the bound.
+/// Pops come in the same order as from one heap.
 #[derive(Debug, Default)]
 pub(super) struct Queue {
+    /// Entries below the bound, sorted with the cheapest last.
+    run: Vec<Entry>,
+    /// Entries below the bound pushed since the last refill.
     heap: Heap,
     /// Entries whose keys are at least `bound`.
     rest: Vec<Entry>,
     bound: u32,
 }
 
+/// A key's histogram bucket: its float's exponent and four leading mantissa bits (costs a
+/// sixteenth of an octave apart share one).
+fn bucket(key: u32) -> usize {
+    (key >> 19) as usize
+}
+
 impl Queue {
     /// A queue of `entries`.
     pub fn new(entries: Vec<Entry>) -> Self {
         let mut q = Queue {
+            run: Vec::new(),
             heap: Heap::default(),
             rest: entries,
             bound: 0,
@@ -57,7 +69,7 @@ impl Queue {
 
     /// Entries held, current or not.
     pub fn len(&self) -> usize {
-        self.heap.len() + self.rest.len()
+        self.run.len() + self.heap.len() + self.rest.len()
     }
 
     pub fn push(&mut self, e: Entry) {
@@ -69,50 +81,64 @@ impl Queue {
     }
 
     /// The cheapest entry, removed; `current` tells which of the list's entries are worth
-    /// keeping when the heap is refilled.
+    /// keeping when the run is refilled.
     pub fn pop(&mut self, mut current: impl FnMut(&Entry) -> bool) -> Option<Entry> {
         loop {
-            if let Some(e) = self.heap.pop() {
-                return Some(e);
+            match (self.run.last(), self.heap.peek()) {
+                (Some(r), Some(h)) if h.key < r.key => return self.heap.pop(),
+                (Some(_), _) => return self.run.pop(),
+                (None, Some(_)) => return self.heap.pop(),
+                (None, None) if self.rest.is_empty() => return None,
+                (None, None) => self.refill(&mut current),
             }
-            if self.rest.is_empty() {
-                return None;
-            }
-            self.refill(&mut current);
         }
     }
 
     /// Keeps only the entries `keep` accepts.
     pub fn retain(&mut self, mut keep: impl FnMut(&Entry) -> bool) {
         self.rest.retain(&mut keep);
+        self.run.retain(&mut keep);
         self.heap.retain(keep);
     }
 
-    /// Moves the cheapest eighth of the list's current entries (at least a few thousand, so
-    /// that small runs refill seldom) into the heap, every entry of the same key with them.
-    fn refill(&mut self, current: impl FnMut(&Entry) -> bool) {
-        self.rest.retain(current);
+    /// Sorts the cheapest eighth of the list's current entries (at least a few thousand, so
+    /// that small runs refill seldom) into the run, whole histogram buckets at a time.
+    fn refill(&mut self, mut current: impl FnMut(&Entry) -> bool) {
+        // Keys of non-negative floats fit in 31 bits.
+        let mut hist = vec![0u32; bucket(u32::MAX >> 1) + 1];
+        self.rest.retain(|e| {
+            let keep = current(e);
+            hist[bucket(e.key)] += keep as u32;
+            keep
+        });
         let n = self.rest.len();
         if n == 0 {
             return;
         }
         let m = (n / 8).max(4096).min(n);
-        let (_, nth, _) = self.rest.select_nth_unstable_by_key(m - 1, |e| e.key);
-        let last = nth.key;
+        let mut taken = 0;
+        let mut last = 0;
+        for (b, &c) in hist.iter().enumerate() {
+            taken += c as usize;
+            last = b;
+            if taken >= m {
+                break;
+            }
+        }
         // The list's order is free, so the moved entries are swapped to its end.
         let mut i = 0;
         let mut end = n;
         while i < end {
-            if self.rest[i].key <= last {
+            if bucket(self.rest[i].key) <= last {
                 end -= 1;
                 self.rest.swap(i, end);
             } else {
                 i += 1;
             }
         }
-        let moved = self.rest.split_off(end);
-        self.heap = Heap::from_vec(moved);
-        self.bound = last.saturating_add(1);
+        self.run = self.rest.split_off(end);
+        self.run.sort_unstable_by_key(|e| std::cmp::Reverse(e.key));
+        self.bound = ((last + 1) << 19) as u32;
     }
 }
 
@@ -123,15 +149,13 @@ pub(super) struct Heap {
 }
 
 impl Heap {
-    /// A heap of `entries`, built in linear time.
-    pub fn from_vec(entries: Vec<Entry>) -> Self {
-        let mut h = Heap { v: entries };
-        h.heapify();
-        h
-    }
-
     pub fn len(&self) -> usize {
         self.v.len()
+    }
+
+    /// The cheapest entry.
+    pub fn peek(&self) -> Option<&Entry> {
+        self.v.first()
     }
 
     pub fn push(&mut self, e: Entry) {
@@ -217,7 +241,10 @@ mod tests {
             .map(|i| Entry::new((rand() % 500) as f64 * 0.25, i, 0, 0))
             .collect();
         let mut reference: Vec<u32> = first.iter().map(|e| e.key).collect();
-        let mut h = Heap::from_vec(first);
+        let mut h = Heap::default();
+        for e in first {
+            h.push(e);
+        }
         let mut popped = Vec::new();
         for round in 0..3000u32 {
             match rand() % 3 {
@@ -289,6 +316,7 @@ mod tests {
                     .heap
                     .v
                     .iter()
+                    .chain(&q.run)
                     .chain(&q.rest)
                     .map(|e| Reverse(e.key))
                     .collect();
