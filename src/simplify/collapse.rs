@@ -156,10 +156,11 @@ struct Vert {
     constrained: bool,
 }
 
-/// A vertex's triangles, held inline up to a valence of eight (most vertices, through the
-/// whole run), so that walking a fan reads one list where it sits rather than through a
-/// pointer.
-type Fan = smallvec::SmallVec<[u32; 8]>;
+/// A vertex's triangles, held inline up to a valence of twelve, so that walking a fan reads one
+/// list where it sits rather than through a pointer. A kept vertex briefly holds both fans
+/// (eight and more triangles at a valence of six); at eight inline, the spills to the
+/// allocator cost 2 % of the bunny's instructions, and the run took more memory than at twelve.
+type Fan = smallvec::SmallVec<[u32; 12]>;
 
 struct State<'a> {
     o: &'a SimplifyOptions,
