@@ -21,7 +21,7 @@
 #![allow(clippy::needless_range_loop)]
 
 use super::heap::{Entry, Queue};
-use super::quadric::Quadric;
+use super::quadric::{ErrorQuadrics, Quadric};
 use crate::error::{Error, Result};
 use crate::geom::predicates::orient2d;
 use crate::geom::vec3::{
@@ -171,7 +171,7 @@ struct State<'a> {
     alive: Vec<bool>,
     /// The triangles around each vertex.
     vt: Vec<Fan>,
-    qe: Vec<Quadric>,
+    qe: ErrorQuadrics,
     /// The number of collapses made when each vertex last moved or went; a heap entry priced
     /// before that is out of date.
     changed_at: Vec<u32>,
@@ -335,7 +335,9 @@ impl State<'_> {
         let (ai, bi) = (a as usize, b as usize);
         let error_at = |p: [f64; 3]| {
             if with_error {
-                self.qe[ai].add(&self.qe[bi]).eval(p).sqrt()
+                let (va, vb) = (&self.v[ai], &self.v[bi]);
+                let qa = self.qe.get(a, &va.q, va.constrained);
+                qa.add(self.qe.get(b, &vb.q, vb.constrained)).eval(p).sqrt()
             } else {
                 0.0
             }
@@ -708,8 +710,10 @@ impl State<'_> {
             }
         }
         self.v[k as usize].pos = p.pos;
-        self.v[k as usize].q = self.v[k as usize].q.add(&self.v[r as usize].q);
-        self.qe[k as usize] = self.qe[k as usize].add(&self.qe[r as usize]);
+        let (vk, vr) = (self.v[k as usize], self.v[r as usize]);
+        self.qe
+            .merge((k, &vk.q, vk.constrained), (r, &vr.q, vr.constrained));
+        self.v[k as usize].q = vk.q.add(&vr.q);
         self.v[k as usize].constrained |= self.v[r as usize].constrained;
         if !self.absorbed.is_empty() {
             let moved = std::mem::take(&mut self.absorbed[r as usize]);
@@ -918,7 +922,6 @@ fn run(
     let nt = mesh.num_triangles();
     let dim = mesh.dim();
     let pos: Vec<[f64; 3]> = (0..nv).map(|v| mesh.point3(v)).collect();
-    let input_pos = pos.clone();
     let planar = dim == 2;
     let diag = super::run::bbox_diagonal(&pos);
     let tris: Vec<[u32; 3]> = mesh.triangles().to_vec();
@@ -928,9 +931,17 @@ fn run(
             vt[v as usize].push(t as u32);
         }
     }
-    // Per-vertex quadrics of the triangles' planes.
-    let mut q = vec![Quadric::default(); nv];
-    let mut qe = vec![Quadric::default(); nv];
+    // Per-vertex quadrics of the triangles' planes, accumulated where pricing reads them.
+    let mut verts: Vec<Vert> = pos
+        .iter()
+        .map(|&pos| Vert {
+            q: Quadric::default(),
+            pos,
+            locked: false,
+            constrained: false,
+        })
+        .collect();
+    let mut qe = ErrorQuadrics::new(nv, o.area_weighted);
     let normals: Vec<[f64; 3]> = tris
         .iter()
         .map(|t| {
@@ -954,8 +965,9 @@ fn run(
             plane
         };
         for &v in tri {
-            q[v as usize] = q[v as usize].add(&weighted);
-            qe[v as usize] = qe[v as usize].add(&plane);
+            let q = &mut verts[v as usize].q;
+            *q = q.add(&weighted);
+            qe.add_triangle(v, &plane);
         }
     }
     // Boundary, feature and non-manifold edges.
@@ -1005,8 +1017,9 @@ fn run(
                     let c = Quadric::plane(unit, pos[a as usize], w);
                     let ce = Quadric::plane(unit, pos[a as usize], 1.0);
                     for v in [a, b] {
-                        q[v as usize] = q[v as usize].add(&c);
-                        qe[v as usize] = qe[v as usize].add(&ce);
+                        let q = &mut verts[v as usize].q;
+                        qe.add_line(v, &ce, q);
+                        *q = q.add(&c);
                     }
                 }
             }
@@ -1028,14 +1041,13 @@ fn run(
     let mut s = State {
         o,
         planar,
-        v: (0..nv)
-            .map(|i| Vert {
-                q: q[i],
-                pos: pos[i],
-                locked: locked[i],
-                constrained: constrained[i],
-            })
-            .collect(),
+        v: {
+            for (i, v) in verts.iter_mut().enumerate() {
+                v.locked = locked[i];
+                v.constrained = constrained[i];
+            }
+            verts
+        },
         tris,
         alive: vec![true; nt],
         vt,
@@ -1068,7 +1080,7 @@ fn run(
             Vec::new()
         },
         input_pos: if o.criterion == Criterion::Distance {
-            input_pos
+            pos
         } else {
             Vec::new()
         },

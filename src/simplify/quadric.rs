@@ -81,9 +81,139 @@ impl Quadric {
     }
 }
 
+/// Each vertex's error quadric (unit weights, for the error a collapse reports and the error
+/// bound), kept only where it differs from the quadric that prices collapses: everywhere under
+/// area weighting, else only at the vertices that hold a boundary or feature line's planes
+/// (heavier in the pricing quadric). Elsewhere the two are the same sums, bit for bit.
+#[derive(Debug)]
+pub(super) enum ErrorQuadrics {
+    /// One per vertex.
+    All(Vec<Quadric>),
+    /// The vertices whose error quadric differs.
+    Some(std::collections::HashMap<u32, Quadric>),
+}
+
+impl ErrorQuadrics {
+    /// For `n` vertices; one per vertex when the pricing quadrics weigh planes otherwise.
+    pub fn new(n: usize, all: bool) -> Self {
+        if all {
+            ErrorQuadrics::All(vec![Quadric::default(); n])
+        } else {
+            ErrorQuadrics::Some(Default::default())
+        }
+    }
+
+    /// Vertex `v`'s error quadric, where `pricing` is its pricing quadric and `lined` tells
+    /// whether it holds a line's planes (only such a vertex has one of its own here).
+    pub fn get<'a>(&'a self, v: u32, pricing: &'a Quadric, lined: bool) -> &'a Quadric {
+        match self {
+            ErrorQuadrics::All(q) => &q[v as usize],
+            ErrorQuadrics::Some(_) if !lined => pricing,
+            ErrorQuadrics::Some(m) => m.get(&v).unwrap_or(pricing),
+        }
+    }
+
+    /// Adds a triangle's plane (unit weight), which the pricing quadric also gets (weighted).
+    pub fn add_triangle(&mut self, v: u32, plane: &Quadric) {
+        if let ErrorQuadrics::All(q) = self {
+            q[v as usize] = q[v as usize].add(plane);
+        }
+    }
+
+    /// Adds a line's plane (unit weight) before the pricing quadric `pricing` gets it weighted:
+    /// from here on the two differ.
+    pub fn add_line(&mut self, v: u32, plane: &Quadric, pricing: &Quadric) {
+        match self {
+            ErrorQuadrics::All(q) => q[v as usize] = q[v as usize].add(plane),
+            ErrorQuadrics::Some(m) => {
+                let q = m.entry(v).or_insert(*pricing);
+                *q = q.add(plane);
+            }
+        }
+    }
+
+    /// `r` merges into `k`: their pricing quadrics (before the merge) and whether each holds a
+    /// line's planes, as for [`ErrorQuadrics::get`].
+    pub fn merge(
+        &mut self,
+        (k, qk, k_lined): (u32, &Quadric, bool),
+        (r, qr, r_lined): (u32, &Quadric, bool),
+    ) {
+        match self {
+            ErrorQuadrics::All(q) => q[k as usize] = q[k as usize].add(&q[r as usize]),
+            ErrorQuadrics::Some(_) if !(k_lined || r_lined) => {}
+            ErrorQuadrics::Some(_) => {
+                let sum = self.get(k, qk, k_lined).add(self.get(r, qr, r_lined));
+                if let ErrorQuadrics::Some(m) = self {
+                    m.remove(&r);
+                    m.insert(k, sum);
+                }
+            }
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Kept only where they differ, the error quadrics are those of a full record, bit for
+    /// bit, through triangle planes, line planes (weighted ten times in the pricing quadric)
+    /// and merges.
+    #[test]
+    fn sparse_error_quadrics_match_a_full_record() {
+        let mut seed = 99u64;
+        let mut rand = move || crate::test_rng::lcg(&mut seed);
+        let n = 40;
+        let mut plane = || {
+            let v = [rand() - 0.5, rand() - 0.5, rand() - 0.5];
+            let l = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+            Quadric::plane(v.map(|x| x / l), [rand(), rand(), rand()], 1.0)
+        };
+        let mut pricing = vec![Quadric::default(); n];
+        let mut lined = vec![false; n];
+        let mut full = vec![Quadric::default(); n];
+        let mut sparse = ErrorQuadrics::new(n, false);
+        for v in 0..n {
+            for _ in 0..3 {
+                let p = plane();
+                pricing[v] = pricing[v].add(&p);
+                full[v] = full[v].add(&p);
+                sparse.add_triangle(v as u32, &p);
+            }
+        }
+        for v in (0..n).step_by(5) {
+            let p = plane();
+            sparse.add_line(v as u32, &p, &pricing[v]);
+            let mut heavy = p;
+            for _ in 0..9 {
+                heavy = heavy.add(&p);
+            }
+            pricing[v] = pricing[v].add(&heavy);
+            full[v] = full[v].add(&p);
+            lined[v] = true;
+        }
+        for (k, r) in [(0, 1), (2, 3), (5, 6), (7, 10), (0, 2), (11, 12), (0, 11)] {
+            sparse.merge(
+                (k, &pricing[k as usize], lined[k as usize]),
+                (r, &pricing[r as usize], lined[r as usize]),
+            );
+            let (k, r) = (k as usize, r as usize);
+            pricing[k] = pricing[k].add(&pricing[r]);
+            full[k] = full[k].add(&full[r]);
+            lined[k] |= lined[r];
+        }
+        for v in [0usize, 5, 7, 11, 13, 14, 15, 20] {
+            assert_eq!(
+                *sparse.get(v as u32, &pricing[v], lined[v]),
+                full[v],
+                "vertex {v}"
+            );
+        }
+        // Line vertices' error quadrics are not their pricing ones.
+        assert_ne!(full[5], pricing[5]);
+        assert!(matches!(&sparse, ErrorQuadrics::Some(m) if m.len() < n / 4));
+    }
 
     #[test]
     fn corner_of_three_planes() {
