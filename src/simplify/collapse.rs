@@ -219,6 +219,28 @@ struct Record {
     count_after: usize,
 }
 
+/// The cheapest of an edge's ends and midpoint under `q` (plus `tie`), the first on ties:
+/// where the quadric has no least point. Apart, so that the common path stays small.
+#[inline(never)]
+fn cheapest_on_edge(q: &Quadric, a: [f64; 3], b: [f64; 3], tie: f64) -> ([f64; 3], f64) {
+    let mut best = (a, q.eval(a) + tie);
+    for p in [b, midpoint(a, b)] {
+        let cost = q.eval(p) + tie;
+        if cost < best.1 {
+            best = (p, cost);
+        }
+    }
+    best
+}
+
+fn midpoint(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        0.5 * (a[0] + b[0]),
+        0.5 * (a[1] + b[1]),
+        0.5 * (a[2] + b[2]),
+    ]
+}
+
 fn key(a: u32, b: u32) -> (u32, u32) {
     (a.min(b), a.max(b))
 }
@@ -315,18 +337,22 @@ impl State<'_> {
         }
     }
 
-    /// Most edges, most of the run: two free ends whose quadric has a least point, which is
-    /// then the best position and its cost (as `plan`'s general path finds them, with fewer
-    /// tests on the way). None where the general path must decide.
+    /// Most edges, most of the run: two free ends under plain quadric pricing. The best
+    /// position and its cost, as `plan`'s general path finds them (the quadric's least point,
+    /// or the cheapest of the ends and the midpoint where it has none) with fewer tests on the
+    /// way; None where the general path must decide.
     fn plain_plan(&self, a: u32, b: u32) -> Option<([f64; 3], f64)> {
         let (va, vb) = (&self.v[a as usize], &self.v[b as usize]);
         if !self.plain_pricing || va.constrained | vb.constrained | va.locked | vb.locked {
             return None;
         }
         let q = va.q.add(&vb.q);
-        let p = q.minimiser()?;
         let d = sub(va.pos, vb.pos);
-        Some((p, q.eval(p) + TIE_BREAK * dot(d, d)))
+        let tie = TIE_BREAK * dot(d, d);
+        match q.minimiser() {
+            Some(p) => Some((p, q.eval(p) + tie)),
+            None => Some(cheapest_on_edge(&q, va.pos, vb.pos, tie)),
+        }
     }
 
     /// The best collapse of edge (a, b), if any may happen there; its error only `with_error`
@@ -373,15 +399,7 @@ impl State<'_> {
                 (true, true) => return None,
                 (true, false) => (a, b, pa),
                 (false, true) => (b, a, pb),
-                (false, false) => (
-                    a,
-                    b,
-                    [
-                        0.5 * (pa[0] + pb[0]),
-                        0.5 * (pa[1] + pb[1]),
-                        0.5 * (pa[2] + pb[2]),
-                    ],
-                ),
+                (false, false) => (a, b, midpoint(pa, pb)),
             };
             return Some(Plan {
                 keep,
@@ -437,14 +455,9 @@ impl State<'_> {
                     // The quadric's least value: no point on the edge prices lower.
                     consider(a, b, p);
                 } else {
-                    let mid = [
-                        0.5 * (pa[0] + pb[0]),
-                        0.5 * (pa[1] + pb[1]),
-                        0.5 * (pa[2] + pb[2]),
-                    ];
                     consider(a, b, pa);
                     consider(a, b, pb);
-                    consider(a, b, mid);
+                    consider(a, b, midpoint(pa, pb));
                 }
             }
         }
