@@ -1,7 +1,7 @@
-//! The simplifier's priority queue: a 4-ary min-heap of 16-byte entries, so that a node's
-//! children share one or two cache lines and a pop walks half the levels of a binary heap.
-//! On a million-triangle mesh the queue holds millions of entries, far beyond the caches, and
-//! a binary heap's pop was a quarter of the run.
+//! The simplifier's priority queue of 16-byte entries. On a million-triangle mesh it holds
+//! millions of entries, far beyond the caches, and a binary heap of them all took a quarter of
+//! the run; here only the cheap end is ordered (a sorted run and a small 4-ary heap, whose
+//! node's children share one or two cache lines), the rest waits unordered (see [`Queue`]).
 
 /// A queued collapse: its cost as an ordered integer, the edge's ends, and the number of
 /// collapses made when it was priced (it is out of date once either end changed after that).
