@@ -190,3 +190,63 @@ fn errors_carry_the_message_and_status() {
     assert!(String::from_utf8(out.stderr).unwrap().contains("line 4"));
     std::fs::remove_file(&bad).unwrap();
 }
+
+#[test]
+fn simplify_takes_its_options_and_names_a_bad_one() {
+    let dir = std::env::temp_dir().join(format!("umesh-cli-simplify-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let input = data("meshes/rocker-arm.obj");
+    let out = dir.join("rocker-10.obj");
+    let out = out.to_str().unwrap();
+    let said = ok(&[
+        "simplify",
+        &input,
+        out,
+        "--triangles",
+        "2000",
+        "--max-normal-deviation",
+        "45",
+        "--area-weighted",
+        "--min-angle",
+        "5",
+    ]);
+    assert!(said.contains("20088 -> "), "{said}");
+    let m = umesh::io::read(Path::new(out)).unwrap();
+    assert!(m.num_triangles() <= 2000, "{}", m.num_triangles());
+    let t = umesh::topology(&m);
+    assert_eq!((t.genus, t.num_boundary_loops), (Some(1), 0));
+    // Each option changes the result on its own.
+    let result = |extra: &[&str]| {
+        let path = dir.join("variant.obj");
+        let mut args = vec![
+            "simplify",
+            &input,
+            path.to_str().unwrap(),
+            "--triangles",
+            "2000",
+        ];
+        args.extend_from_slice(extra);
+        ok(&args);
+        std::fs::read(&path).unwrap()
+    };
+    let plain = result(&[]);
+    assert_ne!(plain, result(&["--area-weighted"]));
+    assert_ne!(plain, result(&["--max-normal-deviation", "20"]));
+    assert_ne!(plain, result(&["--min-angle", "5"]));
+    // A bound of no turn at all is refused, naming the option, before anything is written.
+    let refused = dir.join("refused.obj");
+    let run = umesh(&[
+        "simplify",
+        &input,
+        refused.to_str().unwrap(),
+        "--ratio",
+        "0.5",
+        "--max-normal-deviation",
+        "0",
+    ]);
+    assert_eq!(run.status.code(), Some(1)); // UMESH_ERR_INVALID_ARGUMENT
+    let err = String::from_utf8(run.stderr).unwrap();
+    assert!(err.contains("max_normal_deviation_deg is 0"), "{err}");
+    assert!(!refused.exists());
+    std::fs::remove_dir_all(&dir).unwrap();
+}

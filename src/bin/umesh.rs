@@ -211,6 +211,12 @@ enum Command {
         /// Refuse collapses that make a smallest angle fall below this (degrees).
         #[arg(long, default_value_t = 0.0)]
         min_angle: f64,
+        /// Refuse collapses that turn a triangle's normal by more than this (degrees).
+        #[arg(long, default_value_t = 60.0)]
+        max_normal_deviation: f64,
+        /// Weight each triangle's plane by its area in the collapse costs.
+        #[arg(long)]
+        area_weighted: bool,
         /// Price collapses by the distance from the input instead of the quadric error.
         #[arg(long)]
         distance: bool,
@@ -481,6 +487,8 @@ fn run(cli: Cli) -> Result<(), Error> {
             keep_boundary,
             feature_angle,
             min_angle,
+            max_normal_deviation,
+            area_weighted,
             distance,
         } => {
             use umesh::simplify::{Criterion, Operator, SimplifyOptions};
@@ -503,6 +511,8 @@ fn run(cli: Cli) -> Result<(), Error> {
                 lock_boundary: keep_boundary,
                 feature_angle_deg: feature_angle,
                 min_angle_deg: min_angle,
+                max_normal_deviation_deg: max_normal_deviation,
+                area_weighted,
                 criterion: if distance {
                     Criterion::Distance
                 } else {
