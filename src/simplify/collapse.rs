@@ -2,11 +2,11 @@
 //!
 //! Every edge gets the cost of collapsing it: the error quadric of its two ends, evaluated at
 //! the best position (the quadric's minimiser, or the better end or midpoint when that is
-//! ill-conditioned), or at the kept end for half-edge collapses. A queue (a small 4-ary heap of
-//! the cheapest entries and a list of the rest: see the `heap` module) holds the costs; an
-//! entry is stale when either end has changed since it was pushed (each vertex remembers when
-//! it last changed), and after a collapse only the edges of the kept vertex are priced again,
-//! so the whole run costs O(N log N).
+//! ill-conditioned), or at the kept end for half-edge collapses. A queue (the cheapest entries
+//! in order, the rest unordered: see the `heap` module) holds the costs; an entry is stale when
+//! either end has changed since it was pushed (each vertex remembers when it last changed), and
+//! after a collapse only the edges of the kept vertex are priced again, so the whole run costs
+//! O(N log N).
 //!
 //! A collapse happens only when it keeps the mesh valid: the link condition (the two ends
 //! share exactly the neighbours opposite the edge, and no edge between those two bounds a
@@ -172,7 +172,7 @@ struct State<'a> {
     /// The triangles around each vertex.
     vt: Vec<Fan>,
     qe: ErrorQuadrics,
-    /// The number of collapses made when each vertex last moved or went; a heap entry priced
+    /// The number of collapses made when each vertex last moved or went; a queue entry priced
     /// before that is out of date.
     changed_at: Vec<u32>,
     /// Collapses made.
@@ -266,7 +266,7 @@ impl State<'_> {
             .expect("a live triangle has three corners")
     }
 
-    /// Whether a heap entry still prices its edge: neither end changed since (a removed
+    /// Whether a queue entry still prices its edge: neither end changed since (a removed
     /// vertex changed as it went, and no entry names it after).
     fn is_current(&self, e: &Entry) -> bool {
         self.changed_at[e.a as usize] <= e.time && self.changed_at[e.b as usize] <= e.time
@@ -356,7 +356,7 @@ impl State<'_> {
     }
 
     /// The best collapse of edge (a, b), if any may happen there; its error only `with_error`
-    /// (a heap entry needs the cost alone).
+    /// (a queue entry needs the cost alone).
     fn plan(&self, a: u32, b: u32, with_error: bool) -> Option<Plan> {
         let (ai, bi) = (a as usize, b as usize);
         let error_at = |p: [f64; 3]| {
@@ -1099,7 +1099,7 @@ fn run(
         },
         lengths,
     };
-    // Costs relative to the squared diagonal, for the heap's single-precision order at any
+    // Costs relative to the squared diagonal, for the queue's single-precision order at any
     // scale of coordinates.
     let inv_diag = if diag > 0.0 { 1.0 / diag } else { 1.0 };
     let entry = |s: &State, a: u32, b: u32| {
