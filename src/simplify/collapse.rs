@@ -622,7 +622,8 @@ impl State<'_> {
                     let flat = |p: [f64; 3]| [p[0], p[1]];
                     let before = orient2d(flat(pc), flat(px), flat(py));
                     let now = orient2d(flat(p.pos), flat(px), flat(py));
-                    if now == 0.0 || (now > 0.0) != (before > 0.0) {
+                    // A degenerate input triangle has no side to keep: its corners stay.
+                    if before == 0.0 || now == 0.0 || (now > 0.0) != (before > 0.0) {
                         return false;
                     }
                 } else {
