@@ -994,8 +994,7 @@ fn run(
     let mut line_count = vec![0u32; nv];
     let mut on_boundary = vec![false; nv];
     let twins = mesh.twins_once();
-    for_each_edge(mesh, twins.as_deref(), |g| {
-        let (a, b) = (origin(&tris, g[0]), target(&tris, g[0]));
+    for_each_edge(mesh, twins.as_deref(), |a, b, g| {
         let is_line = match g.len() {
             1 => {
                 on_boundary[a as usize] = true;
@@ -1109,8 +1108,8 @@ fn run(
             .map(|c| Entry::new(c * inv_diag * inv_diag, a, b, s.time))
     };
     let mut first = Vec::with_capacity(3 * nt / 2 + 3);
-    for_each_edge(mesh, twins.as_deref(), |g| {
-        first.extend(entry(&s, origin(&s.tris, g[0]), target(&s.tris, g[0])));
+    for_each_edge(mesh, twins.as_deref(), |a, b, _| {
+        first.extend(entry(&s, a, b))
     });
     drop(twins);
     let mut queue = Queue::new(first);
@@ -1219,22 +1218,29 @@ fn lock_pinched<F: std::ops::Deref<Target = [u32]>>(
     }
 }
 
-/// Calls `f` with the half-edges of every undirected edge: from the twins (one or two, by
-/// half-edge), or from the edge grouping where the mesh has none (a non-manifold edge, or
-/// two triangles that turn the same way across one).
-fn for_each_edge(mesh: &TriMesh, twins: Option<&[u32]>, mut f: impl FnMut(&[u32])) {
+/// Calls `f` with the ends of every undirected edge (as its first half-edge runs) and its
+/// half-edges: from the twins (one or two, by half-edge), or from the edge grouping where the
+/// mesh has none (a non-manifold edge, or two triangles that turn the same way across one).
+fn for_each_edge(mesh: &TriMesh, twins: Option<&[u32]>, mut f: impl FnMut(u32, u32, &[u32])) {
+    let tris = mesh.triangles();
     match twins {
         Some(twin) => {
-            for (h, &t) in twin.iter().enumerate() {
-                let h = h as u32;
-                if t == crate::mesh::NONE {
-                    f(&[h]);
-                } else if h < t {
-                    f(&[h, t]);
+            // By triangle and side, so that the ends come without dividing half-edge indices.
+            for (t, (tri, tw)) in tris.iter().zip(twin.chunks_exact(3)).enumerate() {
+                for i in 0..3 {
+                    let h = (3 * t + i) as u32;
+                    let (a, b) = (tri[i], tri[(i + 1) % 3]);
+                    if tw[i] == crate::mesh::NONE {
+                        f(a, b, &[h]);
+                    } else if h < tw[i] {
+                        f(a, b, &[h, tw[i]]);
+                    }
                 }
             }
         }
-        None => EdgeGroups::new(mesh).iter().for_each(f),
+        None => EdgeGroups::new(mesh)
+            .iter()
+            .for_each(|g| f(origin(tris, g[0]), target(tris, g[0]), g)),
     }
 }
 
