@@ -324,5 +324,13 @@ mod tests {
         }
         assert!(q.len() >= reference.len());
         assert!(pops > 20000);
+        // An empty queue gives nothing, then what is pushed into it; an infinite cost comes last.
+        let mut q = Queue::new(Vec::new());
+        assert_eq!(q.pop(|_| true), None);
+        q.push(Entry::new(f64::INFINITY, 1, 2, 0));
+        q.push(Entry::new(0.0, 3, 4, 0));
+        assert_eq!(q.pop(|_| true).map(|e| e.a), Some(3));
+        assert_eq!(q.pop(|_| true).map(|e| e.a), Some(1));
+        assert_eq!(q.pop(|_| true), None);
     }
 }
