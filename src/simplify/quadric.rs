@@ -90,7 +90,7 @@ pub(super) enum ErrorQuadrics {
     /// One per vertex.
     All(Vec<Quadric>),
     /// The vertices whose error quadric differs.
-    Some(std::collections::HashMap<u32, Quadric>),
+    Lined(std::collections::HashMap<u32, Quadric>),
 }
 
 impl ErrorQuadrics {
@@ -99,7 +99,7 @@ impl ErrorQuadrics {
         if all {
             ErrorQuadrics::All(vec![Quadric::default(); n])
         } else {
-            ErrorQuadrics::Some(Default::default())
+            ErrorQuadrics::Lined(Default::default())
         }
     }
 
@@ -108,8 +108,8 @@ impl ErrorQuadrics {
     pub fn get<'a>(&'a self, v: u32, pricing: &'a Quadric, lined: bool) -> &'a Quadric {
         match self {
             ErrorQuadrics::All(q) => &q[v as usize],
-            ErrorQuadrics::Some(_) if !lined => pricing,
-            ErrorQuadrics::Some(m) => m.get(&v).unwrap_or(pricing),
+            ErrorQuadrics::Lined(_) if !lined => pricing,
+            ErrorQuadrics::Lined(m) => m.get(&v).unwrap_or(pricing),
         }
     }
 
@@ -125,7 +125,7 @@ impl ErrorQuadrics {
     pub fn add_line(&mut self, v: u32, plane: &Quadric, pricing: &Quadric) {
         match self {
             ErrorQuadrics::All(q) => q[v as usize] = q[v as usize].add(plane),
-            ErrorQuadrics::Some(m) => {
+            ErrorQuadrics::Lined(m) => {
                 let q = m.entry(v).or_insert(*pricing);
                 *q = q.add(plane);
             }
@@ -141,10 +141,10 @@ impl ErrorQuadrics {
     ) {
         match self {
             ErrorQuadrics::All(q) => q[k as usize] = q[k as usize].add(&q[r as usize]),
-            ErrorQuadrics::Some(_) if !(k_lined || r_lined) => {}
-            ErrorQuadrics::Some(_) => {
+            ErrorQuadrics::Lined(_) if !(k_lined || r_lined) => {}
+            ErrorQuadrics::Lined(_) => {
                 let sum = self.get(k, qk, k_lined).add(self.get(r, qr, r_lined));
-                if let ErrorQuadrics::Some(m) = self {
+                if let ErrorQuadrics::Lined(m) = self {
                     m.remove(&r);
                     m.insert(k, sum);
                 }
@@ -212,7 +212,7 @@ mod tests {
         }
         // Line vertices' error quadrics are not their pricing ones.
         assert_ne!(full[5], pricing[5]);
-        assert!(matches!(&sparse, ErrorQuadrics::Some(m) if m.len() < n / 4));
+        assert!(matches!(&sparse, ErrorQuadrics::Lined(m) if m.len() < n / 4));
     }
 
     #[test]
