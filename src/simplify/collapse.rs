@@ -329,12 +329,42 @@ impl State<'_> {
     }
 
     /// The cost of the best collapse of edge (a, b), if any may happen there: what a queue
-    /// entry holds. The common case (see `plan`) skips building a plan.
+    /// entry holds, without the error a plan carries.
     fn cost(&self, a: u32, b: u32) -> Option<f64> {
         match self.plain_plan(a, b) {
             Some((_, cost)) => Some(cost),
-            None => self.plan(a, b, false).map(|p| p.cost),
+            None => self.general_plan(a, b).map(|p| p.cost),
         }
+    }
+
+    /// The best collapse of edge (a, b), if any may happen there, with its error.
+    fn plan(&self, a: u32, b: u32) -> Option<Plan> {
+        let mut plan = match self.plain_plan(a, b) {
+            Some((pos, cost)) => Plan {
+                keep: a,
+                remove: b,
+                pos,
+                cost,
+                error: 0.0,
+            },
+            None => self.general_plan(a, b)?,
+        };
+        // The distance criterion's plan carries its distance.
+        if !self.distance_priced() {
+            let (va, vb) = (&self.v[a as usize], &self.v[b as usize]);
+            let qa = self.qe.get(a, &va.q, va.constrained);
+            plan.error = qa
+                .add(self.qe.get(b, &vb.q, vb.constrained))
+                .eval(plan.pos)
+                .sqrt();
+        }
+        Some(plan)
+    }
+
+    /// Whether collapses are priced by their distance from the input (outside remeshing,
+    /// which prices by length).
+    fn distance_priced(&self) -> bool {
+        self.o.criterion == Criterion::Distance && self.lengths.is_none()
     }
 
     /// Most edges, most of the run: two free ends under plain quadric pricing. The best
@@ -355,28 +385,10 @@ impl State<'_> {
         }
     }
 
-    /// The best collapse of edge (a, b), if any may happen there; its error only `with_error`
-    /// (a queue entry needs the cost alone).
-    fn plan(&self, a: u32, b: u32, with_error: bool) -> Option<Plan> {
+    /// The best collapse of edge (a, b) where `plain_plan` does not decide, its error set only
+    /// under the distance criterion (`plan` sets the quadric one).
+    fn general_plan(&self, a: u32, b: u32) -> Option<Plan> {
         let (ai, bi) = (a as usize, b as usize);
-        let error_at = |p: [f64; 3]| {
-            if with_error {
-                let (va, vb) = (&self.v[ai], &self.v[bi]);
-                let qa = self.qe.get(a, &va.q, va.constrained);
-                qa.add(self.qe.get(b, &vb.q, vb.constrained)).eval(p).sqrt()
-            } else {
-                0.0
-            }
-        };
-        if let Some((pos, cost)) = self.plain_plan(a, b) {
-            return Some(Plan {
-                keep: a,
-                remove: b,
-                pos,
-                cost,
-                error: error_at(pos),
-            });
-        }
         let (ca, cb) = (self.v[ai].constrained, self.v[bi].constrained);
         // Both ends of a line are constrained (a collapse carries a line only to a kept end
         // that is), so most edges spare the set its hashing.
@@ -406,7 +418,7 @@ impl State<'_> {
                 remove,
                 pos,
                 cost: len2,
-                error: error_at(pos),
+                error: 0.0,
             });
         }
         // Where quadrics tie (flat or uniformly curved regions), shorter edges go first: without
@@ -455,16 +467,11 @@ impl State<'_> {
                     // The quadric's least value: no point on the edge prices lower.
                     consider(a, b, p);
                 } else {
-                    consider(a, b, pa);
-                    consider(a, b, pb);
-                    consider(a, b, midpoint(pa, pb));
+                    consider(a, b, cheapest_on_edge(&q, pa, pb, tie).0);
                 }
             }
         }
-        if let Some(p) = best.as_mut() {
-            p.error = error_at(p.pos);
-        }
-        if self.o.criterion == Criterion::Distance {
+        if self.distance_priced() {
             if let Some(p) = best.as_mut() {
                 let d = self.distance_after(p.keep, p.remove, p.pos);
                 p.cost = d * d + tie;
@@ -586,12 +593,14 @@ impl State<'_> {
         }
         // A dying triangle on a non-manifold edge would change how the sheets there join (no
         // collapse makes such an edge, so a mesh with twins has none).
-        for &t in shared.iter().filter(|_| !self.two_per_edge) {
-            let tri = self.tris[t as usize];
-            for i in 0..3 {
-                let (a, b) = (tri[i], tri[(i + 1) % 3]);
-                if key(a, b) != key(k, r) && self.shared_count(a, b) > 2 {
-                    return false;
+        if !self.two_per_edge {
+            for &t in shared {
+                let tri = self.tris[t as usize];
+                for i in 0..3 {
+                    let (a, b) = (tri[i], tri[(i + 1) % 3]);
+                    if key(a, b) != key(k, r) && self.shared_count(a, b) > 2 {
+                        return false;
+                    }
                 }
             }
         }
@@ -724,11 +733,12 @@ impl State<'_> {
             }
         }
         self.v[k as usize].pos = p.pos;
-        let (vk, vr) = (self.v[k as usize], self.v[r as usize]);
+        let (vk, vr) = (&self.v[k as usize], &self.v[r as usize]);
         self.qe
             .merge((k, &vk.q, vk.constrained), (r, &vr.q, vr.constrained));
-        self.v[k as usize].q = vk.q.add(&vr.q);
-        self.v[k as usize].constrained |= self.v[r as usize].constrained;
+        let (q, constrained) = (vk.q.add(&vr.q), vk.constrained | vr.constrained);
+        self.v[k as usize].q = q;
+        self.v[k as usize].constrained = constrained;
         if !self.absorbed.is_empty() {
             let moved = std::mem::take(&mut self.absorbed[r as usize]);
             self.absorbed[k as usize].extend(moved);
@@ -1137,7 +1147,7 @@ fn run(
             continue;
         }
         let (a, b) = (e.a, e.b);
-        let Some(plan) = s.plan(a, b, true) else {
+        let Some(plan) = s.plan(a, b) else {
             continue;
         };
         if plan.error > max_error {
@@ -1160,8 +1170,9 @@ fn run(
         }
         // Every collapse leaves the entries of its edges stale in the queue. Dropping them
         // all once it holds two entries per remaining triangle keeps it near the mesh's size
-        // (a fifth faster on the bunny than at four), and changes nothing popped. At least count / 2 pushes between two passes, against at most
-        // some 3 * count live entries kept, bound their cost per push.
+        // (a fifth faster on the bunny than at four), and changes nothing popped. At least
+        // count / 2 pushes between two passes, against at most some 3 * count live entries
+        // kept, bound their cost per push.
         if queue.len() > 2 * count.max(4096) && queue.len() >= kept + count / 2 {
             queue.retain(|e| s.is_current(e));
             kept = queue.len();
