@@ -368,9 +368,9 @@ impl State<'_> {
     }
 
     /// Most edges, most of the run: two free ends under plain quadric pricing. The best
-    /// position and its cost, as `plan`'s general path finds them (the quadric's least point,
+    /// position and its cost, as `general_plan` finds them (the quadric's least point,
     /// or the cheapest of the ends and the midpoint where it has none) with fewer tests on the
-    /// way; None where the general path must decide.
+    /// way; None where `general_plan` must decide.
     fn plain_plan(&self, a: u32, b: u32) -> Option<([f64; 3], f64)> {
         let (va, vb) = (&self.v[a as usize], &self.v[b as usize]);
         if !self.plain_pricing || va.constrained | vb.constrained | va.locked | vb.locked {
