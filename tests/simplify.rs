@@ -190,6 +190,71 @@ fn locked_vertices_and_features_stay() {
     assert!(after * 4 >= before, "sharp edges {before} -> {after}");
 }
 
+/// The sharpest fold between two triangles sharing an edge, degrees between their normals.
+fn sharpest_fold(m: &umesh::TriMesh) -> f64 {
+    let mut by_edge = std::collections::HashMap::new();
+    let mut sharpest: f64 = 0.0;
+    for (t, tri) in m.triangles().iter().enumerate() {
+        for i in 0..3 {
+            let (a, b) = (tri[i], tri[(i + 1) % 3]);
+            if let Some(s) = by_edge.insert((a.min(b), a.max(b)), t) {
+                let (n, o) = (normal(m, t), normal(m, s));
+                let len = |v: [f64; 3]| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+                let c = (n[0] * o[0] + n[1] * o[1] + n[2] * o[2]) / (len(n) * len(o));
+                sharpest = sharpest.max(c.clamp(-1.0, 1.0).acos().to_degrees());
+            }
+        }
+    }
+    sharpest
+}
+
+/// Rough height fields whose neighbouring triangles all meet at under 100 degrees between
+/// their normals keep it so when simplified to a tenth: each triangle turns by at most 60
+/// degrees, but two neighbours may not turn apart into a sharper fold (without that rule seed
+/// 3 folds to 110 degrees).
+#[test]
+fn simplification_makes_no_sharp_fold() {
+    let n = 12usize;
+    let mut checked = 0;
+    for seed in 1..=30u64 {
+        let mut coords = Vec::new();
+        for j in 0..n {
+            for i in 0..n {
+                // splitmix64 of the seed and the vertex
+                let mut z =
+                    (seed * 1_000_003 + (j * n + i) as u64).wrapping_add(0x9E3779B97F4A7C15);
+                z = (z ^ (z >> 30)).wrapping_mul(0xBF58476D1CE4E5B9);
+                z = (z ^ (z >> 27)).wrapping_mul(0x94D049BB133111EB);
+                let u = ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64;
+                let h = 0.6 * (2.0 * u - 1.0) / (n - 1) as f64;
+                coords.extend([i as f64 / (n - 1) as f64, j as f64 / (n - 1) as f64, h]);
+            }
+        }
+        let mut tris = Vec::new();
+        for j in 0..n - 1 {
+            for i in 0..n - 1 {
+                let a = (j * n + i) as u32;
+                let (b, c) = (a + 1, a + n as u32);
+                tris.extend([[a, b, c + 1], [a, c + 1, c]]);
+            }
+        }
+        let m = umesh::TriMesh::new(3, coords, tris).unwrap();
+        if sharpest_fold(&m) >= 100.0 {
+            continue;
+        }
+        checked += 1;
+        let o = SimplifyOptions {
+            target_triangles: 25,
+            ..Default::default()
+        };
+        let s = simplify(&m, &o).unwrap();
+        assert!(s.mesh.num_triangles() <= 25, "seed {seed}");
+        let fold = sharpest_fold(&s.mesh);
+        assert!(fold < 100.0, "seed {seed}: a fold of {fold} degrees");
+    }
+    assert!(checked >= 10, "only {checked} fields under 100 degrees");
+}
+
 #[test]
 fn planar_meshes_never_fold() {
     let mut pts = Vec::new();

@@ -12,10 +12,11 @@
 //! share exactly the neighbours opposite the edge, and no edge between those two bounds a
 //! triangle with each end, so the graph stays simple and manifold), no triangle whose normal
 //! turns by more than the bound or that becomes degenerate (in 2D, exact orientation tests),
-//! no boundary loop shrinking to a triangle, and the constraints: boundary and feature
-//! vertices stay on their lines (or never move when locked), two constrained vertices are
-//! joined only along a constrained edge, corners and the caller's locked vertices never move.
-//! Genus and boundary loops are therefore kept.
+//! no two neighbours around the merged vertex folding sharper than 100 degrees where they did
+//! not before, no boundary loop shrinking to a triangle, and the constraints: boundary and
+//! feature vertices stay on their lines (or never move when locked), two constrained vertices
+//! are joined only along a constrained edge, corners and the caller's locked vertices never
+//! move. Genus and boundary loops are therefore kept.
 
 // Several arrays indexed by the same vertex are walked together.
 #![allow(clippy::needless_range_loop)]
@@ -35,6 +36,14 @@ use std::collections::HashSet;
 /// The weight of an edge's squared length in its cost: negligible against any real quadric
 /// error, decisive between equal ones.
 const TIE_BREAK: f64 = 1e-6;
+
+/// The sharpest fold, degrees between the normals, at which two neighbouring triangles around
+/// a merged vertex may come to meet, unless they met past it before. The normal-deviation
+/// bound holds each triangle alone, so two neighbours may turn apart by twice it: the
+/// rocker-arm at 10 % got a needle folded back at 124 degrees against its neighbour, facing
+/// away from the input surface there. Above right-angled creases: fandisk's reach 92 degrees,
+/// and at a 90-degree bound rounding on them blocked its simplification to 1 %.
+const MAX_FOLD_DEG: f64 = 100.0;
 
 /// The weight of the planes that hold boundary and feature lines, against a triangle's plane:
 /// heavier, so that the lines move less than the surface around them (with equal weights the
@@ -156,6 +165,17 @@ struct Vert {
     constrained: bool,
 }
 
+/// A triangle around the merged vertex, seen from it: its far edge (`from`, `to`) in the
+/// triangle's order, and its normals before and after the collapse, with their lengths.
+struct Turned {
+    from: u32,
+    to: u32,
+    old: [f64; 3],
+    new: [f64; 3],
+    lo: f64,
+    ln: f64,
+}
+
 /// A vertex's triangles, held inline up to a valence of twelve, so that walking a fan reads one
 /// list where it sits rather than through a pointer. A kept vertex briefly holds both fans
 /// (eight and more triangles at a valence of six); at eight inline, the spills to the
@@ -186,6 +206,8 @@ struct State<'a> {
     cos_dev: f64,
     /// The cosine of the smallest angle a collapse may make.
     cos_min_angle: f64,
+    /// The cosine of [`MAX_FOLD_DEG`].
+    cos_fold: f64,
     /// The input normal of each triangle slot: a triangle keeps its slot through collapses, so
     /// this is the input surface's orientation where it lies.
     /// Unit length in single precision: it only ever gives the sign of a dot product with a
@@ -614,6 +636,7 @@ impl State<'_> {
         // The triangles that stay: no fold-over, no degeneracy, shape kept. Each is walked from
         // its corner at the end whose fan holds it, which moves to `p.pos`; its other two
         // corners stay (a triangle with both ends dies).
+        let mut ring: smallvec::SmallVec<[Turned; 16]> = smallvec::SmallVec::new();
         for c in [k, r] {
             let pc = self.v[c as usize].pos;
             for &t in &self.vt[c as usize] {
@@ -646,6 +669,14 @@ impl State<'_> {
                     if dot(new, self.input_normal[t as usize].map(f64::from)) <= 0.0 {
                         return false;
                     }
+                    ring.push(Turned {
+                        from: tri[(i + 1) % 3],
+                        to: tri[(i + 2) % 3],
+                        old,
+                        new,
+                        lo,
+                        ln,
+                    });
                 }
                 if self.o.min_angle_deg > 0.0 {
                     // Angles compared by their cosines, which fall as the angles grow.
@@ -654,6 +685,19 @@ impl State<'_> {
                     if now > self.cos_min_angle && now > before {
                         return false;
                     }
+                }
+            }
+        }
+        // No new sharp fold between neighbours around the merged vertex: the triangle whose far
+        // edge starts where another's ends follows it round (on a consistently oriented
+        // surface; no other pair shares a normal's sense). A pair that was not adjacent (one
+        // from each end, meeting where a triangle of the edge died) is judged by its old
+        // normals all the same.
+        for a in &ring {
+            if let Some(b) = ring.iter().find(|b| b.from == a.to) {
+                let folds = dot(a.new, b.new) < self.cos_fold * a.ln * b.ln;
+                if folds && dot(a.old, b.old) >= self.cos_fold * a.lo * b.lo {
+                    return false;
                 }
             }
         }
@@ -1084,6 +1128,7 @@ fn run(
             && lengths.is_none(),
         cos_dev: o.max_normal_deviation_deg.to_radians().cos(),
         cos_min_angle: o.min_angle_deg.to_radians().cos(),
+        cos_fold: MAX_FOLD_DEG.to_radians().cos(),
         input_normal: normals
             .iter()
             .map(|&n| {
