@@ -79,6 +79,16 @@ fn every_shared_mesh_at_three_ratios() {
                 ..Default::default()
             };
             let s = simplify(&m, &o).unwrap();
+            // No validity rule may stall a manifold short of its target, unless the target is
+            // near what its components and boundary loops can come down to.
+            let target = (ratio * m.num_triangles() as f64).ceil() as usize;
+            if t0.is_manifold && target >= 50 {
+                assert!(
+                    s.mesh.num_triangles() <= target + target / 20,
+                    "{name} {ratio}: {} triangles for {target}",
+                    s.mesh.num_triangles()
+                );
+            }
             let t1 = umesh::topology(&s.mesh);
             assert_eq!(t1.genus, t0.genus, "{name} {ratio}");
             assert_eq!(
