@@ -42,7 +42,8 @@ const TIE_BREAK: f64 = 1e-6;
 /// bound holds each triangle alone, so two neighbours may turn apart by twice it: the
 /// rocker-arm at 10 % got a needle folded back at 124 degrees against its neighbour, facing
 /// away from the input surface there. Above right-angled creases: fandisk's reach 92 degrees,
-/// and at a 90-degree bound rounding on them blocked its simplification to 1 %.
+/// and at a 90-degree bound rounding on them turns collapses away (its Hausdorff error at 1 %
+/// grows from 0.93 % to 2.45 % of the diagonal).
 const MAX_FOLD_DEG: f64 = 100.0;
 
 /// The weight of the planes that hold boundary and feature lines, against a triangle's plane:
@@ -689,8 +690,8 @@ impl State<'_> {
             }
         }
         // No new sharp fold between neighbours around the merged vertex: the triangle whose far
-        // edge starts where another's ends follows it round (on a consistently oriented
-        // surface; no other pair shares a normal's sense). A pair that was not adjacent (one
+        // edge starts where another's ends follows it round (where the surface is consistently
+        // oriented, the only pairs whose normals compare). A pair that was not adjacent (one
         // from each end, meeting where a triangle of the edge died) is judged by its old
         // normals all the same.
         for a in &ring {
