@@ -212,7 +212,7 @@ enum Command {
         #[arg(long, default_value_t = 0.0)]
         min_angle: f64,
         /// Refuse collapses that turn a triangle's normal by more than this (degrees).
-        #[arg(long, default_value_t = 60.0)]
+        #[arg(long, default_value_t = umesh::simplify::SimplifyOptions::default().max_normal_deviation_deg)]
         max_normal_deviation: f64,
         /// Weight each triangle's plane by its area in the collapse costs.
         #[arg(long)]

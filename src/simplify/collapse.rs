@@ -649,8 +649,8 @@ impl State<'_> {
                     .iter()
                     .position(|&v| v == c)
                     .expect("a fan's triangle holds it");
-                let px = self.v[tri[(i + 1) % 3] as usize].pos;
-                let py = self.v[tri[(i + 2) % 3] as usize].pos;
+                let (x, y) = (tri[(i + 1) % 3], tri[(i + 2) % 3]);
+                let (px, py) = (self.v[x as usize].pos, self.v[y as usize].pos);
                 if self.planar {
                     let flat = |p: [f64; 3]| [p[0], p[1]];
                     let before = orient2d(flat(pc), flat(px), flat(py));
@@ -671,8 +671,8 @@ impl State<'_> {
                         return false;
                     }
                     ring.push(Turned {
-                        from: tri[(i + 1) % 3],
-                        to: tri[(i + 2) % 3],
+                        from: x,
+                        to: y,
                         old,
                         new,
                         lo,
@@ -1044,7 +1044,6 @@ fn run(
     for &v in &o.locked {
         locked[v as usize] = true;
     }
-    let mut constrained = vec![false; nv];
     let mut lines: HashSet<(u32, u32)> = HashSet::new();
     let mut line_count = vec![0u32; nv];
     let mut on_boundary = vec![false; nv];
@@ -1069,8 +1068,6 @@ fn run(
         };
         if is_line {
             lines.insert(key(a, b));
-            constrained[a as usize] = true;
-            constrained[b as usize] = true;
             line_count[a as usize] += 1;
             line_count[b as usize] += 1;
             // Planes through the edge, across its triangle(s), hold the line.
@@ -1095,7 +1092,7 @@ fn run(
     });
     for v in 0..nv {
         // Corners of feature lines, and ends of open ones, stay.
-        if constrained[v] && line_count[v] != 2 {
+        if line_count[v] > 0 && line_count[v] != 2 {
             locked[v] = true;
         }
         if o.lock_boundary && on_boundary[v] {
@@ -1103,19 +1100,18 @@ fn run(
         }
     }
     lock_pinched(&tris, twins.as_deref(), &vt, &mut locked);
+    // A vertex is constrained when a boundary or feature line runs through it.
+    for (v, (&l, &n)) in verts.iter_mut().zip(locked.iter().zip(&line_count)) {
+        v.locked = l;
+        v.constrained = n > 0;
+    }
 
     let goal = super::run::goal(o, nt);
     let max_error = super::run::max_error(o, diag);
     let mut s = State {
         o,
         planar,
-        v: {
-            for (i, v) in verts.iter_mut().enumerate() {
-                v.locked = locked[i];
-                v.constrained = constrained[i];
-            }
-            verts
-        },
+        v: verts,
         tris,
         alive: vec![true; nt],
         vt,
