@@ -202,17 +202,14 @@ fn locked_vertices_and_features_stay() {
 
 /// The sharpest fold between two triangles sharing an edge, degrees between their normals.
 fn sharpest_fold(m: &umesh::TriMesh) -> f64 {
-    let mut by_edge = std::collections::HashMap::new();
+    use umesh::geom::vec3::{dot, norm};
+    let g = umesh::graph::Graph::of_mesh(m, umesh::graph::MeshGraph::Dual);
     let mut sharpest: f64 = 0.0;
-    for (t, tri) in m.triangles().iter().enumerate() {
-        for i in 0..3 {
-            let (a, b) = (tri[i], tri[(i + 1) % 3]);
-            if let Some(s) = by_edge.insert((a.min(b), a.max(b)), t) {
-                let (n, o) = (normal(m, t), normal(m, s));
-                let len = |v: [f64; 3]| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
-                let c = (n[0] * o[0] + n[1] * o[1] + n[2] * o[2]) / (len(n) * len(o));
-                sharpest = sharpest.max(c.clamp(-1.0, 1.0).acos().to_degrees());
-            }
+    for t in 0..g.num_vertices() {
+        for &u in g.neighbours(t) {
+            let (n, o) = (normal(m, t), normal(m, u as usize));
+            let c = dot(n, o) / (norm(n) * norm(o));
+            sharpest = sharpest.max(c.clamp(-1.0, 1.0).acos().to_degrees());
         }
     }
     sharpest
