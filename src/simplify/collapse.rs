@@ -295,11 +295,11 @@ impl State<'_> {
         self.changed_at[e.a as usize] <= e.time && self.changed_at[e.b as usize] <= e.time
     }
 
-    fn neighbours(&self, v: u32) -> Vec<u32> {
+    /// The vertices joined to `v`, held inline up to sixteen (this runs after every collapse).
+    fn neighbours(&self, v: u32) -> smallvec::SmallVec<[u32; 16]> {
         let mut marks = self.marks.borrow_mut();
         let epoch = fresh_epochs(&mut marks, 1);
-        // A fan of k triangles has at most k + 1 vertices besides v (on a manifold).
-        let mut n: Vec<u32> = Vec::with_capacity(self.vt[v as usize].len() + 1);
+        let mut n = smallvec::SmallVec::new();
         for &t in &self.vt[v as usize] {
             for &x in &self.tris[t as usize] {
                 if x != v && marks.0[x as usize] != epoch {
@@ -1108,6 +1108,27 @@ fn run(
 
     let goal = super::run::goal(o, nt);
     let max_error = super::run::max_error(o, diag);
+    // The normals stay in single precision, and only the distance criterion reads the input
+    // positions again: neither double-precision copy lives through the run (40 MB on a
+    // million-triangle mesh; bunny-loop2's peak at 10 % falls from 248 MB to 235 MB).
+    let input_normal: Vec<[f32; 3]> = normals
+        .iter()
+        .map(|&n| {
+            let l = norm(n);
+            if l > 0.0 {
+                n.map(|x| (x / l) as f32)
+            } else {
+                [0.0; 3]
+            }
+        })
+        .collect();
+    drop(normals);
+    let input_pos = if o.criterion == Criterion::Distance {
+        pos
+    } else {
+        drop(pos);
+        Vec::new()
+    };
     let mut s = State {
         o,
         planar,
@@ -1126,17 +1147,7 @@ fn run(
         cos_dev: o.max_normal_deviation_deg.to_radians().cos(),
         cos_min_angle: o.min_angle_deg.to_radians().cos(),
         cos_fold: MAX_FOLD_DEG.to_radians().cos(),
-        input_normal: normals
-            .iter()
-            .map(|&n| {
-                let l = norm(n);
-                if l > 0.0 {
-                    n.map(|x| (x / l) as f32)
-                } else {
-                    [0.0; 3]
-                }
-            })
-            .collect(),
+        input_normal,
         log: record.then(Vec::new),
         marks: std::cell::RefCell::new((vec![0; nv], 0)),
         absorbed: if o.criterion == Criterion::Distance {
@@ -1144,11 +1155,7 @@ fn run(
         } else {
             Vec::new()
         },
-        input_pos: if o.criterion == Criterion::Distance {
-            pos
-        } else {
-            Vec::new()
-        },
+        input_pos,
         lengths,
     };
     // Costs relative to the squared diagonal, for the queue's single-precision order at any
@@ -1220,6 +1227,10 @@ fn run(
             kept = queue.len();
         }
     }
+    // The queue keeps the capacity of its largest moment: freed before the output is made,
+    // where a light simplification peaks (bunny-loop2 at 99.9999 %: 272 MB to 229 MB, with the
+    // copies above).
+    drop(queue);
     let pos: Vec<[f64; 3]> = s.v.iter().map(|v| v.pos).collect();
     let result = super::run::assemble(
         dim,
