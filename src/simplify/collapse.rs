@@ -403,7 +403,7 @@ impl State<'_> {
         let d = sub(va.pos, vb.pos);
         let tie = TIE_BREAK * dot(d, d);
         match q.minimiser() {
-            Some(p) => Some((p, q.eval(p) + tie)),
+            Some(p) => Some((p, q.eval_at_minimiser(p) + tie)),
             None => Some(cheapest_on_edge(&q, va.pos, vb.pos, tie)),
         }
     }

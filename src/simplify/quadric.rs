@@ -79,6 +79,12 @@ impl Quadric {
         ];
         p.iter().all(|v| v.is_finite()).then_some(p)
     }
+
+    /// The error at the minimiser `p` (never negative): there `A p = -b`, so the form
+    /// reduces to `b.p + c`.
+    pub fn eval_at_minimiser(&self, p: [f64; 3]) -> f64 {
+        (self.b[0] * p[0] + self.b[1] * p[1] + self.b[2] * p[2] + self.c).max(0.0)
+    }
 }
 
 /// Each vertex's error quadric (unit weights, for the error a collapse reports and the error
@@ -232,5 +238,28 @@ mod tests {
                 .minimiser()
                 .is_none()
         );
+    }
+
+    /// Four planes with no common point: the shortcut's value at the least point agrees with
+    /// the full form there, and no point nearby does better.
+    #[test]
+    fn least_error_by_the_shortcut() {
+        let s = 1.0 / 3f64.sqrt();
+        let q = Quadric::plane([1.0, 0.0, 0.0], [1.0, 0.0, 0.0], 1.0)
+            .add(&Quadric::plane([0.0, 1.0, 0.0], [0.0, 2.0, 0.0], 2.0))
+            .add(&Quadric::plane([0.0, 0.0, 1.0], [0.0, 0.0, 3.0], 1.0))
+            .add(&Quadric::plane([s, s, s], [0.0; 3], 1.0));
+        let p = q.minimiser().unwrap();
+        let least = q.eval_at_minimiser(p);
+        assert!(least > 1.0, "the planes miss each other: {least}");
+        assert!((least - q.eval(p)).abs() < 1e-12 * least);
+        for d in [
+            [1e-3, 0.0, 0.0],
+            [0.0, -1e-3, 0.0],
+            [0.0, 0.0, 1e-3],
+            [1e-3, 1e-3, -1e-3],
+        ] {
+            assert!(q.eval([p[0] + d[0], p[1] + d[1], p[2] + d[2]]) > least);
+        }
     }
 }
