@@ -613,7 +613,8 @@ typedef struct umesh_simplify_options {
   int32_t lock_boundary;
   /**
    * Edges whose triangles meet at more than this dihedral angle (degrees) are kept like
-   * the boundary (0, the default: no features).
+   * the boundary (0, the default: no features): their vertices stay on them, corners where
+   * three or more meet never move, and an open line's ends move only along it.
    */
   double feature_angle_deg;
   /**

@@ -200,6 +200,57 @@ fn locked_vertices_and_features_stay() {
     assert!(after * 4 >= before, "sharp edges {before} -> {after}");
 }
 
+/// The farthest of every `step`-th vertex of `from` from the surface of `to`.
+fn farthest_vertex(from: &umesh::TriMesh, to: &umesh::TriMesh, step: usize) -> f64 {
+    (0..from.num_vertices())
+        .step_by(step)
+        .map(|v| {
+            let p = from.point3(v);
+            to.triangles()
+                .iter()
+                .map(|t| point_triangle_distance(p, t.map(|x| to.point3(x as usize))))
+                .fold(f64::INFINITY, f64::min)
+        })
+        .fold(0.0, f64::max)
+}
+
+/// Scan noise makes hundreds of short creases at 40 degrees (the bunny has 380 line ends):
+/// kept as features they must neither stall the simplification nor tear the surface. At 1 %
+/// the bunny reaches its target, and no input vertex lies much farther from the result than
+/// from the result without features (with the ends locked it stopped at 949 triangles for 695,
+/// with input vertices a tenth of the diagonal away).
+#[test]
+fn noisy_creases_neither_stall_nor_tear() {
+    let m = mesh("stanford-bunny");
+    let target = m.num_triangles() / 100;
+    let run = |feature_angle_deg: f64| {
+        simplify(
+            &m,
+            &SimplifyOptions {
+                target_triangles: target,
+                feature_angle_deg,
+                ..Default::default()
+            },
+        )
+        .unwrap()
+        .mesh
+    };
+    let (plain, featured) = (run(0.0), run(40.0));
+    assert!(
+        featured.num_triangles() <= target + target / 20,
+        "{} triangles for {target}",
+        featured.num_triangles()
+    );
+    let (far_plain, far_featured) = (
+        farthest_vertex(&m, &plain, 5),
+        farthest_vertex(&m, &featured, 5),
+    );
+    assert!(
+        far_featured < 2.0 * far_plain,
+        "with features {far_featured}, without {far_plain}"
+    );
+}
+
 /// The sharpest fold between two triangles sharing an edge, degrees between their normals.
 fn sharpest_fold(m: &umesh::TriMesh) -> f64 {
     use umesh::geom::vec3::{dot, norm};

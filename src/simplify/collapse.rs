@@ -16,7 +16,8 @@
 //! not before, no boundary loop shrinking to a triangle, and the constraints: boundary and
 //! feature vertices stay on their lines (or never move when locked), two constrained vertices
 //! are joined only along a constrained edge, corners and the caller's locked vertices never
-//! move. Genus and boundary loops are therefore kept.
+//! move, and an open feature line's ends move only along it (so that it may shorten, and a short
+//! one vanish). Genus and boundary loops are therefore kept.
 
 // Several arrays indexed by the same vertex are walked together.
 #![allow(clippy::needless_range_loop)]
@@ -100,7 +101,8 @@ pub struct SimplifyOptions {
     /// quadrics (false).
     pub lock_boundary: bool,
     /// Edges whose two triangles meet at more than this dihedral angle, degrees, are features
-    /// kept like the boundary (0: no features).
+    /// kept like the boundary (0: no features): their vertices stay on them, corners where
+    /// three or more meet never move, and an open line's ends move only along it.
     pub feature_angle_deg: f64,
     /// No triangle's normal may turn by more than this, degrees (default 60).
     pub max_normal_deviation_deg: f64,
@@ -162,8 +164,11 @@ struct Vert {
     q: Quadric,
     pos: [f64; 3],
     locked: bool,
-    /// On the boundary or on a feature line.
+    /// On the boundary or on a feature line (a line ends where its last edge collapses).
     constrained: bool,
+    /// Holds a line's planes, now or since an earlier collapse: its error quadric is kept apart
+    /// from its pricing one (see [`ErrorQuadrics`]).
+    lined: bool,
 }
 
 /// A triangle around the merged vertex, seen from it: its far edge (`from`, `to`) in the
@@ -200,6 +205,8 @@ struct State<'a> {
     time: u32,
     /// Boundary and feature edges, (low, high).
     lines: HashSet<(u32, u32)>,
+    /// The lines at each vertex: it is constrained while there is one.
+    line_count: Vec<u32>,
     /// Every edge has one or two triangles (the input had twins).
     two_per_edge: bool,
     /// Edge collapse by quadric cost, outside remeshing: the common case `plan` takes first.
@@ -375,9 +382,9 @@ impl State<'_> {
         // The distance criterion's plan carries its distance.
         if !self.distance_priced() {
             let (va, vb) = (&self.v[a as usize], &self.v[b as usize]);
-            let qa = self.qe.get(a, &va.q, va.constrained);
+            let qa = self.qe.get(a, &va.q, va.lined);
             plan.error = qa
-                .add(self.qe.get(b, &vb.q, vb.constrained))
+                .add(self.qe.get(b, &vb.q, vb.lined))
                 .eval(plan.pos)
                 .sqrt();
         }
@@ -773,17 +780,21 @@ impl State<'_> {
         self.vt[r as usize].clear();
         for x in carried {
             self.lines.remove(&key(r, x));
-            if x != k {
-                self.lines.insert(key(k, x));
+            self.line_count[x as usize] -= 1;
+            if x != k && self.lines.insert(key(k, x)) {
+                self.line_count[k as usize] += 1;
+                self.line_count[x as usize] += 1;
             }
         }
         self.v[k as usize].pos = p.pos;
         let (vk, vr) = (&self.v[k as usize], &self.v[r as usize]);
-        self.qe
-            .merge((k, &vk.q, vk.constrained), (r, &vr.q, vr.constrained));
-        let (q, constrained) = (vk.q.add(&vr.q), vk.constrained | vr.constrained);
+        self.qe.merge((k, &vk.q, vk.lined), (r, &vr.q, vr.lined));
+        let (q, lined) = (vk.q.add(&vr.q), vk.lined | vr.lined);
         self.v[k as usize].q = q;
-        self.v[k as usize].constrained = constrained;
+        self.v[k as usize].lined = lined;
+        // Only a collapse along a line changes the kept end's lines: an open line's end that
+        // went along it leaves the line shorter, and the last edge's leaves a free vertex.
+        self.v[k as usize].constrained = self.line_count[k as usize] > 0;
         if !self.absorbed.is_empty() {
             let moved = std::mem::take(&mut self.absorbed[r as usize]);
             self.absorbed[k as usize].extend(moved);
@@ -1008,6 +1019,7 @@ fn run(
             pos,
             locked: false,
             constrained: false,
+            lined: false,
         })
         .collect();
     let mut qe = ErrorQuadrics::new(nv, o.area_weighted);
@@ -1091,8 +1103,13 @@ fn run(
         }
     });
     for v in 0..nv {
-        // Corners of feature lines, and ends of open ones, stay.
-        if line_count[v] > 0 && line_count[v] != 2 {
+        // Corners of feature lines stay. The ends of open ones move along them, each step
+        // priced by its quadric, so that a line may shorten and a short one vanish: scan noise
+        // makes hundreds of one- and two-edge creases (the bunny at 40 degrees has 380 ends and
+        // 61 corners), and with their ends locked the simplification stalled with its largest
+        // error a tenth of the diagonal.
+        // Remeshing prices by length alone, which would wear the ends away: there they stay.
+        if line_count[v] > 2 || (lengths.is_some() && line_count[v] == 1) {
             locked[v] = true;
         }
         if o.lock_boundary && on_boundary[v] {
@@ -1104,6 +1121,7 @@ fn run(
     for (v, (&l, &n)) in verts.iter_mut().zip(locked.iter().zip(&line_count)) {
         v.locked = l;
         v.constrained = n > 0;
+        v.lined = n > 0;
     }
 
     let goal = super::run::goal(o, nt);
@@ -1140,6 +1158,7 @@ fn run(
         changed_at: vec![0; nv],
         time: 0,
         lines,
+        line_count,
         two_per_edge: twins.is_some(),
         plain_pricing: o.operator == Operator::EdgeCollapse
             && o.criterion == Criterion::Quadric
