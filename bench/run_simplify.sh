@@ -56,9 +56,12 @@ for (mesh, _), rs in groups.items():
     by = {r[0]: r for r in rs}
     for r in rs:
         print(f"{mesh:16} {target:>6} {r[0]:15} {r[3]:>7} {float(r[4]):8.4f} {float(r[5]):10.4f} {float(r[6]):8.5f} {float(r[7]):6.2f} {r[8]:>4} {r[9]:8} {r[10]}")
-    for name in ["umesh", "umesh-shape"]:
+    # umesh-features holds creases above 40 degrees, so it may stop short of the target: its
+    # triangle count is printed with its ratios.
+    for name in ["umesh", "umesh-shape", "umesh-features"]:
         u = by[name]
         print(f"{mesh:16} {target:>6} {name}: Hausdorff / CGAL-GH {float(u[5]) / float(by['cgal-gh'][5]):.2f}, "
-              f"RMS / CGAL-LT {float(u[6]) / float(by['cgal-lt'][6]):.2f}, time / meshopt {float(u[4]) / float(by['meshopt'][4]):.1f}")
+              f"RMS / CGAL-LT {float(u[6]) / float(by['cgal-lt'][6]):.2f}, time / meshopt {float(u[4]) / float(by['meshopt'][4]):.1f}, "
+              f"{u[3]} triangles")
     print()
 PY
