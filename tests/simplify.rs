@@ -200,9 +200,15 @@ fn locked_vertices_and_features_stay() {
     assert!(after * 4 >= before, "sharp edges {before} -> {after}");
 }
 
-/// The farthest of every `step`-th vertex of `from` from the surface of `to`.
+/// The farthest of every `step`-th vertex of `from`'s triangles from the surface of `to` (the
+/// bunny has vertices no triangle uses).
 fn farthest_vertex(from: &umesh::TriMesh, to: &umesh::TriMesh, step: usize) -> f64 {
+    let mut used = vec![false; from.num_vertices()];
+    for &v in from.triangles().as_flattened() {
+        used[v as usize] = true;
+    }
     (0..from.num_vertices())
+        .filter(|&v| used[v])
         .step_by(step)
         .map(|v| {
             let p = from.point3(v);
@@ -217,7 +223,7 @@ fn farthest_vertex(from: &umesh::TriMesh, to: &umesh::TriMesh, step: usize) -> f
 /// Scan noise makes hundreds of short creases at 40 degrees (the bunny has 380 line ends):
 /// kept as features they must neither stall the simplification nor tear the surface. At 1 %
 /// the bunny reaches its target, and no input vertex lies much farther from the result than
-/// from the result without features (with the ends locked it stopped at 949 triangles for 695,
+/// from the result without features (with the ends locked it stopped at 951 triangles for 694,
 /// with input vertices a tenth of the diagonal away).
 #[test]
 fn noisy_creases_neither_stall_nor_tear() {
