@@ -469,9 +469,11 @@ impl State<'_> {
                 });
             }
         };
-        // Which end may be removed, and which may move.
-        let fixed_a = self.v[ai].locked || (ca && !cb);
-        let fixed_b = self.v[bi].locked || (cb && !ca);
+        // Which end may be removed, and which may move. An open line's end goes onto the
+        // line's next vertex, which stays: the line shortens along itself.
+        let end = |v: usize| self.line_count[v] == 1;
+        let fixed_a = self.v[ai].locked || (ca && !cb) || (line && end(bi) && !end(ai));
+        let fixed_b = self.v[bi].locked || (cb && !ca) || (line && end(ai) && !end(bi));
         if self.v[ai].locked && self.v[bi].locked {
             return None;
         }
