@@ -164,7 +164,7 @@ struct Vert {
     q: Quadric,
     pos: [f64; 3],
     locked: bool,
-    /// On the boundary or on a feature line (a line ends where its last edge collapses).
+    /// On the boundary or on a feature line now (free again once its last line edge collapsed).
     constrained: bool,
     /// Holds a line's planes, now or since an earlier collapse: its error quadric is kept apart
     /// from its pricing one (see [`ErrorQuadrics`]).
@@ -689,10 +689,10 @@ impl State<'_> {
                     });
                 }
                 if self.o.min_angle_deg > 0.0 {
-                    // Angles compared by their cosines, which fall as the angles grow.
-                    let before = smallest_angle_cos([pc, px, py]);
+                    // Angles compared by their cosines, which fall as the angles grow; the
+                    // triangle before is looked at only when the new one is under the bound.
                     let now = smallest_angle_cos([p.pos, px, py]);
-                    if now > self.cos_min_angle && now > before {
+                    if now > self.cos_min_angle && now > smallest_angle_cos([pc, px, py]) {
                         return false;
                     }
                 }
