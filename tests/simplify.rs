@@ -257,6 +257,64 @@ fn noisy_creases_neither_stall_nor_tear() {
     );
 }
 
+/// A caller's lock on an open feature line's end keeps that end, and the line still shortens
+/// onto it: of the bunny's vertices next to a locked end along its 40-degree creases, fewer than
+/// three in four stay at 1 % (226 of 380; with an end's neighbour barred from going onto a
+/// locked end, 318 stayed).
+#[test]
+fn locked_line_ends_stay_and_the_line_shortens_onto_them() {
+    use std::collections::HashMap;
+    let m = mesh("stanford-bunny");
+    let cos = 40f64.to_radians().cos();
+    let mut sides: HashMap<(u32, u32), Vec<usize>> = HashMap::new();
+    for (t, tri) in m.triangles().iter().enumerate() {
+        for i in 0..3 {
+            let (a, b) = (tri[i], tri[(i + 1) % 3]);
+            sides.entry((a.min(b), a.max(b))).or_default().push(t);
+        }
+    }
+    // Boundary and crease edges, as the simplifier finds its lines.
+    let mut lines_at: HashMap<u32, Vec<u32>> = HashMap::new();
+    for (&(a, b), ts) in &sides {
+        let line = match ts[..] {
+            [_] => true,
+            [s, t] => {
+                let (n, o) = (normal(&m, s), normal(&m, t));
+                let c = umesh::geom::vec3::dot(n, o)
+                    / (umesh::geom::vec3::norm(n) * umesh::geom::vec3::norm(o));
+                c < cos
+            }
+            _ => false,
+        };
+        if line {
+            lines_at.entry(a).or_default().push(b);
+            lines_at.entry(b).or_default().push(a);
+        }
+    }
+    let ends: Vec<u32> = lines_at
+        .iter()
+        .filter(|(_, n)| n.len() == 1)
+        .map(|(&v, _)| v)
+        .collect();
+    let next: Vec<u32> = ends.iter().map(|v| lines_at[v][0]).collect();
+    let o = SimplifyOptions {
+        target_ratio: 0.01,
+        feature_angle_deg: 40.0,
+        locked: ends.clone(),
+        ..Default::default()
+    };
+    let s = simplify(&m, &o).unwrap();
+    let kept: std::collections::HashSet<u32> = s.vertex_origin.iter().copied().collect();
+    assert!(ends.iter().all(|v| kept.contains(v)), "a locked end went");
+    let staying = next.iter().filter(|v| kept.contains(v)).count();
+    assert!(ends.len() > 100, "only {} line ends", ends.len());
+    assert!(
+        4 * staying < 3 * next.len(),
+        "{staying} of {} vertices next to a locked end stay",
+        next.len()
+    );
+}
+
 /// The sharpest fold between two triangles sharing an edge, degrees between their normals.
 fn sharpest_fold(m: &umesh::TriMesh) -> f64 {
     use umesh::geom::vec3::{dot, norm};

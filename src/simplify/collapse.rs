@@ -470,8 +470,9 @@ impl State<'_> {
             }
         };
         // Which end may be removed, and which may move. An open line's end goes onto the
-        // line's next vertex, which stays: the line shortens along itself.
-        let end = |v: usize| self.line_count[v] == 1;
+        // line's next vertex, which stays: the line shortens along itself (a locked end stays,
+        // and the next vertex may go onto it).
+        let end = |v: usize| self.line_count[v] == 1 && !self.v[v].locked;
         let fixed_a = self.v[ai].locked || (ca && !cb) || (line && end(bi) && !end(ai));
         let fixed_b = self.v[bi].locked || (cb && !ca) || (line && end(ai) && !end(bi));
         if self.v[ai].locked && self.v[bi].locked {
