@@ -426,17 +426,24 @@ impl State<'_> {
         if ca && cb && !line {
             return None; // would join two constrained lines, or pinch the boundary
         }
+        if self.v[ai].locked && self.v[bi].locked {
+            return None;
+        }
+        // Which end may be removed, and which may move. An open line's end goes onto the
+        // line's next vertex, which stays: the line shortens along itself (a locked end stays,
+        // and the next vertex may go onto it; remeshing locks every end).
+        let end = |v: usize| self.line_count[v] == 1 && !self.v[v].locked;
+        let fixed_a = self.v[ai].locked || (ca && !cb) || (line && end(bi) && !end(ai));
+        let fixed_b = self.v[bi].locked || (cb && !ca) || (line && end(ai) && !end(bi));
         let q = self.v[ai].q.add(&self.v[bi].q);
         let mut best: Option<Plan> = None;
         let (pa, pb) = (self.v[ai].pos, self.v[bi].pos);
         if let Some((shortest, _)) = self.lengths {
             let d = sub(pa, pb);
             let len2 = dot(d, d);
-            if len2 >= shortest * shortest || (self.v[ai].locked && self.v[bi].locked) {
+            if len2 >= shortest * shortest {
                 return None;
             }
-            let fixed_a = self.v[ai].locked || (ca && !cb);
-            let fixed_b = self.v[bi].locked || (cb && !ca);
             let (keep, remove, pos) = match (fixed_a, fixed_b) {
                 (true, true) => return None,
                 (true, false) => (a, b, pa),
@@ -469,15 +476,6 @@ impl State<'_> {
                 });
             }
         };
-        // Which end may be removed, and which may move. An open line's end goes onto the
-        // line's next vertex, which stays: the line shortens along itself (a locked end stays,
-        // and the next vertex may go onto it).
-        let end = |v: usize| self.line_count[v] == 1 && !self.v[v].locked;
-        let fixed_a = self.v[ai].locked || (ca && !cb) || (line && end(bi) && !end(ai));
-        let fixed_b = self.v[bi].locked || (cb && !ca) || (line && end(ai) && !end(bi));
-        if self.v[ai].locked && self.v[bi].locked {
-            return None;
-        }
         match self.o.operator {
             Operator::HalfEdgeCollapse => {
                 if !self.v[bi].locked && (!cb || ca) {
