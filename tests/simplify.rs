@@ -210,13 +210,7 @@ fn farthest_vertex(from: &umesh::TriMesh, to: &umesh::TriMesh, step: usize) -> f
     (0..from.num_vertices())
         .filter(|&v| used[v])
         .step_by(step)
-        .map(|v| {
-            let p = from.point3(v);
-            to.triangles()
-                .iter()
-                .map(|t| point_triangle_distance(p, t.map(|x| to.point3(x as usize))))
-                .fold(f64::INFINITY, f64::min)
-        })
+        .map(|v| distance_to_surface(from.point3(v), to))
         .fold(0.0, f64::max)
 }
 
@@ -479,14 +473,7 @@ fn optimizing_a_simplified_surface_keeps_it() {
         // Tangential smoothing keeps every vertex on the surface it smoothed: each one's
         // distance to the triangles it started from is rounding error.
         let far = (0..work.num_vertices())
-            .map(|v| {
-                let p = work.point3(v);
-                swapped
-                    .triangles()
-                    .iter()
-                    .map(|t| point_triangle_distance(p, t.map(|x| swapped.point3(x as usize))))
-                    .fold(f64::INFINITY, f64::min)
-            })
+            .map(|v| distance_to_surface(work.point3(v), &swapped))
             .fold(0.0, f64::max);
         assert!(far < 1e-9, "{swap:?}: a vertex left the surface by {far}");
     }
@@ -494,6 +481,14 @@ fn optimizing_a_simplified_surface_keeps_it() {
     let mut beetle = mesh("beetle");
     let e = optimize(&mut beetle, &OptimizeOptions::default(), &|_, _| false).unwrap_err();
     assert_eq!(e.kind(), umesh::ErrorKind::Topology);
+}
+
+/// The distance from p to the nearest triangle of `m`.
+fn distance_to_surface(p: [f64; 3], m: &umesh::TriMesh) -> f64 {
+    m.triangles()
+        .iter()
+        .map(|t| point_triangle_distance(p, t.map(|x| m.point3(x as usize))))
+        .fold(f64::INFINITY, f64::min)
 }
 
 /// The distance from p to triangle t, by projecting onto its plane and, outside it, onto its
@@ -624,13 +619,7 @@ fn remeshing_evens_the_edges_and_keeps_the_surface() {
         );
         // Every vertex lies on the input surface.
         let far = (0..r.num_vertices())
-            .map(|v| {
-                let p = r.point3(v);
-                m.triangles()
-                    .iter()
-                    .map(|t| point_triangle_distance(p, t.map(|x| m.point3(x as usize))))
-                    .fold(f64::INFINITY, f64::min)
-            })
+            .map(|v| distance_to_surface(r.point3(v), &m))
             .fold(0.0, f64::max);
         assert!(
             far < 1e-9 * (1.0 + target),
@@ -722,14 +711,7 @@ fn distance_criterion_bounds_the_distance_from_the_input() {
     }
     let diag = ((0..3).map(|a| (hi[a] - lo[a]).powi(2)).sum::<f64>()).sqrt();
     let far = (0..m.num_vertices())
-        .map(|v| {
-            let p = m.point3(v);
-            s.mesh
-                .triangles()
-                .iter()
-                .map(|t| point_triangle_distance(p, t.map(|x| s.mesh.point3(x as usize))))
-                .fold(f64::INFINITY, f64::min)
-        })
+        .map(|v| distance_to_surface(m.point3(v), &s.mesh))
         .fold(0.0, f64::max);
     assert!(
         far <= 0.004 * diag * (1.0 + 1e-9),
