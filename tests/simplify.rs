@@ -257,30 +257,24 @@ fn noisy_creases_neither_stall_nor_tear() {
 /// locked end, 318 stayed).
 #[test]
 fn locked_line_ends_stay_and_the_line_shortens_onto_them() {
-    use std::collections::HashMap;
+    use umesh::geom::vec3::{is_crease, triangle_normal};
+    use umesh::mesh::edges::{EdgeGroups, origin, target};
     let m = mesh("stanford-bunny");
-    let cos = 40f64.to_radians().cos();
-    let mut sides: HashMap<(u32, u32), Vec<usize>> = HashMap::new();
-    for (t, tri) in m.triangles().iter().enumerate() {
-        for i in 0..3 {
-            let (a, b) = (tri[i], tri[(i + 1) % 3]);
-            sides.entry((a.min(b), a.max(b))).or_default().push(t);
-        }
-    }
+    let tris = m.triangles();
+    let normal = |h: u32| {
+        let [a, b, c] = tris[(h / 3) as usize].map(|v| m.point3(v as usize));
+        triangle_normal(a, b, c)
+    };
     // Boundary and crease edges, as the simplifier finds its lines.
-    let mut lines_at: HashMap<u32, Vec<u32>> = HashMap::new();
-    for (&(a, b), ts) in &sides {
-        let line = match ts[..] {
+    let mut lines_at: std::collections::HashMap<u32, Vec<u32>> = Default::default();
+    for g in EdgeGroups::new(&m).iter() {
+        let line = match *g {
             [_] => true,
-            [s, t] => {
-                let (n, o) = (normal(&m, s), normal(&m, t));
-                let c = umesh::geom::vec3::dot(n, o)
-                    / (umesh::geom::vec3::norm(n) * umesh::geom::vec3::norm(o));
-                c < cos
-            }
+            [h, k] => is_crease(normal(h), normal(k), 40.0),
             _ => false,
         };
         if line {
+            let (a, b) = (origin(tris, g[0]), target(tris, g[0]));
             lines_at.entry(a).or_default().push(b);
             lines_at.entry(b).or_default().push(a);
         }
