@@ -29,7 +29,7 @@ for mesh in stanford-bunny fandisk rocker-arm bunny-loop2; do
   n=$reps
   if [ "$mesh" = bunny-loop2 ]; then file="$big"; n=1; fi
   for ratio in 0.1 0.01; do
-    for tool in umesh umesh-shape umesh-features meshopt; do
+    for tool in umesh umesh-shape umesh-features umesh-area meshopt; do
       out="$work/simplified/$mesh-$ratio-$tool.obj"
       s=$("$rs" run "$tool" "$file" "$ratio" "$n" "$out")
       "$rs" measure "$tool" "$file" "$out" "$s" >> "$results"
@@ -58,7 +58,7 @@ for (mesh, _), rs in groups.items():
         print(f"{mesh:16} {target:>6} {r[0]:15} {r[3]:>7} {float(r[4]):8.4f} {float(r[5]):10.4f} {float(r[6]):8.5f} {float(r[7]):6.2f} {r[8]:>4} {r[9]:8} {r[10]}")
     # umesh-features holds creases above 40 degrees, so it may stop short of the target: its
     # triangle count is printed with its ratios.
-    for name in ["umesh", "umesh-shape", "umesh-features"]:
+    for name in ["umesh", "umesh-shape", "umesh-features", "umesh-area"]:
         u = by[name]
         print(f"{mesh:16} {target:>6} {name}: Hausdorff / CGAL-GH {float(u[5]) / float(by['cgal-gh'][5]):.2f}, "
               f"RMS / CGAL-LT {float(u[6]) / float(by['cgal-lt'][6]):.2f}, time / meshopt {float(u[4]) / float(by['meshopt'][4]):.1f}, "

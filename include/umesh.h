@@ -603,7 +603,8 @@ typedef struct umesh_simplify_options {
    */
   int32_t collapse;
   /**
-   * Non-zero: weight each triangle's plane by its area in the priority. Default 0.
+   * Non-zero: weight each triangle's plane by its area, in units of the mean triangle's,
+   * in the priority (the result does not depend on the mesh's units). Default 0.
    */
   int32_t area_weighted;
   /**

@@ -355,7 +355,8 @@ module umesh_c
     ! UMESH_SIMPLIFY_EDGE_COLLAPSE (default), UMESH_SIMPLIFY_HALF_EDGE_COLLAPSE or
     ! UMESH_SIMPLIFY_VERTEX_REMOVAL.
     integer(c_int32_t) :: collapse
-    ! Non-zero: weight each triangle's plane by its area in the priority. Default 0.
+    ! Non-zero: weight each triangle's plane by its area, in units of the mean triangle's,
+    ! in the priority (the result does not depend on the mesh's units). Default 0.
     integer(c_int32_t) :: area_weighted
     ! Non-zero: boundary vertices never move. 0 (default): they slide along the boundary,
     ! held by boundary quadrics; boundary loops are kept either way.

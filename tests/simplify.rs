@@ -251,6 +251,41 @@ fn noisy_creases_neither_stall_nor_tear() {
     );
 }
 
+/// The mesh's units do not change the result, with or without area weights (counted in mean
+/// triangles): the bunny (with its boundary loops) to 10 % scaled by 2^10 and 2^-10 (exact in
+/// floating point) gives the same triangles at the scaled positions. With the areas in the
+/// mesh's own units the tie-break between equal costs (a squared length) weighed against
+/// errors of area times squared distance, and scaling changed which edges went first.
+#[test]
+fn results_do_not_depend_on_units() {
+    let m = mesh("stanford-bunny");
+    let run = |m: &umesh::TriMesh, area_weighted: bool| {
+        simplify(
+            m,
+            &SimplifyOptions {
+                target_ratio: 0.1,
+                area_weighted,
+                ..Default::default()
+            },
+        )
+        .unwrap()
+        .mesh
+    };
+    for area_weighted in [false, true] {
+        let unscaled = run(&m, area_weighted);
+        for scale in [1024.0, 1.0 / 1024.0] {
+            let coords = m.coords().iter().map(|c| c * scale).collect();
+            let scaled = umesh::TriMesh::new(3, coords, m.triangles().to_vec()).unwrap();
+            let out = run(&scaled, area_weighted);
+            let what = format!("area weighted {area_weighted}, scaled by {scale}");
+            assert_eq!(out.triangles(), unscaled.triangles(), "{what}");
+            for (a, b) in out.coords().iter().zip(unscaled.coords()) {
+                assert_eq!(*a, b * scale, "{what}");
+            }
+        }
+    }
+}
+
 /// A caller's lock on an open feature line's end keeps that end, and the line still shortens
 /// onto it: of the bunny's vertices next to a locked end along its 40-degree creases, fewer than
 /// three in four stay at 1 % (226 of 380; with an end's neighbour barred from going onto a

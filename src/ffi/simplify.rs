@@ -38,7 +38,8 @@ pub struct umesh_simplify_options {
     /// UMESH_SIMPLIFY_EDGE_COLLAPSE (default), UMESH_SIMPLIFY_HALF_EDGE_COLLAPSE or
     /// UMESH_SIMPLIFY_VERTEX_REMOVAL.
     pub collapse: i32,
-    /// Non-zero: weight each triangle's plane by its area in the priority. Default 0.
+    /// Non-zero: weight each triangle's plane by its area, in units of the mean triangle's,
+    /// in the priority (the result does not depend on the mesh's units). Default 0.
     pub area_weighted: i32,
     /// Non-zero: boundary vertices never move. 0 (default): they slide along the boundary,
     /// held by boundary quadrics; boundary loops are kept either way.

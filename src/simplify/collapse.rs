@@ -91,7 +91,8 @@ pub struct SimplifyOptions {
     pub max_error: f64,
     /// The collapse operator.
     pub operator: Operator,
-    /// Weight each triangle's plane by its area in the priority (the error bound stays
+    /// Weight each triangle's plane by its area in the priority, counted in mean triangles so
+    /// that the result does not depend on the mesh's units (the error bound stays
     /// unweighted).
     pub area_weighted: bool,
     /// The cost of a collapse (edge and half-edge collapse; vertex removal prices by plane
@@ -261,6 +262,20 @@ fn cheapest_on_edge(q: &Quadric, a: [f64; 3], b: [f64; 3], tie: f64) -> ([f64; 3
         }
     }
     best
+}
+
+/// The area of the equilateral triangle on a unit edge.
+const EQUILATERAL: f64 = 0.433_012_701_892_219_3;
+
+/// The mean area of the non-degenerate triangles with these (unnormalised) normals, 1 for
+/// none.
+fn mean_area(normals: &[[f64; 3]]) -> f64 {
+    let (sum, count) = normals
+        .iter()
+        .map(|&n| 0.5 * norm(n))
+        .filter(|&a| a > 0.0)
+        .fold((0.0, 0usize), |(s, c), a| (s + a, c + 1));
+    if count > 0 { sum / count as f64 } else { 1.0 }
 }
 
 fn midpoint(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
@@ -1033,6 +1048,15 @@ fn run(
             )
         })
         .collect();
+    // Area weights count in mean triangles: the costs keep the scale of unit weights, against
+    // which the tie-break is set, whatever the mesh's units (in its own units the bunny's
+    // areas, some 1e-6, made the tie-break outweigh every error, and shorter edges went first
+    // whatever they cost: Hausdorff error 1.6 times the unweighted one at 10 %).
+    let unit_area = if o.area_weighted {
+        mean_area(&normals)
+    } else {
+        1.0
+    };
     for (t, tri) in tris.iter().enumerate() {
         let n = normals[t];
         let l = norm(n);
@@ -1042,7 +1066,7 @@ fn run(
         let unit = [n[0] / l, n[1] / l, n[2] / l];
         let plane = Quadric::plane(unit, pos[tri[0] as usize], 1.0);
         let weighted = if o.area_weighted {
-            Quadric::plane(unit, pos[tri[0] as usize], 0.5 * l)
+            Quadric::plane(unit, pos[tri[0] as usize], 0.5 * l / unit_area)
         } else {
             plane
         };
@@ -1091,7 +1115,14 @@ fn run(
                 let l = norm(across);
                 if l > 0.0 {
                     let unit = [across[0] / l, across[1] / l, across[2] / l];
-                    let w = BOUNDARY_WEIGHT * if o.area_weighted { dot(e, e) } else { 1.0 };
+                    // Under area weighting, an edge's planes weigh as the equilateral
+                    // triangle on it.
+                    let w = BOUNDARY_WEIGHT
+                        * if o.area_weighted {
+                            EQUILATERAL * dot(e, e) / unit_area
+                        } else {
+                            1.0
+                        };
                     let c = Quadric::plane(unit, pos[a as usize], w);
                     let ce = Quadric::plane(unit, pos[a as usize], 1.0);
                     for v in [a, b] {

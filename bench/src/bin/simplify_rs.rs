@@ -2,7 +2,8 @@
 //!
 //! `simplify_rs run TOOL MESH RATIO REPS OUT`: simplifies MESH (OBJ) to RATIO of its triangles
 //! with TOOL (umesh: default options; umesh-features: creases above 40 degrees kept;
-//! umesh-shape: no collapse makes a triangle's smallest angle fall below 5 degrees; meshopt),
+//! umesh-shape: no collapse makes a triangle's smallest angle fall below 5 degrees;
+//! umesh-area: triangles' planes weighted by their areas; meshopt),
 //! median in-process time of REPS runs, and writes the result to OUT (OBJ).
 //! `simplify_rs big-bunny BUNNY OUT`: writes bunny-loop2 (the bunny without unreferenced
 //! vertices, Loop-subdivided twice) to OUT.
@@ -20,13 +21,14 @@ use umesh_bench::surface::{Surface, compare};
 fn run(tool: &str, m: &TriMesh, ratio: f64) -> TriMesh {
     let target = (ratio * m.num_triangles() as f64).ceil() as usize;
     match tool {
-        "umesh" | "umesh-features" | "umesh-shape" => {
+        "umesh" | "umesh-features" | "umesh-shape" | "umesh-area" => {
             let o = umesh::simplify::SimplifyOptions {
                 target_triangles: target,
                 feature_angle_deg: if tool == "umesh-features" { 40.0 } else { 0.0 },
                 // The shape guard for finite-element use: no collapse makes a triangle's
                 // smallest angle fall below 5 degrees, unless it was smaller already.
                 min_angle_deg: if tool == "umesh-shape" { 5.0 } else { 0.0 },
+                area_weighted: tool == "umesh-area",
                 ..Default::default()
             };
             umesh::simplify::simplify(m, &o).unwrap().mesh
