@@ -65,7 +65,8 @@ impl Quadric {
         let c02 = a01 * a12 - a02 * a11;
         let det = a00 * c00 + a01 * c01 + a02 * c02;
         let scale = (a00.abs() + a11.abs() + a22.abs()).powi(3);
-        if det.is_nan() || det.abs() <= 1e-9 * scale || scale == 0.0 {
+        // Also refuses a NaN determinant, and a zero matrix (scale 0).
+        if !(det.abs() > 1e-9 * scale) {
             return None;
         }
         let c11 = a00 * a22 - a02 * a02;
@@ -77,7 +78,9 @@ impl Quadric {
             (c01 * b[0] + c11 * b[1] + c12 * b[2]) / det,
             (c02 * b[0] + c12 * b[1] + c22 * b[2]) / det,
         ];
-        p.iter().all(|v| v.is_finite()).then_some(p)
+        // One test for the three: an infinite or NaN coordinate makes the sum so (as does an
+        // overflowing sum, and the caller then picks a point on the edge).
+        (p[0] + p[1] + p[2]).is_finite().then_some(p)
     }
 
     /// The error at the minimiser `p` (never negative): there `A p = -b`, so the form
@@ -238,6 +241,12 @@ mod tests {
                 .minimiser()
                 .is_none()
         );
+        // No planes, and planes through a NaN or an infinite point, have no least point either.
+        assert!(Quadric::default().minimiser().is_none());
+        for bad in [f64::NAN, f64::INFINITY] {
+            let q = q.add(&Quadric::plane([0.0, 0.0, 1.0], [0.0, 0.0, bad], 1.0));
+            assert!(q.minimiser().is_none(), "a plane through z = {bad}");
+        }
     }
 
     /// Four planes with no common point: the shortcut's value at the least point agrees with
