@@ -214,7 +214,8 @@ enum Command {
         /// Refuse collapses that turn a triangle's normal by more than this (degrees).
         #[arg(long, default_value_t = umesh::simplify::SimplifyOptions::default().max_normal_deviation_deg)]
         max_normal_deviation: f64,
-        /// Weight each triangle's plane by its area in the collapse costs.
+        /// Weight each triangle's plane by its area, counted in mean triangles, in the
+        /// collapse costs.
         #[arg(long)]
         area_weighted: bool,
         /// Price collapses by the distance from the input instead of the quadric error.
