@@ -65,8 +65,9 @@ impl Quadric {
         let c02 = a01 * a12 - a02 * a11;
         let det = a00 * c00 + a01 * c01 + a02 * c02;
         let scale = (a00.abs() + a11.abs() + a22.abs()).powi(3);
-        // Also refuses a NaN determinant, and a zero matrix (scale 0).
-        if !(det.abs() > 1e-9 * scale) {
+        // False also for a NaN determinant, and for a zero matrix (scale 0).
+        let well_conditioned = det.abs() > 1e-9 * scale;
+        if !well_conditioned {
             return None;
         }
         let c11 = a00 * a22 - a02 * a02;
