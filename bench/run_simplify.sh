@@ -5,7 +5,8 @@
 # by simplify_rs (sampled symmetric Hausdorff and RMS in % of the bounding-box diagonal,
 # smallest angle, triangles facing against the input, topology kept).
 # Inputs: the bunny, fandisk, rocker-arm, and bunny-loop2 (the bunny Loop-subdivided twice,
-# 1.1 million triangles, made here; one run each there, CGAL takes half a minute on it).
+# 1.1 million triangles, made here; one run of each anchor there, CGAL takes half a minute on
+# it).
 # Usage: bench/run_simplify.sh [REPS]   (needs libcgal-dev, libeigen3-dev, libopenmesh-dev;
 # pip installs numpy and fast-simplification when missing)
 set -euo pipefail
@@ -29,9 +30,12 @@ for mesh in stanford-bunny fandisk rocker-arm bunny-loop2; do
   n=$reps
   if [ "$mesh" = bunny-loop2 ]; then file="$big"; n=1; fi
   for ratio in 0.1 0.01; do
+    # umesh and meshoptimizer take REPS runs everywhere (a few seconds on bunny-loop2), so that
+    # neither ratio counts a first call's fresh pages: run once, the first umesh run after the
+    # big anchors took a fifth longer than alone.
     for tool in umesh umesh-shape umesh-features umesh-area meshopt; do
       out="$work/simplified/$mesh-$ratio-$tool.obj"
-      s=$("$rs" run "$tool" "$file" "$ratio" "$n" "$out")
+      s=$("$rs" run "$tool" "$file" "$ratio" "$reps" "$out")
       "$rs" measure "$tool" "$file" "$out" "$s" >> "$results"
     done
     out="$work/simplified/$mesh-$ratio-fast-simplification.obj"
