@@ -1051,7 +1051,8 @@ fn run(
     // Area weights count in mean triangles: the costs keep the scale of unit weights, against
     // which the tie-break is set, whatever the mesh's units (in its own units, the bunny's
     // areas of some 1e-6 made the tie-break outweigh most errors, so that shorter edges went
-    // first: at 10 % Hausdorff and RMS errors 1.08 and 1.05 times CGAL's, 0.84 and 0.89 now).
+    // first: to 10 %, Hausdorff and RMS errors of 0.26 % and 0.037 % of the diagonal, against
+    // 0.20 % and 0.032 % now).
     let unit_area = if o.area_weighted {
         mean_area(&normals)
     } else {
