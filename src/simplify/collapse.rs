@@ -187,7 +187,8 @@ struct Turned {
 /// list where it sits rather than through a pointer. A kept vertex briefly holds both fans
 /// (eight and more triangles at a valence of six); at eight inline, the spills to the
 /// allocator cost 2 % of the bunny's instructions, and the run took more memory than at twelve.
-type Fan = smallvec::SmallVec<[u32; 12]>;
+type Fan = smallvec::SmallVec<[u32; FAN_INLINE]>;
+const FAN_INLINE: usize = 12;
 
 struct State<'a> {
     o: &'a SimplifyOptions,
@@ -290,6 +291,35 @@ fn key(a: u32, b: u32) -> (u32, u32) {
     (a.min(b), a.max(b))
 }
 
+// Fan walks test every triangle of a fan for a corner, and which corner matches (if any) is as
+// good as random: tested with early exits, these tests were most of the run's mispredicted
+// branches. The helpers below decide without branching.
+
+/// Whether triangle `t` has corner `v`.
+#[inline]
+fn has(t: [u32; 3], v: u32) -> bool {
+    (t[0] == v) | (t[1] == v) | (t[2] == v)
+}
+
+/// The index of corner `v` in `t`, which holds it.
+#[inline]
+fn corner_of(t: [u32; 3], v: u32) -> usize {
+    debug_assert!(has(t, v));
+    (t[1] == v) as usize | ((t[2] == v) as usize) << 1
+}
+
+/// Keeps the triangles of `fan` that are alive, in their order.
+fn keep_alive(fan: &mut Fan, alive: &[bool]) {
+    let list: &mut [u32] = fan;
+    let mut kept = 0;
+    for i in 0..list.len() {
+        let t = list[i];
+        list[kept] = t;
+        kept += alive[t as usize] as usize;
+    }
+    fan.truncate(kept);
+}
+
 /// Takes `n` fresh epochs of the per-vertex marks and returns the newest; before the counter
 /// would wrap (some 4e9 queries, on meshes of about 1e8 triangles), every mark is cleared, so
 /// that no old mark can meet a new epoch.
@@ -303,41 +333,58 @@ fn fresh_epochs(marks: &mut (Vec<u32>, u32), n: u32) -> u32 {
 }
 
 impl State<'_> {
-    /// The corner of triangle `t` (which holds edge (k, r)) across that edge.
+    /// The corner of triangle `t` (which holds edge (k, r)) across that edge: its corners are
+    /// distinct, so the other two cancel out of their exclusive or.
     fn across(&self, t: u32, k: u32, r: u32) -> u32 {
-        self.tris[t as usize]
-            .into_iter()
-            .find(|&x| x != k && x != r)
-            .expect("a live triangle has three corners")
+        let tri = self.tris[t as usize];
+        debug_assert!(has(tri, k) && has(tri, r) && k != r);
+        tri[0] ^ tri[1] ^ tri[2] ^ k ^ r
     }
 
     /// Whether a queue entry still prices its edge: neither end changed since (a removed
     /// vertex changed as it went, and no entry names it after).
     fn is_current(&self, e: &Entry) -> bool {
-        self.changed_at[e.a as usize] <= e.time && self.changed_at[e.b as usize] <= e.time
+        (self.changed_at[e.a as usize] <= e.time) & (self.changed_at[e.b as usize] <= e.time)
     }
 
     /// The vertices joined to `v`, held inline up to sixteen (this runs after every collapse).
     fn neighbours(&self, v: u32) -> smallvec::SmallVec<[u32; 16]> {
         let mut marks = self.marks.borrow_mut();
         let epoch = fresh_epochs(&mut marks, 1);
-        let mut n = smallvec::SmallVec::new();
-        for &t in &self.vt[v as usize] {
-            for &x in &self.tris[t as usize] {
-                if x != v && marks.0[x as usize] != epoch {
-                    marks.0[x as usize] = epoch;
-                    n.push(x);
+        let fan = &self.vt[v as usize];
+        marks.0[v as usize] = epoch;
+        if fan.len() > FAN_INLINE {
+            let mut n = smallvec::SmallVec::new();
+            for &t in fan {
+                for x in self.tris[t as usize] {
+                    if marks.0[x as usize] != epoch {
+                        marks.0[x as usize] = epoch;
+                        n.push(x);
+                    }
                 }
             }
+            return n;
         }
-        n
+        // Every corner is written, and counted only where it is new (`v` counts as seen).
+        // At most two new corners a triangle: the last write is at most at 2 * FAN_INLINE.
+        let mut buf = [0u32; 2 * FAN_INLINE + 1];
+        let mut len = 0;
+        for &t in fan {
+            for x in self.tris[t as usize] {
+                let fresh = marks.0[x as usize] != epoch;
+                marks.0[x as usize] = epoch;
+                buf[len] = x;
+                len += fresh as usize;
+            }
+        }
+        smallvec::SmallVec::from_slice(&buf[..len])
     }
 
     /// How many triangles hold both `a` and `b`, counted up to three.
     fn shared_count(&self, a: u32, b: u32) -> usize {
         let mut n = 0;
         for &t in &self.vt[a as usize] {
-            if self.tris[t as usize].contains(&b) {
+            if has(self.tris[t as usize], b) {
                 n += 1;
                 if n == 3 {
                     break;
@@ -353,21 +400,22 @@ impl State<'_> {
         let mut marks = self.marks.borrow_mut();
         // Two fresh epochs, both at most the newest, so that no later use mistakes a mark of
         // these for its own: one for a's neighbours, the next for those already counted.
+        // Every corner is marked and tested; `a` and `b` are unmarked between the passes (no
+        // epoch is 0), so that neither counts.
         let epoch = fresh_epochs(&mut marks, 2) - 1;
         for &t in &self.vt[a as usize] {
-            for &x in &self.tris[t as usize] {
-                if x != a {
-                    marks.0[x as usize] = epoch;
-                }
+            for x in self.tris[t as usize] {
+                marks.0[x as usize] = epoch;
             }
         }
+        marks.0[a as usize] = 0;
+        marks.0[b as usize] = 0;
         let mut common = 0;
         for &t in &self.vt[b as usize] {
-            for &x in &self.tris[t as usize] {
-                if x != b && marks.0[x as usize] == epoch {
-                    marks.0[x as usize] = epoch + 1;
-                    common += 1;
-                }
+            for x in self.tris[t as usize] {
+                let hit = (marks.0[x as usize] == epoch) as u32;
+                marks.0[x as usize] += hit;
+                common += hit as usize;
             }
         }
         common
@@ -543,7 +591,7 @@ impl State<'_> {
         };
         let dies = |t: u32| {
             let tri = self.tris[t as usize];
-            tri.contains(&k) && tri.contains(&r)
+            has(tri, k) & has(tri, r)
         };
         let worst_of = |points: &[u32], fan: &[[[f64; 3]; 3]]| -> f64 {
             let mut worst = 0.0f64;
@@ -593,16 +641,16 @@ impl State<'_> {
 
     fn valid(&self, p: &Plan) -> bool {
         let (k, r) = (p.keep, p.remove);
-        let mut held = [0u32; 2];
+        // The triangles of the edge: each of k's is written to the next slot, which advances
+        // past those that hold r (a third would be a non-manifold edge: no collapse there).
+        let mut held = [0u32; 3];
         let mut num_shared = 0;
         for &t in &self.vt[k as usize] {
-            if self.tris[t as usize].contains(&r) {
-                if num_shared == 2 {
-                    return false;
-                }
-                held[num_shared] = t;
-                num_shared += 1;
-            }
+            held[num_shared.min(2)] = t;
+            num_shared += has(self.tris[t as usize], r) as usize;
+        }
+        if num_shared > 2 {
+            return false;
         }
         let shared = &held[..num_shared];
         if shared.is_empty() {
@@ -619,7 +667,7 @@ impl State<'_> {
             let spans = |v: u32| {
                 self.vt[v as usize].iter().any(|&t| {
                     let tri = self.tris[t as usize];
-                    tri.contains(&w1) && tri.contains(&w2)
+                    has(tri, w1) & has(tri, w2)
                 })
             };
             if spans(k) && spans(r) {
@@ -665,13 +713,10 @@ impl State<'_> {
             let pc = self.v[c as usize].pos;
             for &t in &self.vt[c as usize] {
                 let tri = self.tris[t as usize];
-                if tri.contains(&k) && tri.contains(&r) {
+                if has(tri, k) & has(tri, r) {
                     continue;
                 }
-                let i = tri
-                    .iter()
-                    .position(|&v| v == c)
-                    .expect("a fan's triangle holds it");
+                let i = corner_of(tri, c);
                 let (x, y) = (tri[(i + 1) % 3], tri[(i + 2) % 3]);
                 let (px, py) = (self.v[x as usize].pos, self.v[y as usize].pos);
                 if self.planar {
@@ -747,7 +792,7 @@ impl State<'_> {
         self.vt[k as usize].reserve(moved.len());
         for &t in &moved {
             let tri = &mut self.tris[t as usize];
-            if tri.contains(&k) {
+            if has(*tri, k) {
                 if self.alive[t as usize] {
                     self.alive[t as usize] = false;
                     died += 1;
@@ -756,11 +801,7 @@ impl State<'_> {
                     }
                 }
             } else {
-                for v in tri.iter_mut() {
-                    if *v == r {
-                        *v = k;
-                    }
-                }
+                *tri = tri.map(|v| if v == r { k } else { v });
                 self.vt[k as usize].push(t);
                 if logging {
                     changed.push(t);
@@ -788,11 +829,10 @@ impl State<'_> {
             .filter(|&&t| !self.alive[t as usize])
             .map(|&t| self.across(t, k, r))
             .collect();
-        let alive = &self.alive;
         for x in across {
-            self.vt[x as usize].retain(|t| alive[*t as usize]);
+            keep_alive(&mut self.vt[x as usize], &self.alive);
         }
-        self.vt[k as usize].retain(|t| alive[*t as usize]);
+        keep_alive(&mut self.vt[k as usize], &self.alive);
         self.vt[r as usize].clear();
         for x in carried {
             self.lines.remove(&key(r, x));

@@ -27,6 +27,19 @@ impl Entry {
 
 const ARITY: usize = 4;
 
+/// Keeps the entries `keep` accepts, in their order. Whether an entry is stale is as good as
+/// random, so each is written and the count moves only for those kept: no branch on the
+/// answer to mispredict (a branch per entry cost the passes over the list half their time).
+fn compact(v: &mut Vec<Entry>, mut keep: impl FnMut(&Entry) -> bool) {
+    let mut kept = 0;
+    for i in 0..v.len() {
+        let e = v[i];
+        v[kept] = e;
+        kept += keep(&e) as usize;
+    }
+    v.truncate(kept);
+}
+
 /// The simplifier's queue: the cheap entries sorted, a small heap of the cheap ones pushed
 /// since, and an unordered list of the rest.
 ///
@@ -96,8 +109,8 @@ impl Queue {
 
     /// Keeps only the entries `keep` accepts.
     pub fn retain(&mut self, mut keep: impl FnMut(&Entry) -> bool) {
-        self.rest.retain(&mut keep);
-        self.run.retain(&mut keep);
+        compact(&mut self.rest, &mut keep);
+        compact(&mut self.run, &mut keep);
         self.heap.retain(keep);
     }
 
@@ -106,7 +119,7 @@ impl Queue {
     fn refill(&mut self, mut current: impl FnMut(&Entry) -> bool) {
         // Keys of non-negative floats fit in 31 bits.
         let mut hist = vec![0u32; bucket(u32::MAX >> 1) + 1];
-        self.rest.retain(|e| {
+        compact(&mut self.rest, |e| {
             let keep = current(e);
             hist[bucket(e.key)] += keep as u32;
             keep
@@ -185,7 +198,7 @@ impl Heap {
 
     /// Keeps only the entries `keep` accepts, and rebuilds the heap.
     pub fn retain(&mut self, keep: impl FnMut(&Entry) -> bool) {
-        self.v.retain(keep);
+        compact(&mut self.v, keep);
         self.heapify();
     }
 
