@@ -23,6 +23,7 @@
 #![allow(clippy::needless_range_loop)]
 
 use super::heap::{Entry, Queue};
+use super::prefetch::prefetch;
 use super::quadric::{ErrorQuadrics, Quadric};
 use crate::error::{Error, Result};
 use crate::geom::predicates::orient2d;
@@ -339,6 +340,26 @@ impl State<'_> {
         let tri = self.tris[t as usize];
         debug_assert!(has(tri, k) && has(tri, r) && k != r);
         tri[0] ^ tri[1] ^ tri[2] ^ k ^ r
+    }
+
+    /// Asks for what checking and pricing edge (a, b) reads first: its ends' change times,
+    /// records and fans.
+    fn prefetch_edge(&self, a: u32, b: u32) {
+        for v in [a as usize, b as usize] {
+            prefetch(&self.changed_at[v]);
+            prefetch(&self.v[v].q);
+            prefetch(&self.v[v].pos);
+            prefetch(&self.vt[v]);
+        }
+    }
+
+    /// Asks for the triangles around edge (a, b)'s ends, which checking its collapse reads.
+    fn prefetch_fans(&self, a: u32, b: u32) {
+        for v in [a, b] {
+            for &t in &self.vt[v as usize] {
+                prefetch(&self.tris[t as usize]);
+            }
+        }
     }
 
     /// Whether a queue entry still prices its edge: neither end changed since (a removed
@@ -1287,6 +1308,15 @@ fn run(
         if !s.is_current(&e) {
             continue;
         }
+        // The next entry's ends are read after this collapse: asked for now, their misses
+        // overlap this one's work.
+        if let Some(later) = queue.peek_later() {
+            s.prefetch_edge(later.a, later.b);
+        }
+        if let Some(next) = queue.peek() {
+            s.prefetch_edge(next.a, next.b);
+            s.prefetch_fans(next.a, next.b);
+        }
         let (a, b) = (e.a, e.b);
         let Some(plan) = s.plan(a, b) else {
             continue;
@@ -1306,7 +1336,12 @@ fn run(
         collapses += 1;
         error = error.max(plan.error);
         let k = plan.keep;
-        for x in s.neighbours(k) {
+        let around = s.neighbours(k);
+        for &x in &around {
+            prefetch(&s.v[x as usize].q);
+            prefetch(&s.v[x as usize].pos);
+        }
+        for x in around {
             push(&s, &mut queue, k, x);
         }
         // Every collapse leaves the entries of its edges stale in the queue. Dropping them

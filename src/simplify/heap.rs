@@ -80,6 +80,20 @@ impl Queue {
         q
     }
 
+    /// The entry the next pop returns, where no refill comes first.
+    pub fn peek(&self) -> Option<&Entry> {
+        match (self.run.last(), self.heap.peek()) {
+            (Some(r), Some(h)) if h.key < r.key => Some(h),
+            (Some(r), _) => Some(r),
+            (None, h) => h,
+        }
+    }
+
+    /// An entry likely to pop soon after the next (a hint only: the run's next but one).
+    pub fn peek_later(&self) -> Option<&Entry> {
+        self.run.len().checked_sub(2).map(|i| &self.run[i])
+    }
+
     /// Entries held, current or not.
     pub fn len(&self) -> usize {
         self.run.len() + self.heap.len() + self.rest.len()

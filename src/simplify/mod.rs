@@ -3,6 +3,7 @@
 
 pub mod collapse;
 mod heap;
+mod prefetch;
 pub mod quadric;
 pub mod removal;
 mod run;
