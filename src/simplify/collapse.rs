@@ -427,6 +427,7 @@ impl State<'_> {
         for &t in &self.vt[a as usize] {
             for x in self.tris[t as usize] {
                 marks.0[x as usize] = epoch;
+                prefetch(&self.v[x as usize].pos);
             }
         }
         marks.0[a as usize] = 0;
@@ -434,6 +435,7 @@ impl State<'_> {
         let mut common = 0;
         for &t in &self.vt[b as usize] {
             for x in self.tris[t as usize] {
+                prefetch(&self.v[x as usize].pos);
                 let hit = (marks.0[x as usize] == epoch) as u32;
                 marks.0[x as usize] += hit;
                 common += hit as usize;
