@@ -17,9 +17,15 @@ pub fn subdivide(m: &TriMesh) -> TriMesh {
             opp.entry((a.min(b), a.max(b))).or_default().push(c);
         }
     }
+    // The edges in sorted order: the hash map's order changes from run to run, and with it
+    // the order of each vertex's neighbour sum below and so the last bits of the new
+    // positions (bunny-loop2 was a slightly different mesh on each machine).
+    let mut keys: Vec<(u32, u32)> = opp.keys().copied().collect();
+    keys.sort_unstable();
     let mut nbrs: Vec<Vec<u32>> = vec![Vec::new(); nv];
     let mut boundary_nbrs: Vec<Vec<u32>> = vec![Vec::new(); nv];
-    for (&(a, b), o) in &opp {
+    for &(a, b) in &keys {
+        let o = &opp[&(a, b)];
         nbrs[a as usize].push(b);
         nbrs[b as usize].push(a);
         if o.len() == 1 {
@@ -51,8 +57,6 @@ pub fn subdivide(m: &TriMesh) -> TriMesh {
         coords.extend_from_slice(&q);
     }
     let mut mid: HashMap<(u32, u32), u32> = HashMap::new();
-    let mut keys: Vec<(u32, u32)> = opp.keys().copied().collect();
-    keys.sort_unstable();
     for (a, b) in keys {
         let o = &opp[&(a, b)];
         let (pa, pb) = (p(a), p(b));
