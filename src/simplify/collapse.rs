@@ -189,6 +189,7 @@ struct Turned {
 /// (eight and more triangles at a valence of six); at eight inline, the spills to the
 /// allocator cost 2 % of the bunny's instructions, and the run took more memory than at twelve.
 type Fan = smallvec::SmallVec<[u32; FAN_INLINE]>;
+/// The triangles a [`Fan`] holds inline.
 const FAN_INLINE: usize = 12;
 
 struct State<'a> {
@@ -293,8 +294,8 @@ fn key(a: u32, b: u32) -> (u32, u32) {
 }
 
 // Fan walks test every triangle of a fan for a corner, and which corner matches (if any) is as
-// good as random: tested with early exits, these tests were most of the run's mispredicted
-// branches. The helpers below decide without branching.
+// good as random: tested with early exits, these tests and the marks below made a third of the
+// run's mispredicted branches (the bunny to 10 %). The helpers below decide without branching.
 
 /// Whether triangle `t` has corner `v`.
 #[inline]
@@ -1503,6 +1504,20 @@ mod tests {
 
     /// Near the end of the counter every mark is cleared, so the next epochs meet no old
     /// mark; elsewhere epochs only grow.
+    #[test]
+    fn corner_tests_agree_with_searches() {
+        let t = [7, 3, 9];
+        for v in 0..12 {
+            assert_eq!(has(t, v), t.contains(&v), "{v}");
+        }
+        for (i, &v) in t.iter().enumerate() {
+            assert_eq!(corner_of(t, v), i);
+        }
+        let mut fan: Fan = [4, 0, 5, 2, 1].into_iter().collect();
+        keep_alive(&mut fan, &[true, false, true, false, true, false]);
+        assert_eq!(fan.as_slice(), &[4, 0, 2]);
+    }
+
     #[test]
     fn epochs_never_wrap_onto_old_marks() {
         let mut marks = (vec![u32::MAX - 1, 7, 0], u32::MAX - 1);

@@ -29,7 +29,7 @@ const ARITY: usize = 4;
 
 /// Keeps the entries `keep` accepts, in their order. Whether an entry is stale is as good as
 /// random, so each is written and the count moves only for those kept: no branch on the
-/// answer to mispredict (a branch per entry cost the passes over the list half their time).
+/// answer to mispredict.
 fn compact(v: &mut Vec<Entry>, mut keep: impl FnMut(&Entry) -> bool) {
     let mut kept = 0;
     for i in 0..v.len() {
@@ -328,17 +328,38 @@ mod tests {
                 }
                 q.push(e);
             } else {
+                // What peek shows (when no refill must come first) is what pops.
+                let peeked = q.peek().copied();
+                let mut first = None;
                 let got = loop {
-                    match q.pop(|e| !stale(e)) {
+                    let e = q.pop(|e| !stale(e));
+                    first.get_or_insert(e);
+                    match e {
                         Some(e) if stale(&e) => continue,
                         other => break other.map(|e| e.key),
                     }
                 };
+                if peeked.is_some() {
+                    assert_eq!(first.flatten(), peeked, "pop {pops}");
+                }
                 assert_eq!(got, reference.pop().map(|r| r.0), "pop {pops}");
                 pops += 1;
             }
             if round % 20000 == 19999 {
-                q.retain(|e| !stale(e) && e.a % 7 != 0);
+                let keep = |e: &Entry| !stale(e) && e.a % 7 != 0;
+                let all = |q: &Queue| -> Vec<Entry> {
+                    q.heap
+                        .v
+                        .iter()
+                        .chain(&q.run)
+                        .chain(&q.rest)
+                        .copied()
+                        .collect()
+                };
+                let kept = all(&q).iter().filter(|e| keep(e)).count();
+                q.retain(keep);
+                assert!(all(&q).iter().all(keep));
+                assert_eq!(q.len(), kept);
                 reference = q
                     .heap
                     .v
