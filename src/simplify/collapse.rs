@@ -1502,8 +1502,8 @@ fn check_options(mesh: &TriMesh, o: &SimplifyOptions) -> Result<()> {
 mod tests {
     use super::*;
 
-    /// Near the end of the counter every mark is cleared, so the next epochs meet no old
-    /// mark; elsewhere epochs only grow.
+    /// The branch-free corner tests answer as the searches they replace, and the fan
+    /// compaction keeps the live triangles in their order.
     #[test]
     fn corner_tests_agree_with_searches() {
         let t = [7, 3, 9];
@@ -1518,6 +1518,8 @@ mod tests {
         assert_eq!(fan.as_slice(), &[4, 0, 2]);
     }
 
+    /// Near the end of the counter every mark is cleared, so the next epochs meet no old
+    /// mark; elsewhere epochs only grow.
     #[test]
     fn epochs_never_wrap_onto_old_marks() {
         let mut marks = (vec![u32::MAX - 1, 7, 0], u32::MAX - 1);
