@@ -22,6 +22,7 @@
 // Several arrays indexed by the same vertex are walked together.
 #![allow(clippy::needless_range_loop)]
 
+use super::compact::compact;
 use super::heap::{Entry, Queue};
 use super::prefetch::prefetch;
 use super::quadric::{ErrorQuadrics, Quadric};
@@ -312,13 +313,7 @@ fn corner_of(t: [u32; 3], v: u32) -> usize {
 
 /// Keeps the triangles of `fan` that are alive, in their order.
 fn keep_alive(fan: &mut Fan, alive: &[bool]) {
-    let list: &mut [u32] = fan;
-    let mut kept = 0;
-    for i in 0..list.len() {
-        let t = list[i];
-        list[kept] = t;
-        kept += alive[t as usize] as usize;
-    }
+    let kept = compact(fan, |&t| alive[t as usize]);
     fan.truncate(kept);
 }
 

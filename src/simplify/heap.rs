@@ -3,6 +3,8 @@
 //! the run; here only the cheap end is ordered (a sorted run and a small 4-ary heap, whose
 //! node's children share one or two cache lines), the rest waits unordered (see [`Queue`]).
 
+use super::compact::compact;
+
 /// A queued collapse: its cost as an ordered integer, the edge's ends, and the number of
 /// collapses made when it was priced (it is out of date once either end changed after that).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -27,16 +29,15 @@ impl Entry {
 
 const ARITY: usize = 4;
 
-/// Keeps the entries `keep` accepts, in their order. Whether an entry is stale is as good as
-/// random, so each is written and the count moves only for those kept: no branch on the
-/// answer to mispredict.
-fn compact(v: &mut Vec<Entry>, mut keep: impl FnMut(&Entry) -> bool) {
-    let mut kept = 0;
-    for i in 0..v.len() {
-        let e = v[i];
-        v[kept] = e;
-        kept += keep(&e) as usize;
-    }
+/// Where a queue's cheapest entry sits.
+enum Front {
+    Run,
+    Heap,
+}
+
+/// Keeps the entries `keep` accepts, in their order.
+fn retain_in(v: &mut Vec<Entry>, keep: impl FnMut(&Entry) -> bool) {
+    let kept = compact(v, keep);
     v.truncate(kept);
 }
 
@@ -82,10 +83,20 @@ impl Queue {
 
     /// The entry the next pop returns, where no refill comes first.
     pub fn peek(&self) -> Option<&Entry> {
+        match self.front()? {
+            Front::Heap => self.heap.peek(),
+            Front::Run => self.run.last(),
+        }
+    }
+
+    /// Which of the run and the heap holds the cheapest entry (the run on ties), if either
+    /// holds any.
+    fn front(&self) -> Option<Front> {
         match (self.run.last(), self.heap.peek()) {
-            (Some(r), Some(h)) if h.key < r.key => Some(h),
-            (Some(r), _) => Some(r),
-            (None, h) => h,
+            (Some(r), Some(h)) if h.key < r.key => Some(Front::Heap),
+            (Some(_), _) => Some(Front::Run),
+            (None, Some(_)) => Some(Front::Heap),
+            (None, None) => None,
         }
     }
 
@@ -111,20 +122,19 @@ impl Queue {
     /// keeping when the run is refilled.
     pub fn pop(&mut self, mut current: impl FnMut(&Entry) -> bool) -> Option<Entry> {
         loop {
-            match (self.run.last(), self.heap.peek()) {
-                (Some(r), Some(h)) if h.key < r.key => return self.heap.pop(),
-                (Some(_), _) => return self.run.pop(),
-                (None, Some(_)) => return self.heap.pop(),
-                (None, None) if self.rest.is_empty() => return None,
-                (None, None) => self.refill(&mut current),
+            match self.front() {
+                Some(Front::Heap) => return self.heap.pop(),
+                Some(Front::Run) => return self.run.pop(),
+                None if self.rest.is_empty() => return None,
+                None => self.refill(&mut current),
             }
         }
     }
 
     /// Keeps only the entries `keep` accepts.
     pub fn retain(&mut self, mut keep: impl FnMut(&Entry) -> bool) {
-        compact(&mut self.rest, &mut keep);
-        compact(&mut self.run, &mut keep);
+        retain_in(&mut self.rest, &mut keep);
+        retain_in(&mut self.run, &mut keep);
         self.heap.retain(keep);
     }
 
@@ -133,7 +143,7 @@ impl Queue {
     fn refill(&mut self, mut current: impl FnMut(&Entry) -> bool) {
         // Keys of non-negative floats fit in 31 bits.
         let mut hist = vec![0u32; bucket(u32::MAX >> 1) + 1];
-        compact(&mut self.rest, |e| {
+        retain_in(&mut self.rest, |e| {
             let keep = current(e);
             hist[bucket(e.key)] += keep as u32;
             keep
@@ -212,7 +222,7 @@ impl Heap {
 
     /// Keeps only the entries `keep` accepts, and rebuilds the heap.
     pub fn retain(&mut self, keep: impl FnMut(&Entry) -> bool) {
-        compact(&mut self.v, keep);
+        retain_in(&mut self.v, keep);
         self.heapify();
     }
 

@@ -2,6 +2,7 @@
 //! removal, with validity and feature constraints.
 
 pub mod collapse;
+mod compact;
 mod heap;
 mod prefetch;
 pub mod quadric;
