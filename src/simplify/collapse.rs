@@ -341,12 +341,17 @@ impl State<'_> {
     /// Asks for what checking and pricing edge (a, b) reads first: its ends' change times,
     /// records and fans.
     fn prefetch_edge(&self, a: u32, b: u32) {
-        for v in [a as usize, b as usize] {
-            prefetch(&self.changed_at[v]);
-            prefetch(&self.v[v].q);
-            prefetch(&self.v[v].pos);
-            prefetch(&self.vt[v]);
+        for v in [a, b] {
+            prefetch(&self.changed_at[v as usize]);
+            self.prefetch_record(v);
+            prefetch(&self.vt[v as usize]);
         }
+    }
+
+    /// Asks for vertex `v`'s record (its two cache lines: the quadric, then the position).
+    fn prefetch_record(&self, v: u32) {
+        prefetch(&self.v[v as usize].q);
+        prefetch(&self.v[v as usize].pos);
     }
 
     /// Asks for the triangles around edge (a, b)'s ends, which checking its collapse reads.
@@ -370,31 +375,22 @@ impl State<'_> {
         let epoch = fresh_epochs(&mut marks, 1);
         let fan = &self.vt[v as usize];
         marks.0[v as usize] = epoch;
-        if fan.len() > FAN_INLINE {
-            let mut n = smallvec::SmallVec::new();
-            for &t in fan {
-                for x in self.tris[t as usize] {
-                    if marks.0[x as usize] != epoch {
-                        marks.0[x as usize] = epoch;
-                        n.push(x);
-                    }
-                }
-            }
-            return n;
-        }
-        // Every corner is written, and counted only where it is new (`v` counts as seen).
-        // At most two new corners a triangle: the last write is at most at 2 * FAN_INLINE.
-        let mut buf = [0u32; 2 * FAN_INLINE + 1];
+        // Every corner is written, and counted only where it is new (`v` counts as seen). At
+        // most two new corners a triangle: the last write is at most at twice the fan's size
+        // (inline up to a fan of FAN_INLINE).
+        let mut buf: smallvec::SmallVec<[u32; 2 * FAN_INLINE + 1]> =
+            smallvec::smallvec![0; 2 * fan.len() + 1];
+        let slots: &mut [u32] = &mut buf;
         let mut len = 0;
         for &t in fan {
             for x in self.tris[t as usize] {
                 let fresh = marks.0[x as usize] != epoch;
                 marks.0[x as usize] = epoch;
-                buf[len] = x;
+                slots[len] = x;
                 len += fresh as usize;
             }
         }
-        smallvec::SmallVec::from_slice(&buf[..len])
+        smallvec::SmallVec::from_slice(&slots[..len])
     }
 
     /// How many triangles hold both `a` and `b`, counted up to three.
@@ -420,6 +416,7 @@ impl State<'_> {
         // Every corner is marked and tested; `a` and `b` are unmarked between the passes (no
         // epoch is 0), so that neither counts.
         let epoch = fresh_epochs(&mut marks, 2) - 1;
+        // The corners' positions are asked for on the way: the fold checks read them next.
         for &t in &self.vt[a as usize] {
             for x in self.tris[t as usize] {
                 marks.0[x as usize] = epoch;
@@ -728,11 +725,12 @@ impl State<'_> {
         // its corner at the end whose fan holds it, which moves to `p.pos`; its other two
         // corners stay (a triangle with both ends dies).
         let mut ring: smallvec::SmallVec<[Turned; 16]> = smallvec::SmallVec::new();
-        for c in [k, r] {
+        for (c, other) in [(k, r), (r, k)] {
             let pc = self.v[c as usize].pos;
             for &t in &self.vt[c as usize] {
                 let tri = self.tris[t as usize];
-                if has(tri, k) & has(tri, r) {
+                // Every triangle of c's fan holds c: it dies if it holds the other end.
+                if has(tri, other) {
                     continue;
                 }
                 let i = corner_of(tri, c);
@@ -1336,8 +1334,7 @@ fn run(
         let k = plan.keep;
         let around = s.neighbours(k);
         for &x in &around {
-            prefetch(&s.v[x as usize].q);
-            prefetch(&s.v[x as usize].pos);
+            s.prefetch_record(x);
         }
         for x in around {
             push(&s, &mut queue, k, x);
