@@ -354,11 +354,13 @@ impl State<'_> {
         prefetch(&self.v[v as usize].pos);
     }
 
-    /// Asks for the triangles around edge (a, b)'s ends, which checking its collapse reads.
+    /// Asks for the triangles around edge (a, b)'s ends, and their input normals, which
+    /// checking its collapse reads.
     fn prefetch_fans(&self, a: u32, b: u32) {
         for v in [a, b] {
             for &t in &self.vt[v as usize] {
                 prefetch(&self.tris[t as usize]);
+                prefetch(&self.input_normal[t as usize]);
             }
         }
     }
