@@ -251,6 +251,78 @@ fn noisy_creases_neither_stall_nor_tear() {
     );
 }
 
+/// A coarsened boundary stays on the input surface as closely as the rest of the result: on the
+/// bunny to 1 %, no point of the output's boundary edges (nine along each) lies farther from
+/// the input surface than the farthest of the input's vertices from the output's. The
+/// boundary's planes weigh more than the surface's, so this holds where they hold the boundary
+/// in every direction; with only the planes across the boundary's triangles (which, where a
+/// scan's rim curls round into a hole, lie in the hole's opening), a boundary edge cut across a
+/// hole's bay 1.2 % of the diagonal from the input, against input vertices at most 0.96 %
+/// from the output.
+#[test]
+fn boundaries_stay_on_the_surface() {
+    let m = mesh("stanford-bunny");
+    let out = simplify(
+        &m,
+        &SimplifyOptions {
+            target_ratio: 0.01,
+            ..Default::default()
+        },
+    )
+    .unwrap()
+    .mesh;
+    let mut sides = std::collections::HashSet::new();
+    for t in out.triangles() {
+        for i in 0..3 {
+            sides.insert((t[i], t[(i + 1) % 3]));
+        }
+    }
+    let boundary: Vec<(u32, u32)> = sides
+        .iter()
+        .copied()
+        .filter(|&(a, b)| !sides.contains(&(b, a)))
+        .collect();
+    assert!(boundary.len() >= 15, "{} boundary edges", boundary.len());
+    let far_input = farthest_vertex(&m, &out, 3);
+    // Each edge's samples are measured against the input triangles with a corner within half
+    // the edge, the longest input edge and `far_input` of its midpoint: they hold the nearest
+    // point of every sample nearer than `far_input`, so the distances that decide are exact.
+    let d = |a: [f64; 3], b: [f64; 3]| (0..3).map(|i| (a[i] - b[i]).powi(2)).sum::<f64>().sqrt();
+    let corners: Vec<[[f64; 3]; 3]> = m
+        .triangles()
+        .iter()
+        .map(|t| t.map(|v| m.point3(v as usize)))
+        .collect();
+    let longest = corners
+        .iter()
+        .flat_map(|c| (0..3).map(move |i| d(c[i], c[(i + 1) % 3])))
+        .fold(0.0, f64::max);
+    let mut far_boundary = 0.0f64;
+    for &(a, b) in &boundary {
+        let (pa, pb) = (out.point3(a as usize), out.point3(b as usize));
+        let mid = [0, 1, 2].map(|i| 0.5 * (pa[i] + pb[i]));
+        let reach = 0.5 * d(pa, pb) + longest + far_input;
+        let near: Vec<[[f64; 3]; 3]> = corners
+            .iter()
+            .filter(|c| c.iter().any(|&x| d(x, mid) <= reach))
+            .copied()
+            .collect();
+        for k in 1..10 {
+            let s = k as f64 / 10.0;
+            let p = [0, 1, 2].map(|i| pa[i] + s * (pb[i] - pa[i]));
+            let to_input = near
+                .iter()
+                .map(|&c| point_triangle_distance(p, c))
+                .fold(f64::INFINITY, f64::min);
+            far_boundary = far_boundary.max(to_input);
+        }
+    }
+    assert!(
+        far_boundary <= far_input,
+        "boundary {far_boundary} from the input, input vertices up to {far_input} from the output"
+    );
+}
+
 /// The mesh's units do not change the result, with or without area weights (counted in mean
 /// triangles): the bunny (with its boundary loops) to 10 % scaled by 2^10 and 2^-10 (exact in
 /// floating point) gives the same triangles at the scaled positions. With the areas in the

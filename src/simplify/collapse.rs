@@ -55,6 +55,21 @@ const MAX_FOLD_DEG: f64 = 100.0;
 /// 0.23 % of the diagonal with this weight, its RMS stays the same).
 const BOUNDARY_WEIGHT: f64 = 10.0;
 
+/// The weight of a boundary edge's triangle's own plane through the edge, against the plane
+/// across it ([`BOUNDARY_WEIGHT`]). The plane across holds the boundary within the surface,
+/// the triangle's plane holds it to the surface. Where a scan's rim curls round into a hole,
+/// the triangles there stand across the hole's opening and the plane across is the opening's
+/// own plane: held by it alone, the boundary cut straight over the holes as it coarsened. The
+/// bunny to 1 %, farthest point of its boundary from the input (test
+/// `boundaries_stay_on_the_surface`): 1.25 % of the diagonal without the triangle's plane, at
+/// weights 1, 2, 4, 10 and 30 1.07, 1.06, 0.92, 0.69 and 0.71 %, against 0.95 % for the
+/// farthest input vertex from the result. At this weight its Hausdorff error falls from 1.19 %
+/// to 0.96 %, bunny-loop2's to 1 % from 0.123 % to 0.105 % (both the same at 10 %). At 10 the
+/// boundary holds tighter still, but rough height fields fold past [`MAX_FOLD_DEG`] across
+/// edges the fold check does not look at (test `simplification_makes_no_sharp_fold`, which
+/// passes at 2 to 4 and fails at 1 and from 5 up).
+const LIFT_WEIGHT: f64 = 4.0;
+
 /// How an edge is collapsed.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Operator {
@@ -1185,10 +1200,21 @@ fn run(
                         };
                     let c = Quadric::plane(unit, pos[a as usize], w);
                     let ce = Quadric::plane(unit, pos[a as usize], 1.0);
+                    // A boundary edge's triangle's own plane holds it too, in pricing only
+                    // (the error quadric has that plane already, from the triangle). The
+                    // normal is not zero: the plane across exists.
+                    let lift = (g.len() == 1).then(|| {
+                        let ln = norm(n);
+                        let unit = [n[0] / ln, n[1] / ln, n[2] / ln];
+                        Quadric::plane(unit, pos[a as usize], LIFT_WEIGHT * w)
+                    });
                     for v in [a, b] {
                         let q = &mut verts[v as usize].q;
                         qe.add_line(v, &ce, q);
                         *q = q.add(&c);
+                        if let Some(lift) = &lift {
+                            *q = q.add(lift);
+                        }
                     }
                 }
             }
