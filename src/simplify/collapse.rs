@@ -65,9 +65,10 @@ const BOUNDARY_WEIGHT: f64 = 10.0;
 /// weights 1, 2, 4, 10 and 30 1.07, 1.06, 0.92, 0.69 and 0.71 %, against 0.95 % for the
 /// farthest input vertex from the result. At this weight its Hausdorff error falls from 1.19 %
 /// to 0.96 %, bunny-loop2's to 1 % from 0.123 % to 0.105 % (both the same at 10 %). At 10 the
-/// boundary holds tighter still, but rough height fields fold past [`MAX_FOLD_DEG`] across
-/// edges the fold check does not look at (test `simplification_makes_no_sharp_fold`, which
-/// passes at 2 to 4 and fails at 1 and from 5 up).
+/// boundary holds tighter still, but rough height fields then fold past [`MAX_FOLD_DEG`]
+/// across the far edges of the triangles around a merged vertex, which the fold check does not
+/// compare (test `simplification_makes_no_sharp_fold` passes at 2, 3 and 4, fails at 1, 5, 6,
+/// 8 and 10).
 const LIFT_WEIGHT: f64 = 4.0;
 
 /// How an edge is collapsed.
