@@ -68,7 +68,10 @@ const BOUNDARY_WEIGHT: f64 = 10.0;
 /// boundary holds tighter still, but rough height fields then fold past [`MAX_FOLD_DEG`]
 /// across the far edges of the triangles around a merged vertex, which the fold check does not
 /// compare (test `simplification_makes_no_sharp_fold` passes at 2, 3 and 4, fails at 1, 5, 6,
-/// 8 and 10).
+/// 8 and 10). Even at 4, one of 400 such fields (seed 141) folds to 101.8 degrees, none without
+/// the triangle's plane: checking the far edges too keeps all 400, but costs a quarter of the
+/// run, or (past a 10-degree turn only) leaves the bunny to 1 % a face turned 107 degrees from
+/// the input beside it.
 const LIFT_WEIGHT: f64 = 4.0;
 
 /// How an edge is collapsed.
