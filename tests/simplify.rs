@@ -257,8 +257,8 @@ fn noisy_creases_neither_stall_nor_tear() {
 /// boundary's planes weigh more than the surface's, so this holds where they hold the boundary
 /// in every direction; with only the planes across the boundary's triangles (which, where a
 /// scan's rim curls round into a hole, lie in the hole's opening), a boundary edge cut across a
-/// hole's bay 1.25 % of the diagonal from the input, against input vertices at most 0.95 %
-/// from the output (now 0.92 %).
+/// hole's bay 1.25 % of the diagonal from the input (0.92 % now), against input vertices at
+/// most 0.95 % from the output.
 #[test]
 fn boundaries_stay_on_the_surface() {
     let m = mesh("stanford-bunny");
