@@ -33,6 +33,12 @@ pub fn norm(a: P3) -> f64 {
     dot(a, a).sqrt()
 }
 
+/// a with every coordinate divided by d (a unit vector, with d its length).
+#[inline]
+pub fn div(a: P3, d: f64) -> P3 {
+    [a[0] / d, a[1] / d, a[2] / d]
+}
+
 /// Twice the area vector of triangle abc (its normal, scaled by twice its area).
 #[inline]
 pub fn triangle_normal(a: P3, b: P3, c: P3) -> P3 {

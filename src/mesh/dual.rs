@@ -10,7 +10,7 @@
 use super::connectivity::{EdgeList, edge_list};
 use super::{NONE, TriMesh};
 use crate::error::Result;
-use crate::geom::vec3::{P3, cross, dot, norm, sub, triangle_normal};
+use crate::geom::vec3::{P3, cross, div, dot, norm, sub, triangle_normal};
 
 /// Which dual.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -100,11 +100,7 @@ pub fn dual(mesh: &TriMesh, kind: DualKind) -> Result<Dual> {
         let [a, b, c] = tris[t].map(p);
         let n = triangle_normal(a, b, c);
         let l = norm(n);
-        if l > 0.0 {
-            [n[0] / l, n[1] / l, n[2] / l]
-        } else {
-            [0.0, 0.0, 1.0]
-        }
+        if l > 0.0 { div(n, l) } else { [0.0, 0.0, 1.0] }
     };
     let inner: Vec<P3> = tris
         .iter()

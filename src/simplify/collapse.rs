@@ -29,7 +29,7 @@ use super::quadric::{ErrorQuadrics, Quadric};
 use crate::error::{Error, Result};
 use crate::geom::predicates::orient2d;
 use crate::geom::vec3::{
-    closest_on_triangle, cross, dot, is_crease, norm, smallest_angle_cos, sub,
+    closest_on_triangle, cross, div, dot, is_crease, norm, smallest_angle_cos, sub,
 };
 use crate::graph::UnionFind;
 use crate::mesh::TriMesh;
@@ -1142,7 +1142,7 @@ fn run(
         if l == 0.0 {
             continue;
         }
-        let unit = [n[0] / l, n[1] / l, n[2] / l];
+        let unit = div(n, l);
         let plane = Quadric::plane(unit, pos[tri[0] as usize], 1.0);
         let weighted = if o.area_weighted {
             Quadric::plane(unit, pos[tri[0] as usize], 0.5 * l / unit_area)
@@ -1193,7 +1193,7 @@ fn run(
                 let across = cross(e, n);
                 let l = norm(across);
                 if l > 0.0 {
-                    let unit = [across[0] / l, across[1] / l, across[2] / l];
+                    let unit = div(across, l);
                     // Under area weighting, an edge's planes weigh as the equilateral
                     // triangle on it.
                     let w = BOUNDARY_WEIGHT
@@ -1207,11 +1207,8 @@ fn run(
                     // A boundary edge's triangle's own plane holds it too, in pricing only
                     // (the error quadric has that plane already, from the triangle). The
                     // normal is not zero: the plane across exists.
-                    let lift = (g.len() == 1).then(|| {
-                        let ln = norm(n);
-                        let unit = [n[0] / ln, n[1] / ln, n[2] / ln];
-                        Quadric::plane(unit, pos[a as usize], LIFT_WEIGHT * w)
-                    });
+                    let lift = (g.len() == 1)
+                        .then(|| Quadric::plane(div(n, norm(n)), pos[a as usize], LIFT_WEIGHT * w));
                     for v in [a, b] {
                         let q = &mut verts[v as usize].q;
                         qe.add_line(v, &ce, q);
