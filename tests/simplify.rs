@@ -261,6 +261,7 @@ fn noisy_creases_neither_stall_nor_tear() {
 /// most 0.95 % from the output.
 #[test]
 fn boundaries_stay_on_the_surface() {
+    use umesh::geom::vec3::{norm, sub};
     let m = mesh("stanford-bunny");
     let out = simplify(
         &m,
@@ -271,23 +272,19 @@ fn boundaries_stay_on_the_surface() {
     )
     .unwrap()
     .mesh;
-    let mut sides = std::collections::HashSet::new();
-    for t in out.triangles() {
-        for i in 0..3 {
-            sides.insert((t[i], t[(i + 1) % 3]));
-        }
-    }
-    let boundary: Vec<(u32, u32)> = sides
+    let loops = umesh::mesh::connectivity::Connectivity::new(&out)
+        .unwrap()
+        .boundary_loops();
+    let boundary: Vec<(u32, u32)> = loops
         .iter()
-        .copied()
-        .filter(|&(a, b)| !sides.contains(&(b, a)))
+        .flat_map(|l| (0..l.len()).map(|i| (l[i], l[(i + 1) % l.len()])))
         .collect();
     assert!(boundary.len() >= 15, "{} boundary edges", boundary.len());
     let far_input = farthest_vertex(&m, &out, 3);
     // Each edge's samples are measured against the input triangles with a corner within half
     // the edge, the longest input edge and `far_input` of its midpoint: they hold the nearest
     // point of every sample nearer than `far_input`, so the distances that decide are exact.
-    let d = |a: [f64; 3], b: [f64; 3]| (0..3).map(|i| (a[i] - b[i]).powi(2)).sum::<f64>().sqrt();
+    let d = |a, b| norm(sub(a, b));
     let corners: Vec<[[f64; 3]; 3]> = m
         .triangles()
         .iter()
