@@ -8,7 +8,7 @@ pub struct Lcg(pub u64);
 
 impl Lcg {
     /// A uniform double in [0, 1).
-    pub fn next(&mut self) -> f64 {
+    pub fn uniform(&mut self) -> f64 {
         self.0 = self
             .0
             .wrapping_mul(6364136223846793005)
@@ -18,7 +18,7 @@ impl Lcg {
 
     /// A standard normal deviate (Box–Muller).
     pub fn normal(&mut self) -> f64 {
-        let (u, v) = (self.next().max(1e-300), self.next());
+        let (u, v) = (self.uniform().max(1e-300), self.uniform());
         (-2.0 * u.ln()).sqrt() * (std::f64::consts::TAU * v).cos()
     }
 }
@@ -27,11 +27,11 @@ impl Lcg {
 pub fn generate(name: &str) -> Vec<f64> {
     let mut r = Lcg(0x5eed ^ name.len() as u64);
     match name {
-        "uniform-1e5" => (0..200_000).map(|_| r.next()).collect(),
-        "uniform-1e6" => (0..2_000_000).map(|_| r.next()).collect(),
-        "uniform-4e6" => (0..8_000_000).map(|_| r.next()).collect(),
+        "uniform-1e5" => (0..200_000).map(|_| r.uniform()).collect(),
+        "uniform-1e6" => (0..2_000_000).map(|_| r.uniform()).collect(),
+        "uniform-4e6" => (0..8_000_000).map(|_| r.uniform()).collect(),
         "clusters-1e6" => {
-            let centres: Vec<[f64; 2]> = (0..100).map(|_| [r.next(), r.next()]).collect();
+            let centres: Vec<[f64; 2]> = (0..100).map(|_| [r.uniform(), r.uniform()]).collect();
             (0..1_000_000)
                 .flat_map(|i| {
                     let c = centres[i % 100];
@@ -44,7 +44,7 @@ pub fn generate(name: &str) -> Vec<f64> {
         // (those of an exact circle are, which no 3D hull takes well).
         "circle-1e6" => (0..1_000_000)
             .flat_map(|_| {
-                let a = std::f64::consts::TAU * r.next();
+                let a = std::f64::consts::TAU * r.uniform();
                 [1.05 * a.cos(), a.sin()]
             })
             .collect(),
@@ -52,10 +52,10 @@ pub fn generate(name: &str) -> Vec<f64> {
             .flat_map(|i| (0..1000).flat_map(move |j| [i as f64, j as f64]))
             .collect(),
         "duplicates-1e6" => {
-            let base: Vec<f64> = (0..1_800_000).map(|_| r.next()).collect();
+            let base: Vec<f64> = (0..1_800_000).map(|_| r.uniform()).collect();
             let mut xy = base.clone();
             for _ in 0..100_000 {
-                let k = (r.next() * 900_000.0) as usize;
+                let k = (r.uniform() * 900_000.0) as usize;
                 xy.extend_from_slice(&base[2 * k..2 * k + 2]);
             }
             xy
@@ -81,7 +81,7 @@ pub fn ellipse_polygon(n: usize) -> Vec<f64> {
     let mut r = Lcg(n as u64);
     (0..n)
         .flat_map(|i| {
-            let t = std::f64::consts::TAU * (i as f64 + 0.1 * r.next()) / n as f64;
+            let t = std::f64::consts::TAU * (i as f64 + 0.1 * r.uniform()) / n as f64;
             [2.0 * t.cos(), t.sin()]
         })
         .collect()

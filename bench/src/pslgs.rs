@@ -9,9 +9,11 @@ use std::io::Write;
 /// The benchmark domains, by name.
 pub const SETS: [&str; 3] = ["cdt-1e6", "quality-1e5", "graded-1e5"];
 
-/// The domain of a set: (points, segments, hole seeds).
-#[allow(clippy::type_complexity)]
-pub fn generate(name: &str) -> (Vec<[f64; 2]>, Vec<[u32; 2]>, Vec<[f64; 2]>) {
+/// A domain: its points, its segments (by point) and one seed point in each hole.
+pub type Domain = (Vec<[f64; 2]>, Vec<[u32; 2]>, Vec<[f64; 2]>);
+
+/// The domain of a set.
+pub fn generate(name: &str) -> Domain {
     let (outer, per_hole, scale) = match name {
         "cdt-1e6" => (500_000usize, 5_000usize, 1.0),
         "quality-1e5" => (50_000, 500, 1.0),
@@ -46,10 +48,7 @@ pub fn generate(name: &str) -> (Vec<[f64; 2]>, Vec<[u32; 2]>, Vec<[f64; 2]>) {
 }
 
 /// Writes a domain as a Triangle `.poly` file (0-based, no markers).
-pub fn write_poly(
-    path: &std::path::Path,
-    (pts, segs, holes): &(Vec<[f64; 2]>, Vec<[u32; 2]>, Vec<[f64; 2]>),
-) -> std::io::Result<()> {
+pub fn write_poly(path: &std::path::Path, (pts, segs, holes): &Domain) -> std::io::Result<()> {
     let mut f = std::io::BufWriter::new(std::fs::File::create(path)?);
     writeln!(f, "{} 2 0 0", pts.len())?;
     for (i, p) in pts.iter().enumerate() {
