@@ -135,13 +135,14 @@ fn read(o: &umesh_simplify_options) -> Result<SimplifyOptions> {
     })
 }
 
-/// Simplifies a mesh by quadric-error edge collapses until the target count, ratio or error
-/// is reached. Every collapse keeps the mesh valid: the link condition (the graph stays simple
-/// and manifold), no fold-over beyond max_normal_deviation_deg, no two neighbouring triangles
-/// around the merged vertex folding sharper than 100 degrees where they did not before, no
-/// degenerate triangle, genus and boundary loops unchanged; boundary, feature and locked
-/// vertices are kept as the options say. Vertices of non-manifold edges and pinch vertices are
-/// never moved.
+/// Simplifies a mesh by quadric-error edge collapses until the target count, ratio or error is
+/// reached. Every collapse keeps the mesh valid: the link condition (the graph stays simple and
+/// manifold), no fold-over beyond max_normal_deviation_deg, no triangle facing against the
+/// input (the input triangle it descends from, or the input normals gathered at its corners,
+/// each more than 90 degrees away), no two neighbouring triangles around the merged vertex
+/// folding sharper than 100 degrees where they did not before, no degenerate triangle, genus
+/// and boundary loops unchanged; boundary, feature and locked vertices are kept as the options
+/// say. Vertices of non-manifold edges and pinch vertices are never moved.
 ///
 /// input: read, not changed. options: must not be NULL (a stop criterion is needed).
 /// out: receives a new mesh owned by the caller (umesh_mesh_free), NULL on failure; its

@@ -8,16 +8,17 @@
 //! after a collapse only the edges of the kept vertex are priced again, so the whole run costs
 //! O(N log N).
 //!
-//! A collapse happens only when it keeps the mesh valid: the link condition (the two ends
-//! share exactly the neighbours opposite the edge, and no edge between those two bounds a
-//! triangle with each end, so the graph stays simple and manifold), no triangle whose normal
-//! turns by more than the bound or that becomes degenerate (in 2D, exact orientation tests),
-//! no two neighbours around the merged vertex folding sharper than 100 degrees where they did
-//! not before, no boundary loop shrinking to a triangle, and the constraints: boundary and
-//! feature vertices stay on their lines (or never move when locked), two constrained vertices
-//! are joined only along a constrained edge, corners and the caller's locked vertices never
-//! move, and an open feature line's ends move only along it (so that it may shorten, and a short
-//! one vanish). Genus and boundary loops are therefore kept.
+//! A collapse happens only when it keeps the mesh valid: the link condition (the two ends share
+//! exactly the neighbours opposite the edge, and no edge between those two bounds a triangle
+//! with each end, so the graph stays simple and manifold), no triangle whose normal turns by
+//! more than the bound or that becomes degenerate (in 2D, exact orientation tests), none facing
+//! against the input (the input triangle whose slot it holds, or the input's normals gathered
+//! at its corners), no two neighbours around the merged vertex folding sharper than 100 degrees
+//! where they did not before, no boundary loop shrinking to a triangle, and the constraints:
+//! boundary and feature vertices stay on their lines (or never move when locked), two
+//! constrained vertices are joined only along a constrained edge, corners and the caller's
+//! locked vertices never move, and an open feature line's ends move only along it (so that it
+//! may shorten, and a short one vanish). Genus and boundary loops are therefore kept.
 
 // Several arrays indexed by the same vertex are walked together.
 #![allow(clippy::needless_range_loop)]
@@ -181,9 +182,18 @@ struct Plan {
 
 /// What pricing a collapse reads of a vertex, in one place: two vertices' cache lines per
 /// price rather than eight (on a million-triangle mesh the prices wait on memory).
+/// In this order and aligned to a cache line, the second line holds the quadric's tail, the
+/// orientation and the position: the checks, which read a neighbour's position and
+/// orientation, read one line of it (a separate array of orientations made the bunny's run
+/// 7 % slower, this 2-4 %).
 #[derive(Debug, Clone, Copy)]
+#[repr(C, align(64))]
 struct Vert {
     q: Quadric,
+    /// The input surface's orientation around the vertex: the input triangles' normals, by
+    /// area, summed at their corners and, through the collapses, over the input vertices the
+    /// vertex gathered. Single precision: only the sign of a dot product is read.
+    gathered: [f32; 3],
     pos: [f64; 3],
     locked: bool,
     /// On the boundary or on a feature line now (free again once its last line edge collapsed).
@@ -271,6 +281,12 @@ struct Record {
     dead: Vec<(u32, [u32; 3])>,
     /// Live triangles after this collapse.
     count_after: usize,
+}
+
+/// Whether normal `n` has a positive component along the gathered orientation `g`.
+fn faces_along(n: [f64; 3], g: [f32; 3]) -> bool {
+    let n = n.map(|c| c as f32);
+    n[0] * g[0] + n[1] * g[1] + n[2] * g[2] > 0.0
 }
 
 /// The cheapest of an edge's ends and midpoint under `q` (plus `tie`), the first on ties:
@@ -746,6 +762,7 @@ impl State<'_> {
         // its corner at the end whose fan holds it, which moves to `p.pos`; its other two
         // corners stay (a triangle with both ends dies).
         let mut ring: smallvec::SmallVec<[Turned; 16]> = smallvec::SmallVec::new();
+        let gkr = self.gathered_by(k, r);
         for (c, other) in [(k, r), (r, k)] {
             let pc = self.v[c as usize].pos;
             for &t in &self.vt[c as usize] {
@@ -774,6 +791,14 @@ impl State<'_> {
                     }
                     // Small turns add up: never past a right angle from the input either.
                     if dot(new, self.input_normal[t as usize].map(f64::from)) <= 0.0 {
+                        return false;
+                    }
+                    // Nor against the input where it comes to lie, which at a hundredth of the
+                    // input may be far from its slot's triangle: the orientations gathered at
+                    // its corners (on the bunny with creases held, to a hundredth, two faces
+                    // instead of three face the back of the input triangle nearest them).
+                    let (gx, gy) = (self.v[x as usize].gathered, self.v[y as usize].gathered);
+                    if !faces_along(new, [0, 1, 2].map(|i| gkr[i] + gx[i] + gy[i])) {
                         return false;
                     }
                     ring.push(Turned {
@@ -809,6 +834,12 @@ impl State<'_> {
             }
         }
         true
+    }
+
+    /// The orientation the merged vertex gathers from `k` and `r`.
+    fn gathered_by(&self, k: u32, r: u32) -> [f32; 3] {
+        let (gk, gr) = (self.v[k as usize].gathered, self.v[r as usize].gathered);
+        [0, 1, 2].map(|i| gk[i] + gr[i])
     }
 
     fn apply(&mut self, p: &Plan) -> usize {
@@ -884,6 +915,7 @@ impl State<'_> {
         let (vk, vr) = (&self.v[k as usize], &self.v[r as usize]);
         self.qe.merge((k, &vk.q, vk.lined), (r, &vr.q, vr.lined));
         let (q, lined) = (vk.q.add(&vr.q), vk.lined | vr.lined);
+        self.v[k as usize].gathered = self.gathered_by(k, r);
         self.v[k as usize].q = q;
         self.v[k as usize].lined = lined;
         // Only a collapse along a line changes the kept end's lines: an open line's end that
@@ -1114,6 +1146,7 @@ fn run(
             locked: false,
             constrained: false,
             lined: false,
+            gathered: [0.0; 3],
         })
         .collect();
     let mut qe = ErrorQuadrics::new(nv, o.area_weighted);
@@ -1153,6 +1186,8 @@ fn run(
             let q = &mut verts[v as usize].q;
             *q = q.add(&weighted);
             qe.add_triangle(v, &plane);
+            let g = &mut verts[v as usize].gathered;
+            *g = [0, 1, 2].map(|i| g[i] + n[i] as f32);
         }
     }
     // Boundary, feature and non-manifold edges.
@@ -1382,6 +1417,7 @@ fn run(
     // where a light simplification peaks (bunny-loop2 at 99.9999 %: 272 MB to 229 MB, with the
     // copies above).
     drop(queue);
+    debug_assert!(planar || faces_along_gathered(&s));
     let pos: Vec<[f64; 3]> = s.v.iter().map(|v| v.pos).collect();
     let result = super::run::assemble(
         dim,
@@ -1393,6 +1429,26 @@ fn run(
         collapses,
     );
     (result, s.log, cancelled)
+}
+
+/// Whether every live triangle that a collapse moved faces along the orientation gathered at
+/// its corners, as each collapse checked it (up to the rounding of the sums' order): a
+/// triangle is checked whenever one of its corners merges.
+fn faces_along_gathered(s: &State) -> bool {
+    (0..s.tris.len()).all(|t| {
+        let tri = s.tris[t];
+        if !s.alive[t] || tri.iter().all(|&v| s.changed_at[v as usize] == 0) {
+            return true;
+        }
+        let [a, b, c] = tri.map(|v| s.v[v as usize].pos);
+        let n = cross(sub(b, a), sub(c, a)).map(|x| x as f32);
+        let g = tri.map(|v| s.v[v as usize].gathered);
+        let g = [0, 1, 2].map(|i| g[0][i] + g[1][i] + g[2][i]);
+        let d = n[0] * g[0] + n[1] * g[1] + n[2] * g[2];
+        let scale =
+            (n.iter().map(|x| x * x).sum::<f32>() * g.iter().map(|x| x * x).sum::<f32>()).sqrt();
+        d >= -1e-5 * scale
+    })
 }
 
 /// Locks the vertices whose triangles form more than one fan (pinch points): the link
