@@ -138,12 +138,7 @@ pub fn remesh_with_progress(
                 break;
             }
         }
-        m = crate::simplify::collapse::collapse_short_edges(
-            &m,
-            shortest,
-            longest,
-            feature_angle_deg,
-        );
+        m = crate::simplify::collapse_short_edges(&m, shortest, longest, feature_angle_deg);
         swap_edges(
             &mut m,
             SwapCriterion::Valence,

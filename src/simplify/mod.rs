@@ -1,16 +1,23 @@
 //! Mesh simplification: quadric error edge collapse and half-edge collapse, and vertex
 //! removal, with validity and feature constraints.
 
-pub mod collapse;
+mod collapse;
 mod compact;
 mod heap;
+mod options;
 mod prefetch;
+mod pricing;
+mod progressive;
 pub mod quadric;
 pub mod removal;
 mod run;
+mod setup;
+#[cfg(test)]
+mod test_meshes;
+mod validity;
 
-pub use collapse::{
-    Criterion, Operator, Progressive, Simplified, SimplifyOptions, simplify, simplify_progressive,
-    simplify_with_progress,
-};
+pub(crate) use collapse::collapse_short_edges;
+pub use collapse::{simplify, simplify_with_progress};
+pub use options::{Criterion, Operator, Simplified, SimplifyOptions};
+pub use progressive::{Progressive, simplify_progressive};
 pub use quadric::Quadric;

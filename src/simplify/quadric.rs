@@ -143,7 +143,9 @@ impl ErrorQuadrics {
     }
 
     /// `r` merges into `k`: their pricing quadrics (before the merge) and whether each holds a
-    /// line's planes, as for [`ErrorQuadrics::get`].
+    /// line's planes, as for [`ErrorQuadrics::get`]. Inline: after every collapse, and most
+    /// often with nothing to do.
+    #[inline]
     pub fn merge(
         &mut self,
         (k, qk, k_lined): (u32, &Quadric, bool),

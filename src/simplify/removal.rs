@@ -14,7 +14,7 @@
 // Several arrays indexed by the same vertex are walked together.
 #![allow(clippy::needless_range_loop)]
 
-use super::collapse::{Simplified, SimplifyOptions};
+use super::options::{Simplified, SimplifyOptions};
 use crate::error::Result;
 use crate::geom::vec3::{P3, cross, dot, min_angle, sub};
 use crate::mesh::TriMesh;

@@ -1,7 +1,7 @@
 //! What the simplification operators share: reading the stop criteria, reporting progress, and
 //! assembling the result from the surviving vertices and triangle slots.
 
-use super::collapse::{Simplified, SimplifyOptions};
+use super::options::{Simplified, SimplifyOptions};
 use crate::geom::vec3::{P3, norm, sub};
 use crate::mesh::TriMesh;
 

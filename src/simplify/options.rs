@@ -1,0 +1,159 @@
+//! What a simplification is asked for, and what it gives back.
+
+use crate::error::{Error, Result};
+use crate::mesh::TriMesh;
+
+/// How an edge is collapsed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Operator {
+    /// Both ends merge at the position of least quadric error.
+    #[default]
+    EdgeCollapse,
+    /// One end moves onto the other: the output's vertices are input vertices, unmoved.
+    HalfEdgeCollapse,
+    /// A vertex is removed and its hole triangulated for the largest smallest angle; only
+    /// interior vertices go, so the boundary stays exactly (see [`super::removal`]).
+    VertexRemoval,
+}
+
+/// What a collapse costs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Criterion {
+    /// The quadric error of the merged vertex (Garland–Heckbert).
+    #[default]
+    Quadric,
+    /// The one-sided distance from the input: the largest distance from the input vertices
+    /// gathered into the two ends to the triangles around the merged vertex. Slower, and its
+    /// error bound is a true distance.
+    Distance,
+}
+
+/// What to simplify to and what to keep.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SimplifyOptions {
+    /// Stop at this many triangles (0: unused).
+    pub target_triangles: usize,
+    /// Stop at this fraction of the input's triangles (0: unused).
+    pub target_ratio: f64,
+    /// Stop before a collapse whose error exceeds this, relative to the bounding-box diagonal
+    /// (0: unused). The error is the root of the collapse's quadric error with unit weights:
+    /// at least the largest distance of the new vertex to the planes of the merged triangles.
+    pub max_error: f64,
+    /// The collapse operator.
+    pub operator: Operator,
+    /// Weight each triangle's plane by its area in the priority, counted in mean triangles so
+    /// that the result does not depend on the mesh's units (the error bound stays
+    /// unweighted).
+    pub area_weighted: bool,
+    /// The cost of a collapse (edge and half-edge collapse; vertex removal prices by plane
+    /// distance).
+    pub criterion: Criterion,
+    /// Boundary vertices never move (true), or slide along the boundary held by boundary
+    /// quadrics (false).
+    pub lock_boundary: bool,
+    /// Edges whose two triangles meet at more than this dihedral angle, degrees, are features
+    /// kept like the boundary (0: no features): their vertices stay on them, corners where
+    /// three or more meet never move, and an open line's ends move only along it.
+    pub feature_angle_deg: f64,
+    /// No triangle's normal may turn by more than this, degrees (default 60).
+    pub max_normal_deviation_deg: f64,
+    /// No collapse may make a triangle's smallest angle fall below this, degrees, unless it was
+    /// already smaller (0: no shape constraint).
+    pub min_angle_deg: f64,
+    /// Vertices that must stay exactly where they are.
+    pub locked: Vec<u32>,
+}
+
+impl Default for SimplifyOptions {
+    fn default() -> Self {
+        SimplifyOptions {
+            target_triangles: 0,
+            target_ratio: 0.0,
+            max_error: 0.0,
+            operator: Operator::EdgeCollapse,
+            area_weighted: false,
+            criterion: Criterion::Quadric,
+            lock_boundary: false,
+            feature_angle_deg: 0.0,
+            max_normal_deviation_deg: 60.0,
+            min_angle_deg: 0.0,
+            locked: Vec::new(),
+        }
+    }
+}
+
+/// A simplified mesh.
+#[derive(Debug, Clone)]
+pub struct Simplified {
+    /// The mesh; its vertices are the surviving input vertices in input order.
+    pub mesh: TriMesh,
+    /// The input vertex each output vertex comes from.
+    pub vertex_origin: Vec<u32>,
+    /// The input triangle each output triangle descends from (it kept that triangle's place and
+    /// orientation through the collapses): per-triangle data such as region markers carry over.
+    pub triangle_origin: Vec<u32>,
+    /// The largest error of a collapse made, relative to the bounding-box diagonal.
+    pub error: f64,
+    /// Collapses made.
+    pub num_collapses: usize,
+}
+
+pub(super) fn check_options(mesh: &TriMesh, o: &SimplifyOptions) -> Result<()> {
+    if o.target_triangles == 0 && o.target_ratio == 0.0 && o.max_error == 0.0 {
+        return Err(Error::invalid_argument(
+            "no stop criterion: set target_triangles, target_ratio or max_error",
+        ));
+    }
+    if o.criterion == Criterion::Distance && o.operator == Operator::VertexRemoval {
+        return Err(Error::invalid_argument(
+            "the distance criterion prices collapses; vertex removal prices by plane distance",
+        ));
+    }
+    if o.target_triangles > mesh.num_triangles() {
+        return Err(Error::invalid_argument(format!(
+            "target_triangles is {}, more than the input's {} triangles",
+            o.target_triangles,
+            mesh.num_triangles()
+        )));
+    }
+    if !(0.0..=1.0).contains(&o.target_ratio) {
+        return Err(Error::invalid_argument(format!(
+            "target_ratio is {}; it must be in [0, 1]",
+            o.target_ratio
+        )));
+    }
+    for (name, v) in [
+        ("max_error", o.max_error),
+        ("feature_angle_deg", o.feature_angle_deg),
+        ("min_angle_deg", o.min_angle_deg),
+    ] {
+        if !(v.is_finite() && v >= 0.0) {
+            return Err(Error::invalid_argument(format!(
+                "{name} is {v}; it must be finite and >= 0"
+            )));
+        }
+    }
+    if !(o.max_normal_deviation_deg > 0.0 && o.max_normal_deviation_deg <= 180.0) {
+        return Err(Error::invalid_argument(format!(
+            "max_normal_deviation_deg is {}; it must be in (0, 180]",
+            o.max_normal_deviation_deg
+        )));
+    }
+    if o.min_angle_deg >= 60.0 {
+        return Err(Error::invalid_argument(format!(
+            "min_angle_deg is {}; it must be below 60",
+            o.min_angle_deg
+        )));
+    }
+    if let Some(&v) = o
+        .locked
+        .iter()
+        .find(|&&v| v as usize >= mesh.num_vertices())
+    {
+        return Err(Error::invalid_argument(format!(
+            "locked vertex {v} is out of range (the mesh has {} vertices)",
+            mesh.num_vertices()
+        )));
+    }
+    Ok(())
+}

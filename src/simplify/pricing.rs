@@ -1,0 +1,262 @@
+//! What a collapse costs, and where it puts the merged vertex.
+
+use super::collapse::{State, has, key};
+use super::options::{Criterion, Operator};
+use super::quadric::Quadric;
+use crate::geom::vec3::{closest_on_triangle, dot, sub};
+
+/// The weight of an edge's squared length in its cost: negligible against any real quadric
+/// error, decisive between equal ones.
+const TIE_BREAK: f64 = 1e-6;
+
+/// A priced collapse: `remove` merges into `keep`, which goes to `pos`.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Plan {
+    pub(super) keep: u32,
+    pub(super) remove: u32,
+    pub(super) pos: [f64; 3],
+    pub(super) cost: f64,
+    pub(super) error: f64,
+}
+
+/// The cheapest of an edge's ends and midpoint under `q` (plus `tie`), the first on ties:
+/// where the quadric has no least point. Apart, so that the common path stays small.
+#[inline(never)]
+fn cheapest_on_edge(q: &Quadric, a: [f64; 3], b: [f64; 3], tie: f64) -> ([f64; 3], f64) {
+    let mut best = (a, q.eval(a) + tie);
+    for p in [b, midpoint(a, b)] {
+        let cost = q.eval(p) + tie;
+        if cost < best.1 {
+            best = (p, cost);
+        }
+    }
+    best
+}
+
+pub(super) fn midpoint(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        0.5 * (a[0] + b[0]),
+        0.5 * (a[1] + b[1]),
+        0.5 * (a[2] + b[2]),
+    ]
+}
+
+impl State<'_> {
+    /// The cost of the best collapse of edge (a, b), if any may happen there: what a queue
+    /// entry holds, without the error a plan carries.
+    pub(super) fn cost(&self, a: u32, b: u32) -> Option<f64> {
+        match self.plain_plan(a, b) {
+            Some((_, cost)) => Some(cost),
+            None => self.general_plan(a, b).map(|p| p.cost),
+        }
+    }
+
+    /// The best collapse of edge (a, b), if any may happen there, with its error.
+    pub(super) fn plan(&self, a: u32, b: u32) -> Option<Plan> {
+        let mut plan = match self.plain_plan(a, b) {
+            Some((pos, cost)) => Plan {
+                keep: a,
+                remove: b,
+                pos,
+                cost,
+                error: 0.0,
+            },
+            None => self.general_plan(a, b)?,
+        };
+        // The distance criterion's plan carries its distance.
+        if !self.distance_priced() {
+            let (va, vb) = (&self.v[a as usize], &self.v[b as usize]);
+            let qa = self.qe.get(a, &va.q, va.lined);
+            plan.error = qa
+                .add(self.qe.get(b, &vb.q, vb.lined))
+                .eval(plan.pos)
+                .sqrt();
+        }
+        Some(plan)
+    }
+
+    /// Whether collapses are priced by their distance from the input (outside remeshing,
+    /// which prices by length).
+    pub(super) fn distance_priced(&self) -> bool {
+        self.o.criterion == Criterion::Distance && self.lengths.is_none()
+    }
+
+    /// Most edges, most of the run: two free ends under plain quadric pricing. The best
+    /// position and its cost, as `general_plan` finds them (the quadric's least point,
+    /// or the cheapest of the ends and the midpoint where it has none) with fewer tests on the
+    /// way; None where `general_plan` must decide.
+    pub(super) fn plain_plan(&self, a: u32, b: u32) -> Option<([f64; 3], f64)> {
+        let (va, vb) = (&self.v[a as usize], &self.v[b as usize]);
+        if !self.plain_pricing || va.constrained | vb.constrained | va.locked | vb.locked {
+            return None;
+        }
+        let q = va.q.add(&vb.q);
+        let d = sub(va.pos, vb.pos);
+        let tie = TIE_BREAK * dot(d, d);
+        match q.minimiser() {
+            Some(p) => Some((p, q.eval_at_minimiser(p) + tie)),
+            None => Some(cheapest_on_edge(&q, va.pos, vb.pos, tie)),
+        }
+    }
+
+    /// The best collapse of edge (a, b) where `plain_plan` does not decide, its error set only
+    /// under the distance criterion (`plan` sets the quadric one).
+    pub(super) fn general_plan(&self, a: u32, b: u32) -> Option<Plan> {
+        let (ai, bi) = (a as usize, b as usize);
+        let (ca, cb) = (self.v[ai].constrained, self.v[bi].constrained);
+        // Both ends of a line are constrained (a collapse carries a line only to a kept end
+        // that is), so most edges spare the set its hashing.
+        let line = ca && cb && self.lines.contains(&key(a, b));
+        if ca && cb && !line {
+            return None; // would join two constrained lines, or pinch the boundary
+        }
+        if self.v[ai].locked && self.v[bi].locked {
+            return None;
+        }
+        // Which end may be removed, and which may move. An open line's end goes onto the
+        // line's next vertex, which stays: the line shortens along itself (a locked end stays,
+        // and the next vertex may go onto it; remeshing locks every end).
+        let end = |v: usize| self.line_count[v] == 1 && !self.v[v].locked;
+        let fixed_a = self.v[ai].locked || (ca && !cb) || (line && end(bi) && !end(ai));
+        let fixed_b = self.v[bi].locked || (cb && !ca) || (line && end(ai) && !end(bi));
+        let q = self.v[ai].q.add(&self.v[bi].q);
+        let mut best: Option<Plan> = None;
+        let (pa, pb) = (self.v[ai].pos, self.v[bi].pos);
+        if let Some((shortest, _)) = self.lengths {
+            let d = sub(pa, pb);
+            let len2 = dot(d, d);
+            if len2 >= shortest * shortest {
+                return None;
+            }
+            let (keep, remove, pos) = match (fixed_a, fixed_b) {
+                (true, true) => return None,
+                (true, false) => (a, b, pa),
+                (false, true) => (b, a, pb),
+                (false, false) => (a, b, midpoint(pa, pb)),
+            };
+            return Some(Plan {
+                keep,
+                remove,
+                pos,
+                cost: len2,
+                error: 0.0,
+            });
+        }
+        // Where quadrics tie (flat or uniformly curved regions), shorter edges go first: without
+        // this, one vertex would swallow its whole flat neighbourhood in index order, growing a
+        // fan of slivers whose checks cost its valence squared.
+        let d = sub(pa, pb);
+        let tie = TIE_BREAK * dot(d, d);
+        let mut consider = |keep: u32, remove: u32, p: [f64; 3]| {
+            let cost = q.eval(p) + tie;
+            if best.is_none_or(|b| cost < b.cost) {
+                best = Some(Plan {
+                    keep,
+                    remove,
+                    pos: p,
+                    cost,
+                    // Set below, for the chosen point only.
+                    error: 0.0,
+                });
+            }
+        };
+        match self.o.operator {
+            Operator::HalfEdgeCollapse => {
+                if !self.v[bi].locked && (!cb || ca) {
+                    consider(a, b, pa);
+                }
+                if !self.v[ai].locked && (!ca || cb) {
+                    consider(b, a, pb);
+                }
+            }
+            // Vertex removal runs elsewhere (super::removal); here it never comes.
+            Operator::EdgeCollapse | Operator::VertexRemoval => {
+                if fixed_a && fixed_b {
+                    return None;
+                }
+                if fixed_a {
+                    consider(a, b, pa);
+                } else if fixed_b {
+                    consider(b, a, pb);
+                } else if let Some(p) = q.minimiser() {
+                    // The quadric's least value: no point on the edge prices lower.
+                    consider(a, b, p);
+                } else {
+                    consider(a, b, cheapest_on_edge(&q, pa, pb, tie).0);
+                }
+            }
+        }
+        if self.distance_priced() {
+            if let Some(p) = best.as_mut() {
+                let d = self.distance_after(p.keep, p.remove, p.pos);
+                p.cost = d * d + tie;
+                p.error = d;
+            }
+        }
+        best
+    }
+
+    /// The largest distance from input vertices to the triangles around the vertex that
+    /// gathered them, after `r` merges into `k` at `pos`. Every vertex's fan is checked whose
+    /// triangles the collapse changes (the merged vertex's and its neighbours'), which keeps
+    /// the invariant that each input vertex lies within the bound of its gatherer's fan.
+    pub(super) fn distance_after(&self, k: u32, r: u32, pos: [f64; 3]) -> f64 {
+        let moved = |t: u32| {
+            self.tris[t as usize].map(|v| {
+                if v == k || v == r {
+                    pos
+                } else {
+                    self.v[v as usize].pos
+                }
+            })
+        };
+        let dies = |t: u32| {
+            let tri = self.tris[t as usize];
+            has(tri, k) & has(tri, r)
+        };
+        let worst_of = |points: &[u32], fan: &[[[f64; 3]; 3]]| -> f64 {
+            let mut worst = 0.0f64;
+            for &q in points {
+                let p = self.input_pos[q as usize];
+                let nearest = fan
+                    .iter()
+                    .map(|t| {
+                        let c = closest_on_triangle(p, t[0], t[1], t[2]);
+                        let d = sub(c, p);
+                        dot(d, d)
+                    })
+                    .fold(f64::INFINITY, f64::min);
+                worst = worst.max(nearest);
+            }
+            worst
+        };
+        let merged: Vec<[[f64; 3]; 3]> = self.vt[k as usize]
+            .iter()
+            .chain(&self.vt[r as usize])
+            .filter(|&&t| !dies(t))
+            .map(|&t| moved(t))
+            .collect();
+        let mut worst = worst_of(&self.absorbed[k as usize], &merged)
+            .max(worst_of(&self.absorbed[r as usize], &merged));
+        let mut ring = self.neighbours(k);
+        ring.extend(self.neighbours(r));
+        ring.sort_unstable();
+        ring.dedup();
+        for x in ring {
+            if x == k || x == r {
+                continue;
+            }
+            let fan: Vec<[[f64; 3]; 3]> = self.vt[x as usize]
+                .iter()
+                .filter(|&&t| !dies(t))
+                .map(|&t| moved(t))
+                .collect();
+            worst = worst.max(worst_of(&self.absorbed[x as usize], &fan));
+        }
+        if worst.is_finite() {
+            worst.sqrt()
+        } else {
+            f64::INFINITY
+        }
+    }
+}

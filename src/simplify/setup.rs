@@ -1,0 +1,376 @@
+//! What a run starts from: the error quadrics of the triangles' planes and of the boundary and
+//! feature lines, the lines themselves, and the vertices that never move.
+
+use super::collapse::{Fan, State, Vert, key};
+use super::options::{Criterion, Operator, SimplifyOptions};
+use super::quadric::{ErrorQuadrics, Quadric};
+use super::validity::MAX_FOLD_DEG;
+use crate::geom::vec3::{cross, div, dot, is_crease, norm, sub};
+use crate::graph::UnionFind;
+use crate::mesh::TriMesh;
+use crate::mesh::edges::{EdgeGroups, origin, target};
+use std::collections::HashSet;
+
+/// The weight of the planes that hold boundary and feature lines, against a triangle's plane:
+/// heavier, so that the lines move less than the surface around them (with equal weights the
+/// largest errors sit on the boundary: the bunny's Hausdorff error at 10 % falls from 0.38 % to
+/// 0.23 % of the diagonal with this weight, its RMS stays the same).
+const BOUNDARY_WEIGHT: f64 = 10.0;
+
+/// The weight of a boundary edge's triangle's own plane through the edge, against the plane
+/// across it ([`BOUNDARY_WEIGHT`]). The plane across holds the boundary within the surface,
+/// the triangle's plane holds it to the surface. Where a scan's rim curls round into a hole,
+/// the triangles there stand across the hole's opening and the plane across is the opening's
+/// own plane: held by it alone, the boundary cut straight over the holes as it coarsened. The
+/// bunny to 1 %, farthest point of its boundary from the input (test
+/// `boundaries_stay_on_the_surface`): 1.25 % of the diagonal without the triangle's plane, at
+/// weights 1, 2, 4, 10 and 30 1.07, 1.06, 0.92, 0.69 and 0.71 %, against 0.95 % for the
+/// farthest input vertex from the result. At this weight its Hausdorff error falls from 1.19 %
+/// to 0.96 %, bunny-loop2's to 1 % from 0.123 % to 0.105 % (both the same at 10 %). At 10 the
+/// boundary holds tighter still, but rough height fields then fold past [`MAX_FOLD_DEG`]
+/// across the far edges of the triangles around a merged vertex, which the fold check does not
+/// compare (test `simplification_makes_no_sharp_fold` passes at 2, 3 and 4, fails at 1, 5, 6,
+/// 8 and 10). Even at 4, one of 400 such fields (seed 141) folds to 101.8 degrees, none without
+/// the triangle's plane: checking the far edges too keeps all 400, but costs a quarter of the
+/// run, or (past a 10-degree turn only) leaves the bunny to 1 % a face turned 107 degrees from
+/// the input beside it.
+const LIFT_WEIGHT: f64 = 4.0;
+
+/// The area of the equilateral triangle on a unit edge.
+const EQUILATERAL: f64 = 0.433_012_701_892_219_3;
+
+/// The mean area of the non-degenerate triangles with these (unnormalised) normals, 1 for
+/// none.
+fn mean_area(normals: &[[f64; 3]]) -> f64 {
+    let (sum, count) = normals
+        .iter()
+        .map(|&n| 0.5 * norm(n))
+        .filter(|&a| a > 0.0)
+        .fold((0.0, 0usize), |(s, c), a| (s + a, c + 1));
+    if count > 0 { sum / count as f64 } else { 1.0 }
+}
+
+/// The state a run starts from: each vertex's quadrics, position and constraints, the fans,
+/// the boundary and feature lines; with the input's twins (for the first queue entries) and
+/// its bounding-box diagonal.
+pub(super) fn start<'a, 'm>(
+    mesh: &'m TriMesh,
+    o: &'a SimplifyOptions,
+    record: bool,
+    lengths: Option<(f64, f64)>,
+) -> (State<'a>, Option<std::borrow::Cow<'m, [u32]>>, f64) {
+    let nv = mesh.num_vertices();
+    let nt = mesh.num_triangles();
+    let dim = mesh.dim();
+    let pos: Vec<[f64; 3]> = (0..nv).map(|v| mesh.point3(v)).collect();
+    let planar = dim == 2;
+    let diag = super::run::bbox_diagonal(&pos);
+    let tris: Vec<[u32; 3]> = mesh.triangles().to_vec();
+    let mut vt: Vec<Fan> = vec![Fan::new(); nv];
+    for (t, tri) in tris.iter().enumerate() {
+        for &v in tri {
+            vt[v as usize].push(t as u32);
+        }
+    }
+    // Per-vertex quadrics of the triangles' planes, accumulated where pricing reads them.
+    let mut verts: Vec<Vert> = pos
+        .iter()
+        .map(|&pos| Vert {
+            q: Quadric::default(),
+            pos,
+            locked: false,
+            constrained: false,
+            lined: false,
+            gathered: [0.0; 3],
+        })
+        .collect();
+    let mut qe = ErrorQuadrics::new(nv, o.area_weighted);
+    let normals: Vec<[f64; 3]> = tris
+        .iter()
+        .map(|t| {
+            cross(
+                sub(pos[t[1] as usize], pos[t[0] as usize]),
+                sub(pos[t[2] as usize], pos[t[0] as usize]),
+            )
+        })
+        .collect();
+    // Area weights count in mean triangles: the costs keep the scale of unit weights, against
+    // which the tie-break is set, whatever the mesh's units (in its own units, the bunny's
+    // areas of some 1e-6 made the tie-break outweigh most errors, so that shorter edges went
+    // first: to 10 %, Hausdorff and RMS errors of 0.26 % and 0.037 % of the diagonal, against
+    // 0.20 % and 0.032 % now).
+    let unit_area = if o.area_weighted {
+        mean_area(&normals)
+    } else {
+        1.0
+    };
+    for (t, tri) in tris.iter().enumerate() {
+        let n = normals[t];
+        let l = norm(n);
+        if l == 0.0 {
+            continue;
+        }
+        let unit = div(n, l);
+        let plane = Quadric::plane(unit, pos[tri[0] as usize], 1.0);
+        let weighted = if o.area_weighted {
+            Quadric::plane(unit, pos[tri[0] as usize], 0.5 * l / unit_area)
+        } else {
+            plane
+        };
+        for &v in tri {
+            let q = &mut verts[v as usize].q;
+            *q = q.add(&weighted);
+            qe.add_triangle(v, &plane);
+            let g = &mut verts[v as usize].gathered;
+            *g = [0, 1, 2].map(|i| g[i] + n[i] as f32);
+        }
+    }
+    // Boundary, feature and non-manifold edges.
+    let mut locked = vec![false; nv];
+    for &v in &o.locked {
+        locked[v as usize] = true;
+    }
+    let mut lines: HashSet<(u32, u32)> = HashSet::new();
+    let mut line_count = vec![0u32; nv];
+    let mut on_boundary = vec![false; nv];
+    let twins = mesh.twins_once();
+    for_each_edge(mesh, twins.as_deref(), |a, b, g| {
+        let is_line = match g.len() {
+            1 => {
+                on_boundary[a as usize] = true;
+                on_boundary[b as usize] = true;
+                true
+            }
+            2 => is_crease(
+                normals[(g[0] / 3) as usize],
+                normals[(g[1] / 3) as usize],
+                o.feature_angle_deg,
+            ),
+            _ => {
+                locked[a as usize] = true;
+                locked[b as usize] = true;
+                false
+            }
+        };
+        if is_line {
+            lines.insert(key(a, b));
+            line_count[a as usize] += 1;
+            line_count[b as usize] += 1;
+            // Planes through the edge, across its triangle(s), hold the line.
+            let e = sub(pos[b as usize], pos[a as usize]);
+            for &h in g {
+                let n = normals[(h / 3) as usize];
+                let across = cross(e, n);
+                let l = norm(across);
+                if l > 0.0 {
+                    let unit = div(across, l);
+                    // Under area weighting, an edge's planes weigh as the equilateral
+                    // triangle on it.
+                    let w = BOUNDARY_WEIGHT
+                        * if o.area_weighted {
+                            EQUILATERAL * dot(e, e) / unit_area
+                        } else {
+                            1.0
+                        };
+                    let c = Quadric::plane(unit, pos[a as usize], w);
+                    let ce = Quadric::plane(unit, pos[a as usize], 1.0);
+                    // A boundary edge's triangle's own plane holds it too, in pricing only
+                    // (the error quadric has that plane already, from the triangle). The
+                    // normal is not zero: the plane across exists.
+                    let lift = (g.len() == 1)
+                        .then(|| Quadric::plane(div(n, norm(n)), pos[a as usize], LIFT_WEIGHT * w));
+                    for v in [a, b] {
+                        let q = &mut verts[v as usize].q;
+                        qe.add_line(v, &ce, q);
+                        *q = q.add(&c);
+                        if let Some(lift) = &lift {
+                            *q = q.add(lift);
+                        }
+                    }
+                }
+            }
+        }
+    });
+    for v in 0..nv {
+        // Corners of feature lines stay. The ends of open ones move along them, each step
+        // priced by its quadric, so that a line may shorten and a short one vanish: scan noise
+        // makes hundreds of one- and two-edge creases (the bunny at 40 degrees has 380 ends and
+        // 61 corners), and with their ends locked the simplification stalled with its largest
+        // error a tenth of the diagonal.
+        // Remeshing prices by length alone, which would wear the ends away: there they stay.
+        if line_count[v] > 2 || (lengths.is_some() && line_count[v] == 1) {
+            locked[v] = true;
+        }
+        if o.lock_boundary && on_boundary[v] {
+            locked[v] = true;
+        }
+    }
+    lock_pinched(&tris, twins.as_deref(), &vt, &mut locked);
+    // A vertex is constrained when a boundary or feature line runs through it.
+    for (v, (&l, &n)) in verts.iter_mut().zip(locked.iter().zip(&line_count)) {
+        v.locked = l;
+        v.constrained = n > 0;
+        v.lined = n > 0;
+    }
+
+    // The normals stay in single precision, and only the distance criterion reads the input
+    // positions again: neither double-precision copy lives through the run (40 MB on a
+    // million-triangle mesh; bunny-loop2's peak at 10 % falls from 248 MB to 235 MB).
+    let input_normal: Vec<[f32; 3]> = normals
+        .iter()
+        .map(|&n| {
+            let l = norm(n);
+            if l > 0.0 {
+                n.map(|x| (x / l) as f32)
+            } else {
+                [0.0; 3]
+            }
+        })
+        .collect();
+    drop(normals);
+    let input_pos = if o.criterion == Criterion::Distance {
+        pos
+    } else {
+        drop(pos);
+        Vec::new()
+    };
+    let s = State {
+        o,
+        planar,
+        v: verts,
+        tris,
+        alive: vec![true; nt],
+        vt,
+        qe,
+        changed_at: vec![0; nv],
+        time: 0,
+        lines,
+        line_count,
+        two_per_edge: twins.is_some(),
+        plain_pricing: o.operator == Operator::EdgeCollapse
+            && o.criterion == Criterion::Quadric
+            && lengths.is_none(),
+        cos_dev: o.max_normal_deviation_deg.to_radians().cos(),
+        cos_min_angle: o.min_angle_deg.to_radians().cos(),
+        cos_fold: MAX_FOLD_DEG.to_radians().cos(),
+        input_normal,
+        log: record.then(Vec::new),
+        marks: std::cell::RefCell::new((vec![0; nv], 0)),
+        absorbed: if o.criterion == Criterion::Distance {
+            (0..nv as u32).map(|v| vec![v]).collect()
+        } else {
+            Vec::new()
+        },
+        input_pos,
+        lengths,
+    };
+    (s, twins, diag)
+}
+
+/// Locks the vertices whose triangles form more than one fan (pinch points): the link
+/// condition assumes a disk or half-disk around each vertex.
+fn lock_pinched<F: std::ops::Deref<Target = [u32]>>(
+    tris: &[[u32; 3]],
+    twins: Option<&[u32]>,
+    vt: &[F],
+    locked: &mut [bool],
+) {
+    let fans =
+        twins.map(|t| crate::mesh::connectivity::Connectivity::from_twins(tris, vt.len(), t));
+    for (v, ts) in vt.iter().enumerate() {
+        if ts.len() < 2 || locked[v] {
+            continue;
+        }
+        if let Some(c) = &fans {
+            locked[v] |= !c.is_one_fan(v);
+            continue;
+        }
+        let mut uf = UnionFind::new(ts.len());
+        for i in 0..ts.len() {
+            for j in i + 1..ts.len() {
+                let (a, b) = (tris[ts[i] as usize], tris[ts[j] as usize]);
+                let share = a
+                    .iter()
+                    .filter(|&&x| x != v as u32 && b.contains(&x))
+                    .count();
+                if share > 0 {
+                    uf.union(i as u32, j as u32);
+                }
+            }
+        }
+        let root = uf.find(0);
+        if (1..ts.len() as u32).any(|i| uf.find(i) != root) {
+            locked[v] = true;
+        }
+    }
+}
+
+/// Calls `f` with the ends of every undirected edge (as its first half-edge runs) and its
+/// half-edges: from the twins (one or two, by half-edge), or from the edge grouping where the
+/// mesh has none (a non-manifold edge, or two triangles that turn the same way across one).
+pub(super) fn for_each_edge(
+    mesh: &TriMesh,
+    twins: Option<&[u32]>,
+    mut f: impl FnMut(u32, u32, &[u32]),
+) {
+    let tris = mesh.triangles();
+    match twins {
+        Some(twin) => {
+            // By triangle and side, so that the ends come without dividing half-edge indices.
+            for (t, (tri, tw)) in tris.iter().zip(twin.chunks_exact(3)).enumerate() {
+                for i in 0..3 {
+                    let h = (3 * t + i) as u32;
+                    let (a, b) = (tri[i], tri[(i + 1) % 3]);
+                    if tw[i] == crate::mesh::NONE {
+                        f(a, b, &[h]);
+                    } else if h < tw[i] {
+                        f(a, b, &[h, tw[i]]);
+                    }
+                }
+            }
+        }
+        None => EdgeGroups::new(mesh)
+            .iter()
+            .for_each(|g| f(origin(tris, g[0]), target(tris, g[0]), g)),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::simplify::test_meshes::{grid, octahedron};
+
+    /// The fan walk through twins and the grouping of a vertex's triangles by shared edges lock
+    /// the same vertices: the apex where two fans touch, and no other, on closed, open and
+    /// pinched surfaces.
+    #[test]
+    fn pinch_points_by_fan_walk_agree_with_the_grouping() {
+        // Two square pyramids without bases, sharing their apex 0: a pinch point.
+        let mut c = vec![0.0, 0.0, 0.0];
+        let mut t = Vec::new();
+        for (side, z) in [(0u32, 1.0), (1, -1.0)] {
+            let base = 1 + 4 * side;
+            for i in 0..4u32 {
+                let a = std::f64::consts::FRAC_PI_2 * i as f64;
+                c.extend([a.cos(), a.sin(), z]);
+                let (p, q) = (base + i, base + (i + 1) % 4);
+                t.push(if side == 0 { [0, p, q] } else { [0, q, p] });
+            }
+        }
+        let pinched = TriMesh::new(3, c, t).unwrap();
+        let open = grid(4, 4, 0.3);
+        let octahedron = octahedron();
+        for (m, expect) in [(&pinched, Some(0)), (&open, None), (&octahedron, None)] {
+            let tris = m.triangles();
+            let vt = crate::mesh::edges::vertex_triangles(tris, m.num_vertices());
+            let twins = m.twins_once().expect("consistent surfaces have twins");
+            let mut by_walk = vec![false; m.num_vertices()];
+            let mut by_grouping = vec![false; m.num_vertices()];
+            lock_pinched(tris, Some(&twins), &vt, &mut by_walk);
+            lock_pinched(tris, None, &vt, &mut by_grouping);
+            assert_eq!(by_walk, by_grouping);
+            let locked: Vec<usize> = (0..by_walk.len()).filter(|&v| by_walk[v]).collect();
+            assert_eq!(locked, expect.into_iter().collect::<Vec<_>>());
+        }
+    }
+}

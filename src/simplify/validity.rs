@@ -1,0 +1,254 @@
+//! The checks a collapse must pass: the link condition (the two ends share exactly the
+//! neighbours opposite the edge, and no edge between those two bounds a triangle with each
+//! end, so the graph stays simple and manifold), no triangle whose normal turns by more than
+//! the bound or that becomes degenerate (in 2D, exact orientation tests), none facing against
+//! the input (the input triangle whose slot it holds, or the input's normals gathered at its
+//! corners), no two neighbours around the merged vertex folding sharper than 100 degrees where
+//! they did not before, no boundary loop shrinking to a triangle, and the constraints: boundary
+//! and feature vertices stay on their lines (or never move when locked), two constrained
+//! vertices are joined only along a constrained edge, corners and the caller's locked vertices
+//! never move, and an open feature line's ends move only along it (so that it may shorten, and
+//! a short one vanish); the pricing keeps those of the constraints that decide which end may
+//! move, by offering no collapse that breaks them. Genus and boundary loops are therefore kept.
+
+use super::collapse::{State, corner_of, fresh_epochs, has, key};
+use super::prefetch::prefetch;
+use super::pricing::Plan;
+use crate::geom::predicates::orient2d;
+use crate::geom::vec3::{cross, dot, norm, smallest_angle_cos, sub};
+
+/// The sharpest fold, degrees between the normals, at which two neighbouring triangles around
+/// a merged vertex may come to meet, unless they met past it before. The normal-deviation
+/// bound holds each triangle alone, so two neighbours may turn apart by twice it: the
+/// rocker-arm at 10 % got a needle folded back at 124 degrees against its neighbour, facing
+/// away from the input surface there. Above right-angled creases: fandisk's reach 92 degrees,
+/// and at a 90-degree bound rounding on them turns collapses away (its Hausdorff error at 1 %
+/// grows from 0.93 % to 2.45 % of the diagonal).
+pub(super) const MAX_FOLD_DEG: f64 = 100.0;
+
+/// A triangle around the merged vertex, seen from it: its far edge (`from`, `to`) in the
+/// triangle's order, and its normals before and after the collapse, with their lengths.
+struct Turned {
+    from: u32,
+    to: u32,
+    old: [f64; 3],
+    new: [f64; 3],
+    lo: f64,
+    ln: f64,
+}
+
+/// Whether normal `n` has a positive component along the gathered orientation `g`.
+fn faces_along(n: [f64; 3], g: [f32; 3]) -> bool {
+    let n = n.map(|c| c as f32);
+    n[0] * g[0] + n[1] * g[1] + n[2] * g[2] > 0.0
+}
+
+impl State<'_> {
+    /// How many triangles hold both `a` and `b`, counted up to three.
+    pub(super) fn shared_count(&self, a: u32, b: u32) -> usize {
+        let mut n = 0;
+        for &t in &self.vt[a as usize] {
+            if has(self.tris[t as usize], b) {
+                n += 1;
+                if n == 3 {
+                    break;
+                }
+            }
+        }
+        n
+    }
+
+    /// The vertices both `a` and `b` are joined to, counted with the per-vertex marks (no
+    /// allocation: this runs for every candidate collapse).
+    pub(super) fn common_neighbours(&self, a: u32, b: u32) -> usize {
+        let mut marks = self.marks.borrow_mut();
+        // Two fresh epochs, both at most the newest, so that no later use mistakes a mark of
+        // these for its own: one for a's neighbours, the next for those already counted.
+        // Every corner is marked and tested; `a` and `b` are unmarked between the passes (no
+        // epoch is 0), so that neither counts.
+        let epoch = fresh_epochs(&mut marks, 2) - 1;
+        // The corners' positions are asked for on the way: the fold checks read them next.
+        for &t in &self.vt[a as usize] {
+            for x in self.tris[t as usize] {
+                marks.0[x as usize] = epoch;
+                prefetch(&self.v[x as usize].pos);
+            }
+        }
+        marks.0[a as usize] = 0;
+        marks.0[b as usize] = 0;
+        let mut common = 0;
+        for &t in &self.vt[b as usize] {
+            for x in self.tris[t as usize] {
+                prefetch(&self.v[x as usize].pos);
+                let hit = (marks.0[x as usize] == epoch) as u32;
+                marks.0[x as usize] += hit;
+                common += hit as usize;
+            }
+        }
+        common
+    }
+
+    pub(super) fn valid(&self, p: &Plan) -> bool {
+        let (k, r) = (p.keep, p.remove);
+        // The triangles of the edge: each of k's is written to the next slot, which advances
+        // past those that hold r (a third would be a non-manifold edge: no collapse there).
+        let mut held = [0u32; 3];
+        let mut num_shared = 0;
+        for &t in &self.vt[k as usize] {
+            held[num_shared.min(2)] = t;
+            num_shared += has(self.tris[t as usize], r) as usize;
+        }
+        if num_shared > 2 {
+            return false;
+        }
+        let shared = &held[..num_shared];
+        if shared.is_empty() {
+            return false;
+        }
+        // Link condition: the common neighbours are exactly the vertices opposite the edge.
+        if self.common_neighbours(k, r) != shared.len() {
+            return false;
+        }
+        // And on edges: with triangles (k, w1, w2) and (r, w1, w2) both there, across the two
+        // triangles of the edge, the collapse would make one triangle twice (a tetrahedron).
+        if let &[s1, s2] = shared {
+            let (w1, w2) = (self.across(s1, k, r), self.across(s2, k, r));
+            let spans = |v: u32| {
+                self.vt[v as usize].iter().any(|&t| {
+                    let tri = self.tris[t as usize];
+                    has(tri, w1) & has(tri, w2)
+                })
+            };
+            if spans(k) && spans(r) {
+                return false;
+            }
+        }
+        // Remeshing: no edge may come out longer than the bound.
+        if let Some((_, longest)) = self.lengths {
+            for x in self.neighbours(k).into_iter().chain(self.neighbours(r)) {
+                if x != k && x != r {
+                    let d = sub(self.v[x as usize].pos, p.pos);
+                    if dot(d, d) > longest * longest {
+                        return false;
+                    }
+                }
+            }
+        }
+        // A dying triangle on a non-manifold edge would change how the sheets there join (no
+        // collapse makes such an edge, so a mesh with twins has none).
+        if !self.two_per_edge {
+            for &t in shared {
+                let tri = self.tris[t as usize];
+                for i in 0..3 {
+                    let (a, b) = (tri[i], tri[(i + 1) % 3]);
+                    if key(a, b) != key(k, r) && self.shared_count(a, b) > 2 {
+                        return false;
+                    }
+                }
+            }
+        }
+        // A boundary loop of three edges would vanish.
+        if shared.len() == 1 {
+            let w = self.across(shared[0], k, r);
+            if self.shared_count(k, w) == 1 && self.shared_count(r, w) == 1 {
+                return false;
+            }
+        }
+        // The triangles that stay: no fold-over, no degeneracy, shape kept. Each is walked from
+        // its corner at the end whose fan holds it, which moves to `p.pos`; its other two
+        // corners stay (a triangle with both ends dies).
+        let mut ring: smallvec::SmallVec<[Turned; 16]> = smallvec::SmallVec::new();
+        let gkr = self.gathered_by(k, r);
+        for (c, other) in [(k, r), (r, k)] {
+            let pc = self.v[c as usize].pos;
+            for &t in &self.vt[c as usize] {
+                let tri = self.tris[t as usize];
+                // Every triangle of c's fan holds c: it dies if it holds the other end.
+                if has(tri, other) {
+                    continue;
+                }
+                let i = corner_of(tri, c);
+                let (x, y) = (tri[(i + 1) % 3], tri[(i + 2) % 3]);
+                let (px, py) = (self.v[x as usize].pos, self.v[y as usize].pos);
+                if self.planar {
+                    let flat = |p: [f64; 3]| [p[0], p[1]];
+                    let before = orient2d(flat(pc), flat(px), flat(py));
+                    let now = orient2d(flat(p.pos), flat(px), flat(py));
+                    // A degenerate input triangle has no side to keep: its corners stay.
+                    if before == 0.0 || now == 0.0 || (now > 0.0) != (before > 0.0) {
+                        return false;
+                    }
+                } else {
+                    let old = cross(sub(px, pc), sub(py, pc));
+                    let new = cross(sub(px, p.pos), sub(py, p.pos));
+                    let (ln, lo) = (norm(new), norm(old));
+                    if ln.is_nan() || ln == 0.0 || dot(new, old) <= self.cos_dev * ln * lo {
+                        return false;
+                    }
+                    // Small turns add up: never past a right angle from the input either.
+                    if dot(new, self.input_normal[t as usize].map(f64::from)) <= 0.0 {
+                        return false;
+                    }
+                    // Nor against the input where it comes to lie, which at a hundredth of the
+                    // input may be far from its slot's triangle: the orientations gathered at
+                    // its corners (on the bunny with creases held, to a hundredth, two faces
+                    // instead of three face the back of the input triangle nearest them).
+                    let (gx, gy) = (self.v[x as usize].gathered, self.v[y as usize].gathered);
+                    if !faces_along(new, [0, 1, 2].map(|i| gkr[i] + gx[i] + gy[i])) {
+                        return false;
+                    }
+                    ring.push(Turned {
+                        from: x,
+                        to: y,
+                        old,
+                        new,
+                        lo,
+                        ln,
+                    });
+                }
+                if self.o.min_angle_deg > 0.0 {
+                    // Angles compared by their cosines, which fall as the angles grow; the
+                    // triangle before is looked at only when the new one is under the bound.
+                    let now = smallest_angle_cos([p.pos, px, py]);
+                    if now > self.cos_min_angle && now > smallest_angle_cos([pc, px, py]) {
+                        return false;
+                    }
+                }
+            }
+        }
+        // No new sharp fold between neighbours around the merged vertex: the triangle whose far
+        // edge starts where another's ends follows it round (where the surface is consistently
+        // oriented, the only pairs whose normals compare). A pair that was not adjacent (one
+        // from each end, meeting where a triangle of the edge died) is judged by its old
+        // normals all the same.
+        for a in &ring {
+            if let Some(b) = ring.iter().find(|b| b.from == a.to) {
+                let folds = dot(a.new, b.new) < self.cos_fold * a.ln * b.ln;
+                if folds && dot(a.old, b.old) >= self.cos_fold * a.lo * b.lo {
+                    return false;
+                }
+            }
+        }
+        true
+    }
+}
+
+/// Whether every live triangle that a collapse moved faces along the orientation gathered at
+/// its corners, as each collapse checked it (up to the rounding of the sums' order): a
+/// triangle is checked whenever one of its corners merges.
+pub(super) fn faces_along_gathered(s: &State) -> bool {
+    (0..s.tris.len()).all(|t| {
+        let tri = s.tris[t];
+        if !s.alive[t] || tri.iter().all(|&v| s.changed_at[v as usize] == 0) {
+            return true;
+        }
+        let [a, b, c] = tri.map(|v| s.v[v as usize].pos);
+        let n = cross(sub(b, a), sub(c, a)).map(|x| x as f32);
+        let g = tri.map(|v| s.v[v as usize].gathered);
+        let g = [0, 1, 2].map(|i| g[0][i] + g[1][i] + g[2][i]);
+        let d = n[0] * g[0] + n[1] * g[1] + n[2] * g[2];
+        let scale =
+            (n.iter().map(|x| x * x).sum::<f32>() * g.iter().map(|x| x * x).sum::<f32>()).sqrt();
+        d >= -1e-5 * scale
+    })
+}
