@@ -33,10 +33,11 @@ for mesh in stanford-bunny fandisk rocker-arm bunny-loop2; do
     # umesh and meshoptimizer take REPS runs everywhere (a few seconds on bunny-loop2), so that
     # neither ratio counts a first call's fresh pages: run once, the first umesh run after the
     # big anchors took a fifth longer than alone.
-    for tool in umesh umesh-shape umesh-features umesh-area meshopt; do
-      out="$work/simplified/$mesh-$ratio-$tool.obj"
-      s=$("$rs" run "$tool" "$file" "$ratio" "$reps" "$out")
-      "$rs" measure "$tool" "$file" "$out" "$s" >> "$results"
+    # The five take turns run by run (see simplify_rs), so that their time ratios do not hang
+    # on when each ran: on this machine one tool's median alone moved by a fifth between runs.
+    "$rs" run umesh,umesh-shape,umesh-features,umesh-area,meshopt "$file" "$ratio" "$reps" \
+      "$work/simplified/$mesh-$ratio-%.obj" | while read -r tool s; do
+      "$rs" measure "$tool" "$file" "$work/simplified/$mesh-$ratio-$tool.obj" "$s" >> "$results"
     done
     out="$work/simplified/$mesh-$ratio-fast-simplification.obj"
     s=$(python3 "$here/fast_simplify.py" "$file" "$ratio" "$n" "$out")

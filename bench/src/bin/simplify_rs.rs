@@ -1,10 +1,11 @@
 //! The simplification benchmark's Rust side.
 //!
-//! `simplify_rs run TOOL MESH RATIO REPS OUT`: simplifies MESH (OBJ) to RATIO of its triangles
-//! with TOOL (umesh: default options; umesh-features: creases above 40 degrees kept;
-//! umesh-shape: no collapse makes a triangle's smallest angle fall below 5 degrees;
-//! umesh-area: triangles' planes weighted by their areas; meshopt),
-//! median in-process time of REPS runs, and writes the result to OUT (OBJ).
+//! `simplify_rs run TOOL[,TOOL...] MESH RATIO REPS OUT`: simplifies MESH (OBJ) to RATIO of its
+//! triangles with each TOOL (umesh: default options; umesh-features: creases above 40 degrees
+//! kept; umesh-shape: no collapse makes a triangle's smallest angle fall below 5 degrees;
+//! umesh-area: triangles' planes weighted by their areas; meshopt), REPS runs each with the
+//! tools taking turns, prints `TOOL SECONDS` (the median in-process time) for each and writes
+//! its result to OUT (OBJ) with `%` replaced by the tool's name.
 //! `simplify_rs big-bunny BUNNY OUT`: writes bunny-loop2 (the bunny without unreferenced
 //! vertices, Loop-subdivided twice) to OUT.
 //! `simplify_rs measure TOOL MESH RESULT SECONDS`: prints `TOOL MESH RATIO TRIANGLES SECONDS
@@ -60,18 +61,25 @@ fn main() {
     let a: Vec<String> = std::env::args().collect();
     match a[1].as_str() {
         "run" => {
+            // The tools take turns, run by run, so that a slow spell of the machine falls on
+            // all of them rather than on whichever ran then.
+            let tools: Vec<&str> = a[2].split(',').collect();
             let m = umesh::io::read(&a[3]).unwrap();
             let ratio: f64 = a[4].parse().unwrap();
             let reps: usize = a[5].parse().unwrap();
-            let mut times = Vec::new();
-            let mut out = None;
+            let mut times = vec![Vec::new(); tools.len()];
+            let mut outs = vec![None; tools.len()];
             for _ in 0..reps {
-                let t = std::time::Instant::now();
-                out = Some(run(&a[2], &m, ratio));
-                times.push(t.elapsed().as_secs_f64());
+                for (i, tool) in tools.iter().enumerate() {
+                    let t = std::time::Instant::now();
+                    outs[i] = Some(run(tool, &m, ratio));
+                    times[i].push(t.elapsed().as_secs_f64());
+                }
             }
-            umesh::io::write(&out.unwrap(), &a[6]).unwrap();
-            println!("{:.4}", median(times));
+            for ((tool, out), times) in tools.iter().zip(outs).zip(times) {
+                umesh::io::write(&out.unwrap(), a[6].replace('%', tool)).unwrap();
+                println!("{tool} {:.4}", median(times));
+            }
         }
         "big-bunny" => {
             // bunny-loop2: the bunny without unreferenced vertices, Loop-subdivided twice.
