@@ -73,6 +73,21 @@ int main(int argc, char **argv) {
   umesh_progressive *none = NULL;
   CHECK_ERR(umesh_simplify_progressive(fandisk, &vo, &none), UMESH_ERR_INVALID_ARGUMENT, "edge collapses");
 
+  /* Holes close only by edge collapse, and only where the boundary may move. */
+  umesh_simplify_options ho = umesh_simplify_options_default();
+  ho.target_ratio = 0.2;
+  ho.close_holes = 1;
+  ho.collapse = UMESH_SIMPLIFY_VERTEX_REMOVAL;
+  umesh_mesh *hm = NULL;
+  CHECK_ERR(umesh_simplify(fandisk, &ho, &hm), UMESH_ERR_INVALID_ARGUMENT, "close_holes");
+  ho.collapse = UMESH_SIMPLIFY_EDGE_COLLAPSE;
+  ho.lock_boundary = 1;
+  CHECK_ERR(umesh_simplify(fandisk, &ho, &hm), UMESH_ERR_INVALID_ARGUMENT, "close_holes");
+  CHECK(hm == NULL);
+  ho.lock_boundary = 0;
+  CHECK(umesh_simplify(fandisk, &ho, &hm) == UMESH_OK);
+  umesh_mesh_free(hm);
+
   /* A progressive record: a level equals the direct simplification to its count. */
   umesh_simplify_options po = umesh_simplify_options_default();
   po.feature_angle_deg = 40;

@@ -649,6 +649,13 @@ typedef struct umesh_simplify_options {
    * UMESH_SIMPLIFY_QUADRIC (default) or UMESH_SIMPLIFY_DISTANCE.
    */
   int32_t criterion;
+  /**
+   * Non-zero: a hole whose boundary has shrunk to three edges may close (one collapse joins
+   * its other two sides into an interior edge; the boundary loop goes, the genus stays).
+   * 0 (default): every boundary loop is kept. Edge and half-edge collapse only, with
+   * lock_boundary 0.
+   */
+  int32_t close_holes;
 } umesh_simplify_options;
 
 /**
@@ -2201,8 +2208,9 @@ struct umesh_simplify_options umesh_simplify_options_default(void);
  * input (the input triangle it descends from, or the input normals gathered at its corners,
  * each more than 90 degrees away), no two neighbouring triangles around the merged vertex
  * folding sharper than 100 degrees where they did not before, no degenerate triangle, genus
- * and boundary loops unchanged; boundary, feature and locked vertices are kept as the options
- * say. Vertices of non-manifold edges and pinch vertices are never moved.
+ * unchanged, and boundary loops too unless close_holes lets three-edge holes close; boundary,
+ * feature and locked vertices are kept as the options say. Vertices of non-manifold edges and
+ * pinch vertices are never moved.
  *
  * input: read, not changed. options: must not be NULL (a stop criterion is needed).
  * out: receives a new mesh owned by the caller (umesh_mesh_free), NULL on failure; its
@@ -2210,8 +2218,8 @@ struct umesh_simplify_options umesh_simplify_options_default(void);
  *      and umesh_mesh_simplification_error gives the error reached.
  * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (NULL arguments, no stop criterion, a ratio
  * outside [0, 1], a negative or non-finite error or angle, an unknown collapse, a locked
- * vertex out of range), UMESH_ERR_CANCELLED (the progress callback returned non-zero). Thread-safe:
- * the input is only read.
+ * vertex out of range, close_holes with vertex removal or lock_boundary), UMESH_ERR_CANCELLED
+ * (the progress callback returned non-zero). Thread-safe: the input is only read.
  */
 enum umesh_status umesh_simplify(const struct umesh_mesh *input,
                                  const struct umesh_simplify_options *options,

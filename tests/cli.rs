@@ -233,20 +233,28 @@ fn simplify_takes_its_options_and_names_a_bad_one() {
     assert_ne!(plain, result(&["--area-weighted"]));
     assert_ne!(plain, result(&["--max-normal-deviation", "20"]));
     assert_ne!(plain, result(&["--min-angle", "5"]));
-    // A bound of no turn at all is refused, naming the option, before anything is written.
+    // A bound of no turn at all is refused, naming the option, before anything is written; so
+    // is letting holes close while the boundary is held.
     let refused = dir.join("refused.obj");
-    let run = umesh(&[
-        "simplify",
-        &input,
-        refused.to_str().unwrap(),
-        "--ratio",
-        "0.5",
-        "--max-normal-deviation",
-        "0",
-    ]);
-    assert_eq!(run.status.code(), Some(1)); // UMESH_ERR_INVALID_ARGUMENT
-    let err = String::from_utf8(run.stderr).unwrap();
-    assert!(err.contains("max_normal_deviation_deg is 0"), "{err}");
-    assert!(!refused.exists());
+    let refuse = |extra: &[&str], says: &str| {
+        let mut args = vec![
+            "simplify",
+            &input,
+            refused.to_str().unwrap(),
+            "--ratio",
+            "0.5",
+        ];
+        args.extend_from_slice(extra);
+        let run = umesh(&args);
+        assert_eq!(run.status.code(), Some(1)); // UMESH_ERR_INVALID_ARGUMENT
+        let err = String::from_utf8(run.stderr).unwrap();
+        assert!(err.contains(says), "{err}");
+        assert!(!refused.exists());
+    };
+    refuse(
+        &["--max-normal-deviation", "0"],
+        "max_normal_deviation_deg is 0",
+    );
+    refuse(&["--close-holes", "--keep-boundary"], "close_holes");
     std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -824,3 +824,108 @@ fn distance_criterion_bounds_the_distance_from_the_input() {
     };
     assert!(simplify(&m, &bad).is_err());
 }
+
+/// A `n` by `n` grid over the unit square, two triangles a cell, lifted to `bump * sin(3x) *
+/// cos(2y)`, without the cells listed in `holes` (column, row).
+fn grid_with_holes(n: u32, bump: f64, holes: &[(u32, u32)]) -> umesh::TriMesh {
+    let mut c = Vec::new();
+    for j in 0..=n {
+        for i in 0..=n {
+            let (x, y) = (i as f64 / n as f64, j as f64 / n as f64);
+            c.extend([x, y, bump * (3.0 * x).sin() * (2.0 * y).cos()]);
+        }
+    }
+    let mut t = Vec::new();
+    for j in 0..n {
+        for i in 0..n {
+            if holes.contains(&(i, j)) {
+                continue;
+            }
+            let a = j * (n + 1) + i;
+            t.push([a, a + 1, a + n + 2]);
+            t.push([a, a + n + 2, a + n + 1]);
+        }
+    }
+    umesh::TriMesh::new(3, c, t).unwrap()
+}
+
+/// With `close_holes`, holes that shrink to three edges close (the grids' three holes, one of
+/// two cells, as the mesh coarsens): the surface stays a manifold, consistently oriented height
+/// field of one component and genus 0, with fewer boundary loops than without the option, where
+/// every loop stays; the progressive record replays the same collapses. The option is refused
+/// where it could do nothing.
+#[test]
+fn holes_close_only_when_allowed() {
+    use umesh::simplify::simplify_progressive;
+    for bump in [0.0, 0.2] {
+        let m = grid_with_holes(16, bump, &[(4, 4), (11, 5), (7, 11), (8, 11)]);
+        let t0 = umesh::topology(&m);
+        assert_eq!(t0.num_boundary_loops, 4);
+        for target in [40, 1] {
+            let loops = |close_holes: bool| {
+                let o = SimplifyOptions {
+                    target_triangles: target,
+                    close_holes,
+                    ..Default::default()
+                };
+                let s = simplify(&m, &o).unwrap().mesh;
+                let t1 = umesh::topology(&s);
+                assert!(
+                    t1.is_manifold && t1.is_consistently_oriented,
+                    "{bump} {target}"
+                );
+                assert_eq!(
+                    (t1.genus, t1.num_components),
+                    (t0.genus, t0.num_components),
+                    "{bump} {target}"
+                );
+                for t in 0..s.num_triangles() {
+                    assert!(
+                        normal(&s, t)[2] > 0.0,
+                        "{bump} {target}: triangle {t} turned"
+                    );
+                }
+                if close_holes {
+                    let p = simplify_progressive(&m, &o).unwrap();
+                    assert_eq!(p.extract(target), s, "{bump} {target}");
+                }
+                t1.num_boundary_loops
+            };
+            let (kept, closed) = (loops(false), loops(true));
+            assert_eq!(kept, t0.num_boundary_loops, "{bump} {target}");
+            // To 40 triangles the flat grid needs no hole closed; to one, every grid does.
+            if bump > 0.0 || target == 1 {
+                assert!(closed < kept, "{bump} {target}: {closed} loops");
+            }
+        }
+    }
+    let m = grid_with_holes(8, 0.2, &[(3, 3)]);
+    for (o, what) in [
+        (
+            SimplifyOptions {
+                operator: Operator::VertexRemoval,
+                ..Default::default()
+            },
+            "vertex removal",
+        ),
+        (
+            SimplifyOptions {
+                lock_boundary: true,
+                ..Default::default()
+            },
+            "lock_boundary",
+        ),
+    ] {
+        let o = SimplifyOptions {
+            target_ratio: 0.5,
+            close_holes: true,
+            ..o
+        };
+        let e = simplify(&m, &o).unwrap_err();
+        assert!(
+            e.message().contains("close_holes"),
+            "{what}: {}",
+            e.message()
+        );
+    }
+}

@@ -205,6 +205,9 @@ enum Command {
         /// Boundary vertices never move.
         #[arg(long)]
         keep_boundary: bool,
+        /// Let a hole whose boundary has shrunk to three edges close (the genus is kept).
+        #[arg(long)]
+        close_holes: bool,
         /// Keep edges sharper than this dihedral angle (degrees) as features.
         #[arg(long, default_value_t = 0.0)]
         feature_angle: f64,
@@ -486,6 +489,7 @@ fn run(cli: Cli) -> Result<(), Error> {
             max_error,
             operator,
             keep_boundary,
+            close_holes,
             feature_angle,
             min_angle,
             max_normal_deviation,
@@ -510,6 +514,7 @@ fn run(cli: Cli) -> Result<(), Error> {
                     CollapseArg::VertexRemoval => Operator::VertexRemoval,
                 },
                 lock_boundary: keep_boundary,
+                close_holes,
                 feature_angle_deg: feature_angle,
                 min_angle_deg: min_angle,
                 max_normal_deviation_deg: max_normal_deviation,

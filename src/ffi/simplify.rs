@@ -65,6 +65,11 @@ pub struct umesh_simplify_options {
     pub progress_user: *mut std::ffi::c_void,
     /// UMESH_SIMPLIFY_QUADRIC (default) or UMESH_SIMPLIFY_DISTANCE.
     pub criterion: i32,
+    /// Non-zero: a hole whose boundary has shrunk to three edges may close (one collapse joins
+    /// its other two sides into an interior edge; the boundary loop goes, the genus stays).
+    /// 0 (default): every boundary loop is kept. Edge and half-edge collapse only, with
+    /// lock_boundary 0.
+    pub close_holes: i32,
 }
 
 const DEFAULT_SIMPLIFY: umesh_simplify_options = umesh_simplify_options {
@@ -82,6 +87,7 @@ const DEFAULT_SIMPLIFY: umesh_simplify_options = umesh_simplify_options {
     progress: None,
     progress_user: std::ptr::null_mut(),
     criterion: UMESH_SIMPLIFY_QUADRIC,
+    close_holes: 0,
 };
 
 /// The default options (no stop criterion yet: set one). Never fails.
@@ -128,6 +134,7 @@ fn read(o: &umesh_simplify_options) -> Result<SimplifyOptions> {
         area_weighted: o.area_weighted != 0,
         criterion,
         lock_boundary: o.lock_boundary != 0,
+        close_holes: o.close_holes != 0,
         feature_angle_deg: o.feature_angle_deg,
         max_normal_deviation_deg: o.max_normal_deviation_deg,
         min_angle_deg: o.min_angle_deg,
@@ -141,8 +148,9 @@ fn read(o: &umesh_simplify_options) -> Result<SimplifyOptions> {
 /// input (the input triangle it descends from, or the input normals gathered at its corners,
 /// each more than 90 degrees away), no two neighbouring triangles around the merged vertex
 /// folding sharper than 100 degrees where they did not before, no degenerate triangle, genus
-/// and boundary loops unchanged; boundary, feature and locked vertices are kept as the options
-/// say. Vertices of non-manifold edges and pinch vertices are never moved.
+/// unchanged, and boundary loops too unless close_holes lets three-edge holes close; boundary,
+/// feature and locked vertices are kept as the options say. Vertices of non-manifold edges and
+/// pinch vertices are never moved.
 ///
 /// input: read, not changed. options: must not be NULL (a stop criterion is needed).
 /// out: receives a new mesh owned by the caller (umesh_mesh_free), NULL on failure; its
@@ -150,8 +158,8 @@ fn read(o: &umesh_simplify_options) -> Result<SimplifyOptions> {
 ///      and umesh_mesh_simplification_error gives the error reached.
 /// Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (NULL arguments, no stop criterion, a ratio
 /// outside [0, 1], a negative or non-finite error or angle, an unknown collapse, a locked
-/// vertex out of range), UMESH_ERR_CANCELLED (the progress callback returned non-zero). Thread-safe:
-/// the input is only read.
+/// vertex out of range, close_holes with vertex removal or lock_boundary), UMESH_ERR_CANCELLED
+/// (the progress callback returned non-zero). Thread-safe: the input is only read.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umesh_simplify(
     input: *const umesh_mesh,

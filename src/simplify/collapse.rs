@@ -12,8 +12,9 @@
 //! boundary and feature lines, and finds the vertices that never move; `pricing` finds each
 //! collapse's position and cost; `validity` refuses any collapse that would break the mesh
 //! (the graph stays simple and manifold, no triangle folds over, flips or degenerates, lines
-//! and locks hold, so genus and boundary loops are kept); this module holds the state, makes
-//! the collapses and runs the queue; `progressive` records the collapses for levels of detail.
+//! and locks hold, so genus and boundary loops are kept unless holes may close); this module
+//! holds the state, makes the collapses and runs the queue; `progressive` records the
+//! collapses for levels of detail.
 
 // Several arrays indexed by the same vertex are walked together.
 #![allow(clippy::needless_range_loop)]
@@ -234,6 +235,17 @@ impl State<'_> {
         } else {
             Vec::new()
         };
+        // A hole this collapse closes: its third corner (the checks let it through).
+        let closed = if self.o.close_holes && !carried.is_empty() {
+            let shared: smallvec::SmallVec<[u32; 2]> = self.vt[k as usize]
+                .iter()
+                .copied()
+                .filter(|&t| has(self.tris[t as usize], r))
+                .collect();
+            self.closing_hole(k, r, &shared)
+        } else {
+            None
+        };
         let mut died = 0;
         let moved: Fan = std::mem::take(&mut self.vt[r as usize]);
         let logging = self.log.is_some();
@@ -290,6 +302,14 @@ impl State<'_> {
                 self.line_count[k as usize] += 1;
                 self.line_count[x as usize] += 1;
             }
+        }
+        // The hole's two other sides are one interior edge now, a line no more.
+        if let Some(w) = closed {
+            if self.lines.remove(&key(k, w)) {
+                self.line_count[k as usize] -= 1;
+                self.line_count[w as usize] -= 1;
+            }
+            self.v[w as usize].constrained = self.line_count[w as usize] > 0;
         }
         self.v[k as usize].pos = p.pos;
         let (vk, vr) = (&self.v[k as usize], &self.v[r as usize]);

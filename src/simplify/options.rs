@@ -51,6 +51,11 @@ pub struct SimplifyOptions {
     /// Boundary vertices never move (true), or slide along the boundary held by boundary
     /// quadrics (false).
     pub lock_boundary: bool,
+    /// A hole whose boundary has shrunk to three edges may close: the collapse of one of its
+    /// edges joins the other two into one interior edge, and the boundary loop is gone (the
+    /// genus is kept all the same). Off: every boundary loop is kept. Edge and half-edge
+    /// collapse only, with the boundary free to move.
+    pub close_holes: bool,
     /// Edges whose two triangles meet at more than this dihedral angle, degrees, are features
     /// kept like the boundary (0: no features): their vertices stay on them, corners where
     /// three or more meet never move, and an open line's ends move only along it.
@@ -74,6 +79,7 @@ impl Default for SimplifyOptions {
             area_weighted: false,
             criterion: Criterion::Quadric,
             lock_boundary: false,
+            close_holes: false,
             feature_angle_deg: 0.0,
             max_normal_deviation_deg: 60.0,
             min_angle_deg: 0.0,
@@ -107,6 +113,16 @@ pub(super) fn check_options(mesh: &TriMesh, o: &SimplifyOptions) -> Result<()> {
     if o.criterion == Criterion::Distance && o.operator == Operator::VertexRemoval {
         return Err(Error::invalid_argument(
             "the distance criterion prices collapses; vertex removal prices by plane distance",
+        ));
+    }
+    if o.close_holes && o.operator == Operator::VertexRemoval {
+        return Err(Error::invalid_argument(
+            "close_holes closes holes by edge collapse; vertex removal keeps the boundary exactly",
+        ));
+    }
+    if o.close_holes && o.lock_boundary {
+        return Err(Error::invalid_argument(
+            "close_holes needs the boundary free to move, and lock_boundary holds it",
         ));
     }
     if o.target_triangles > mesh.num_triangles() {

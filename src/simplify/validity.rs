@@ -9,7 +9,9 @@
 //! vertices are joined only along a constrained edge, corners and the caller's locked vertices
 //! never move, and an open feature line's ends move only along it (so that it may shorten, and
 //! a short one vanish); the pricing keeps those of the constraints that decide which end may
-//! move, by offering no collapse that breaks them. Genus and boundary loops are therefore kept.
+//! move, by offering no collapse that breaks them. Genus and boundary loops are therefore kept,
+//! but for one exception the caller asks for (`close_holes`): a hole whose boundary has shrunk
+//! to three edges may close, its two other sides joined into one interior edge.
 
 use super::collapse::{State, corner_of, fresh_epochs, has, key};
 use super::prefetch::prefetch;
@@ -88,6 +90,24 @@ impl State<'_> {
         common
     }
 
+    /// Where holes may close and boundary edge (k, r), of the one triangle `shared`, is a side
+    /// of a hole of three edges: the hole's third corner. The collapse then joins the hole's
+    /// other two sides into one edge with a triangle on each side, so the surface stays
+    /// manifold and only the boundary loop goes.
+    pub(super) fn closing_hole(&self, k: u32, r: u32, shared: &[u32]) -> Option<u32> {
+        let &[t] = shared else { return None };
+        if !self.o.close_holes {
+            return None;
+        }
+        let x = self.across(t, k, r);
+        let around_k = self.neighbours(k);
+        let w = self
+            .neighbours(r)
+            .into_iter()
+            .find(|&y| y != k && y != r && y != x && around_k.contains(&y))?;
+        (self.shared_count(k, w) == 1 && self.shared_count(r, w) == 1).then_some(w)
+    }
+
     pub(super) fn valid(&self, p: &Plan) -> bool {
         let (k, r) = (p.keep, p.remove);
         // The triangles of the edge: each of k's is written to the next slot, which advances
@@ -105,8 +125,10 @@ impl State<'_> {
         if shared.is_empty() {
             return false;
         }
-        // Link condition: the common neighbours are exactly the vertices opposite the edge.
-        if self.common_neighbours(k, r) != shared.len() {
+        // Link condition: the common neighbours are exactly the vertices opposite the edge,
+        // or, where holes may close, those and the third corner of a three-edge hole.
+        let common = self.common_neighbours(k, r);
+        if common != shared.len() && !(common == 2 && self.closing_hole(k, r, shared).is_some()) {
             return false;
         }
         // And on edges: with triangles (k, w1, w2) and (r, w1, w2) both there, across the two
