@@ -162,7 +162,7 @@ impl State<'_> {
 
     /// Asks for what checking and pricing edge (a, b) reads first: its ends' change times,
     /// records and fans.
-    pub(super) fn prefetch_edge(&self, a: u32, b: u32) {
+    fn prefetch_edge(&self, a: u32, b: u32) {
         for v in [a, b] {
             prefetch(&self.changed_at[v as usize]);
             self.prefetch_record(v);
@@ -171,14 +171,14 @@ impl State<'_> {
     }
 
     /// Asks for vertex `v`'s record (its two cache lines: the quadric, then the position).
-    pub(super) fn prefetch_record(&self, v: u32) {
+    fn prefetch_record(&self, v: u32) {
         prefetch(&self.v[v as usize].q);
         prefetch(&self.v[v as usize].pos);
     }
 
     /// Asks for the triangles around edge (a, b)'s ends, and their input normals, which
     /// checking its collapse reads.
-    pub(super) fn prefetch_fans(&self, a: u32, b: u32) {
+    fn prefetch_fans(&self, a: u32, b: u32) {
         for v in [a, b] {
             for &t in &self.vt[v as usize] {
                 prefetch(&self.tris[t as usize]);
@@ -189,7 +189,7 @@ impl State<'_> {
 
     /// Whether a queue entry still prices its edge: neither end changed since (a removed
     /// vertex changed as it went, and no entry names it after).
-    pub(super) fn is_current(&self, e: &Entry) -> bool {
+    fn is_current(&self, e: &Entry) -> bool {
         (self.changed_at[e.a as usize] <= e.time) & (self.changed_at[e.b as usize] <= e.time)
     }
 

@@ -33,7 +33,8 @@ fn cheapest_on_edge(q: &Quadric, a: [f64; 3], b: [f64; 3], tie: f64) -> ([f64; 3
     best
 }
 
-pub(super) fn midpoint(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+/// The middle of segment (a, b).
+fn midpoint(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
     [
         0.5 * (a[0] + b[0]),
         0.5 * (a[1] + b[1]),
@@ -77,7 +78,7 @@ impl State<'_> {
 
     /// Whether collapses are priced by their distance from the input (outside remeshing,
     /// which prices by length).
-    pub(super) fn distance_priced(&self) -> bool {
+    fn distance_priced(&self) -> bool {
         self.o.criterion == Criterion::Distance && self.lengths.is_none()
     }
 
@@ -85,7 +86,7 @@ impl State<'_> {
     /// position and its cost, as `general_plan` finds them (the quadric's least point,
     /// or the cheapest of the ends and the midpoint where it has none) with fewer tests on the
     /// way; None where `general_plan` must decide.
-    pub(super) fn plain_plan(&self, a: u32, b: u32) -> Option<([f64; 3], f64)> {
+    fn plain_plan(&self, a: u32, b: u32) -> Option<([f64; 3], f64)> {
         let (va, vb) = (&self.v[a as usize], &self.v[b as usize]);
         if !self.plain_pricing || va.constrained | vb.constrained | va.locked | vb.locked {
             return None;
@@ -101,7 +102,7 @@ impl State<'_> {
 
     /// The best collapse of edge (a, b) where `plain_plan` does not decide, its error set only
     /// under the distance criterion (`plan` sets the quadric one).
-    pub(super) fn general_plan(&self, a: u32, b: u32) -> Option<Plan> {
+    fn general_plan(&self, a: u32, b: u32) -> Option<Plan> {
         let (ai, bi) = (a as usize, b as usize);
         let (ca, cb) = (self.v[ai].constrained, self.v[bi].constrained);
         // Both ends of a line are constrained (a collapse carries a line only to a kept end
@@ -200,7 +201,7 @@ impl State<'_> {
     /// gathered them, after `r` merges into `k` at `pos`. Every vertex's fan is checked whose
     /// triangles the collapse changes (the merged vertex's and its neighbours'), which keeps
     /// the invariant that each input vertex lies within the bound of its gatherer's fan.
-    pub(super) fn distance_after(&self, k: u32, r: u32, pos: [f64; 3]) -> f64 {
+    fn distance_after(&self, k: u32, r: u32, pos: [f64; 3]) -> f64 {
         let moved = |t: u32| {
             self.tris[t as usize].map(|v| {
                 if v == k || v == r {

@@ -47,7 +47,7 @@ fn faces_along(n: [f64; 3], g: [f32; 3]) -> bool {
 
 impl State<'_> {
     /// How many triangles hold both `a` and `b`, counted up to three.
-    pub(super) fn shared_count(&self, a: u32, b: u32) -> usize {
+    fn shared_count(&self, a: u32, b: u32) -> usize {
         let mut n = 0;
         for &t in &self.vt[a as usize] {
             if has(self.tris[t as usize], b) {
@@ -62,7 +62,7 @@ impl State<'_> {
 
     /// The vertices both `a` and `b` are joined to, counted with the per-vertex marks (no
     /// allocation: this runs for every candidate collapse).
-    pub(super) fn common_neighbours(&self, a: u32, b: u32) -> usize {
+    fn common_neighbours(&self, a: u32, b: u32) -> usize {
         let mut marks = self.marks.borrow_mut();
         // Two fresh epochs, both at most the newest, so that no later use mistakes a mark of
         // these for its own: one for a's neighbours, the next for those already counted.
