@@ -1,6 +1,7 @@
 //! Distances between surfaces for the simplification benchmark: points sampled on each
 //! triangle (centroid, an edge midpoint, a corner) and their distance to the nearest triangle
-//! of the other surface (umesh's `SurfaceGrid`).
+//! of the other surface (umesh's `SurfaceGrid`); the Hausdorff distance also takes every
+//! corner and edge midpoint, so that no vertex's spike goes unseen.
 
 use umesh::TriMesh;
 
@@ -49,6 +50,25 @@ impl Surface {
                 (a[2] + b[2]) / 2.0,
             ]);
             s.push(a);
+        }
+        s
+    }
+
+    /// The corners and edge midpoints that `samples` leaves out (it takes one of each per
+    /// triangle): for the largest distance only, where a spike at a vertex counts whichever
+    /// triangle lists it first.
+    fn other_corners_and_midpoints(&self) -> Vec<P> {
+        let mid = |p: P, q: P| {
+            [
+                (p[0] + q[0]) / 2.0,
+                (p[1] + q[1]) / 2.0,
+                (p[2] + q[2]) / 2.0,
+            ]
+        };
+        let mut s = Vec::with_capacity(4 * self.grid.triangles().len());
+        for tri in self.grid.triangles() {
+            let [a, b, c] = tri.map(|v| self.grid.points()[v as usize]);
+            s.extend([b, c, mid(b, c), mid(c, a)]);
         }
         s
     }
@@ -138,6 +158,9 @@ pub fn compare(a: &Surface, b: &Surface) -> Comparison {
             let d = to.nearest(*q).1;
             mx = mx.max(d);
             sum += d;
+        }
+        for q in from.other_corners_and_midpoints() {
+            mx = mx.max(to.nearest(q).1);
         }
         (mx.sqrt(), (sum / s.len().max(1) as f64).sqrt())
     };
