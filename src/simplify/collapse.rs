@@ -235,17 +235,6 @@ impl State<'_> {
         } else {
             Vec::new()
         };
-        // A hole this collapse closes: its third corner (the checks let it through).
-        let closed = if self.o.close_holes && !carried.is_empty() {
-            let shared: smallvec::SmallVec<[u32; 2]> = self.vt[k as usize]
-                .iter()
-                .copied()
-                .filter(|&t| has(self.tris[t as usize], r))
-                .collect();
-            self.closing_hole(k, r, &shared)
-        } else {
-            None
-        };
         let mut died = 0;
         let moved: Fan = std::mem::take(&mut self.vt[r as usize]);
         let logging = self.log.is_some();
@@ -304,7 +293,7 @@ impl State<'_> {
             }
         }
         // The hole's two other sides are one interior edge now, a line no more.
-        if let Some(w) = closed {
+        if let Some(w) = p.closes {
             if self.lines.remove(&key(k, w)) {
                 self.line_count[k as usize] -= 1;
                 self.line_count[w as usize] -= 1;
@@ -448,7 +437,7 @@ pub(super) fn run(
             s.prefetch_fans(next.a, next.b);
         }
         let (a, b) = (e.a, e.b);
-        let Some(plan) = s.plan(a, b) else {
+        let Some(mut plan) = s.plan(a, b) else {
             continue;
         };
         if plan.error > max_error {
@@ -456,7 +445,7 @@ pub(super) fn run(
             // one and keep looking.
             continue;
         }
-        if !s.valid(&plan) {
+        if !s.valid(&mut plan) {
             continue;
         }
         count -= s.apply(&plan);

@@ -17,6 +17,9 @@ pub(super) struct Plan {
     pub(super) pos: [f64; 3],
     pub(super) cost: f64,
     pub(super) error: f64,
+    /// The third corner of the three-edge hole the collapse closes, as the checks found it
+    /// (`close_holes` only).
+    pub(super) closes: Option<u32>,
 }
 
 /// The cheapest of an edge's ends and midpoint under `q` (plus `tie`), the first on ties:
@@ -61,6 +64,7 @@ impl State<'_> {
                 pos,
                 cost,
                 error: 0.0,
+                closes: None,
             },
             None => self.general_plan(a, b)?,
         };
@@ -141,6 +145,7 @@ impl State<'_> {
                 pos,
                 cost: len2,
                 error: 0.0,
+                closes: None,
             });
         }
         // Where quadrics tie (flat or uniformly curved regions), shorter edges go first: without
@@ -158,6 +163,7 @@ impl State<'_> {
                     cost,
                     // Set below, for the chosen point only.
                     error: 0.0,
+                    closes: None,
                 });
             }
         };

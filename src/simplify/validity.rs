@@ -94,7 +94,7 @@ impl State<'_> {
     /// of a hole of three edges: the hole's third corner. The collapse then joins the hole's
     /// other two sides into one edge with a triangle on each side, so the surface stays
     /// manifold and only the boundary loop goes.
-    pub(super) fn closing_hole(&self, k: u32, r: u32, shared: &[u32]) -> Option<u32> {
+    fn closing_hole(&self, k: u32, r: u32, shared: &[u32]) -> Option<u32> {
         let &[t] = shared else { return None };
         if !self.o.close_holes {
             return None;
@@ -108,7 +108,9 @@ impl State<'_> {
         (self.shared_count(k, w) == 1 && self.shared_count(r, w) == 1).then_some(w)
     }
 
-    pub(super) fn valid(&self, p: &Plan) -> bool {
+    /// Whether collapse `p` keeps the mesh valid; where it closes a hole, the hole's third
+    /// corner goes into `p.closes` for the collapse to take the hole's sides off the lines.
+    pub(super) fn valid(&self, p: &mut Plan) -> bool {
         let (k, r) = (p.keep, p.remove);
         // The triangles of the edge: each of k's is written to the next slot, which advances
         // past those that hold r (a third would be a non-manifold edge: no collapse there).
@@ -128,8 +130,15 @@ impl State<'_> {
         // Link condition: the common neighbours are exactly the vertices opposite the edge,
         // or, where holes may close, those and the third corner of a three-edge hole.
         let common = self.common_neighbours(k, r);
-        if common != shared.len() && !(common == 2 && self.closing_hole(k, r, shared).is_some()) {
-            return false;
+        if common != shared.len() {
+            p.closes = if common == 2 {
+                self.closing_hole(k, r, shared)
+            } else {
+                None
+            };
+            if p.closes.is_none() {
+                return false;
+            }
         }
         // And on edges: with triangles (k, w1, w2) and (r, w1, w2) both there, across the two
         // triangles of the edge, the collapse would make one triangle twice (a tetrahedron).
