@@ -431,28 +431,15 @@ fn simplification_makes_no_sharp_fold() {
     let n = 12usize;
     let mut checked = 0;
     for seed in 1..=30u64 {
-        let mut coords = Vec::new();
-        for j in 0..n {
-            for i in 0..n {
-                // splitmix64 of the seed and the vertex
-                let mut z =
-                    (seed * 1_000_003 + (j * n + i) as u64).wrapping_add(0x9E3779B97F4A7C15);
-                z = (z ^ (z >> 30)).wrapping_mul(0xBF58476D1CE4E5B9);
-                z = (z ^ (z >> 27)).wrapping_mul(0x94D049BB133111EB);
-                let u = ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64;
-                let h = 0.6 * (2.0 * u - 1.0) / (n - 1) as f64;
-                coords.extend([i as f64 / (n - 1) as f64, j as f64 / (n - 1) as f64, h]);
-            }
-        }
-        let mut tris = Vec::new();
-        for j in 0..n - 1 {
-            for i in 0..n - 1 {
-                let a = (j * n + i) as u32;
-                let (b, c) = (a + 1, a + n as u32);
-                tris.extend([[a, b, c + 1], [a, c + 1, c]]);
-            }
-        }
-        let m = umesh::TriMesh::new(3, coords, tris).unwrap();
+        let m = height_field(n as u32 - 1, &[], |i, j, _, _| {
+            // splitmix64 of the seed and the vertex
+            let mut z = (seed * 1_000_003 + (j as usize * n + i as usize) as u64)
+                .wrapping_add(0x9E3779B97F4A7C15);
+            z = (z ^ (z >> 30)).wrapping_mul(0xBF58476D1CE4E5B9);
+            z = (z ^ (z >> 27)).wrapping_mul(0x94D049BB133111EB);
+            let u = ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64;
+            0.6 * (2.0 * u - 1.0) / (n - 1) as f64
+        });
         if sharpest_fold(&m) >= 100.0 {
             continue;
         }
@@ -825,14 +812,19 @@ fn distance_criterion_bounds_the_distance_from_the_input() {
     assert!(simplify(&m, &bad).is_err());
 }
 
-/// A `n` by `n` grid over the unit square, two triangles a cell, lifted to `bump * sin(3x) *
-/// cos(2y)`, without the cells listed in `holes` (column, row).
-fn grid_with_holes(n: u32, bump: f64, holes: &[(u32, u32)]) -> umesh::TriMesh {
+/// An `n` by `n` grid of cells over the unit square, two triangles a cell (split from the
+/// lower left corner), without the cells listed in `holes` (column, row); vertex (i, j) at
+/// `(x, y) = (i / n, j / n)` is lifted to `height(i, j, x, y)`.
+fn height_field(
+    n: u32,
+    holes: &[(u32, u32)],
+    height: impl Fn(u32, u32, f64, f64) -> f64,
+) -> umesh::TriMesh {
     let mut c = Vec::new();
     for j in 0..=n {
         for i in 0..=n {
             let (x, y) = (i as f64 / n as f64, j as f64 / n as f64);
-            c.extend([x, y, bump * (3.0 * x).sin() * (2.0 * y).cos()]);
+            c.extend([x, y, height(i, j, x, y)]);
         }
     }
     let mut t = Vec::new();
@@ -858,7 +850,9 @@ fn grid_with_holes(n: u32, bump: f64, holes: &[(u32, u32)]) -> umesh::TriMesh {
 fn holes_close_only_when_allowed() {
     use umesh::simplify::simplify_progressive;
     for bump in [0.0, 0.2] {
-        let m = grid_with_holes(16, bump, &[(4, 4), (11, 5), (7, 11), (8, 11)]);
+        let m = height_field(16, &[(4, 4), (11, 5), (7, 11), (8, 11)], |_, _, x, y| {
+            bump * (3.0 * x).sin() * (2.0 * y).cos()
+        });
         let t0 = umesh::topology(&m);
         assert_eq!(t0.num_boundary_loops, 4);
         for target in [40, 1] {
@@ -899,7 +893,9 @@ fn holes_close_only_when_allowed() {
             }
         }
     }
-    let m = grid_with_holes(8, 0.2, &[(3, 3)]);
+    let m = height_field(8, &[(3, 3)], |_, _, x, y| {
+        0.2 * (3.0 * x).sin() * (2.0 * y).cos()
+    });
     for (o, what) in [
         (
             SimplifyOptions {
