@@ -6,7 +6,7 @@
 use umesh::TriMesh;
 
 use umesh::geom::nearest::SurfaceGrid;
-use umesh::geom::vec3::{P3 as P, dot, min_angle, sub, triangle_normal};
+use umesh::geom::vec3::{P3 as P, div, dot, min_angle, sub, triangle_normal};
 
 /// A triangle surface with a grid for nearest-triangle queries.
 pub struct Surface {
@@ -35,42 +35,20 @@ impl Surface {
             .map_or((u32::MAX, f64::INFINITY), |n| (n.triangle, n.dist2))
     }
 
-    fn samples(&self) -> Vec<P> {
-        let mut s = Vec::with_capacity(3 * self.grid.triangles().len());
-        for tri in self.grid.triangles() {
+    /// Points on each triangle: its centroid, the middle of its first edge and its first
+    /// corner (the three the RMS figure averages over, alike for every triangle), then its
+    /// other corners and edge middles, which only the largest distance takes (so that a spike
+    /// at a vertex counts whichever triangle lists it first).
+    fn samples(&self) -> impl Iterator<Item = [P; 7]> + '_ {
+        let mid = |p: P, q: P| div([p[0] + q[0], p[1] + q[1], p[2] + q[2]], 2.0);
+        self.grid.triangles().iter().map(move |tri| {
             let [a, b, c] = tri.map(|v| self.grid.points()[v as usize]);
-            s.push([
-                (a[0] + b[0] + c[0]) / 3.0,
-                (a[1] + b[1] + c[1]) / 3.0,
-                (a[2] + b[2] + c[2]) / 3.0,
-            ]);
-            s.push([
-                (a[0] + b[0]) / 2.0,
-                (a[1] + b[1]) / 2.0,
-                (a[2] + b[2]) / 2.0,
-            ]);
-            s.push(a);
-        }
-        s
-    }
-
-    /// The corners and edge midpoints that `samples` leaves out (it takes one of each per
-    /// triangle): for the largest distance only, where a spike at a vertex counts whichever
-    /// triangle lists it first.
-    fn other_corners_and_midpoints(&self) -> Vec<P> {
-        let mid = |p: P, q: P| {
-            [
-                (p[0] + q[0]) / 2.0,
-                (p[1] + q[1]) / 2.0,
-                (p[2] + q[2]) / 2.0,
-            ]
-        };
-        let mut s = Vec::with_capacity(4 * self.grid.triangles().len());
-        for tri in self.grid.triangles() {
-            let [a, b, c] = tri.map(|v| self.grid.points()[v as usize]);
-            s.extend([b, c, mid(b, c), mid(c, a)]);
-        }
-        s
+            let centroid = div(
+                [a[0] + b[0] + c[0], a[1] + b[1] + c[1], a[2] + b[2] + c[2]],
+                3.0,
+            );
+            [centroid, mid(a, b), a, b, c, mid(b, c), mid(c, a)]
+        })
     }
 
     fn normal(&self, t: u32) -> P {
@@ -152,17 +130,18 @@ pub struct Comparison {
 
 pub fn compare(a: &Surface, b: &Surface) -> Comparison {
     let one = |from: &Surface, to: &Surface| {
-        let s = from.samples();
-        let (mut mx, mut sum) = (0.0f64, 0.0);
-        for q in &s {
-            let d = to.nearest(*q).1;
-            mx = mx.max(d);
-            sum += d;
+        let (mut mx, mut sum, mut count) = (0.0f64, 0.0, 0usize);
+        for points in from.samples() {
+            for (i, q) in points.into_iter().enumerate() {
+                let d = to.nearest(q).1;
+                mx = mx.max(d);
+                if i < 3 {
+                    sum += d;
+                    count += 1;
+                }
+            }
         }
-        for q in from.other_corners_and_midpoints() {
-            mx = mx.max(to.nearest(q).1);
-        }
-        (mx.sqrt(), (sum / s.len().max(1) as f64).sqrt())
+        (mx.sqrt(), (sum / count.max(1) as f64).sqrt())
     };
     let (h1, r1) = one(a, b);
     let (h2, r2) = one(b, a);
