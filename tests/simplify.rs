@@ -925,3 +925,44 @@ fn holes_close_only_when_allowed() {
         );
     }
 }
+
+/// A gap bounded by edges of two surfaces that touch only at vertices is no hole: closing it
+/// would join the surfaces along an edge. Here a fan around vertex 0 and a triangle leave the
+/// gap (0, 1, 2) between them, touching at 1 and 2; `close_holes` may close no such gap, on
+/// this mesh and on the teapot, whose patches touch at vertices.
+#[test]
+fn close_holes_never_joins_surfaces() {
+    let c = vec![
+        0.0, 0.0, 0.0, // 0: the fan's centre
+        1.0, 0.0, 0.0, // 1: shared
+        0.0, 1.0, 0.0, // 2: shared
+        -0.8, 0.5, 0.0, // 3
+        -0.6, -0.6, 0.0, // 4
+        0.5, -0.8, 0.0, // 5
+        1.0, 1.0, 0.0, // 6: the triangle's far corner
+    ];
+    let t = vec![[0, 2, 3], [0, 3, 4], [0, 4, 5], [0, 5, 1], [2, 1, 6]];
+    let touching = umesh::TriMesh::new(3, c, t).unwrap();
+    let teapot = umesh::io::read(Path::new("../shared/data/meshes/teapot.obj")).unwrap();
+    for (m, name, targets) in [
+        (&touching, "touching", &[1usize, 3][..]),
+        (&teapot, "teapot", &[600, 60, 4][..]),
+    ] {
+        let t0 = umesh::topology(m);
+        for &target in targets {
+            let o = SimplifyOptions {
+                target_triangles: target,
+                close_holes: true,
+                ..Default::default()
+            };
+            let s = simplify(m, &o).unwrap().mesh;
+            let t1 = umesh::topology(&s);
+            assert_eq!(t1.num_components, t0.num_components, "{name} to {target}");
+            assert_eq!(t1.genus, t0.genus, "{name} to {target}");
+            assert!(
+                t1.num_boundary_loops <= t0.num_boundary_loops,
+                "{name} to {target}"
+            );
+        }
+    }
+}

@@ -66,7 +66,8 @@ pub struct umesh_simplify_options {
     /// UMESH_SIMPLIFY_QUADRIC (default) or UMESH_SIMPLIFY_DISTANCE.
     pub criterion: i32,
     /// Non-zero: a hole whose boundary has shrunk to three edges may close (one collapse joins
-    /// its other two sides into an interior edge; the boundary loop goes, the genus stays).
+    /// its other two sides into an interior edge; the boundary loop goes, the genus and the
+    /// components stay: a gap between surfaces that touch at a vertex never closes).
     /// 0 (default): every boundary loop is kept. Edge and half-edge collapse only, with
     /// lock_boundary 0.
     pub close_holes: i32,

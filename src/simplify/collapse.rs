@@ -109,6 +109,9 @@ pub(super) struct State<'a> {
     /// Remeshing mode (shortest, longest): only edges shorter than the first collapse, shortest
     /// first, to their midpoint, and no edge may come out longer than the second.
     pub(super) lengths: Option<(f64, f64)>,
+    /// The input's pinch points (see `setup`), which stay where they are, and so stay pinch
+    /// points: no collapse makes one.
+    pub(super) pinched: Vec<bool>,
 }
 
 /// An undirected edge's key: its ends, lower first.

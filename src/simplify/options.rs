@@ -53,8 +53,9 @@ pub struct SimplifyOptions {
     pub lock_boundary: bool,
     /// A hole whose boundary has shrunk to three edges may close: the collapse of one of its
     /// edges joins the other two into one interior edge, and the boundary loop is gone (the
-    /// genus is kept all the same). Off: every boundary loop is kept. Edge and half-edge
-    /// collapse only, with the boundary free to move.
+    /// genus and the components are kept all the same: a gap between surfaces that touch at a
+    /// vertex never closes). Off: every boundary loop is kept. Edge and half-edge collapse
+    /// only, with the boundary free to move.
     pub close_holes: bool,
     /// Edges whose two triangles meet at more than this dihedral angle, degrees, are features
     /// kept like the boundary (0: no features): their vertices stay on them, corners where

@@ -205,7 +205,10 @@ pub(super) fn start<'a, 'm>(
             locked[v] = true;
         }
     }
-    lock_pinched(&tris, twins.as_deref(), &vt, &mut locked);
+    let pinched = pinch_points(&tris, twins.as_deref(), &vt);
+    for (l, &p) in locked.iter_mut().zip(&pinched) {
+        *l |= p;
+    }
     // A vertex is constrained when a boundary or feature line runs through it.
     for (v, (&l, &n)) in verts.iter_mut().zip(locked.iter().zip(&line_count)) {
         v.locked = l;
@@ -263,26 +266,28 @@ pub(super) fn start<'a, 'm>(
         },
         input_pos,
         lengths,
+        pinched,
     };
     (s, twins, diag)
 }
 
-/// Locks the vertices whose triangles form more than one fan (pinch points): the link
-/// condition assumes a disk or half-disk around each vertex.
-fn lock_pinched<F: std::ops::Deref<Target = [u32]>>(
+/// The vertices whose triangles form more than one fan (pinch points). They never move, as the
+/// link condition assumes a disk or half-disk around each vertex; and a gap with one at a corner
+/// may lie between two surfaces that touch there, which closing it would join.
+fn pinch_points<F: std::ops::Deref<Target = [u32]>>(
     tris: &[[u32; 3]],
     twins: Option<&[u32]>,
     vt: &[F],
-    locked: &mut [bool],
-) {
+) -> Vec<bool> {
+    let mut pinched = vec![false; vt.len()];
     let fans =
         twins.map(|t| crate::mesh::connectivity::Connectivity::from_twins(tris, vt.len(), t));
     for (v, ts) in vt.iter().enumerate() {
-        if ts.len() < 2 || locked[v] {
+        if ts.len() < 2 {
             continue;
         }
         if let Some(c) = &fans {
-            locked[v] |= !c.is_one_fan(v);
+            pinched[v] = !c.is_one_fan(v);
             continue;
         }
         let mut uf = UnionFind::new(ts.len());
@@ -299,10 +304,9 @@ fn lock_pinched<F: std::ops::Deref<Target = [u32]>>(
             }
         }
         let root = uf.find(0);
-        if (1..ts.len() as u32).any(|i| uf.find(i) != root) {
-            locked[v] = true;
-        }
+        pinched[v] = (1..ts.len() as u32).any(|i| uf.find(i) != root);
     }
+    pinched
 }
 
 /// Calls `f` with the ends of every undirected edge (as its first half-edge runs) and its
@@ -364,10 +368,8 @@ mod tests {
             let tris = m.triangles();
             let vt = crate::mesh::edges::vertex_triangles(tris, m.num_vertices());
             let twins = m.twins_once().expect("consistent surfaces have twins");
-            let mut by_walk = vec![false; m.num_vertices()];
-            let mut by_grouping = vec![false; m.num_vertices()];
-            lock_pinched(tris, Some(&twins), &vt, &mut by_walk);
-            lock_pinched(tris, None, &vt, &mut by_grouping);
+            let by_walk = pinch_points(tris, Some(&twins), &vt);
+            let by_grouping = pinch_points(tris, None, &vt);
             assert_eq!(by_walk, by_grouping);
             let locked: Vec<usize> = (0..by_walk.len()).filter(|&v| by_walk[v]).collect();
             assert_eq!(locked, expect.into_iter().collect::<Vec<_>>());

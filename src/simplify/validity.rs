@@ -93,10 +93,13 @@ impl State<'_> {
     /// Where holes may close and boundary edge (k, r), of the one triangle `shared`, is a side
     /// of a hole of three edges: the hole's third corner. The collapse then joins the hole's
     /// other two sides into one edge with a triangle on each side, so the surface stays
-    /// manifold and only the boundary loop goes.
+    /// manifold and only the boundary loop goes. No corner may be a pinch point: at a vertex of
+    /// one fan its two boundary edges are of one surface and one loop, so the three sides are
+    /// a whole loop of one surface; past a pinch point they may be of two surfaces touching
+    /// there, which the collapse would join along the new edge.
     fn closing_hole(&self, k: u32, r: u32, shared: &[u32]) -> Option<u32> {
         let &[t] = shared else { return None };
-        if !self.o.close_holes {
+        if !self.o.close_holes || self.pinched[k as usize] || self.pinched[r as usize] {
             return None;
         }
         let x = self.across(t, k, r);
@@ -105,7 +108,8 @@ impl State<'_> {
             .neighbours(r)
             .into_iter()
             .find(|&y| y != k && y != r && y != x && around_k.contains(&y))?;
-        (self.shared_count(k, w) == 1 && self.shared_count(r, w) == 1).then_some(w)
+        (!self.pinched[w as usize] && self.shared_count(k, w) == 1 && self.shared_count(r, w) == 1)
+            .then_some(w)
     }
 
     /// Whether collapse `p` keeps the mesh valid; where it closes a hole, the hole's third
