@@ -30,6 +30,17 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(STRICT_C -Wall -Wextra -pedantic -Werror)
 set(STRICT_CXX -Wall -Wextra -pedantic -Werror)
 
+# Each C API test runs again under valgrind, where it is installed: an invalid read or write, or
+# memory lost for good (definitely or indirectly), fails it.
+find_program(VALGRIND valgrind)
+function(add_valgrind_test name target)
+  if(VALGRIND)
+    add_test(NAME ${name}_valgrind
+      COMMAND "${VALGRIND}" --error-exitcode=1 --leak-check=full --errors-for-leak-kinds=definite,indirect
+              --show-leak-kinds=definite,indirect $<TARGET_FILE:${target}> ${ARGN})
+  endif()
+endfunction()
+
 # The header, alone, as C99 and as C++17.
 add_executable(header_c99 header_c99.c)
 target_compile_options(header_c99 PRIVATE ${STRICT_C})
@@ -40,31 +51,30 @@ target_compile_options(header_cxx17 PRIVATE ${STRICT_CXX})
 target_link_libraries(header_cxx17 PRIVATE umesh::umesh)
 add_test(NAME header_cxx17 COMMAND header_cxx17)
 
-# The whole handle API from C, with every bad input; and again under valgrind.
+# The whole handle API from C, with every bad input; and again under valgrind (in a scratch
+# directory of its own, as the two may run at once).
 add_executable(test_mesh_api test_mesh_api.c)
 target_compile_options(test_mesh_api PRIVATE ${STRICT_C})
 target_link_libraries(test_mesh_api PRIVATE umesh::umesh m)
 file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/scratch")
 add_test(NAME mesh_api COMMAND test_mesh_api "${CMAKE_CURRENT_BINARY_DIR}/scratch")
-find_program(VALGRIND valgrind)
-if(VALGRIND)
-  file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/scratch-valgrind")
-  add_test(NAME mesh_api_valgrind
-    COMMAND "${VALGRIND}" --error-exitcode=1 --leak-check=full --errors-for-leak-kinds=definite,indirect
-            --show-leak-kinds=definite,indirect $<TARGET_FILE:test_mesh_api> "${CMAKE_CURRENT_BINARY_DIR}/scratch-valgrind")
-endif()
+file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/scratch-valgrind")
+add_valgrind_test(mesh_api test_mesh_api "${CMAKE_CURRENT_BINARY_DIR}/scratch-valgrind")
 
 # The C++17 wrapper, warnings as errors.
 add_executable(test_cpp_wrapper test_cpp_wrapper.cpp)
 target_compile_options(test_cpp_wrapper PRIVATE ${STRICT_CXX})
 target_link_libraries(test_cpp_wrapper PRIVATE umesh::umesh)
 add_test(NAME cpp_wrapper COMMAND test_cpp_wrapper "${UMESH_DATA}" "${CMAKE_CURRENT_BINARY_DIR}/scratch")
+file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/scratch-valgrind-cpp")
+add_valgrind_test(cpp_wrapper test_cpp_wrapper "${UMESH_DATA}" "${CMAKE_CURRENT_BINARY_DIR}/scratch-valgrind-cpp")
 
 # The Delaunay API from C.
 add_executable(test_delaunay_api test_delaunay_api.c)
 target_compile_options(test_delaunay_api PRIVATE ${STRICT_C})
 target_link_libraries(test_delaunay_api PRIVATE umesh::umesh m)
 add_test(NAME delaunay_api COMMAND test_delaunay_api)
+add_valgrind_test(delaunay_api test_delaunay_api)
 
 # CGAL cross-checks, in one translation unit (CGAL compiles slowly).
 add_executable(cgal_crosscheck cgal_crosscheck.cpp)
@@ -76,12 +86,14 @@ add_executable(test_triangulate_api test_triangulate_api.c)
 target_compile_options(test_triangulate_api PRIVATE ${STRICT_C})
 target_link_libraries(test_triangulate_api PRIVATE umesh::umesh m)
 add_test(NAME triangulate_api COMMAND test_triangulate_api "${UMESH_DATA}")
+add_valgrind_test(triangulate_api test_triangulate_api "${UMESH_DATA}")
 
 # The graph API from C: orderings, partitions, schedules, halos, orientations, bad inputs.
 add_executable(test_graph_api test_graph_api.c)
 target_compile_options(test_graph_api PRIVATE ${STRICT_C})
 target_link_libraries(test_graph_api PRIVATE umesh::umesh m)
 add_test(NAME graph_api COMMAND test_graph_api)
+add_valgrind_test(graph_api test_graph_api)
 
 # Partitions against METIS, reverse Cuthill-McKee against Boost.Graph, one translation unit.
 add_executable(graph_crosscheck graph_crosscheck.cpp)
@@ -115,6 +127,9 @@ add_executable(cpp_simplify_partition ../examples/cpp_simplify_partition.cpp)
 target_compile_options(cpp_simplify_partition PRIVATE ${STRICT_CXX})
 target_link_libraries(cpp_simplify_partition PRIVATE umesh::umesh)
 add_test(NAME example_cpp_simplify_partition COMMAND cpp_simplify_partition "${UMESH_DATA}/meshes/fandisk.obj")
+add_valgrind_test(example_c_plate_rcm c_plate_rcm "${CMAKE_CURRENT_BINARY_DIR}/scratch-valgrind-cpp/plate.vtk")
+add_valgrind_test(example_fortran_plate_rcm fortran_plate_rcm)
+add_valgrind_test(example_cpp_simplify_partition cpp_simplify_partition "${UMESH_DATA}/meshes/fandisk.obj")
 add_test(NAME example_fortran_matches_c
   COMMAND "${CMAKE_COMMAND}" "-DA=$<TARGET_FILE:c_plate_rcm>" "-DB=$<TARGET_FILE:fortran_plate_rcm>"
           -P "${CMAKE_CURRENT_SOURCE_DIR}/same_output.cmake")
@@ -134,6 +149,7 @@ add_executable(test_process_api test_process_api.c)
 target_compile_options(test_process_api PRIVATE ${STRICT_C})
 target_link_libraries(test_process_api PRIVATE umesh::umesh)
 add_test(NAME process_api COMMAND test_process_api "${UMESH_DATA}")
+add_valgrind_test(process_api test_process_api "${UMESH_DATA}")
 
 # OpenMesh reads umesh's OFF/OBJ/STL/PLY and umesh reads OpenMesh's; one-rings and boundary loops
 # equal OpenMesh's circulators and boundary walks.

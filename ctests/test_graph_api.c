@@ -89,6 +89,9 @@ static void test_graphs_and_orderings(void) {
     umesh_csr nulladj = {2, xadj2, NULL, NULL, NULL};
     CHECK_ERR(umesh_graph_bandwidth(&nulladj, NULL, &band), UMESH_ERR_INVALID_ARGUMENT, "adjncy");
   }
+  umesh_graph_free(g);
+  /* A failing call writes NULL over whatever the output held (here an address of no graph). */
+  g = (umesh_graph *)&band;
   CHECK_ERR(umesh_mesh_graph(m, 5, &g), UMESH_ERR_INVALID_ARGUMENT, "kind");
   CHECK(g == NULL);
   umesh_graph_free(NULL);

@@ -46,5 +46,7 @@ program fortran_plate_rcm
   if (minval(ring) < 1 .or. maxval(ring) > nv) stop 10
   print '(a, i0, a, i0, a, i0, a, i0)', "vertices ", nv, " triangles ", nt, " bandwidth ", before, &
     " -> ", after
+  ! The arrays the module filled are the caller's: a main program's are not freed at its end.
+  deallocate (perm, part, ring, ring_tris)
   call umesh_mesh_free(mesh)
 end program fortran_plate_rcm
