@@ -2211,7 +2211,9 @@ struct umesh_simplify_options umesh_simplify_options_default(void);
  * folding sharper than 100 degrees where they did not before, no degenerate triangle, genus
  * unchanged, and boundary loops too unless close_holes lets three-edge holes close; boundary,
  * feature and locked vertices are kept as the options say. Vertices of non-manifold edges and
- * pinch vertices are never moved.
+ * pinch vertices are never moved. Degenerate caps of the input (a corner exactly inside the
+ * opposite side) are flipped away first (the side to the vertex across), which leaves the
+ * surface as it was (edge and half-edge collapse).
  *
  * input: read, not changed. options: must not be NULL (a stop criterion is needed).
  * out: receives a new mesh owned by the caller (umesh_mesh_free), NULL on failure; its
@@ -2266,7 +2268,8 @@ enum umesh_status umesh_simplify_progressive(const struct umesh_mesh *input,
 /**
  * The level of a progressive mesh that umesh_simplify with target_triangles = num_triangles
  * (and the same options) gives, in time linear in its size; num_triangles at or above the
- * input's count gives the input, below the coarsest level's count the coarsest level.
+ * input's count gives the input (its degenerate caps flipped away, as umesh_simplify does
+ * first), below the coarsest level's count the coarsest level.
  *
  * out: receives a new mesh owned by the caller (umesh_mesh_free), NULL on failure.
  * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (NULL arguments, num_triangles < 0).

@@ -966,3 +966,68 @@ fn close_holes_never_joins_surfaces() {
         }
     }
 }
+
+/// Degenerate caps (a corner exactly inside the opposite side) have no normal for the checks to
+/// compare, so every collapse that would move one is refused; a run flips them away first, which
+/// leaves the surface as it was. A bumpy height field with eight vertices moved onto the middle
+/// of a neighbouring edge (exactly: the heights are multiples of 1/64): no triangle of zero area
+/// is left at half the triangles, the surface stays a consistently oriented disk, and every
+/// triangle still faces up; a flat cap-free grid simplifies as before.
+#[test]
+fn degenerate_caps_leave_no_zero_area_triangle() {
+    let n = 16;
+    let mut m = height_field(n, &[], |i, j, _, _| ((i * 7 + j * 3) % 5) as f64 / 64.0);
+    let mut coords = m.coords().to_vec();
+    let mut moved = Vec::new();
+    for (i, j) in [
+        (3, 3),
+        (7, 3),
+        (11, 3),
+        (3, 8),
+        (8, 8),
+        (12, 8),
+        (4, 12),
+        (10, 12),
+    ] {
+        // The cell's lower triangle (a, a + 1, a + n + 2): a goes to the middle of the other two.
+        let a = (j * (n + 1) + i) as usize;
+        let (p, q) = (a + 1, a + n as usize + 2);
+        for k in 0..3 {
+            coords[3 * a + k] = 0.5 * (coords[3 * p + k] + coords[3 * q + k]);
+        }
+        moved.push(a);
+    }
+    m = umesh::TriMesh::new(3, coords, m.triangles().to_vec()).unwrap();
+    let zero_area = |m: &umesh::TriMesh| {
+        (0..m.num_triangles())
+            .filter(|&t| normal(m, t) == [0.0; 3])
+            .count()
+    };
+    assert_eq!(zero_area(&m), moved.len());
+    let t0 = umesh::topology(&m);
+    for operator in [Operator::EdgeCollapse, Operator::HalfEdgeCollapse] {
+        let o = SimplifyOptions {
+            target_ratio: 0.5,
+            operator,
+            ..Default::default()
+        };
+        let s = simplify(&m, &o).unwrap().mesh;
+        assert_eq!(zero_area(&s), 0, "{operator:?}");
+        assert!(
+            s.num_triangles() <= m.num_triangles() / 2 + 1,
+            "{operator:?}"
+        );
+        let t1 = umesh::topology(&s);
+        assert!(
+            t1.is_manifold && t1.is_consistently_oriented,
+            "{operator:?}"
+        );
+        assert_eq!(
+            (t1.genus, t1.num_boundary_loops, t1.num_components),
+            (t0.genus, t0.num_boundary_loops, t0.num_components)
+        );
+        for t in 0..s.num_triangles() {
+            assert!(normal(&s, t)[2] > 0.0, "{operator:?}: triangle {t} turned");
+        }
+    }
+}

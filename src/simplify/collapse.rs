@@ -325,7 +325,10 @@ impl State<'_> {
 }
 
 /// Simplifies `mesh` (2D or 3D) by edge collapses until the target triangle count, ratio or
-/// error is reached, whichever comes first.
+/// error is reached, whichever comes first. Under edge and half-edge collapse, degenerate caps
+/// (a corner exactly inside the opposite side) are flipped away first, which leaves the
+/// surface as it was: the checks could compare nothing with them, and would hold every edge
+/// at their corners.
 ///
 /// Errors: `InvalidArgument` for no stop criterion, a ratio outside [0, 1], a negative or
 /// non-finite error or angle, a normal deviation outside (0, 180], a locked vertex out of range.
@@ -389,7 +392,22 @@ pub(super) fn run(
     record: bool,
     lengths: Option<(f64, f64)>,
 ) -> (Simplified, Option<Vec<Record>>, bool) {
-    let (mut s, twins, diag) = super::setup::start(mesh, o, record, lengths);
+    // A mesh with degenerate caps starts from a copy with them flipped away (see `caps`).
+    let mut prepared = super::setup::prepare(mesh);
+    let flipped;
+    let mesh = match prepared
+        .maybe_caps
+        .then(|| super::caps::flip_caps(mesh))
+        .flatten()
+    {
+        Some(f) => {
+            flipped = f;
+            prepared = super::setup::prepare(&flipped);
+            &flipped
+        }
+        None => mesh,
+    };
+    let (mut s, twins, diag) = super::setup::start(mesh, prepared, o, record, lengths);
     let (nt, dim, planar) = (mesh.num_triangles(), mesh.dim(), s.planar);
     let goal = super::run::goal(o, nt);
     let max_error = super::run::max_error(o, diag);

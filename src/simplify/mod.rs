@@ -1,6 +1,7 @@
 //! Mesh simplification: quadric error edge collapse and half-edge collapse, and vertex
 //! removal, with validity and feature constraints.
 
+mod caps;
 mod collapse;
 mod compact;
 mod heap;

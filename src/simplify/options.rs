@@ -98,6 +98,8 @@ pub struct Simplified {
     pub vertex_origin: Vec<u32>,
     /// The input triangle each output triangle descends from (it kept that triangle's place and
     /// orientation through the collapses): per-triangle data such as region markers carry over.
+    /// A degenerate cap flipped away before the collapses hands its place to half of the
+    /// triangle across it, which then descends from the cap.
     pub triangle_origin: Vec<u32>,
     /// The largest error of a collapse made, relative to the bounding-box diagonal.
     pub error: f64,

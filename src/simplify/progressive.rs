@@ -50,9 +50,9 @@ impl Progressive {
     }
 
     /// The level [`simplify`](super::simplify) with the same options and `target_triangles = num_triangles`
-    /// gives (the input for `num_triangles` at or above its count, the coarsest level below
-    /// that), in time linear in the level's size: the collapses after it are undone from the
-    /// coarsest level.
+    /// gives (the input for `num_triangles` at or above its count, with any degenerate caps
+    /// flipped away as a run does first; the coarsest level below that), in time linear in the
+    /// level's size: the collapses after it are undone from the coarsest level.
     pub fn extract(&self, num_triangles: usize) -> TriMesh {
         use std::collections::HashMap;
         // The direct run stops after the first collapse that leaves at most num_triangles.

@@ -50,22 +50,61 @@ fn mean_area(normals: &[[f64; 3]]) -> f64 {
     if count > 0 { sum / count as f64 } else { 1.0 }
 }
 
+/// What a run starts from: the state, the input's twins (for the first queue entries) and its
+/// bounding-box diagonal.
+pub(super) type Start<'a, 'm> = (State<'a>, Option<std::borrow::Cow<'m, [u32]>>, f64);
+
+/// What the setup reads of the mesh first: the positions, the triangles and their normals, and
+/// whether a triangle may be degenerate (then the caller looks for caps to flip: see `caps`).
+pub(super) struct Prepared {
+    pos: Vec<[f64; 3]>,
+    tris: Vec<[u32; 3]>,
+    normals: Vec<[f64; 3]>,
+    pub(super) maybe_caps: bool,
+}
+
+/// The positions, triangles and normals of `mesh`.
+pub(super) fn prepare(mesh: &TriMesh) -> Prepared {
+    let pos: Vec<[f64; 3]> = (0..mesh.num_vertices()).map(|v| mesh.point3(v)).collect();
+    let tris: Vec<[u32; 3]> = mesh.triangles().to_vec();
+    // The normals tell, as they come, whether a triangle may be degenerate (rarely).
+    let mut maybe_caps = false;
+    let normals: Vec<[f64; 3]> = tris
+        .iter()
+        .map(|t| {
+            let p0 = pos[t[0] as usize];
+            let (u, v) = (sub(pos[t[1] as usize], p0), sub(pos[t[2] as usize], p0));
+            let n = cross(u, v);
+            maybe_caps |= !super::caps::apart(n, u, v);
+            n
+        })
+        .collect();
+    Prepared {
+        pos,
+        tris,
+        normals,
+        maybe_caps,
+    }
+}
+
 /// The state a run starts from: each vertex's quadrics, position and constraints, the fans,
 /// the boundary and feature lines; with the input's twins (for the first queue entries) and
-/// its bounding-box diagonal.
+/// its bounding-box diagonal. `prepared` is [`prepare`]'s of `mesh`.
 pub(super) fn start<'a, 'm>(
     mesh: &'m TriMesh,
+    prepared: Prepared,
     o: &'a SimplifyOptions,
     record: bool,
     lengths: Option<(f64, f64)>,
-) -> (State<'a>, Option<std::borrow::Cow<'m, [u32]>>, f64) {
+) -> Start<'a, 'm> {
     let nv = mesh.num_vertices();
     let nt = mesh.num_triangles();
     let dim = mesh.dim();
-    let pos: Vec<[f64; 3]> = (0..nv).map(|v| mesh.point3(v)).collect();
+    let Prepared {
+        pos, tris, normals, ..
+    } = prepared;
     let planar = dim == 2;
     let diag = super::run::bbox_diagonal(&pos);
-    let tris: Vec<[u32; 3]> = mesh.triangles().to_vec();
     let mut vt: Vec<Fan> = vec![Fan::new(); nv];
     for (t, tri) in tris.iter().enumerate() {
         for &v in tri {
@@ -85,15 +124,6 @@ pub(super) fn start<'a, 'm>(
         })
         .collect();
     let mut qe = ErrorQuadrics::new(nv, o.area_weighted);
-    let normals: Vec<[f64; 3]> = tris
-        .iter()
-        .map(|t| {
-            cross(
-                sub(pos[t[1] as usize], pos[t[0] as usize]),
-                sub(pos[t[2] as usize], pos[t[0] as usize]),
-            )
-        })
-        .collect();
     // Area weights count in mean triangles: the costs keep the scale of unit weights, against
     // which the tie-break is set, whatever the mesh's units (in its own units, the bunny's
     // areas of some 1e-6 made the tie-break outweigh most errors, so that shorter edges went
