@@ -1031,3 +1031,63 @@ fn degenerate_caps_leave_no_zero_area_triangle() {
         }
     }
 }
+
+/// Triangles whose normal is lost in rounding (corners on a line up to rounding, not exactly:
+/// no cap to flip) have no direction to check: no collapse may make one, and none that exists
+/// moves. Fandisk with the first corner of every seventh triangle moved to the rounded middle
+/// of the other two, with creases and the shape guard (where such a triangle once moved and
+/// faced against the input normals gathered at its corners, which debug builds assert after
+/// every run): every output triangle that is not an input triangle as it was has a normal well
+/// above its rounding.
+#[test]
+fn triangles_lost_in_rounding_never_move() {
+    let m = umesh::io::read(Path::new("../shared/data/meshes/fandisk.obj")).unwrap();
+    let mut coords = m.coords().to_vec();
+    let mut moved = std::collections::HashSet::new();
+    for t in m.triangles().iter().step_by(7) {
+        let [v, p, q] = t.map(|v| v as usize);
+        if [v, p, q].iter().any(|x| moved.contains(x)) {
+            continue;
+        }
+        for k in 0..3 {
+            coords[3 * v + k] = 0.5 * (coords[3 * p + k] + coords[3 * q + k]);
+        }
+        moved.extend([v, p, q]);
+    }
+    let m = umesh::TriMesh::new(3, coords, m.triangles().to_vec()).unwrap();
+    let lost = |m: &umesh::TriMesh, t: usize| {
+        let [a, b, c] = m.triangles()[t].map(|v| m.point3(v as usize));
+        let sq = |w: [f64; 3]| w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
+        let (u, w) = (
+            [b[0] - a[0], b[1] - a[1], b[2] - a[2]],
+            [c[0] - a[0], c[1] - a[1], c[2] - a[2]],
+        );
+        sq(normal(m, t)) <= 1e-24 * sq(u) * sq(w)
+    };
+    assert!((0..m.num_triangles()).filter(|&t| lost(&m, t)).count() > 100);
+    for (feature_angle_deg, min_angle_deg) in [(0.0, 0.0), (40.0, 5.0)] {
+        for target_ratio in [0.5, 0.1] {
+            let o = SimplifyOptions {
+                target_ratio,
+                feature_angle_deg,
+                min_angle_deg,
+                ..Default::default()
+            };
+            let s = simplify(&m, &o).unwrap();
+            for t in 0..s.mesh.num_triangles() {
+                let input = m.triangles()[s.triangle_origin[t] as usize];
+                let now = s.mesh.triangles()[t].map(|v| s.vertex_origin[v as usize]);
+                let unchanged = (0..3).any(|r| {
+                    [now[r], now[(r + 1) % 3], now[(r + 2) % 3]] == input
+                        && now.iter().enumerate().all(|(i, &v)| {
+                            s.mesh.point3(s.mesh.triangles()[t][i] as usize) == m.point3(v as usize)
+                        })
+                });
+                assert!(
+                    unchanged || !lost(&s.mesh, t),
+                    "{feature_angle_deg} {min_angle_deg} {target_ratio}: triangle {t}"
+                );
+            }
+        }
+    }
+}

@@ -1,17 +1,18 @@
-//! The checks a collapse must pass: the link condition (the two ends share exactly the
-//! neighbours opposite the edge, and no edge between those two bounds a triangle with each
-//! end, so the graph stays simple and manifold), no triangle whose normal turns by more than
-//! the bound or that becomes degenerate (in 2D, exact orientation tests), none facing against
-//! the input (the input triangle whose slot it holds, or the input's normals gathered at its
-//! corners), no two neighbours around the merged vertex folding sharper than 100 degrees where
-//! they did not before, no boundary loop shrinking to a triangle, and the constraints: boundary
-//! and feature vertices stay on their lines (or never move when locked), two constrained
-//! vertices are joined only along a constrained edge, corners and the caller's locked vertices
-//! never move, and an open feature line's ends move only along it (so that it may shorten, and
-//! a short one vanish); the pricing keeps those of the constraints that decide which end may
-//! move, by offering no collapse that breaks them. Genus and boundary loops are therefore kept,
-//! but for one exception the caller asks for (`close_holes`): a hole whose boundary has shrunk
-//! to three edges may close, its two other sides joined into one interior edge.
+//! The checks a collapse must pass: the link condition (the two ends share exactly the neighbours
+//! opposite the edge, and no edge between those two bounds a triangle with each end, so the graph
+//! stays simple and manifold), no triangle whose normal turns by more than the bound or that
+//! becomes degenerate (in 3D: whose normal is lost in the rounding of its cross product, so that no
+//! test could tell where it faces; in 2D, by exact orientation tests), none facing against the
+//! input (the input triangle whose slot it holds, or the input's normals gathered at its corners),
+//! no two neighbours around the merged vertex folding sharper than 100 degrees where they did not
+//! before, no boundary loop shrinking to a triangle, and the constraints: boundary and feature
+//! vertices stay on their lines (or never move when locked), two constrained vertices are joined
+//! only along a constrained edge, corners and the caller's locked vertices never move, and an open
+//! feature line's ends move only along it (so that it may shorten, and a short one vanish); the
+//! pricing keeps those of the constraints that decide which end may move, by offering no collapse
+//! that breaks them. Genus and boundary loops are therefore kept, but for one exception the caller
+//! asks for (`close_holes`): a hole whose boundary has shrunk to three edges may close, its two
+//! other sides joined into one interior edge.
 
 use super::collapse::{State, corner_of, fresh_epochs, has, key};
 use super::prefetch::prefetch;
@@ -215,9 +216,15 @@ impl State<'_> {
                     }
                 } else {
                     let old = cross(sub(px, pc), sub(py, pc));
-                    let new = cross(sub(px, p.pos), sub(py, p.pos));
+                    let (u, v) = (sub(px, p.pos), sub(py, p.pos));
+                    let new = cross(u, v);
                     let (ln, lo) = (norm(new), norm(old));
-                    if ln.is_nan() || ln == 0.0 || dot(new, old) <= self.cos_dev * ln * lo {
+                    // A new normal within rounding of zero has no direction to check: the
+                    // triangle is degenerate as far as these tests can tell.
+                    if ln.is_nan()
+                        || !super::caps::apart(new, u, v)
+                        || dot(new, old) <= self.cos_dev * ln * lo
+                    {
                         return false;
                     }
                     // Small turns add up: never past a right angle from the input either.
@@ -277,8 +284,19 @@ pub(super) fn faces_along_gathered(s: &State) -> bool {
         if !s.alive[t] || tri.iter().all(|&v| s.changed_at[v as usize] == 0) {
             return true;
         }
+        // The normal from the corner where it is least rounded (the checks took it from the
+        // merged vertex, where it was well above its rounding).
         let [a, b, c] = tri.map(|v| s.v[v as usize].pos);
-        let n = cross(sub(b, a), sub(c, a)).map(|x| x as f32);
+        let n = [(a, b, c), (b, c, a), (c, a, b)]
+            .map(|(p, q, r)| {
+                let (u, v) = (sub(q, p), sub(r, p));
+                let n = cross(u, v);
+                (dot(n, n) / (dot(u, u) * dot(v, v)), n)
+            })
+            .into_iter()
+            .max_by(|x, y| x.0.total_cmp(&y.0))
+            .map_or([0.0; 3], |(_, n)| n)
+            .map(|x| x as f32);
         let g = tri.map(|v| s.v[v as usize].gathered);
         let g = [0, 1, 2].map(|i| g[0][i] + g[1][i] + g[2][i]);
         let d = n[0] * g[0] + n[1] * g[1] + n[2] * g[2];
