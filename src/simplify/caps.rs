@@ -144,8 +144,9 @@ pub(super) fn flip_caps(mesh: &TriMesh) -> Option<TriMesh> {
     if flipped == 0 {
         return None;
     }
-    // The coordinates and the corners stay valid: only the triangles changed.
-    Some(TriMesh::new(mesh.dim(), mesh.coords().to_vec(), tris).expect("a flip keeps indices"))
+    // Every index stays in range and every new triangle has three corners (d is neither a nor
+    // b, nor c), so the checks pass; were one to fail, the run would keep the caps.
+    TriMesh::new(mesh.dim(), mesh.coords().to_vec(), tris).ok()
 }
 
 #[cfg(test)]
