@@ -972,7 +972,7 @@ fn close_holes_never_joins_surfaces() {
 /// leaves the surface as it was. A bumpy height field with eight vertices moved onto the middle
 /// of a neighbouring edge (exactly: the heights are multiples of 1/64): no triangle of zero area
 /// is left at half the triangles, the surface stays a consistently oriented disk, and every
-/// triangle still faces up; a flat cap-free grid simplifies as before.
+/// triangle still faces up.
 #[test]
 fn degenerate_caps_leave_no_zero_area_triangle() {
     let n = 16;
@@ -1055,14 +1055,20 @@ fn triangles_lost_in_rounding_never_move() {
         moved.extend([v, p, q]);
     }
     let m = umesh::TriMesh::new(3, coords, m.triangles().to_vec()).unwrap();
+    // Lost from every corner: the normal's rounding is below 1e-24 of the sides' squares.
     let lost = |m: &umesh::TriMesh, t: usize| {
         let [a, b, c] = m.triangles()[t].map(|v| m.point3(v as usize));
         let sq = |w: [f64; 3]| w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
-        let (u, w) = (
-            [b[0] - a[0], b[1] - a[1], b[2] - a[2]],
-            [c[0] - a[0], c[1] - a[1], c[2] - a[2]],
-        );
-        sq(normal(m, t)) <= 1e-24 * sq(u) * sq(w)
+        let d = |p: [f64; 3], q: [f64; 3]| [q[0] - p[0], q[1] - p[1], q[2] - p[2]];
+        [(a, b, c), (b, c, a), (c, a, b)].iter().all(|&(p, q, r)| {
+            let (u, w) = (d(p, q), d(p, r));
+            let n = [
+                u[1] * w[2] - u[2] * w[1],
+                u[2] * w[0] - u[0] * w[2],
+                u[0] * w[1] - u[1] * w[0],
+            ];
+            sq(n) <= 1e-24 * sq(u) * sq(w)
+        })
     };
     assert!((0..m.num_triangles()).filter(|&t| lost(&m, t)).count() > 100);
     for (feature_angle_deg, min_angle_deg) in [(0.0, 0.0), (40.0, 5.0)] {
