@@ -46,15 +46,21 @@ fn shared_meshes_keep_their_topology() {
 
 fn normal(m: &umesh::TriMesh, t: usize) -> [f64; 3] {
     let [a, b, c] = m.triangles()[t].map(|v| m.point3(v as usize));
+    sides_and_normal(a, b, c).2
+}
+
+/// The sides from `a` to `b` and to `c`, and their cross product.
+fn sides_and_normal(a: [f64; 3], b: [f64; 3], c: [f64; 3]) -> ([f64; 3], [f64; 3], [f64; 3]) {
     let (u, w) = (
         [b[0] - a[0], b[1] - a[1], b[2] - a[2]],
         [c[0] - a[0], c[1] - a[1], c[2] - a[2]],
     );
-    [
+    let n = [
         u[1] * w[2] - u[2] * w[1],
         u[2] * w[0] - u[0] * w[2],
         u[0] * w[1] - u[1] * w[0],
-    ]
+    ];
+    (u, w, n)
 }
 
 #[test]
@@ -1059,14 +1065,8 @@ fn triangles_lost_in_rounding_never_move() {
     let lost = |m: &umesh::TriMesh, t: usize| {
         let [a, b, c] = m.triangles()[t].map(|v| m.point3(v as usize));
         let sq = |w: [f64; 3]| w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
-        let d = |p: [f64; 3], q: [f64; 3]| [q[0] - p[0], q[1] - p[1], q[2] - p[2]];
         [(a, b, c), (b, c, a), (c, a, b)].iter().all(|&(p, q, r)| {
-            let (u, w) = (d(p, q), d(p, r));
-            let n = [
-                u[1] * w[2] - u[2] * w[1],
-                u[2] * w[0] - u[0] * w[2],
-                u[0] * w[1] - u[1] * w[0],
-            ];
+            let (u, w, n) = sides_and_normal(p, q, r);
             sq(n) <= 1e-24 * sq(u) * sq(w)
         })
     };
