@@ -23,6 +23,15 @@ fn coord(p: [f64; 2]) -> Coord<f64> {
     Coord { x: p[0], y: p[1] }
 }
 
+/// Whether `a`, `b` and `c` lie exactly on one line: each projection onto a coordinate plane
+/// is collinear (points of a planar mesh, with z = 0, need only the first). Most triples fail
+/// the first test.
+pub fn collinear(a: [f64; 3], b: [f64; 3], c: [f64; 3]) -> bool {
+    [(0, 1), (1, 2), (2, 0)]
+        .iter()
+        .all(|&(i, j)| orient2d([a[i], a[j]], [b[i], b[j]], [c[i], c[j]]) == 0.0)
+}
+
 /// The sign of the orientation of `a`, `b`, `c`: positive when they turn counter-clockwise,
 /// negative when clockwise, zero exactly when they are collinear.
 #[inline(always)]

@@ -100,14 +100,7 @@ pub fn triangle_quality(mesh: &TriMesh, t: usize) -> TriangleQuality {
 /// on all three coordinate planes).
 pub fn is_degenerate(mesh: &TriMesh, t: usize) -> bool {
     let [a, b, c] = mesh.triangles()[t].map(|v| mesh.point3(v as usize));
-    let planes: &[(usize, usize)] = if mesh.dim() == 2 {
-        &[(0, 1)]
-    } else {
-        &[(0, 1), (1, 2), (2, 0)]
-    };
-    planes
-        .iter()
-        .all(|&(i, j)| crate::geom::orient2d([a[i], a[j]], [b[i], b[j]], [c[i], c[j]]) == 0.0)
+    crate::geom::predicates::collinear(a, b, c)
 }
 
 /// Statistics of every triangle of `mesh`, with the per-triangle measures when `per_triangle`.

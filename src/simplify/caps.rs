@@ -6,16 +6,8 @@
 //! the neighbour across at the middle corner instead: two triangles of the neighbour's plane
 //! and orientation that cover the same surface, so nothing of the geometry changes.
 
-use crate::geom::predicates::orient2d;
+use crate::geom::predicates::collinear;
 use crate::mesh::TriMesh;
-
-/// Whether `a`, `b` and `c` lie exactly on one line: each projection onto a coordinate plane is
-/// (most triangles fail the first test, so this costs one orientation test each).
-fn collinear(a: [f64; 3], b: [f64; 3], c: [f64; 3]) -> bool {
-    [(0, 1), (1, 2), (2, 0)]
-        .iter()
-        .all(|&(i, j)| orient2d([a[i], a[j]], [b[i], b[j]], [c[i], c[j]]) == 0.0)
-}
 
 /// Whether the rounded cross product of `b - a` and `c - a` is too long for the three to be on
 /// one line (for points on a line each of its components is a rounding error, a few units in
