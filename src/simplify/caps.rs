@@ -9,23 +9,11 @@
 use crate::geom::predicates::collinear;
 use crate::mesh::TriMesh;
 
-/// Whether the rounded cross product of `b - a` and `c - a` is too long for the three to be on
-/// one line (for points on a line each of its components is a rounding error, a few units in
-/// the last place of the product of the sides' lengths; the bound here is some hundred thousand
-/// times that). A filter in front of the exact test: it only ever answers that they are not.
-fn surely_apart(a: [f64; 3], b: [f64; 3], c: [f64; 3]) -> bool {
-    let u = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
-    let v = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
-    let n = [
-        u[1] * v[2] - u[2] * v[1],
-        u[2] * v[0] - u[0] * v[2],
-        u[0] * v[1] - u[1] * v[0],
-    ];
-    apart(n, u, v)
-}
-
-/// [`surely_apart`] for sides `u` and `v` from one corner and `n`, their cross product as
-/// rounded (the triangle's normal, which a run computes anyway).
+/// Whether the cross product `n` of sides `u` and `v` from one corner, as rounded, is too long
+/// for the three corners to be on one line (for points on a line each of its components is a
+/// rounding error, a few units in the last place of the product of the sides' lengths; the
+/// bound here is some hundred thousand times that). A filter in front of the exact test: it
+/// only ever answers that they are not.
 pub(super) fn apart(n: [f64; 3], u: [f64; 3], v: [f64; 3]) -> bool {
     let square = |w: [f64; 3]| w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
     square(n) > 1e-24 * square(u) * square(v)
@@ -51,33 +39,23 @@ fn holding(tris: &[[u32; 3]], fan: &[u32], v: u32) -> Vec<u32> {
 }
 
 /// `mesh` with every cap that can be flipped flipped (see the module), or None when it has
-/// none. A cap stays where its long side is a boundary or non-manifold edge, where the triangle
-/// across is degenerate too or turns the other way, or where its middle corner is joined to
-/// the vertex across already. Triangle slots keep their number: the cap's and its neighbour's
-/// hold the two new triangles.
-pub(super) fn flip_caps(mesh: &TriMesh) -> Option<TriMesh> {
-    let (coords, dim) = (mesh.coords(), mesh.dim());
-    let p = |v: u32| {
-        let i = dim * v as usize;
-        [
-            coords[i],
-            coords[i + 1],
-            if dim == 3 { coords[i + 2] } else { 0.0 },
-        ]
-    };
+/// none; `maybe` are the triangles [`apart`] could not rule out (the others are no caps). A cap
+/// stays where its long side is a boundary or non-manifold edge, where the triangle across is
+/// degenerate too or turns the other way, or where its middle corner is joined to the vertex
+/// across already. Triangle slots keep their number: the cap's and its neighbour's hold the two
+/// new triangles.
+pub(super) fn flip_caps(mesh: &TriMesh, maybe: &[u32]) -> Option<TriMesh> {
+    let p = |v: u32| mesh.point3(v as usize);
     // Three distinct points on a line: one lies strictly between the others.
     let degenerate = |t: [u32; 3]| {
         let [a, b, c] = t.map(p);
         collinear(a, b, c) && a != b && b != c && c != a
     };
-    // Every triangle passes the filter; only the few it cannot rule out are tested exactly.
-    let mut caps = Vec::new();
-    for (t, tri) in mesh.triangles().iter().enumerate() {
-        let [a, b, c] = tri.map(p);
-        if !surely_apart(a, b, c) && degenerate(*tri) {
-            caps.push(t as u32);
-        }
-    }
+    let caps: Vec<u32> = maybe
+        .iter()
+        .copied()
+        .filter(|&t| degenerate(mesh.triangles()[t as usize]))
+        .collect();
     if caps.is_empty() {
         return None;
     }
@@ -145,6 +123,11 @@ pub(super) fn flip_caps(mesh: &TriMesh) -> Option<TriMesh> {
 mod tests {
     use super::*;
 
+    /// Every triangle of `m`, as candidates.
+    fn all(m: &TriMesh) -> Vec<u32> {
+        (0..m.num_triangles() as u32).collect()
+    }
+
     /// The unit square: below its diagonal two triangles meeting at the diagonal's middle
     /// (vertex 4), the cap (4, 2, 0) along the diagonal, and the triangle above. The cap flips
     /// into (4, 2, 3) and (4, 3, 0): four triangles around vertex 4, the same square, every
@@ -157,16 +140,19 @@ mod tests {
         ];
         let t = vec![[0, 1, 4], [1, 2, 4], [4, 2, 0], [0, 2, 3]];
         let m = TriMesh::new(3, c, t).unwrap();
-        let f = flip_caps(&m).expect("one cap");
+        let f = flip_caps(&m, &all(&m)).expect("one cap");
         assert_eq!(f.triangles(), &[[0, 1, 4], [1, 2, 4], [4, 2, 3], [4, 3, 0]]);
         let topo = crate::topology(&f);
         assert!(topo.is_manifold && topo.is_consistently_oriented);
         assert_eq!(topo.num_boundary_loops, 1);
-        assert!(flip_caps(&f).is_none());
+        assert!(flip_caps(&f, &all(&f)).is_none());
         // The same square in the plane flips alike.
         let flat: Vec<f64> = m.coords().chunks(3).flat_map(|p| [p[0], p[1]]).collect();
         let planar = TriMesh::new(2, flat, m.triangles().to_vec()).unwrap();
-        assert_eq!(flip_caps(&planar).unwrap().triangles(), f.triangles());
+        assert_eq!(
+            flip_caps(&planar, &all(&planar)).unwrap().triangles(),
+            f.triangles()
+        );
         // A cap whose long side is the boundary stays.
         let open = TriMesh::new(
             3,
@@ -174,6 +160,6 @@ mod tests {
             vec![[0, 1, 4], [1, 2, 4], [4, 2, 0]],
         )
         .unwrap();
-        assert!(flip_caps(&open).is_none());
+        assert!(flip_caps(&open, &all(&open)).is_none());
     }
 }

@@ -395,11 +395,7 @@ pub(super) fn run(
     // A mesh with degenerate caps starts from a copy with them flipped away (see `caps`).
     let mut prepared = super::setup::prepare(mesh);
     let flipped;
-    let mesh = match prepared
-        .maybe_caps
-        .then(|| super::caps::flip_caps(mesh))
-        .flatten()
-    {
+    let mesh = match super::caps::flip_caps(mesh, &prepared.maybe_caps) {
         Some(f) => {
             flipped = f;
             prepared = super::setup::prepare(&flipped);

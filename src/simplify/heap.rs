@@ -119,7 +119,9 @@ impl Queue {
     }
 
     /// The cheapest entry, removed; `current` tells which of the list's entries are worth
-    /// keeping when the run is refilled.
+    /// keeping when the run is refilled. Inline: out of line (as the compiler chose when the
+    /// run grew), the call cost 1 % of the bunny's instructions.
+    #[inline]
     pub fn pop(&mut self, mut current: impl FnMut(&Entry) -> bool) -> Option<Entry> {
         loop {
             match self.front() {

@@ -55,27 +55,30 @@ fn mean_area(normals: &[[f64; 3]]) -> f64 {
 pub(super) type Start<'a, 'm> = (State<'a>, Option<std::borrow::Cow<'m, [u32]>>, f64);
 
 /// What the setup reads of the mesh first: the positions, the triangles and their normals, and
-/// whether a triangle may be degenerate (then the caller looks for caps to flip: see `caps`).
+/// the triangles that may be degenerate (where the caller looks for caps to flip: see `caps`).
 pub(super) struct Prepared {
     pos: Vec<[f64; 3]>,
     tris: Vec<[u32; 3]>,
     normals: Vec<[f64; 3]>,
-    pub(super) maybe_caps: bool,
+    pub(super) maybe_caps: Vec<u32>,
 }
 
 /// The positions, triangles and normals of `mesh`.
 pub(super) fn prepare(mesh: &TriMesh) -> Prepared {
     let pos: Vec<[f64; 3]> = (0..mesh.num_vertices()).map(|v| mesh.point3(v)).collect();
     let tris: Vec<[u32; 3]> = mesh.triangles().to_vec();
-    // The normals tell, as they come, whether a triangle may be degenerate (rarely).
-    let mut maybe_caps = false;
+    // The normals tell, as they come, which triangles may be degenerate (rarely any).
+    let mut maybe_caps = Vec::new();
     let normals: Vec<[f64; 3]> = tris
         .iter()
-        .map(|t| {
-            let p0 = pos[t[0] as usize];
-            let (u, v) = (sub(pos[t[1] as usize], p0), sub(pos[t[2] as usize], p0));
+        .enumerate()
+        .map(|(t, tri)| {
+            let p0 = pos[tri[0] as usize];
+            let (u, v) = (sub(pos[tri[1] as usize], p0), sub(pos[tri[2] as usize], p0));
             let n = cross(u, v);
-            maybe_caps |= !super::caps::apart(n, u, v);
+            if !super::caps::apart(n, u, v) {
+                maybe_caps.push(t as u32);
+            }
             n
         })
         .collect();
