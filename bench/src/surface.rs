@@ -8,6 +8,11 @@ use umesh::TriMesh;
 use umesh::geom::nearest::SurfaceGrid;
 use umesh::geom::vec3::{P3 as P, div, dot, min_angle, sub, triangle_normal};
 
+/// The middle of segment (p, q) (the same whichever end comes first).
+fn mid(p: P, q: P) -> P {
+    div([p[0] + q[0], p[1] + q[1], p[2] + q[2]], 2.0)
+}
+
 /// A triangle surface with a grid for nearest-triangle queries.
 pub struct Surface {
     grid: SurfaceGrid,
@@ -35,20 +40,38 @@ impl Surface {
             .map_or((u32::MAX, f64::INFINITY), |n| (n.triangle, n.dist2))
     }
 
-    /// Points on each triangle: its centroid, the middle of its first edge and its first
-    /// corner (the three the RMS figure averages over, alike for every triangle), then its
-    /// other corners and edge middles, which only the largest distance takes (so that a spike
-    /// at a vertex counts whichever triangle lists it first).
-    fn samples(&self) -> impl Iterator<Item = [P; 7]> + '_ {
-        let mid = |p: P, q: P| div([p[0] + q[0], p[1] + q[1], p[2] + q[2]], 2.0);
+    /// Points on each triangle that the RMS figure averages over, alike for every triangle:
+    /// its centroid, the middle of its first edge and its first corner.
+    fn samples(&self) -> impl Iterator<Item = [P; 3]> + '_ {
         self.grid.triangles().iter().map(move |tri| {
             let [a, b, c] = tri.map(|v| self.grid.points()[v as usize]);
             let centroid = div(
                 [a[0] + b[0] + c[0], a[1] + b[1] + c[1], a[2] + b[2] + c[2]],
                 3.0,
             );
-            [centroid, mid(a, b), a, b, c, mid(b, c), mid(c, a)]
+            [centroid, mid(a, b), a]
         })
+    }
+
+    /// Every corner and every edge's middle, once each, which the largest distance takes
+    /// besides the samples (so that a spike at a vertex counts whichever triangle lists it
+    /// first).
+    fn corners_and_middles(&self) -> Vec<P> {
+        let points = self.grid.points();
+        let mut corner = vec![false; points.len()];
+        let mut edges = std::collections::HashSet::new();
+        for tri in self.grid.triangles() {
+            for i in 0..3 {
+                let (a, b) = (tri[i], tri[(i + 1) % 3]);
+                corner[a as usize] = true;
+                edges.insert((a.min(b), a.max(b)));
+            }
+        }
+        let corners = (0..points.len()).filter(|&v| corner[v]).map(|v| points[v]);
+        let middles = edges
+            .into_iter()
+            .map(|(a, b)| mid(points[a as usize], points[b as usize]));
+        corners.chain(middles).collect()
     }
 
     fn normal(&self, t: u32) -> P {
@@ -131,15 +154,14 @@ pub struct Comparison {
 pub fn compare(a: &Surface, b: &Surface) -> Comparison {
     let one = |from: &Surface, to: &Surface| {
         let (mut mx, mut sum, mut count) = (0.0f64, 0.0, 0usize);
-        for points in from.samples() {
-            for (i, q) in points.into_iter().enumerate() {
-                let d = to.nearest(q).1;
-                mx = mx.max(d);
-                if i < 3 {
-                    sum += d;
-                    count += 1;
-                }
-            }
+        for q in from.samples().flatten() {
+            let d = to.nearest(q).1;
+            mx = mx.max(d);
+            sum += d;
+            count += 1;
+        }
+        for q in from.corners_and_middles() {
+            mx = mx.max(to.nearest(q).1);
         }
         (mx.sqrt(), (sum / count.max(1) as f64).sqrt())
     };
