@@ -191,6 +191,18 @@ fn errors_carry_the_message_and_status() {
     std::fs::remove_file(&bad).unwrap();
 }
 
+/// `umesh simplify INPUT OUT STOP...` with the `extra` options after.
+fn simplify_args<'a>(
+    input: &'a str,
+    out: &'a str,
+    stop: [&'a str; 2],
+    extra: &[&'a str],
+) -> Vec<&'a str> {
+    let mut args = vec!["simplify", input, out, stop[0], stop[1]];
+    args.extend_from_slice(extra);
+    args
+}
+
 #[test]
 fn simplify_takes_its_options_and_names_a_bad_one() {
     let dir = std::env::temp_dir().join(format!("umesh-cli-simplify-{}", std::process::id()));
@@ -218,15 +230,12 @@ fn simplify_takes_its_options_and_names_a_bad_one() {
     // Each option changes the result on its own.
     let result = |extra: &[&str]| {
         let path = dir.join("variant.obj");
-        let mut args = vec![
-            "simplify",
+        ok(&simplify_args(
             &input,
             path.to_str().unwrap(),
-            "--triangles",
-            "2000",
-        ];
-        args.extend_from_slice(extra);
-        ok(&args);
+            ["--triangles", "2000"],
+            extra,
+        ));
         std::fs::read(&path).unwrap()
     };
     let plain = result(&[]);
@@ -237,15 +246,12 @@ fn simplify_takes_its_options_and_names_a_bad_one() {
     // is letting holes close while the boundary is held.
     let refused = dir.join("refused.obj");
     let refuse = |extra: &[&str], says: &str| {
-        let mut args = vec![
-            "simplify",
+        let run = umesh(&simplify_args(
             &input,
             refused.to_str().unwrap(),
-            "--ratio",
-            "0.5",
-        ];
-        args.extend_from_slice(extra);
-        let run = umesh(&args);
+            ["--ratio", "0.5"],
+            extra,
+        ));
         assert_eq!(run.status.code(), Some(1)); // UMESH_ERR_INVALID_ARGUMENT
         let err = String::from_utf8(run.stderr).unwrap();
         assert!(err.contains(says), "{err}");
