@@ -463,7 +463,25 @@ pub(super) fn run(
             continue;
         }
         if !s.valid(&mut plan) {
-            continue;
+            // Another position of the same collapse may pass: taken while no dearer than the
+            // next entry, else queued at its cost, to be found again in its turn (the next
+            // entry is no cheaper than this one's key, so one that comes back is taken).
+            let Some(other) = s
+                .other_positions(&plan)
+                .into_iter()
+                .find_map(|mut o| s.valid(&mut o).then_some(o))
+            else {
+                continue;
+            };
+            let later = Entry::new(other.cost * inv_diag * inv_diag, a, b, s.time);
+            if queue.peek().is_some_and(|n| !later.no_dearer_than(n)) {
+                queue.push(later);
+                continue;
+            }
+            if other.error > max_error {
+                continue;
+            }
+            plan = other;
         }
         count -= s.apply(&plan);
         if let Some(last) = s.log.as_mut().and_then(|l| l.last_mut()) {

@@ -25,6 +25,11 @@ impl Entry {
         let key = (cost.max(0.0) as f32).to_bits();
         Entry { key, a, b, time }
     }
+
+    /// Whether this entry comes no later than `o` in the queue's order.
+    pub fn no_dearer_than(&self, o: &Entry) -> bool {
+        self.key <= o.key
+    }
 }
 
 const ARITY: usize = 4;

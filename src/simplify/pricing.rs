@@ -80,6 +80,43 @@ impl State<'_> {
         Some(plan)
     }
 
+    /// Where the checks refuse plan `p`, the same collapse to the edge's ends and midpoint,
+    /// cheapest first: for edge collapse by quadric cost with both ends free (elsewhere the
+    /// pricing offers no other position it would take). Without them a collapse whose best
+    /// position folds a triangle is lost for good, and a small closed part, whose quadric's
+    /// least point lies inside it, stalls the run short of its target.
+    pub(super) fn other_positions(&self, p: &Plan) -> smallvec::SmallVec<[Plan; 3]> {
+        let mut out = smallvec::SmallVec::new();
+        let (va, vb) = (&self.v[p.keep as usize], &self.v[p.remove as usize]);
+        if self.o.operator != Operator::EdgeCollapse
+            || self.o.criterion != Criterion::Quadric
+            || self.lengths.is_some()
+            || va.constrained | vb.constrained | va.locked | vb.locked
+        {
+            return out;
+        }
+        let q = va.q.add(&vb.q);
+        let qe = self
+            .qe
+            .get(p.keep, &va.q, va.lined)
+            .add(self.qe.get(p.remove, &vb.q, vb.lined));
+        let d = sub(va.pos, vb.pos);
+        let tie = TIE_BREAK * dot(d, d);
+        for pos in [va.pos, vb.pos, midpoint(va.pos, vb.pos)] {
+            if pos != p.pos {
+                out.push(Plan {
+                    pos,
+                    cost: q.eval(pos) + tie,
+                    error: qe.eval(pos).sqrt(),
+                    closes: None,
+                    ..*p
+                });
+            }
+        }
+        out.sort_by(|x, y| x.cost.total_cmp(&y.cost));
+        out
+    }
+
     /// Whether collapses are priced by their distance from the input (outside remeshing,
     /// which prices by length).
     fn distance_priced(&self) -> bool {
