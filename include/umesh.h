@@ -120,7 +120,9 @@
 #define UMESH_SIMPLIFY_VERTEX_REMOVAL 2
 
 /**
- * umesh_simplify_options.criterion: the quadric error of the merged vertex (default).
+ * umesh_simplify_options.criterion: the quadric error of the merged vertex (default): squared
+ * distances to the planes of the input triangles it gathered and to the input's tangent planes
+ * at the input vertices it gathered (each counting as two triangles).
  */
 #define UMESH_SIMPLIFY_QUADRIC 0
 
@@ -594,7 +596,8 @@ typedef struct umesh_simplify_options {
   double target_ratio;
   /**
    * Stop before a collapse whose error exceeds this, relative to the bounding-box diagonal
-   * (0: unused).
+   * (0: unused): the root of the quadric error with unit weights, at least the largest
+   * distance of the merged vertex to the planes of the merged triangles.
    */
   double max_error;
   /**

@@ -55,7 +55,9 @@ module umesh_c
   ! largest smallest angle; only interior vertices go, so the boundary stays exactly
   ! (umesh_simplify only, not umesh_simplify_progressive).
   integer(c_int32_t), parameter :: UMESH_SIMPLIFY_VERTEX_REMOVAL = 2
-  ! umesh_simplify_options.criterion: the quadric error of the merged vertex (default).
+  ! umesh_simplify_options.criterion: the quadric error of the merged vertex (default): squared
+  ! distances to the planes of the input triangles it gathered and to the input's tangent planes
+  ! at the input vertices it gathered (each counting as two triangles).
   integer(c_int32_t), parameter :: UMESH_SIMPLIFY_QUADRIC = 0
   ! umesh_simplify_options.criterion: the one-sided distance from the input vertices gathered
   ! into the collapsed edge to the triangles around the merged vertex (slower; collapses only).
@@ -350,7 +352,8 @@ module umesh_c
     ! Stop at this fraction of the input's triangles, in [0, 1] (0: unused).
     real(c_double) :: target_ratio
     ! Stop before a collapse whose error exceeds this, relative to the bounding-box diagonal
-    ! (0: unused).
+    ! (0: unused): the root of the quadric error with unit weights, at least the largest
+    ! distance of the merged vertex to the planes of the merged triangles.
     real(c_double) :: max_error
     ! UMESH_SIMPLIFY_EDGE_COLLAPSE (default), UMESH_SIMPLIFY_HALF_EDGE_COLLAPSE or
     ! UMESH_SIMPLIFY_VERTEX_REMOVAL.

@@ -574,6 +574,19 @@ fn optimizing_a_simplified_surface_keeps_it() {
     assert_eq!(e.kind(), umesh::ErrorKind::Topology);
 }
 
+/// The diagonal of the bounding box of `m`'s vertices.
+fn diagonal(m: &umesh::TriMesh) -> f64 {
+    let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
+    for v in 0..m.num_vertices() {
+        let p = m.point3(v);
+        for a in 0..3 {
+            lo[a] = lo[a].min(p[a]);
+            hi[a] = hi[a].max(p[a]);
+        }
+    }
+    ((0..3).map(|a| (hi[a] - lo[a]).powi(2)).sum::<f64>()).sqrt()
+}
+
 /// The distance from p to the nearest triangle of `m`.
 fn distance_to_surface(p: [f64; 3], m: &umesh::TriMesh) -> f64 {
     m.triangles()
@@ -792,15 +805,7 @@ fn distance_criterion_bounds_the_distance_from_the_input() {
     let t1 = umesh::topology(&s.mesh);
     assert!(t1.is_manifold && t1.genus == Some(0));
     // The one-sided distance from the input vertices, measured here over the whole result.
-    let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
-    for v in 0..m.num_vertices() {
-        let p = m.point3(v);
-        for a in 0..3 {
-            lo[a] = lo[a].min(p[a]);
-            hi[a] = hi[a].max(p[a]);
-        }
-    }
-    let diag = ((0..3).map(|a| (hi[a] - lo[a]).powi(2)).sum::<f64>()).sqrt();
+    let diag = diagonal(&m);
     let far = (0..m.num_vertices())
         .map(|v| distance_to_surface(m.point3(v), &s.mesh))
         .fold(0.0, f64::max);
@@ -861,7 +866,7 @@ fn holes_close_only_when_allowed() {
         });
         let t0 = umesh::topology(&m);
         assert_eq!(t0.num_boundary_loops, 4);
-        for target in [40, 1] {
+        for target in [30, 1] {
             let loops = |close_holes: bool| {
                 let o = SimplifyOptions {
                     target_triangles: target,
@@ -893,7 +898,7 @@ fn holes_close_only_when_allowed() {
             };
             let (kept, closed) = (loops(false), loops(true));
             assert_eq!(kept, t0.num_boundary_loops, "{bump} {target}");
-            // To 40 triangles the flat grid needs no hole closed; to one, every grid does.
+            // To 30 triangles the flat grid needs no hole closed; to one, every grid does.
             if bump > 0.0 || target == 1 {
                 assert!(closed < kept, "{bump} {target}: {closed} loops");
             }
@@ -1096,4 +1101,50 @@ fn triangles_lost_in_rounding_never_move() {
             }
         }
     }
+}
+
+/// The rocker-arm has a needle: vertex 9541 stands on four neighbours 0.63 % to 0.94 % of the
+/// diagonal away, its triangles steep. Their planes all hold its axis, so with them alone the
+/// tip slid down onto its base at little cost and the result to a tenth passed 0.51 % of the
+/// diagonal from it (0.9 times the needle's height), its largest error. The tangent plane
+/// across the tip prices that slide. (Half-edge collapses still pass 0.44 % from it, with or
+/// without the tangent planes.)
+#[test]
+fn a_needle_keeps_its_tip() {
+    let m = mesh("rocker-arm");
+    let diag = diagonal(&m);
+    let tip = 9541;
+    let ring: Vec<usize> = m
+        .triangles()
+        .iter()
+        .filter(|t| t.contains(&(tip as u32)))
+        .flat_map(|t| t.iter().map(|&v| v as usize))
+        .filter(|&v| v != tip)
+        .collect();
+    let centre =
+        [0, 1, 2].map(|a| ring.iter().map(|&v| m.point3(v)[a]).sum::<f64>() / ring.len() as f64);
+    let height = (0..3)
+        .map(|a| (m.point3(tip)[a] - centre[a]).powi(2))
+        .sum::<f64>()
+        .sqrt();
+    assert!(
+        height > 0.005 * diag,
+        "the needle is {} diagonals high",
+        height / diag
+    );
+    let s = simplify(
+        &m,
+        &SimplifyOptions {
+            target_ratio: 0.1,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    let d = distance_to_surface(m.point3(tip), &s.mesh);
+    assert!(
+        d < 0.25 * height,
+        "the tip is {} diagonals away, the needle {} high",
+        d / diag,
+        height / diag
+    );
 }

@@ -17,7 +17,9 @@ pub const UMESH_SIMPLIFY_HALF_EDGE_COLLAPSE: i32 = 1;
 /// (umesh_simplify only, not umesh_simplify_progressive).
 pub const UMESH_SIMPLIFY_VERTEX_REMOVAL: i32 = 2;
 
-/// umesh_simplify_options.criterion: the quadric error of the merged vertex (default).
+/// umesh_simplify_options.criterion: the quadric error of the merged vertex (default): squared
+/// distances to the planes of the input triangles it gathered and to the input's tangent planes
+/// at the input vertices it gathered (each counting as two triangles).
 pub const UMESH_SIMPLIFY_QUADRIC: i32 = 0;
 /// umesh_simplify_options.criterion: the one-sided distance from the input vertices gathered
 /// into the collapsed edge to the triangles around the merged vertex (slower; collapses only).
@@ -33,7 +35,8 @@ pub struct umesh_simplify_options {
     /// Stop at this fraction of the input's triangles, in [0, 1] (0: unused).
     pub target_ratio: f64,
     /// Stop before a collapse whose error exceeds this, relative to the bounding-box diagonal
-    /// (0: unused).
+    /// (0: unused): the root of the quadric error with unit weights, at least the largest
+    /// distance of the merged vertex to the planes of the merged triangles.
     pub max_error: f64,
     /// UMESH_SIMPLIFY_EDGE_COLLAPSE (default), UMESH_SIMPLIFY_HALF_EDGE_COLLAPSE or
     /// UMESH_SIMPLIFY_VERTEX_REMOVAL.

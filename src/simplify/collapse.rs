@@ -8,8 +8,9 @@
 //! after a collapse only the edges of the kept vertex are priced again, so the whole run costs
 //! O(N log N).
 //!
-//! The parts, by module: `setup` builds the quadrics of the triangles' planes and of the
-//! boundary and feature lines, and finds the vertices that never move; `pricing` finds each
+//! The parts, by module: `setup` builds the quadrics of the triangles' planes, of the vertices'
+//! tangent planes (which price a needle's tip by how far it slides) and of the boundary and
+//! feature lines, and finds the vertices that never move; `pricing` finds each
 //! collapse's position and cost; `validity` refuses any collapse that would break the mesh
 //! (the graph stays simple and manifold, no triangle folds over, flips or degenerates, lines
 //! and locks hold, so genus and boundary loops are kept unless holes may close); this module

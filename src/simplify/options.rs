@@ -19,7 +19,9 @@ pub enum Operator {
 /// What a collapse costs.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Criterion {
-    /// The quadric error of the merged vertex (Garland–Heckbert).
+    /// The quadric error of the merged vertex (Garland–Heckbert): squared distances to the
+    /// planes of the input triangles it gathered and to the input's tangent planes at the
+    /// input vertices it gathered (each of these counting as two triangles).
     #[default]
     Quadric,
     /// The one-sided distance from the input: the largest distance from the input vertices
@@ -36,8 +38,9 @@ pub struct SimplifyOptions {
     /// Stop at this fraction of the input's triangles (0: unused).
     pub target_ratio: f64,
     /// Stop before a collapse whose error exceeds this, relative to the bounding-box diagonal
-    /// (0: unused). The error is the root of the collapse's quadric error with unit weights:
-    /// at least the largest distance of the new vertex to the planes of the merged triangles.
+    /// (0: unused). The error is the root of the collapse's quadric error with unit weights
+    /// (see [`Criterion::Quadric`]): at least the largest distance of the new vertex to the
+    /// planes of the merged triangles.
     pub max_error: f64,
     /// The collapse operator.
     pub operator: Operator,

@@ -123,8 +123,9 @@ impl ErrorQuadrics {
         }
     }
 
-    /// Adds a triangle's plane (unit weight), which the pricing quadric also gets (weighted).
-    pub fn add_triangle(&mut self, v: u32, plane: &Quadric) {
+    /// Adds a plane of the surface (a triangle's, unit weight, or a vertex's tangent plane),
+    /// which the pricing quadric also gets (weighted).
+    pub fn add_plane(&mut self, v: u32, plane: &Quadric) {
         if let ErrorQuadrics::All(q) = self {
             q[v as usize] = q[v as usize].add(plane);
         }
@@ -191,7 +192,7 @@ mod tests {
                 let p = plane();
                 pricing[v] = pricing[v].add(&p);
                 full[v] = full[v].add(&p);
-                sparse.add_triangle(v as u32, &p);
+                sparse.add_plane(v as u32, &p);
             }
         }
         for v in (0..n).step_by(5) {

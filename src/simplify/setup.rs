@@ -1,5 +1,6 @@
-//! What a run starts from: the error quadrics of the triangles' planes and of the boundary and
-//! feature lines, the lines themselves, and the vertices that never move.
+//! What a run starts from: the error quadrics of the triangles' planes, of each vertex's
+//! tangent plane and of the boundary and feature lines, the lines themselves, and the vertices
+//! that never move.
 
 use super::collapse::{Fan, State, Vert, key};
 use super::options::{Criterion, Operator, SimplifyOptions};
@@ -35,6 +36,24 @@ const BOUNDARY_WEIGHT: f64 = 10.0;
 /// run, or (past a 10-degree turn only) leaves the bunny to 1 % a face turned 107 degrees from
 /// the input beside it.
 const LIFT_WEIGHT: f64 = 4.0;
+
+/// The weight of each input vertex's tangent plane (across the input normals gathered there)
+/// in its quadric, against a triangle's plane; the same under area weighting, where it counts
+/// in mean triangles. The triangles' planes alone price a needle as nearly free: they all hold
+/// its axis, so its tip slides down onto its base at little cost, and the rocker-arm to 10 %
+/// cut a spike of half a percent of the diagonal (its largest error: Hausdorff 0.508 % of the
+/// diagonal, against 0.346 % for the next point). The tangent plane across the tip prices that
+/// slide by its length. Hausdorff error (% of the diagonal) at weights 0, 2, 4 and 8: the
+/// rocker-arm to 10 % 0.508, 0.392, 0.315 and 0.338, to 1 % 1.77, 1.97, 2.17 and 2.16; the
+/// bunny to 10 % 0.231, 0.231, 0.219 and 0.214, to 1 % 0.96, 0.91, 0.99 and 1.07; fandisk to
+/// 10 % 0.040, 0.032, 0.033 and 0.041, to 1 % 1.45, 2.62, 2.18 and 1.26 (at a hundredth the
+/// largest error moves by chance from one place to another). The RMS errors stay within 11 %.
+/// Above 2, rough height fields folded past [`MAX_FOLD_DEG`] across the far edges of the
+/// triangles around a merged vertex, which the fold check does not compare (test
+/// `simplification_makes_no_sharp_fold`: 151 degrees at 3, 166 at 4), and boundaries strayed
+/// further from the input than its vertices from the output (test
+/// `boundaries_stay_on_the_surface`).
+const TANGENT_WEIGHT: f64 = 2.0;
 
 /// The area of the equilateral triangle on a unit edge.
 const EQUILATERAL: f64 = 0.433_012_701_892_219_3;
@@ -153,9 +172,19 @@ pub(super) fn start<'a, 'm>(
         for &v in tri {
             let q = &mut verts[v as usize].q;
             *q = q.add(&weighted);
-            qe.add_triangle(v, &plane);
+            qe.add_plane(v, &plane);
             let g = &mut verts[v as usize].gathered;
             *g = [0, 1, 2].map(|i| g[i] + n[i] as f32);
+        }
+    }
+    // Each vertex's tangent plane (through it, across the normal gathered there).
+    for (i, v) in verts.iter_mut().enumerate() {
+        let g = v.gathered.map(f64::from);
+        let l = norm(g);
+        if l > 0.0 {
+            let tangent = Quadric::plane(div(g, l), v.pos, TANGENT_WEIGHT);
+            v.q = v.q.add(&tangent);
+            qe.add_plane(i as u32, &tangent);
         }
     }
     // Boundary, feature and non-manifold edges.
