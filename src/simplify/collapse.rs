@@ -411,10 +411,11 @@ pub(super) fn run(
     // Costs relative to the squared diagonal, for the queue's single-precision order at any
     // scale of coordinates.
     let inv_diag = if diag > 0.0 { 1.0 / diag } else { 1.0 };
+    let priced =
+        |cost: f64, a: u32, b: u32, time: u32| Entry::new(cost * inv_diag * inv_diag, a, b, time);
     let entry = |s: &State, a: u32, b: u32| {
         let (a, b) = key(a, b);
-        s.cost(a, b)
-            .map(|c| Entry::new(c * inv_diag * inv_diag, a, b, s.time))
+        s.cost(a, b).map(|c| priced(c, a, b, s.time))
     };
     let mut first = Vec::with_capacity(3 * nt / 2 + 3);
     for_each_edge(mesh, twins.as_deref(), |a, b, _| {
@@ -474,7 +475,7 @@ pub(super) fn run(
             else {
                 continue;
             };
-            let later = Entry::new(other.cost * inv_diag * inv_diag, a, b, s.time);
+            let later = priced(other.cost, a, b, s.time);
             if queue.peek().is_some_and(|n| !later.no_dearer_than(n)) {
                 queue.push(later);
                 continue;

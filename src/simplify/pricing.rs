@@ -1,6 +1,6 @@
 //! What a collapse costs, and where it puts the merged vertex.
 
-use super::collapse::{State, has, key};
+use super::collapse::{State, Vert, has, key};
 use super::options::{Criterion, Operator};
 use super::quadric::Quadric;
 use crate::geom::vec3::{closest_on_triangle, dot, sub};
@@ -70,14 +70,23 @@ impl State<'_> {
         };
         // The distance criterion's plan carries its distance.
         if !self.distance_priced() {
-            let (va, vb) = (&self.v[a as usize], &self.v[b as usize]);
-            let qa = self.qe.get(a, &va.q, va.lined);
-            plan.error = qa
-                .add(self.qe.get(b, &vb.q, vb.lined))
-                .eval(plan.pos)
-                .sqrt();
+            plan.error = self.quadric_error(a, b, plan.pos);
         }
         Some(plan)
+    }
+
+    /// The error of merging `a` and `b` at `pos`: the root of their error quadrics there.
+    #[inline]
+    fn quadric_error(&self, a: u32, b: u32, pos: [f64; 3]) -> f64 {
+        let (va, vb) = (&self.v[a as usize], &self.v[b as usize]);
+        let qa = self.qe.get(a, &va.q, va.lined);
+        qa.add(self.qe.get(b, &vb.q, vb.lined)).eval(pos).sqrt()
+    }
+
+    /// Whether edge collapse by quadric cost prices this edge of free ends `plain_plan`'s way.
+    #[inline]
+    fn plainly_priced(&self, va: &Vert, vb: &Vert) -> bool {
+        self.plain_pricing && !(va.constrained | vb.constrained | va.locked | vb.locked)
     }
 
     /// Where the checks refuse plan `p`, the same collapse to the edge's ends and midpoint,
@@ -88,18 +97,10 @@ impl State<'_> {
     pub(super) fn other_positions(&self, p: &Plan) -> smallvec::SmallVec<[Plan; 3]> {
         let mut out = smallvec::SmallVec::new();
         let (va, vb) = (&self.v[p.keep as usize], &self.v[p.remove as usize]);
-        if self.o.operator != Operator::EdgeCollapse
-            || self.o.criterion != Criterion::Quadric
-            || self.lengths.is_some()
-            || va.constrained | vb.constrained | va.locked | vb.locked
-        {
+        if !self.plainly_priced(va, vb) {
             return out;
         }
         let q = va.q.add(&vb.q);
-        let qe = self
-            .qe
-            .get(p.keep, &va.q, va.lined)
-            .add(self.qe.get(p.remove, &vb.q, vb.lined));
         let d = sub(va.pos, vb.pos);
         let tie = TIE_BREAK * dot(d, d);
         for pos in [va.pos, vb.pos, midpoint(va.pos, vb.pos)] {
@@ -107,7 +108,7 @@ impl State<'_> {
                 out.push(Plan {
                     pos,
                     cost: q.eval(pos) + tie,
-                    error: qe.eval(pos).sqrt(),
+                    error: self.quadric_error(p.keep, p.remove, pos),
                     closes: None,
                     ..*p
                 });
@@ -129,7 +130,7 @@ impl State<'_> {
     /// way; None where `general_plan` must decide.
     fn plain_plan(&self, a: u32, b: u32) -> Option<([f64; 3], f64)> {
         let (va, vb) = (&self.v[a as usize], &self.v[b as usize]);
-        if !self.plain_pricing || va.constrained | vb.constrained | va.locked | vb.locked {
+        if !self.plainly_priced(va, vb) {
             return None;
         }
         let q = va.q.add(&vb.q);
