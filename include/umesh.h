@@ -2225,7 +2225,10 @@ struct umesh_simplify_options umesh_simplify_options_default(void);
  * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (NULL arguments, no stop criterion, a ratio
  * outside [0, 1], a negative or non-finite error or angle, an unknown collapse, a locked
  * vertex out of range, close_holes with vertex removal or lock_boundary), UMESH_ERR_CANCELLED
- * (the progress callback returned non-zero). Thread-safe: the input is only read.
+ * (the progress callback returned non-zero). Thread-safe: the input is only read. On an input
+ * of 50 000 triangles or more, the setup and the first pricing run on the threads of the
+ * process's rayon pool (one per core; RAYON_NUM_THREADS sets their number); the result is the
+ * same, bit for bit, whatever their number.
  */
 enum umesh_status umesh_simplify(const struct umesh_mesh *input,
                                  const struct umesh_simplify_options *options,
@@ -2262,7 +2265,7 @@ const int32_t *umesh_mesh_triangle_origin(const struct umesh_mesh *mesh);
  * input: read, not changed. options: NULL for umesh_simplify_options_default().
  * out: receives a new record owned by the caller (umesh_progressive_free), NULL on failure.
  * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (NULL input or out, bad options as for
- * umesh_simplify). Thread-safe: the input is only read.
+ * umesh_simplify). Thread-safe: the input is only read; threads as for umesh_simplify.
  */
 enum umesh_status umesh_simplify_progressive(const struct umesh_mesh *input,
                                              const struct umesh_simplify_options *options,

@@ -1148,3 +1148,48 @@ fn a_needle_keeps_its_tip() {
         height / diag
     );
 }
+
+/// The setup and the first pricing of a large mesh run on all the threads there are, and the
+/// result is the same, bit for bit, on one thread and on four: the bunny (above the size from
+/// which the work is shared out) to a tenth, by default and with creases under area
+/// weighting.
+#[test]
+fn results_do_not_depend_on_the_thread_count() {
+    let m = mesh("stanford-bunny");
+    // Shared out from 50 000 triangles (`simplify::parallel`).
+    assert!(m.num_triangles() >= 50_000);
+    let base = SimplifyOptions {
+        target_ratio: 0.1,
+        ..Default::default()
+    };
+    let options = [
+        base.clone(),
+        SimplifyOptions {
+            feature_angle_deg: 40.0,
+            area_weighted: true,
+            ..base.clone()
+        },
+    ];
+    for o in options {
+        let on = |threads: usize| {
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap()
+                .install(|| simplify(&m, &o).unwrap())
+        };
+        let (one, four) = (on(1), on(4));
+        assert_eq!(one.mesh.triangles(), four.mesh.triangles(), "{o:?}");
+        assert!(
+            one.mesh
+                .coords()
+                .iter()
+                .zip(four.mesh.coords())
+                .all(|(a, b)| a.to_bits() == b.to_bits()),
+            "{o:?}"
+        );
+        assert_eq!(one.vertex_origin, four.vertex_origin, "{o:?}");
+        assert_eq!(one.triangle_origin, four.triangle_origin, "{o:?}");
+        assert_eq!(one.error.to_bits(), four.error.to_bits(), "{o:?}");
+    }
+}

@@ -165,7 +165,10 @@ fn read(o: &umesh_simplify_options) -> Result<SimplifyOptions> {
 /// Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (NULL arguments, no stop criterion, a ratio
 /// outside [0, 1], a negative or non-finite error or angle, an unknown collapse, a locked
 /// vertex out of range, close_holes with vertex removal or lock_boundary), UMESH_ERR_CANCELLED
-/// (the progress callback returned non-zero). Thread-safe: the input is only read.
+/// (the progress callback returned non-zero). Thread-safe: the input is only read. On an input
+/// of 50 000 triangles or more, the setup and the first pricing run on the threads of the
+/// process's rayon pool (one per core; RAYON_NUM_THREADS sets their number); the result is the
+/// same, bit for bit, whatever their number.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umesh_simplify(
     input: *const umesh_mesh,
@@ -255,7 +258,7 @@ pub struct umesh_progressive {
 /// input: read, not changed. options: NULL for umesh_simplify_options_default().
 /// out: receives a new record owned by the caller (umesh_progressive_free), NULL on failure.
 /// Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (NULL input or out, bad options as for
-/// umesh_simplify). Thread-safe: the input is only read.
+/// umesh_simplify). Thread-safe: the input is only read; threads as for umesh_simplify.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umesh_simplify_progressive(
     input: *const umesh_mesh,

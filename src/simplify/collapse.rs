@@ -15,19 +15,22 @@
 //! (the graph stays simple and manifold, no triangle folds over, flips or degenerates, lines
 //! and locks hold, so genus and boundary loops are kept unless holes may close); this module
 //! holds the state, makes the collapses and runs the queue; `progressive` records the
-//! collapses for levels of detail.
+//! collapses for levels of detail. On a large mesh the setup and the first pricing are shared
+//! out over the threads (`parallel`), each piece in a fixed order, so the result never depends
+//! on their number.
 
 // Several arrays indexed by the same vertex are walked together.
 #![allow(clippy::needless_range_loop)]
 
 use super::compact::compact;
 use super::heap::{Entry, Queue};
+use super::marks::Marks;
 use super::options::{Operator, Simplified, SimplifyOptions, check_options};
 use super::prefetch::prefetch;
 use super::pricing::Plan;
 use super::progressive::Record;
 use super::quadric::{ErrorQuadrics, Quadric};
-use super::setup::for_each_edge;
+use super::setup::{for_each_edge, map_edges};
 use super::validity::faces_along_gathered;
 use crate::error::{Error, Result};
 use crate::mesh::TriMesh;
@@ -101,8 +104,8 @@ pub(super) struct State<'a> {
     pub(super) input_normal: Vec<[f32; 3]>,
     /// The collapses made, when a progressive record is wanted.
     pub(super) log: Option<Vec<Record>>,
-    /// Per-vertex marks for neighbour sets (epoch-stamped, so clearing is O(1)).
-    pub(super) marks: std::cell::RefCell<(Vec<u32>, u32)>,
+    /// Per-vertex marks for neighbour sets.
+    pub(super) marks: Marks,
     /// The input vertices gathered into each vertex (for the distance criterion).
     pub(super) absorbed: Vec<Vec<u32>>,
     /// The input positions.
@@ -141,18 +144,6 @@ pub(super) fn corner_of(t: [u32; 3], v: u32) -> usize {
 fn keep_alive(fan: &mut Fan, alive: &[bool]) {
     let kept = compact(fan, |&t| alive[t as usize]);
     fan.truncate(kept);
-}
-
-/// Takes `n` fresh epochs of the per-vertex marks and returns the newest; before the counter
-/// would wrap (some 4e9 queries, on meshes of about 1e8 triangles), every mark is cleared, so
-/// that no old mark can meet a new epoch.
-pub(super) fn fresh_epochs(marks: &mut (Vec<u32>, u32), n: u32) -> u32 {
-    if marks.1 > u32::MAX - n {
-        marks.0.fill(0);
-        marks.1 = 0;
-    }
-    marks.1 += n;
-    marks.1
 }
 
 impl State<'_> {
@@ -199,10 +190,10 @@ impl State<'_> {
 
     /// The vertices joined to `v`, held inline up to sixteen (this runs after every collapse).
     pub(super) fn neighbours(&self, v: u32) -> smallvec::SmallVec<[u32; 16]> {
-        let mut marks = self.marks.borrow_mut();
-        let epoch = fresh_epochs(&mut marks, 1);
+        let marks = &self.marks;
+        let epoch = marks.fresh(1);
         let fan = &self.vt[v as usize];
-        marks.0[v as usize] = epoch;
+        marks.set(v, epoch);
         // Every corner is written, and counted only where it is new (`v` counts as seen). At
         // most two new corners a triangle: the last write is at most at twice the fan's size
         // (inline up to a fan of FAN_INLINE).
@@ -212,8 +203,8 @@ impl State<'_> {
         let mut len = 0;
         for &t in fan {
             for x in self.tris[t as usize] {
-                let fresh = marks.0[x as usize] != epoch;
-                marks.0[x as usize] = epoch;
+                let fresh = marks.get(x) != epoch;
+                marks.set(x, epoch);
                 slots[len] = x;
                 len += fresh as usize;
             }
@@ -331,6 +322,10 @@ impl State<'_> {
 /// surface as it was: the checks could compare nothing with them, and would hold every edge
 /// at their corners.
 ///
+/// From 50 000 triangles, the setup and the first pricing run on the threads of rayon's global
+/// pool (or of the pool the call is made in); the result is the same, bit for bit, whatever
+/// their number.
+///
 /// Errors: `InvalidArgument` for no stop criterion, a ratio outside [0, 1], a negative or
 /// non-finite error or angle, a normal deviation outside (0, 180], a locked vertex out of range.
 pub fn simplify(mesh: &TriMesh, o: &SimplifyOptions) -> Result<Simplified> {
@@ -393,18 +388,32 @@ pub(super) fn run(
     record: bool,
     lengths: Option<(f64, f64)>,
 ) -> (Simplified, Option<Vec<Record>>, bool) {
+    let parallel = super::parallel::shared_out(mesh.num_triangles());
+    run_on(mesh, o, progress, record, lengths, parallel)
+}
+
+/// [`run`], its setup and first pricing on all threads where `parallel` (the result is the
+/// same either way).
+fn run_on(
+    mesh: &TriMesh,
+    o: &SimplifyOptions,
+    progress: &mut dyn FnMut(f64) -> bool,
+    record: bool,
+    lengths: Option<(f64, f64)>,
+    parallel: bool,
+) -> (Simplified, Option<Vec<Record>>, bool) {
     // A mesh with degenerate caps starts from a copy with them flipped away (see `caps`).
-    let mut prepared = super::setup::prepare(mesh);
+    let mut prepared = super::setup::prepare(mesh, parallel);
     let flipped;
     let mesh = match super::caps::flip_caps(mesh, &prepared.maybe_caps) {
         Some(f) => {
             flipped = f;
-            prepared = super::setup::prepare(&flipped);
+            prepared = super::setup::prepare(&flipped, parallel);
             &flipped
         }
         None => mesh,
     };
-    let (mut s, twins, diag) = super::setup::start(mesh, prepared, o, record, lengths);
+    let (mut s, twins, diag) = super::setup::start(mesh, prepared, o, record, lengths, parallel);
     let (nt, dim, planar) = (mesh.num_triangles(), mesh.dim(), s.planar);
     let goal = super::run::goal(o, nt);
     let max_error = super::run::max_error(o, diag);
@@ -417,10 +426,17 @@ pub(super) fn run(
         let (a, b) = key(a, b);
         s.cost(a, b).map(|c| priced(c, a, b, s.time))
     };
-    let mut first = Vec::with_capacity(3 * nt / 2 + 3);
-    for_each_edge(mesh, twins.as_deref(), |a, b, _| {
-        first.extend(entry(&s, a, b))
-    });
+    // Every edge priced, on all threads where the pricing marks nothing (the distance
+    // criterion's does, on the state's one set of marks).
+    let first = if s.distance_priced() {
+        let mut first = Vec::with_capacity(3 * nt / 2 + 3);
+        for_each_edge(mesh, twins.as_deref(), |a, b, _| {
+            first.extend(entry(&s, a, b))
+        });
+        first
+    } else {
+        map_edges(mesh, twins.as_deref(), parallel, |a, b| entry(&s, a, b))
+    };
     drop(twins);
     let mut queue = Queue::new(first);
     let push = |s: &State, queue: &mut Queue, a: u32, b: u32| {
@@ -532,6 +548,57 @@ mod tests {
     use super::*;
     use crate::simplify::test_meshes::{grid, octahedron};
 
+    /// The setup and first pricing shared out over the threads make the same result, bit for
+    /// bit, as in one thread: fandisk (two blocks of triangles)
+    /// under the default options, with creases, area weighting, half-edge collapses and the
+    /// distance criterion; and a bumpy grid with a boundary and a progressive record.
+    #[test]
+    fn shared_out_setup_changes_nothing() {
+        let path = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../shared/data/meshes/fandisk.obj"
+        );
+        let fandisk = crate::io::read(path).unwrap();
+        assert!(fandisk.num_triangles() > super::super::parallel::BLOCK);
+        let base = SimplifyOptions {
+            target_ratio: 0.1,
+            ..Default::default()
+        };
+        let options = [
+            base.clone(),
+            SimplifyOptions {
+                feature_angle_deg: 40.0,
+                area_weighted: true,
+                ..base.clone()
+            },
+            SimplifyOptions {
+                operator: Operator::HalfEdgeCollapse,
+                ..base.clone()
+            },
+            SimplifyOptions {
+                criterion: super::super::options::Criterion::Distance,
+                target_ratio: 0.5,
+                ..base.clone()
+            },
+        ];
+        let bumpy = grid(90, 60, 0.2);
+        let cases = options
+            .iter()
+            .map(|o| (&fandisk, o, false))
+            .chain([(&bumpy, &base, true)]);
+        for (m, o, record) in cases {
+            let on = |parallel| run_on(m, o, &mut |_| true, record, None, parallel);
+            let ((a, log_a, _), (b, log_b, _)) = (on(false), on(true));
+            assert_eq!(a.mesh.triangles(), b.mesh.triangles(), "{o:?}");
+            let bits = |m: &TriMesh| m.coords().iter().map(|c| c.to_bits()).collect::<Vec<_>>();
+            assert_eq!(bits(&a.mesh), bits(&b.mesh), "{o:?}");
+            assert_eq!(a.vertex_origin, b.vertex_origin, "{o:?}");
+            assert_eq!(a.triangle_origin, b.triangle_origin, "{o:?}");
+            assert_eq!(a.error.to_bits(), b.error.to_bits(), "{o:?}");
+            assert_eq!(format!("{log_a:?}"), format!("{log_b:?}"), "{o:?}");
+        }
+    }
+
     /// The branch-free corner tests answer as the searches they replace, and the fan
     /// compaction keeps the live triangles in their order.
     #[test]
@@ -546,19 +613,6 @@ mod tests {
         let mut fan: Fan = [4, 0, 5, 2, 1].into_iter().collect();
         keep_alive(&mut fan, &[true, false, true, false, true, false]);
         assert_eq!(fan.as_slice(), &[4, 0, 2]);
-    }
-
-    /// Near the end of the counter every mark is cleared, so the next epochs meet no old
-    /// mark; elsewhere epochs only grow.
-    #[test]
-    fn epochs_never_wrap_onto_old_marks() {
-        let mut marks = (vec![u32::MAX - 1, 7, 0], u32::MAX - 1);
-        assert_eq!(fresh_epochs(&mut marks, 2), 2);
-        assert_eq!(marks.0, vec![0, 0, 0]);
-        assert_eq!(fresh_epochs(&mut marks, 1), 3);
-        let mut marks = (vec![5], 10);
-        assert_eq!(fresh_epochs(&mut marks, 2), 12);
-        assert_eq!(marks.0, vec![5]);
     }
 
     /// A tetrahedron's edges pass the link condition on vertices, but any collapse would fold

@@ -120,7 +120,7 @@ impl State<'_> {
 
     /// Whether collapses are priced by their distance from the input (outside remeshing,
     /// which prices by length).
-    fn distance_priced(&self) -> bool {
+    pub(super) fn distance_priced(&self) -> bool {
         self.o.criterion == Criterion::Distance && self.lengths.is_none()
     }
 

@@ -4,6 +4,7 @@
 
 use super::collapse::{Fan, State, Vert, key};
 use super::options::{Criterion, Operator, SimplifyOptions};
+use super::parallel::{BLOCK, both, in_blocks, map_indices};
 use super::quadric::{ErrorQuadrics, Quadric};
 use super::validity::MAX_FOLD_DEG;
 use crate::geom::vec3::{cross, div, dot, is_crease, norm, sub};
@@ -82,25 +83,25 @@ pub(super) struct Prepared {
     pub(super) maybe_caps: Vec<u32>,
 }
 
-/// The positions, triangles and normals of `mesh`.
-pub(super) fn prepare(mesh: &TriMesh) -> Prepared {
-    let pos: Vec<[f64; 3]> = (0..mesh.num_vertices()).map(|v| mesh.point3(v)).collect();
+/// The positions, triangles and normals of `mesh`; on all threads when `parallel`.
+pub(super) fn prepare(mesh: &TriMesh, parallel: bool) -> Prepared {
+    let pos: Vec<[f64; 3]> = map_indices(parallel, mesh.num_vertices(), |v| mesh.point3(v));
     let tris: Vec<[u32; 3]> = mesh.triangles().to_vec();
     // The normals tell, as they come, which triangles may be degenerate (rarely any).
-    let mut maybe_caps = Vec::new();
-    let normals: Vec<[f64; 3]> = tris
-        .iter()
-        .enumerate()
-        .map(|(t, tri)| {
+    let mut normals = vec![[0.0; 3]; tris.len()];
+    let maybe_caps = in_blocks(parallel, &mut normals, &tris, |first, normals, tris| {
+        let mut caps = Vec::new();
+        for (t, (n, tri)) in normals.iter_mut().zip(tris).enumerate() {
             let p0 = pos[tri[0] as usize];
             let (u, v) = (sub(pos[tri[1] as usize], p0), sub(pos[tri[2] as usize], p0));
-            let n = cross(u, v);
-            if !super::caps::apart(n, u, v) {
-                maybe_caps.push(t as u32);
+            *n = cross(u, v);
+            if !super::caps::apart(*n, u, v) {
+                caps.push((first + t) as u32);
             }
-            n
-        })
-        .collect();
+        }
+        caps
+    })
+    .concat();
     Prepared {
         pos,
         tris,
@@ -109,30 +110,27 @@ pub(super) fn prepare(mesh: &TriMesh) -> Prepared {
     }
 }
 
-/// The state a run starts from: each vertex's quadrics, position and constraints, the fans,
-/// the boundary and feature lines; with the input's twins (for the first queue entries) and
-/// its bounding-box diagonal. `prepared` is [`prepare`]'s of `mesh`.
-pub(super) fn start<'a, 'm>(
-    mesh: &'m TriMesh,
-    prepared: Prepared,
-    o: &'a SimplifyOptions,
-    record: bool,
-    lengths: Option<(f64, f64)>,
-) -> Start<'a, 'm> {
-    let nv = mesh.num_vertices();
-    let nt = mesh.num_triangles();
-    let dim = mesh.dim();
-    let Prepared {
-        pos, tris, normals, ..
-    } = prepared;
-    let planar = dim == 2;
-    let diag = super::run::bbox_diagonal(&pos);
+/// The triangles around each vertex, in the triangles' order.
+fn fans(nv: usize, tris: &[[u32; 3]]) -> Vec<Fan> {
     let mut vt: Vec<Fan> = vec![Fan::new(); nv];
     for (t, tri) in tris.iter().enumerate() {
         for &v in tri {
             vt[v as usize].push(t as u32);
         }
     }
+    vt
+}
+
+/// Each vertex's record with the quadrics of its triangles' planes and of its tangent plane,
+/// and the error quadrics of the same planes; under area weighting, the triangles' weights
+/// count in `unit_area`s.
+fn plane_quadrics(
+    pos: &[[f64; 3]],
+    tris: &[[u32; 3]],
+    normals: &[[f64; 3]],
+    area_weighted: bool,
+    unit_area: f64,
+) -> (Vec<Vert>, ErrorQuadrics) {
     // Per-vertex quadrics of the triangles' planes, accumulated where pricing reads them.
     let mut verts: Vec<Vert> = pos
         .iter()
@@ -145,17 +143,7 @@ pub(super) fn start<'a, 'm>(
             gathered: [0.0; 3],
         })
         .collect();
-    let mut qe = ErrorQuadrics::new(nv, o.area_weighted);
-    // Area weights count in mean triangles: the costs keep the scale of unit weights, against
-    // which the tie-break is set, whatever the mesh's units (in its own units, the bunny's
-    // areas of some 1e-6 made the tie-break outweigh most errors, so that shorter edges went
-    // first: to 10 %, Hausdorff and RMS errors of 0.26 % and 0.037 % of the diagonal, against
-    // 0.20 % and 0.032 % now).
-    let unit_area = if o.area_weighted {
-        mean_area(&normals)
-    } else {
-        1.0
-    };
+    let mut qe = ErrorQuadrics::new(pos.len(), area_weighted);
     for (t, tri) in tris.iter().enumerate() {
         let n = normals[t];
         let l = norm(n);
@@ -164,7 +152,7 @@ pub(super) fn start<'a, 'm>(
         }
         let unit = div(n, l);
         let plane = Quadric::plane(unit, pos[tri[0] as usize], 1.0);
-        let weighted = if o.area_weighted {
+        let weighted = if area_weighted {
             Quadric::plane(unit, pos[tri[0] as usize], 0.5 * l / unit_area)
         } else {
             plane
@@ -187,6 +175,47 @@ pub(super) fn start<'a, 'm>(
             qe.add_plane(i as u32, &tangent);
         }
     }
+    (verts, qe)
+}
+
+/// The state a run starts from: each vertex's quadrics, position and constraints, the fans,
+/// the boundary and feature lines; with the input's twins (for the first queue entries) and
+/// its bounding-box diagonal. `prepared` is [`prepare`]'s of `mesh`. On all threads where
+/// `parallel`: the quadrics, fans and twins side by side, and the pinch points beside the
+/// lines.
+pub(super) fn start<'a, 'm>(
+    mesh: &'m TriMesh,
+    prepared: Prepared,
+    o: &'a SimplifyOptions,
+    record: bool,
+    lengths: Option<(f64, f64)>,
+    parallel: bool,
+) -> Start<'a, 'm> {
+    let nv = mesh.num_vertices();
+    let nt = mesh.num_triangles();
+    let dim = mesh.dim();
+    let Prepared {
+        pos, tris, normals, ..
+    } = prepared;
+    let planar = dim == 2;
+    let diag = super::run::bbox_diagonal(&pos);
+    // Area weights count in mean triangles: the costs keep the scale of unit weights, against
+    // which the tie-break is set, whatever the mesh's units (in its own units, the bunny's
+    // areas of some 1e-6 made the tie-break outweigh most errors, so that shorter edges went
+    // first: to 10 %, Hausdorff and RMS errors of 0.26 % and 0.037 % of the diagonal, against
+    // 0.20 % and 0.032 % now).
+    let unit_area = if o.area_weighted {
+        mean_area(&normals)
+    } else {
+        1.0
+    };
+    // The quadrics, the fans and the twins read only the input: built side by side (on
+    // bunny-loop2 they took 125, 45 and 90 ms one after the other).
+    let ((mut verts, mut qe), (vt, twins)) = both(
+        parallel,
+        || plane_quadrics(&pos, &tris, &normals, o.area_weighted, unit_area),
+        || both(parallel, || fans(nv, &tris), || mesh.twins_once()),
+    );
     // Boundary, feature and non-manifold edges.
     let mut locked = vec![false; nv];
     for &v in &o.locked {
@@ -195,64 +224,76 @@ pub(super) fn start<'a, 'm>(
     let mut lines: HashSet<(u32, u32)> = HashSet::new();
     let mut line_count = vec![0u32; nv];
     let mut on_boundary = vec![false; nv];
-    let twins = mesh.twins_once();
-    for_each_edge(mesh, twins.as_deref(), |a, b, g| {
-        let is_line = match g.len() {
-            1 => {
-                on_boundary[a as usize] = true;
-                on_boundary[b as usize] = true;
-                true
-            }
-            2 => is_crease(
-                normals[(g[0] / 3) as usize],
-                normals[(g[1] / 3) as usize],
-                o.feature_angle_deg,
-            ),
-            _ => {
-                locked[a as usize] = true;
-                locked[b as usize] = true;
-                false
-            }
-        };
-        if is_line {
-            lines.insert(key(a, b));
-            line_count[a as usize] += 1;
-            line_count[b as usize] += 1;
-            // Planes through the edge, across its triangle(s), hold the line.
-            let e = sub(pos[b as usize], pos[a as usize]);
-            for &h in g {
-                let n = normals[(h / 3) as usize];
-                let across = cross(e, n);
-                let l = norm(across);
-                if l > 0.0 {
-                    let unit = div(across, l);
-                    // Under area weighting, an edge's planes weigh as the equilateral
-                    // triangle on it.
-                    let w = BOUNDARY_WEIGHT
-                        * if o.area_weighted {
-                            EQUILATERAL * dot(e, e) / unit_area
-                        } else {
-                            1.0
-                        };
-                    let c = Quadric::plane(unit, pos[a as usize], w);
-                    let ce = Quadric::plane(unit, pos[a as usize], 1.0);
-                    // A boundary edge's triangle's own plane holds it too, in pricing only
-                    // (the error quadric has that plane already, from the triangle). The
-                    // normal is not zero: the plane across exists.
-                    let lift = (g.len() == 1)
-                        .then(|| Quadric::plane(div(n, norm(n)), pos[a as usize], LIFT_WEIGHT * w));
-                    for v in [a, b] {
-                        let q = &mut verts[v as usize].q;
-                        qe.add_line(v, &ce, q);
-                        *q = q.add(&c);
-                        if let Some(lift) = &lift {
-                            *q = q.add(lift);
+    // The pinch points are found from the fans and twins alone, beside the lines.
+    let (pinched, ()) = both(
+        parallel,
+        || pinch_points(&tris, twins.as_deref(), &vt, parallel),
+        || {
+            for_each_edge(mesh, twins.as_deref(), |a, b, g| {
+                let is_line = match g.len() {
+                    1 => {
+                        on_boundary[a as usize] = true;
+                        on_boundary[b as usize] = true;
+                        true
+                    }
+                    // Without creases to find, the triangles' normals are not read (a
+                    // cache miss or two an edge on a large mesh).
+                    2 => {
+                        o.feature_angle_deg > 0.0
+                            && is_crease(
+                                normals[(g[0] / 3) as usize],
+                                normals[(g[1] / 3) as usize],
+                                o.feature_angle_deg,
+                            )
+                    }
+                    _ => {
+                        locked[a as usize] = true;
+                        locked[b as usize] = true;
+                        false
+                    }
+                };
+                if is_line {
+                    lines.insert(key(a, b));
+                    line_count[a as usize] += 1;
+                    line_count[b as usize] += 1;
+                    // Planes through the edge, across its triangle(s), hold the line.
+                    let e = sub(pos[b as usize], pos[a as usize]);
+                    for &h in g {
+                        let n = normals[(h / 3) as usize];
+                        let across = cross(e, n);
+                        let l = norm(across);
+                        if l > 0.0 {
+                            let unit = div(across, l);
+                            // Under area weighting, an edge's planes weigh as the equilateral
+                            // triangle on it.
+                            let w = BOUNDARY_WEIGHT
+                                * if o.area_weighted {
+                                    EQUILATERAL * dot(e, e) / unit_area
+                                } else {
+                                    1.0
+                                };
+                            let c = Quadric::plane(unit, pos[a as usize], w);
+                            let ce = Quadric::plane(unit, pos[a as usize], 1.0);
+                            // A boundary edge's triangle's own plane holds it too, in pricing only
+                            // (the error quadric has that plane already, from the triangle). The
+                            // normal is not zero: the plane across exists.
+                            let lift = (g.len() == 1).then(|| {
+                                Quadric::plane(div(n, norm(n)), pos[a as usize], LIFT_WEIGHT * w)
+                            });
+                            for v in [a, b] {
+                                let q = &mut verts[v as usize].q;
+                                qe.add_line(v, &ce, q);
+                                *q = q.add(&c);
+                                if let Some(lift) = &lift {
+                                    *q = q.add(lift);
+                                }
+                            }
                         }
                     }
                 }
-            }
-        }
-    });
+            });
+        },
+    );
     for v in 0..nv {
         // Corners of feature lines stay. The ends of open ones move along them, each step
         // priced by its quadric, so that a line may shorten and a short one vanish: scan noise
@@ -267,7 +308,6 @@ pub(super) fn start<'a, 'm>(
             locked[v] = true;
         }
     }
-    let pinched = pinch_points(&tris, twins.as_deref(), &vt);
     for (l, &p) in locked.iter_mut().zip(&pinched) {
         *l |= p;
     }
@@ -281,17 +321,15 @@ pub(super) fn start<'a, 'm>(
     // The normals stay in single precision, and only the distance criterion reads the input
     // positions again: neither double-precision copy lives through the run (40 MB on a
     // million-triangle mesh; bunny-loop2's peak at 10 % falls from 248 MB to 235 MB).
-    let input_normal: Vec<[f32; 3]> = normals
-        .iter()
-        .map(|&n| {
-            let l = norm(n);
-            if l > 0.0 {
-                n.map(|x| (x / l) as f32)
-            } else {
-                [0.0; 3]
-            }
-        })
-        .collect();
+    let input_normal: Vec<[f32; 3]> = map_indices(parallel, nt, |t| {
+        let n = normals[t];
+        let l = norm(n);
+        if l > 0.0 {
+            n.map(|x| (x / l) as f32)
+        } else {
+            [0.0; 3]
+        }
+    });
     drop(normals);
     let input_pos = if o.criterion == Criterion::Distance {
         pos
@@ -320,7 +358,7 @@ pub(super) fn start<'a, 'm>(
         cos_fold: MAX_FOLD_DEG.to_radians().cos(),
         input_normal,
         log: record.then(Vec::new),
-        marks: std::cell::RefCell::new((vec![0; nv], 0)),
+        marks: super::marks::Marks::new(nv),
         absorbed: if o.criterion == Criterion::Distance {
             (0..nv as u32).map(|v| vec![v]).collect()
         } else {
@@ -336,21 +374,21 @@ pub(super) fn start<'a, 'm>(
 /// The vertices whose triangles form more than one fan (pinch points). They never move, as the
 /// link condition assumes a disk or half-disk around each vertex; and a gap with one at a corner
 /// may lie between two surfaces that touch there, which closing it would join.
-fn pinch_points<F: std::ops::Deref<Target = [u32]>>(
+fn pinch_points<F: std::ops::Deref<Target = [u32]> + Sync>(
     tris: &[[u32; 3]],
     twins: Option<&[u32]>,
     vt: &[F],
+    parallel: bool,
 ) -> Vec<bool> {
-    let mut pinched = vec![false; vt.len()];
     let fans =
         twins.map(|t| crate::mesh::connectivity::Connectivity::from_twins(tris, vt.len(), t));
-    for (v, ts) in vt.iter().enumerate() {
+    map_indices(parallel, vt.len(), |v| {
+        let ts = &vt[v];
         if ts.len() < 2 {
-            continue;
+            return false;
         }
         if let Some(c) = &fans {
-            pinched[v] = !c.is_one_fan(v);
-            continue;
+            return !c.is_one_fan(v);
         }
         let mut uf = UnionFind::new(ts.len());
         for i in 0..ts.len() {
@@ -366,9 +404,8 @@ fn pinch_points<F: std::ops::Deref<Target = [u32]>>(
             }
         }
         let root = uf.find(0);
-        pinched[v] = (1..ts.len() as u32).any(|i| uf.find(i) != root);
-    }
-    pinched
+        (1..ts.len() as u32).any(|i| uf.find(i) != root)
+    })
 }
 
 /// Calls `f` with the ends of every undirected edge (as its first half-edge runs) and its
@@ -381,24 +418,67 @@ pub(super) fn for_each_edge(
 ) {
     let tris = mesh.triangles();
     match twins {
-        Some(twin) => {
-            // By triangle and side, so that the ends come without dividing half-edge indices.
-            for (t, (tri, tw)) in tris.iter().zip(twin.chunks_exact(3)).enumerate() {
-                for i in 0..3 {
-                    let h = (3 * t + i) as u32;
-                    let (a, b) = (tri[i], tri[(i + 1) % 3]);
-                    if tw[i] == crate::mesh::NONE {
-                        f(a, b, &[h]);
-                    } else if h < tw[i] {
-                        f(a, b, &[h, tw[i]]);
-                    }
-                }
-            }
-        }
+        Some(twin) => edges_by_twins(tris, twin, 0, f),
         None => EdgeGroups::new(mesh)
             .iter()
             .for_each(|g| f(origin(tris, g[0]), target(tris, g[0]), g)),
     }
+}
+
+/// [`for_each_edge`] through the twins, over the triangles `tris` from index `first` on and
+/// their half-edges' twins `twin`.
+fn edges_by_twins(
+    tris: &[[u32; 3]],
+    twin: &[u32],
+    first: usize,
+    mut f: impl FnMut(u32, u32, &[u32]),
+) {
+    // By triangle and side, so that the ends come without dividing half-edge indices.
+    for (t, (tri, tw)) in tris.iter().zip(twin.chunks_exact(3)).enumerate() {
+        for i in 0..3 {
+            let h = (3 * (first + t) + i) as u32;
+            let (a, b) = (tri[i], tri[(i + 1) % 3]);
+            if tw[i] == crate::mesh::NONE {
+                f(a, b, &[h]);
+            } else if h < tw[i] {
+                f(a, b, &[h, tw[i]]);
+            }
+        }
+    }
+}
+
+/// What `f` makes of the ends of every undirected edge, where it makes anything, in
+/// [`for_each_edge`]'s order; where `parallel` and the mesh has twins, on all threads, a block
+/// of triangles each.
+pub(super) fn map_edges<T: Send>(
+    mesh: &TriMesh,
+    twins: Option<&[u32]>,
+    parallel: bool,
+    f: impl Fn(u32, u32) -> Option<T> + Sync,
+) -> Vec<T> {
+    use rayon::prelude::*;
+    let tris = mesh.triangles();
+    let (Some(twin), true) = (twins, parallel) else {
+        let mut out = Vec::new();
+        for_each_edge(mesh, twins, |a, b, _| out.extend(f(a, b)));
+        return out;
+    };
+    let blocks: Vec<Vec<T>> = tris
+        .par_chunks(BLOCK)
+        .zip(twin.par_chunks(3 * BLOCK))
+        .enumerate()
+        .map(|(i, (tris, twin))| {
+            let mut out = Vec::with_capacity(3 * tris.len() / 2 + 3);
+            edges_by_twins(tris, twin, i * BLOCK, |a, b, _| out.extend(f(a, b)));
+            out
+        })
+        .collect();
+    let mut out = Vec::with_capacity(blocks.iter().map(Vec::len).sum());
+    // Each block goes as it is copied, so that the two lists' pages are rarely all there.
+    for b in blocks {
+        out.extend(b);
+    }
+    out
 }
 
 #[cfg(test)]
@@ -430,9 +510,10 @@ mod tests {
             let tris = m.triangles();
             let vt = crate::mesh::edges::vertex_triangles(tris, m.num_vertices());
             let twins = m.twins_once().expect("consistent surfaces have twins");
-            let by_walk = pinch_points(tris, Some(&twins), &vt);
-            let by_grouping = pinch_points(tris, None, &vt);
+            let by_walk = pinch_points(tris, Some(&twins), &vt, false);
+            let by_grouping = pinch_points(tris, None, &vt, true);
             assert_eq!(by_walk, by_grouping);
+            assert_eq!(by_walk, pinch_points(tris, Some(&twins), &vt, true));
             let locked: Vec<usize> = (0..by_walk.len()).filter(|&v| by_walk[v]).collect();
             assert_eq!(locked, expect.into_iter().collect::<Vec<_>>());
         }

@@ -14,7 +14,7 @@
 //! asks for (`close_holes`): a hole whose boundary has shrunk to three edges may close, its two
 //! other sides joined into one interior edge.
 
-use super::collapse::{State, corner_of, fresh_epochs, has, key};
+use super::collapse::{State, corner_of, has, key};
 use super::prefetch::prefetch;
 use super::pricing::Plan;
 use crate::geom::predicates::orient2d;
@@ -64,27 +64,28 @@ impl State<'_> {
     /// The vertices both `a` and `b` are joined to, counted with the per-vertex marks (no
     /// allocation: this runs for every candidate collapse).
     fn common_neighbours(&self, a: u32, b: u32) -> usize {
-        let mut marks = self.marks.borrow_mut();
+        let marks = &self.marks;
         // Two fresh epochs, both at most the newest, so that no later use mistakes a mark of
         // these for its own: one for a's neighbours, the next for those already counted.
         // Every corner is marked and tested; `a` and `b` are unmarked between the passes (no
         // epoch is 0), so that neither counts.
-        let epoch = fresh_epochs(&mut marks, 2) - 1;
+        let epoch = marks.fresh(2) - 1;
         // The corners' positions are asked for on the way: the fold checks read them next.
         for &t in &self.vt[a as usize] {
             for x in self.tris[t as usize] {
-                marks.0[x as usize] = epoch;
+                marks.set(x, epoch);
                 prefetch(&self.v[x as usize].pos);
             }
         }
-        marks.0[a as usize] = 0;
-        marks.0[b as usize] = 0;
+        marks.set(a, 0);
+        marks.set(b, 0);
         let mut common = 0;
         for &t in &self.vt[b as usize] {
             for x in self.tris[t as usize] {
                 prefetch(&self.v[x as usize].pos);
-                let hit = (marks.0[x as usize] == epoch) as u32;
-                marks.0[x as usize] += hit;
+                let m = marks.get(x);
+                let hit = (m == epoch) as u32;
+                marks.set(x, m + hit);
                 common += hit as usize;
             }
         }
