@@ -264,3 +264,40 @@ fn simplify_takes_its_options_and_names_a_bad_one() {
     refuse(&["--close-holes", "--keep-boundary"], "close_holes");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// A large mesh's simplification shares its setup out over threads; `UMESH_NUM_THREADS` sets
+/// how many, and the result is the same file on one thread as on three: the bunny (above the
+/// 50 000 triangles from which the work is shared out) to a tenth.
+#[test]
+fn simplify_writes_the_same_mesh_on_any_number_of_threads() {
+    let dir = std::env::temp_dir().join(format!("umesh-cli-threads-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let input = data("meshes/stanford-bunny.obj");
+    assert!(umesh::io::read(&input).unwrap().num_triangles() >= 50_000);
+    let on = |threads: &str| {
+        let path = dir.join(format!("bunny-{threads}.obj"));
+        let out = Command::new(env!("CARGO_BIN_EXE_umesh"))
+            .args(simplify_args(
+                &input,
+                path.to_str().unwrap(),
+                ["--ratio", "0.1"],
+                &[],
+            ))
+            .env("UMESH_NUM_THREADS", threads)
+            .output()
+            .expect("the umesh binary runs");
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        std::fs::read(&path).unwrap()
+    };
+    let one = on("1");
+    assert!(!one.is_empty());
+    assert!(
+        one == on("3"),
+        "one thread and three wrote different meshes"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -166,9 +166,11 @@ fn read(o: &umesh_simplify_options) -> Result<SimplifyOptions> {
 /// outside [0, 1], a negative or non-finite error or angle, an unknown collapse, a locked
 /// vertex out of range, close_holes with vertex removal or lock_boundary), UMESH_ERR_CANCELLED
 /// (the progress callback returned non-zero). Thread-safe: the input is only read. On an input
-/// of 50 000 triangles or more, the setup and the first pricing run on the threads of the
-/// process's rayon pool (one per core; RAYON_NUM_THREADS sets their number); the result is the
-/// same, bit for bit, whatever their number.
+/// of 50 000 triangles or more, the setup and the first pricing run on as many threads as the
+/// process may run at once (the environment variable UMESH_NUM_THREADS, read at the first
+/// such call, sets their number); they start and end within the call, and the progress
+/// callback is called on the calling thread only. The result is the same, bit for bit,
+/// whatever their number.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umesh_simplify(
     input: *const umesh_mesh,

@@ -322,9 +322,9 @@ impl State<'_> {
 /// surface as it was: the checks could compare nothing with them, and would hold every edge
 /// at their corners.
 ///
-/// From 50 000 triangles, the setup and the first pricing run on the threads of rayon's global
-/// pool (or of the pool the call is made in); the result is the same, bit for bit, whatever
-/// their number.
+/// From 50 000 triangles, the setup and the first pricing run on as many threads as the process
+/// may run at once (`UMESH_NUM_THREADS` sets their number), started and ended within the call;
+/// the result is the same, bit for bit, whatever their number.
 ///
 /// Errors: `InvalidArgument` for no stop criterion, a ratio outside [0, 1], a negative or
 /// non-finite error or angle, a normal deviation outside (0, 180], a locked vertex out of range.
@@ -548,8 +548,8 @@ mod tests {
     use super::*;
     use crate::simplify::test_meshes::{grid, octahedron};
 
-    /// The setup and first pricing shared out over the threads make the same result, bit for
-    /// bit, as in one thread: fandisk (two blocks of triangles)
+    /// The setup and first pricing shared out over two and five threads make the same
+    /// result, bit for bit, as in one thread: fandisk (two blocks of triangles)
     /// under the default options, with creases, area weighting, half-edge collapses and the
     /// distance criterion; and a bumpy grid with a boundary and a progressive record.
     #[test]
@@ -588,14 +588,18 @@ mod tests {
             .chain([(&bumpy, &base, true)]);
         for (m, o, record) in cases {
             let on = |parallel| run_on(m, o, &mut |_| true, record, None, parallel);
-            let ((a, log_a, _), (b, log_b, _)) = (on(false), on(true));
-            assert_eq!(a.mesh.triangles(), b.mesh.triangles(), "{o:?}");
-            let bits = |m: &TriMesh| m.coords().iter().map(|c| c.to_bits()).collect::<Vec<_>>();
-            assert_eq!(bits(&a.mesh), bits(&b.mesh), "{o:?}");
-            assert_eq!(a.vertex_origin, b.vertex_origin, "{o:?}");
-            assert_eq!(a.triangle_origin, b.triangle_origin, "{o:?}");
-            assert_eq!(a.error.to_bits(), b.error.to_bits(), "{o:?}");
-            assert_eq!(format!("{log_a:?}"), format!("{log_b:?}"), "{o:?}");
+            let (a, log_a, _) = on(false);
+            for threads in [2, 5] {
+                let (b, log_b, _) = super::super::parallel::with_threads(threads, || on(true));
+                let what = format!("{threads} threads, {o:?}");
+                assert_eq!(a.mesh.triangles(), b.mesh.triangles(), "{what}");
+                let bits = |m: &TriMesh| m.coords().iter().map(|c| c.to_bits()).collect::<Vec<_>>();
+                assert_eq!(bits(&a.mesh), bits(&b.mesh), "{what}");
+                assert_eq!(a.vertex_origin, b.vertex_origin, "{what}");
+                assert_eq!(a.triangle_origin, b.triangle_origin, "{what}");
+                assert_eq!(a.error.to_bits(), b.error.to_bits(), "{what}");
+                assert_eq!(format!("{log_a:?}"), format!("{log_b:?}"), "{what}");
+            }
         }
     }
 

@@ -4,7 +4,7 @@
 
 use super::collapse::{Fan, State, Vert, key};
 use super::options::{Criterion, Operator, SimplifyOptions};
-use super::parallel::{BLOCK, both, in_blocks, map_indices};
+use super::parallel::{BLOCK, both, in_blocks, map_blocks, map_indices};
 use super::quadric::{ErrorQuadrics, Quadric};
 use super::validity::MAX_FOLD_DEG;
 use crate::geom::vec3::{cross, div, dot, is_crease, norm, sub};
@@ -456,23 +456,23 @@ pub(super) fn map_edges<T: Send>(
     parallel: bool,
     f: impl Fn(u32, u32) -> Option<T> + Sync,
 ) -> Vec<T> {
-    use rayon::prelude::*;
     let tris = mesh.triangles();
     let (Some(twin), true) = (twins, parallel) else {
         let mut out = Vec::new();
         for_each_edge(mesh, twins, |a, b, _| out.extend(f(a, b)));
         return out;
     };
-    let blocks: Vec<Vec<T>> = tris
-        .par_chunks(BLOCK)
-        .zip(twin.par_chunks(3 * BLOCK))
-        .enumerate()
-        .map(|(i, (tris, twin))| {
-            let mut out = Vec::with_capacity(3 * tris.len() / 2 + 3);
-            edges_by_twins(tris, twin, i * BLOCK, |a, b, _| out.extend(f(a, b)));
-            out
-        })
-        .collect();
+    let blocks = map_blocks(true, tris.len().div_ceil(BLOCK), |i| {
+        let r = i * BLOCK..((i + 1) * BLOCK).min(tris.len());
+        let mut out = Vec::with_capacity(3 * r.len() / 2 + 3);
+        edges_by_twins(
+            &tris[r.clone()],
+            &twin[3 * r.start..3 * r.end],
+            r.start,
+            |a, b, _| out.extend(f(a, b)),
+        );
+        out
+    });
     let mut out = Vec::with_capacity(blocks.iter().map(Vec::len).sum());
     // Each block goes as it is copied, so that the two lists' pages are rarely all there.
     for b in blocks {
