@@ -168,9 +168,10 @@ fn read(o: &umesh_simplify_options) -> Result<SimplifyOptions> {
 /// (the progress callback returned non-zero). Thread-safe: the input is only read. On an input
 /// of 50 000 triangles or more, the setup and the first pricing run on as many threads as the
 /// process may run at once (the environment variable UMESH_NUM_THREADS, read at the first
-/// such call, sets their number); they start and end within the call, and the progress
-/// callback is called on the calling thread only. The result is the same, bit for bit,
-/// whatever their number.
+/// such call, sets their number); they start and end within the call (where the system
+/// starts no more, their work runs on the calling thread), and the progress callback is
+/// called on the calling thread only. The result is the same, bit for bit, whatever their
+/// number.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umesh_simplify(
     input: *const umesh_mesh,

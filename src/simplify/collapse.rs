@@ -323,8 +323,9 @@ impl State<'_> {
 /// at their corners.
 ///
 /// From 50 000 triangles, the setup and the first pricing run on as many threads as the process
-/// may run at once (`UMESH_NUM_THREADS` sets their number), started and ended within the call;
-/// the result is the same, bit for bit, whatever their number.
+/// may run at once (`UMESH_NUM_THREADS` sets their number), started and ended within the call
+/// (the work of any that the system does not start runs on the calling thread); the result is
+/// the same, bit for bit, whatever their number.
 ///
 /// Errors: `InvalidArgument` for no stop criterion, a ratio outside [0, 1], a negative or
 /// non-finite error or angle, a normal deviation outside (0, 180], a locked vertex out of range.

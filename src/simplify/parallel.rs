@@ -8,7 +8,7 @@
 //! forks: the child inherits the pool but not its threads).
 
 use std::ops::Range;
-use std::sync::OnceLock;
+use std::sync::{Mutex, OnceLock};
 
 /// The number of triangles from which the setup and the first pricing are shared out.
 /// Starting threads costs tens of microseconds; fandisk, of 13 thousand triangles, took 6 %
@@ -41,6 +41,8 @@ pub(crate) fn threads() -> usize {
 thread_local! {
     /// The threads shared-out work started from this thread runs on, in place of [`threads`].
     static TEST_THREADS: std::cell::Cell<Option<usize>> = const { std::cell::Cell::new(None) };
+    /// Whether threads started from this thread fail to start, as at the system's limit.
+    static REFUSED: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
 }
 
 /// `f()` with the work it shares out on `n` threads (tests only).
@@ -68,26 +70,51 @@ fn run(n: usize, t: usize, i: usize) -> Range<usize> {
     i * n / t..(i + 1) * n / t
 }
 
+/// `f` started on a thread of scope `s`, or `None` where the system starts no more threads.
+fn spawn<'scope, R: Send + 'scope>(
+    s: &'scope std::thread::Scope<'scope, '_>,
+    f: impl FnOnce() -> R + Send + 'scope,
+) -> Option<std::thread::ScopedJoinHandle<'scope, R>> {
+    #[cfg(test)]
+    if REFUSED.get() {
+        return None;
+    }
+    std::thread::Builder::new().spawn_scoped(s, f).ok()
+}
+
 /// `f` of each of `parts`, the first on this thread and each other on a thread of its own;
-/// the answers in the parts' order. A panic in any part is raised again here.
+/// the answers in the parts' order. A part whose thread cannot be started (the process at its
+/// limit of threads) runs on this thread in its turn, so the answers are the same. A panic in
+/// any part is raised again here.
 fn on_threads<P: Send, R: Send>(parts: Vec<P>, f: impl Fn(P) -> R + Sync) -> Vec<R> {
-    let mut parts = parts.into_iter();
-    let Some(first) = parts.next() else {
-        return Vec::new();
+    // Each part waits in a slot its thread takes it from: a thread that fails to start drops
+    // its closure, and the part is then still there to run here.
+    let slots: Vec<Mutex<Option<P>>> = parts.into_iter().map(|p| Mutex::new(Some(p))).collect();
+    let take = |i: usize| {
+        let mut slot = slots[i].lock().unwrap_or_else(|e| e.into_inner());
+        slot.take().expect("each part is taken once")
     };
-    let f = &f;
+    let (f, take) = (&f, &take);
     std::thread::scope(|s| {
-        let others: Vec<_> = parts.map(|p| s.spawn(move || f(p))).collect();
-        let mut out = vec![f(first)];
-        for h in others {
-            out.push(h.join().unwrap_or_else(|e| std::panic::resume_unwind(e)));
+        let others: Vec<_> = (1..slots.len())
+            .map(|i| spawn(s, move || f(take(i))))
+            .collect();
+        let mut out = Vec::with_capacity(slots.len());
+        if !slots.is_empty() {
+            out.push(f(take(0)));
+        }
+        for (i, h) in others.into_iter().enumerate() {
+            out.push(match h {
+                Some(h) => h.join().unwrap_or_else(|e| std::panic::resume_unwind(e)),
+                None => f(take(i + 1)),
+            });
         }
         out
     })
 }
 
 /// `a()` and `b()`, side by side when `parallel` (and there are two threads), else one after
-/// the other.
+/// the other (and so too where no thread can be started).
 pub(super) fn both<A: Send, B: Send>(
     parallel: bool,
     a: impl FnOnce() -> A + Send,
@@ -96,13 +123,21 @@ pub(super) fn both<A: Send, B: Send>(
     if threads_for(parallel, 2) < 2 {
         return (a(), b());
     }
+    // `b` waits in a slot, as the parts of `on_threads` do.
+    let slot = Mutex::new(Some(b));
+    let take = || {
+        let mut slot = slot.lock().unwrap_or_else(|e| e.into_inner());
+        slot.take().expect("the second piece is taken once")
+    };
+    let take = &take;
     std::thread::scope(|s| {
-        let hb = s.spawn(b);
+        let hb = spawn(s, move || take()());
         let ra = a();
-        (
-            ra,
-            hb.join().unwrap_or_else(|e| std::panic::resume_unwind(e)),
-        )
+        let rb = match hb {
+            Some(h) => h.join().unwrap_or_else(|e| std::panic::resume_unwind(e)),
+            None => take()(),
+        };
+        (ra, rb)
     })
 }
 
@@ -193,6 +228,30 @@ mod tests {
         for t in [1, 2, 3, 5] {
             with_threads(t, the_same_on_any_threads);
         }
+    }
+
+    /// Where no thread can be started, every part runs on the caller's thread, in its turn.
+    #[test]
+    fn work_runs_here_when_no_thread_starts() {
+        REFUSED.set(true);
+        for t in [2, 5] {
+            with_threads(t, the_same_on_any_threads);
+        }
+        let here = std::thread::current().id();
+        let ids = with_threads(3, || map_blocks(true, 3, |_| std::thread::current().id()));
+        assert_eq!(ids, vec![here; 3]);
+        let (a, b) = with_threads(2, || {
+            both(
+                true,
+                || std::thread::current().id(),
+                || std::thread::current().id(),
+            )
+        });
+        assert_eq!((a, b), (here, here));
+        REFUSED.set(false);
+        // And with threads they do start elsewhere, so the test above tells something.
+        let ids = with_threads(3, || map_blocks(true, 3, |_| std::thread::current().id()));
+        assert!(ids[0] == here && ids[1] != here && ids[2] != here);
     }
 
     fn the_same_on_any_threads() {
