@@ -627,7 +627,8 @@ typedef struct umesh_simplify_options {
   double max_normal_deviation_deg;
   /**
    * No collapse may make a smallest angle fall below this, degrees, in [0, 60), unless it
-   * already was (0, the default: no shape constraint).
+   * already was; a vertex removal's new triangles are held to it unless the ones they
+   * replace were sharper. Default 5; 0: no shape constraint (faster, leaves some slivers).
    */
   double min_angle_deg;
   /**

@@ -371,7 +371,8 @@ module umesh_c
     ! No triangle's normal may turn by more than this, degrees, in (0, 180]. Default 60.
     real(c_double) :: max_normal_deviation_deg
     ! No collapse may make a smallest angle fall below this, degrees, in [0, 60), unless it
-    ! already was (0, the default: no shape constraint).
+    ! already was; a vertex removal's new triangles are held to it unless the ones they
+    ! replace were sharper. Default 5; 0: no shape constraint (faster, leaves some slivers).
     real(c_double) :: min_angle_deg
     ! Vertices that must not move, or NULL.
     type(c_ptr) :: locked_vertices

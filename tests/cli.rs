@@ -241,7 +241,7 @@ fn simplify_takes_its_options_and_names_a_bad_one() {
     let plain = result(&[]);
     assert_ne!(plain, result(&["--area-weighted"]));
     assert_ne!(plain, result(&["--max-normal-deviation", "20"]));
-    assert_ne!(plain, result(&["--min-angle", "5"]));
+    assert_ne!(plain, result(&["--min-angle", "0"]));
     // A bound of no turn at all is refused, naming the option, before anything is written; so
     // is letting holes close while the boundary is held.
     let refused = dir.join("refused.obj");

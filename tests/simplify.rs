@@ -120,9 +120,31 @@ fn every_shared_mesh_at_three_ratios() {
                     d > 0.0,
                     "{name} {ratio}: triangle {t} is flipped against the input"
                 );
+                // The default shape guard: a triangle under 5 degrees is at least as sharp
+                // where it comes from (a collapse may leave a sliver no sharper than it was,
+                // never make one).
+                let now = smallest_angle_deg(&s.mesh, s.mesh.triangles()[t]);
+                let was = smallest_angle_deg(&m, m.triangles()[s.triangle_origin[t] as usize]);
+                assert!(
+                    now >= 5.0 || now >= was - 1e-9,
+                    "{name} {ratio}: triangle {t} has a {now} degree angle, its origin {was}"
+                );
             }
         }
     }
+}
+
+/// The smallest angle of a triangle, degrees, measured here apart from the library's own.
+fn smallest_angle_deg(m: &umesh::TriMesh, t: [u32; 3]) -> f64 {
+    let p = t.map(|v| m.point3(v as usize));
+    (0..3)
+        .map(|i| {
+            let (u, w, n) = sides_and_normal(p[i], p[(i + 1) % 3], p[(i + 2) % 3]);
+            let d = u[0] * w[0] + u[1] * w[1] + u[2] * w[2];
+            let c = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
+            c.atan2(d).to_degrees()
+        })
+        .fold(f64::INFINITY, f64::min)
 }
 
 #[test]
@@ -777,6 +799,16 @@ fn vertex_removal_keeps_input_vertices_and_the_boundary() {
             let n = normal(&s.mesh, t);
             assert!(n.iter().any(|&x| x != 0.0), "{name}: a degenerate triangle");
         }
+        // The default shape guard: a hole is filled under 5 degrees only where the fan it
+        // replaces was as sharp, so no removal sharpens the mesh below 5 degrees.
+        let sharpest = |m: &umesh::TriMesh| {
+            m.triangles()
+                .iter()
+                .map(|&t| smallest_angle_deg(m, t))
+                .fold(5.0, f64::min)
+        };
+        let (a0, a1) = (sharpest(&m), sharpest(&s.mesh));
+        assert!(a1 >= a0 - 1e-9, "{name}: {a1} degrees, the input's {a0}");
     }
     // Not for progressive records.
     let o = SimplifyOptions {

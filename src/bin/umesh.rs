@@ -211,8 +211,9 @@ enum Command {
         /// Keep edges sharper than this dihedral angle (degrees) as features.
         #[arg(long, default_value_t = 0.0)]
         feature_angle: f64,
-        /// Refuse collapses that make a smallest angle fall below this (degrees).
-        #[arg(long, default_value_t = 0.0)]
+        /// Refuse collapses that make a smallest angle fall below this (degrees; 0: no shape
+        /// constraint, faster).
+        #[arg(long, default_value_t = umesh::simplify::SimplifyOptions::default().min_angle_deg)]
         min_angle: f64,
         /// Refuse collapses that turn a triangle's normal by more than this (degrees).
         #[arg(long, default_value_t = umesh::simplify::SimplifyOptions::default().max_normal_deviation_deg)]

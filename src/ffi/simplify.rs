@@ -54,7 +54,8 @@ pub struct umesh_simplify_options {
     /// No triangle's normal may turn by more than this, degrees, in (0, 180]. Default 60.
     pub max_normal_deviation_deg: f64,
     /// No collapse may make a smallest angle fall below this, degrees, in [0, 60), unless it
-    /// already was (0, the default: no shape constraint).
+    /// already was; a vertex removal's new triangles are held to it unless the ones they
+    /// replace were sharper. Default 5; 0: no shape constraint (faster, leaves some slivers).
     pub min_angle_deg: f64,
     /// Vertices that must not move, or NULL.
     pub locked_vertices: *const i32,
@@ -85,7 +86,7 @@ const DEFAULT_SIMPLIFY: umesh_simplify_options = umesh_simplify_options {
     lock_boundary: 0,
     feature_angle_deg: 0.0,
     max_normal_deviation_deg: 60.0,
-    min_angle_deg: 0.0,
+    min_angle_deg: 5.0,
     locked_vertices: std::ptr::null(),
     num_locked_vertices: 0,
     progress: None,

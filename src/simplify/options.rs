@@ -67,7 +67,9 @@ pub struct SimplifyOptions {
     /// No triangle's normal may turn by more than this, degrees (default 60).
     pub max_normal_deviation_deg: f64,
     /// No collapse may make a triangle's smallest angle fall below this, degrees, unless it was
-    /// already smaller (0: no shape constraint).
+    /// already smaller, and no vertex removal may fill its hole with one sharper than both this
+    /// and the triangles it replaces (default 5, for finite-element use; 0: no shape
+    /// constraint, which is faster and leaves some slivers).
     pub min_angle_deg: f64,
     /// Vertices that must stay exactly where they are.
     pub locked: Vec<u32>,
@@ -86,7 +88,7 @@ impl Default for SimplifyOptions {
             close_holes: false,
             feature_angle_deg: 0.0,
             max_normal_deviation_deg: 60.0,
-            min_angle_deg: 0.0,
+            min_angle_deg: 5.0,
             locked: Vec::new(),
         }
     }

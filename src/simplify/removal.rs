@@ -180,8 +180,19 @@ impl State {
             }
         }
         let worst = best[0][k - 1];
-        if worst == f64::NEG_INFINITY || worst < self.min_angle {
+        if worst == f64::NEG_INFINITY {
             return None;
+        }
+        // As for a collapse, a hole may be filled under the bound only where the fan it
+        // replaces was already as sharp: slivers of the input do not pin their vertices.
+        if worst < self.min_angle {
+            let sharpest = fan
+                .iter()
+                .map(|&t| min_angle(self.tris[t as usize].map(|x| self.pos[x as usize])))
+                .fold(f64::INFINITY, f64::min);
+            if worst < sharpest {
+                return None;
+            }
         }
         let mut new = Vec::with_capacity(k - 2);
         let mut stack = vec![(0usize, k - 1)];

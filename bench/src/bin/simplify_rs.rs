@@ -1,9 +1,10 @@
 //! The simplification benchmark's Rust side.
 //!
 //! `simplify_rs run TOOL[,TOOL...] MESH RATIO REPS OUT`: simplifies MESH (OBJ) to RATIO of its
-//! triangles with each TOOL (umesh: default options; umesh-features: creases above 40 degrees
-//! kept; umesh-shape: no collapse makes a triangle's smallest angle fall below 5 degrees;
-//! umesh-area: triangles' planes weighted by their areas; meshopt), REPS runs each with the
+//! triangles with each TOOL (umesh: default options, whose shape guard lets no collapse make a
+//! triangle's smallest angle fall below 5 degrees; umesh-noshape: without the shape guard;
+//! umesh-features: creases above 40 degrees kept; umesh-area: triangles' planes weighted by
+//! their areas; meshopt), REPS runs each with the
 //! tools taking turns, prints `TOOL SECONDS` (the median in-process time) for each and writes
 //! its result to OUT (OBJ) with `%` replaced by the tool's name.
 //! `simplify_rs big-bunny BUNNY OUT`: writes bunny-loop2 (the bunny without unreferenced
@@ -22,13 +23,17 @@ use umesh_bench::surface::{Surface, compare};
 fn run(tool: &str, m: &TriMesh, ratio: f64) -> TriMesh {
     let target = (ratio * m.num_triangles() as f64).ceil() as usize;
     match tool {
-        "umesh" | "umesh-features" | "umesh-shape" | "umesh-area" => {
+        "umesh" | "umesh-features" | "umesh-noshape" | "umesh-area" => {
             let o = umesh::simplify::SimplifyOptions {
                 target_triangles: target,
                 feature_angle_deg: if tool == "umesh-features" { 40.0 } else { 0.0 },
-                // The shape guard for finite-element use: no collapse makes a triangle's
-                // smallest angle fall below 5 degrees, unless it was smaller already.
-                min_angle_deg: if tool == "umesh-shape" { 5.0 } else { 0.0 },
+                // Without the shape guard, which by default lets no collapse make a
+                // triangle's smallest angle fall below 5 degrees unless it was smaller already.
+                min_angle_deg: if tool == "umesh-noshape" {
+                    0.0
+                } else {
+                    umesh::simplify::SimplifyOptions::default().min_angle_deg
+                },
                 area_weighted: tool == "umesh-area",
                 ..Default::default()
             };
