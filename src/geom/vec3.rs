@@ -78,6 +78,31 @@ pub fn smallest_angle_cos(p: [P3; 3]) -> f64 {
     m
 }
 
+/// Whether a triangle's smallest angle is under the angle whose cosine is `cos_bound`
+/// (positive: a bound under a right angle), as `smallest_angle_cos(p) > cos_bound` answers
+/// up to rounding. Only the corner opposite the shortest side is looked at, where the smallest
+/// angle is, and its cosine is compared squared: one corner and no square root, where the
+/// simplifier asks this of every triangle a collapse would move.
+#[inline]
+pub fn sharper_than(p: [P3; 3], cos_bound: f64) -> bool {
+    debug_assert!(cos_bound > 0.0);
+    // Side i runs from corner i to the next; corner i sits between sides i and i + 2.
+    let e = [sub(p[1], p[0]), sub(p[2], p[1]), sub(p[0], p[2])];
+    let l = e.map(|s| dot(s, s));
+    // The shortest side is opposite the corner at the start of the next.
+    let i = if l[0] <= l[1] && l[0] <= l[2] {
+        2
+    } else if l[1] <= l[2] {
+        0
+    } else {
+        1
+    };
+    let (a, b) = (e[i], e[(i + 2) % 3]);
+    // The corner's sides point away from it: one side's direction, and the other's reversed.
+    let d = -dot(a, b);
+    d > 0.0 && d * d > cos_bound * cos_bound * (l[i] * l[(i + 2) % 3])
+}
+
 /// The point of triangle abc closest to p (Ericson's region tests).
 pub fn closest_on_triangle(p: P3, a: P3, b: P3, c: P3) -> P3 {
     let (ab, ac, ap) = (sub(b, a), sub(c, a), sub(p, a));
@@ -140,6 +165,40 @@ mod tests {
         assert_eq!(smallest_angle_cos(flat), 1.0);
         let equilateral = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.5, 0.75f64.sqrt(), 0.0]];
         assert!((smallest_angle_cos(equilateral) - 0.5).abs() < 1e-15);
+    }
+
+    /// `sharper_than` answers as the smallest angle's cosine does, on triangles from needles
+    /// to equilateral ones, at bounds from 1 to 60 degrees, wherever the cosine is not within
+    /// rounding of the bound; at a bound of 5 degrees, a degenerate triangle is sharper and a
+    /// triangle of three equal points is not (as `smallest_angle_cos` has it: its cosines are
+    /// not numbers).
+    #[test]
+    fn sharper_than_agrees_with_the_smallest_angle() {
+        let mut seed = 7u64;
+        let mut rand = move || crate::test_rng::lcg(&mut seed) - 0.5;
+        let mut sharp = 0;
+        for i in 0..20000 {
+            let squash = 10f64.powi(-(i % 6));
+            let p = [0, 1, 2].map(|_| [rand(), rand() * squash, rand()]);
+            let c = smallest_angle_cos(p);
+            for deg in [1.0f64, 5.0, 20.0, 60.0] {
+                let bound = deg.to_radians().cos();
+                if (c - bound).abs() > 1e-12 {
+                    assert_eq!(sharper_than(p, bound), c > bound, "{p:?} at {deg}: {c}");
+                    sharp += (c > bound) as usize;
+                }
+            }
+        }
+        assert!(sharp > 10000, "{sharp}");
+        let bound = 5f64.to_radians().cos();
+        let flat = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [2.0, 0.0, 0.0]];
+        assert!(sharper_than(flat, bound));
+        let doubled = [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [2.0, 1.0, 0.0]];
+        assert!(sharper_than(doubled, bound));
+        assert!(!sharper_than([[1.0, 2.0, 3.0]; 3], bound));
+        let equilateral = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.5, 0.75f64.sqrt(), 0.0]];
+        assert!(!sharper_than(equilateral, 59.9f64.to_radians().cos()));
+        assert!(sharper_than(equilateral, 60.1f64.to_radians().cos()));
     }
 
     #[test]

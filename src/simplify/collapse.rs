@@ -59,13 +59,62 @@ pub(super) struct Vert {
     pub(super) lined: bool,
 }
 
-/// A vertex's triangles, held inline up to a valence of twelve, so that walking a fan reads one
-/// list where it sits rather than through a pointer. A kept vertex briefly holds both fans
-/// (eight and more triangles at a valence of six); at eight inline, the spills to the
-/// allocator cost 2 % of the bunny's instructions, and the run took more memory than at twelve.
-pub(super) type Fan = smallvec::SmallVec<[u32; FAN_INLINE]>;
+/// A vertex's triangles, held inline up to fourteen, so that walking a fan reads one list
+/// where it sits rather than through a pointer. A kept vertex briefly holds both fans (eight
+/// and more triangles at a valence of six); at eight inline, the spills to the allocator cost
+/// 2 % of the bunny's instructions. Fourteen fill one cache line with the length, and the
+/// alignment puts each fan on a line of its own: at twelve, unaligned, most fans straddled two,
+/// and reading them was a quarter of the collapse loop's time on the bunny.
+#[derive(Debug, Clone, Default)]
+#[repr(C, align(64))]
+pub(super) struct Fan(smallvec::SmallVec<[u32; FAN_INLINE]>);
 /// The triangles a [`Fan`] holds inline.
-const FAN_INLINE: usize = 12;
+const FAN_INLINE: usize = 14;
+
+impl Fan {
+    pub(super) fn push(&mut self, t: u32) {
+        self.0.push(t);
+    }
+
+    pub(super) fn reserve(&mut self, n: usize) {
+        self.0.reserve(n);
+    }
+
+    pub(super) fn truncate(&mut self, n: usize) {
+        self.0.truncate(n);
+    }
+
+    pub(super) fn clear(&mut self) {
+        self.0.clear();
+    }
+}
+
+impl std::ops::Deref for Fan {
+    type Target = [u32];
+    fn deref(&self) -> &[u32] {
+        &self.0
+    }
+}
+
+impl std::ops::DerefMut for Fan {
+    fn deref_mut(&mut self) -> &mut [u32] {
+        &mut self.0
+    }
+}
+
+impl<'a> IntoIterator for &'a Fan {
+    type Item = &'a u32;
+    type IntoIter = std::slice::Iter<'a, u32>;
+    fn into_iter(self) -> Self::IntoIter {
+        self.0.iter()
+    }
+}
+
+impl FromIterator<u32> for Fan {
+    fn from_iter<I: IntoIterator<Item = u32>>(i: I) -> Self {
+        Fan(i.into_iter().collect())
+    }
+}
 
 /// A run's working state: the mesh as the collapses leave it, each vertex's quadrics and
 /// constraints, and what the checks compare with.
@@ -220,6 +269,10 @@ impl State<'_> {
 
     pub(super) fn apply(&mut self, p: &Plan) -> usize {
         let (k, r) = (p.keep, p.remove);
+        // Only a collapse with a constrained end, or one that closes a hole, changes the kept
+        // end's lines; elsewhere its line count, a cache miss on a large mesh, is not read.
+        let lines_change =
+            self.v[k as usize].constrained || self.v[r as usize].constrained || p.closes.is_some();
         // Constrained edges of the removed vertex will run from the kept one (only a
         // constrained vertex has any, and only to constrained ones).
         let carried: Vec<u32> = if self.v[r as usize].constrained {
@@ -302,9 +355,11 @@ impl State<'_> {
         self.v[k as usize].gathered = self.gathered_by(k, r);
         self.v[k as usize].q = q;
         self.v[k as usize].lined = lined;
-        // Only a collapse along a line changes the kept end's lines: an open line's end that
-        // went along it leaves the line shorter, and the last edge's leaves a free vertex.
-        self.v[k as usize].constrained = self.line_count[k as usize] > 0;
+        // An open line's end that went along it leaves the line shorter, and the last edge's
+        // leaves a free vertex.
+        if lines_change {
+            self.v[k as usize].constrained = self.line_count[k as usize] > 0;
+        }
         if !self.absorbed.is_empty() {
             let moved = std::mem::take(&mut self.absorbed[r as usize]);
             self.absorbed[k as usize].extend(moved);
@@ -617,7 +672,7 @@ mod tests {
         }
         let mut fan: Fan = [4, 0, 5, 2, 1].into_iter().collect();
         keep_alive(&mut fan, &[true, false, true, false, true, false]);
-        assert_eq!(fan.as_slice(), &[4, 0, 2]);
+        assert_eq!(&fan[..], &[4, 0, 2]);
     }
 
     /// A tetrahedron's edges pass the link condition on vertices, but any collapse would fold

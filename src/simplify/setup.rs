@@ -112,7 +112,7 @@ pub(super) fn prepare(mesh: &TriMesh, parallel: bool) -> Prepared {
 
 /// The triangles around each vertex, in the triangles' order.
 fn fans(nv: usize, tris: &[[u32; 3]]) -> Vec<Fan> {
-    let mut vt: Vec<Fan> = vec![Fan::new(); nv];
+    let mut vt: Vec<Fan> = vec![Fan::default(); nv];
     for (t, tri) in tris.iter().enumerate() {
         for &v in tri {
             vt[v as usize].push(t as u32);

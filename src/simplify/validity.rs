@@ -18,7 +18,7 @@ use super::collapse::{State, corner_of, has, key};
 use super::prefetch::prefetch;
 use super::pricing::Plan;
 use crate::geom::predicates::orient2d;
-use crate::geom::vec3::{cross, dot, norm, smallest_angle_cos, sub};
+use crate::geom::vec3::{cross, dot, norm, sharper_than, smallest_angle_cos, sub};
 
 /// The sharpest fold, degrees between the normals, at which two neighbouring triangles around
 /// a merged vertex may come to meet, unless they met past it before. The normal-deviation
@@ -70,8 +70,10 @@ impl State<'_> {
         // Every corner is marked and tested; `a` and `b` are unmarked between the passes (no
         // epoch is 0), so that neither counts.
         let epoch = marks.fresh(2) - 1;
-        // The corners' positions are asked for on the way: the fold checks read them next.
+        // The corners' positions and the triangles' input normals are asked for on the way:
+        // the fold checks read them next.
         for &t in &self.vt[a as usize] {
+            prefetch(&self.input_normal[t as usize]);
             for x in self.tris[t as usize] {
                 marks.set(x, epoch);
                 prefetch(&self.v[x as usize].pos);
@@ -81,6 +83,7 @@ impl State<'_> {
         marks.set(b, 0);
         let mut common = 0;
         for &t in &self.vt[b as usize] {
+            prefetch(&self.input_normal[t as usize]);
             for x in self.tris[t as usize] {
                 prefetch(&self.v[x as usize].pos);
                 let m = marks.get(x);
@@ -132,6 +135,12 @@ impl State<'_> {
         let shared = &held[..num_shared];
         if shared.is_empty() {
             return false;
+        }
+        // The fans across the edge each lose a triangle when the collapse is made: asked for
+        // now, their misses overlap the checks (read unasked, they were a fifth of the
+        // collapse loop's time on the bunny).
+        for &t in shared {
+            prefetch(&self.vt[self.across(t, k, r) as usize]);
         }
         // Link condition: the common neighbours are exactly the vertices opposite the edge,
         // or, where holes may close, those and the third corner of a three-edge hole.
@@ -252,8 +261,9 @@ impl State<'_> {
                 if self.o.min_angle_deg > 0.0 {
                     // Angles compared by their cosines, which fall as the angles grow; the
                     // triangle before is looked at only when the new one is under the bound.
-                    let now = smallest_angle_cos([p.pos, px, py]);
-                    if now > self.cos_min_angle && now > smallest_angle_cos([pc, px, py]) {
+                    if sharper_than([p.pos, px, py], self.cos_min_angle)
+                        && smallest_angle_cos([p.pos, px, py]) > smallest_angle_cos([pc, px, py])
+                    {
                         return false;
                     }
                 }
