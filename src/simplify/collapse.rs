@@ -83,10 +83,6 @@ impl Fan {
     pub(super) fn truncate(&mut self, n: usize) {
         self.0.truncate(n);
     }
-
-    pub(super) fn clear(&mut self) {
-        self.0.clear();
-    }
 }
 
 impl std::ops::Deref for Fan {
@@ -189,9 +185,10 @@ pub(super) fn corner_of(t: [u32; 3], v: u32) -> usize {
     (t[1] == v) as usize | ((t[2] == v) as usize) << 1
 }
 
-/// Keeps the triangles of `fan` that are alive, in their order.
-fn keep_alive(fan: &mut Fan, alive: &[bool]) {
-    let kept = compact(fan, |&t| alive[t as usize]);
+/// Drops the triangles `gone` (one or two; `u32::MAX` for none) from `fan`, keeping the others
+/// in their order.
+fn drop_from(fan: &mut Fan, gone: [u32; 2]) {
+    let kept = compact(fan, |&t| (t != gone[0]) & (t != gone[1]));
     fan.truncate(kept);
 }
 
@@ -283,20 +280,23 @@ impl State<'_> {
         } else {
             Vec::new()
         };
-        let mut died = 0;
         let moved: Fan = std::mem::take(&mut self.vt[r as usize]);
         let logging = self.log.is_some();
         let (mut changed, mut dead) = (Vec::new(), Vec::new());
+        // A fan lists live triangles only (a triangle leaves its corners' fans as it dies), so
+        // every triangle of r's that holds k dies now.
+        // The checks let a collapse through only where its edge has one or two triangles.
+        let (mut gone, mut died) = ([u32::MAX; 2], 0);
         self.vt[k as usize].reserve(moved.len());
         for &t in &moved {
             let tri = &mut self.tris[t as usize];
+            debug_assert!(self.alive[t as usize]);
             if has(*tri, k) {
-                if self.alive[t as usize] {
-                    self.alive[t as usize] = false;
-                    died += 1;
-                    if logging {
-                        dead.push((t, *tri));
-                    }
+                self.alive[t as usize] = false;
+                gone[died] = t;
+                died += 1;
+                if logging {
+                    dead.push((t, *tri));
                 }
             } else {
                 *tri = tri.map(|v| if v == r { k } else { v });
@@ -306,8 +306,6 @@ impl State<'_> {
                 }
             }
         }
-        // Put back for the neighbour pass below; cleared after it.
-        self.vt[r as usize] = moved;
         if let Some(log) = self.log.as_mut() {
             log.push(Record {
                 keep: k,
@@ -319,19 +317,14 @@ impl State<'_> {
                 count_after: 0,
             });
         }
-
-        // Only the corners of the triangles that died list them: k, r and the vertices across
-        // the edge.
-        let across: smallvec::SmallVec<[u32; 2]> = self.vt[r as usize]
-            .iter()
-            .filter(|&&t| !self.alive[t as usize])
-            .map(|&t| self.across(t, k, r))
-            .collect();
-        for x in across {
-            keep_alive(&mut self.vt[x as usize], &self.alive);
+        // Only the corners of the triangles that died list them: k, r (whose fan went) and the
+        // vertices across the edge. They are dropped by name: testing each triangle of those
+        // fans for life read a flag from memory for each.
+        for &t in &gone[..died] {
+            let x = self.across(t, k, r);
+            drop_from(&mut self.vt[x as usize], gone);
         }
-        keep_alive(&mut self.vt[k as usize], &self.alive);
-        self.vt[r as usize].clear();
+        drop_from(&mut self.vt[k as usize], gone);
         for x in carried {
             self.lines.remove(&key(r, x));
             self.line_count[x as usize] -= 1;
@@ -671,7 +664,12 @@ mod tests {
             assert_eq!(corner_of(t, v), i);
         }
         let mut fan: Fan = [4, 0, 5, 2, 1].into_iter().collect();
-        keep_alive(&mut fan, &[true, false, true, false, true, false]);
+        drop_from(&mut fan, [5, 1]);
+        assert_eq!(&fan[..], &[4, 0, 2]);
+        drop_from(&mut fan, [0, u32::MAX]);
+        assert_eq!(&fan[..], &[4, 2]);
+        let mut fan: Fan = [4, 0, 5, 2, 1].into_iter().collect();
+        drop_from(&mut fan, [5, 1]);
         assert_eq!(&fan[..], &[4, 0, 2]);
     }
 
