@@ -103,6 +103,16 @@ pub fn sharper_than(p: [P3; 3], cos_bound: f64) -> bool {
     d > 0.0 && d * d > cos_bound * cos_bound * (l[i] * l[(i + 2) % 3])
 }
 
+/// Whether a triangle is surely no sharper than the angle whose sine is `sin_bound` (under a
+/// right angle), from the length `twice_area` of its sides' cross product and its longest
+/// side's squared length: the smallest angle's two sides are the longest two, so twice the
+/// area is their product times its sine, at most the longest side squared times it. A filter
+/// in front of [`sharper_than`], with room for rounding; most triangles pass it.
+#[inline]
+pub fn clear_of_angle(twice_area: f64, longest_squared: f64, sin_bound: f64) -> bool {
+    twice_area >= sin_bound * (1.0 + 1e-9) * longest_squared
+}
+
 /// The point of triangle abc closest to p (Ericson's region tests).
 pub fn closest_on_triangle(p: P3, a: P3, b: P3, c: P3) -> P3 {
     let (ab, ac, ap) = (sub(b, a), sub(c, a), sub(p, a));
@@ -199,6 +209,31 @@ mod tests {
         let equilateral = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.5, 0.75f64.sqrt(), 0.0]];
         assert!(!sharper_than(equilateral, 59.9f64.to_radians().cos()));
         assert!(sharper_than(equilateral, 60.1f64.to_radians().cos()));
+    }
+
+    /// No triangle that `clear_of_angle` lets by is sharper than the bound, and it lets by
+    /// most of those well clear of it.
+    #[test]
+    fn clear_of_angle_lets_no_sharp_triangle_by() {
+        let mut seed = 11u64;
+        let mut rand = move || crate::test_rng::lcg(&mut seed) - 0.5;
+        let (mut clear, mut well_clear) = (0, 0);
+        for i in 0..20000 {
+            let squash = 10f64.powi(-(i % 6));
+            let p = [0, 1, 2].map(|_| [rand(), rand() * squash, rand()]);
+            let (u, v, w) = (sub(p[1], p[0]), sub(p[2], p[0]), sub(p[2], p[1]));
+            let longest = dot(u, u).max(dot(v, v)).max(dot(w, w));
+            for deg in [1.0f64, 5.0, 20.0] {
+                let r = deg.to_radians();
+                let passes = clear_of_angle(norm(cross(u, v)), longest, r.sin());
+                assert!(!(passes && sharper_than(p, r.cos())), "{p:?} at {deg}");
+                if min_angle(p) > 2.0 * r {
+                    well_clear += 1;
+                    clear += passes as usize;
+                }
+            }
+        }
+        assert!(clear > well_clear / 2, "{clear} of {well_clear}");
     }
 
     #[test]

@@ -16,7 +16,13 @@ use crate::mesh::TriMesh;
 /// only ever answers that they are not.
 pub(super) fn apart(n: [f64; 3], u: [f64; 3], v: [f64; 3]) -> bool {
     let square = |w: [f64; 3]| w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
-    square(n) > 1e-24 * square(u) * square(v)
+    apart_squared(square(n), square(u), square(v))
+}
+
+/// [`apart`] from the squared lengths of the cross product and of the sides.
+#[inline]
+pub(super) fn apart_squared(nn: f64, uu: f64, vv: f64) -> bool {
+    nn > 1e-24 * uu * vv
 }
 
 /// Whether `c` lies strictly between `a` and `b`, all three exactly on one line.

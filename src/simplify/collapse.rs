@@ -140,6 +140,8 @@ pub(super) struct State<'a> {
     pub(super) cos_dev: f64,
     /// The cosine of the smallest angle a collapse may make.
     pub(super) cos_min_angle: f64,
+    /// Its sine.
+    pub(super) sin_min_angle: f64,
     /// The cosine of [`MAX_FOLD_DEG`](super::validity::MAX_FOLD_DEG).
     pub(super) cos_fold: f64,
     /// The input normal of each triangle slot: a triangle keeps its slot through collapses, so

@@ -355,6 +355,7 @@ pub(super) fn start<'a, 'm>(
             && lengths.is_none(),
         cos_dev: o.max_normal_deviation_deg.to_radians().cos(),
         cos_min_angle: o.min_angle_deg.to_radians().cos(),
+        sin_min_angle: o.min_angle_deg.to_radians().sin(),
         cos_fold: MAX_FOLD_DEG.to_radians().cos(),
         input_normal,
         log: record.then(Vec::new),

@@ -18,7 +18,7 @@ use super::collapse::{State, corner_of, has, key};
 use super::prefetch::prefetch;
 use super::pricing::Plan;
 use crate::geom::predicates::orient2d;
-use crate::geom::vec3::{cross, dot, norm, sharper_than, smallest_angle_cos, sub};
+use crate::geom::vec3::{clear_of_angle, cross, dot, norm, sharper_than, smallest_angle_cos, sub};
 
 /// The sharpest fold, degrees between the normals, at which two neighbouring triangles around
 /// a merged vertex may come to meet, unless they met past it before. The normal-deviation
@@ -47,6 +47,16 @@ fn faces_along(n: [f64; 3], g: [f32; 3]) -> bool {
 }
 
 impl State<'_> {
+    /// Whether moving triangle `tri`'s first corner to `to` leaves its smallest angle under
+    /// the shape guard's bound, and smaller than it was. Angles compared by their cosines,
+    /// which fall as the angles grow; the triangle before is looked at only when the new one
+    /// is under the bound.
+    fn sharpens(&self, tri: [[f64; 3]; 3], to: [f64; 3]) -> bool {
+        let moved = [to, tri[1], tri[2]];
+        sharper_than(moved, self.cos_min_angle)
+            && smallest_angle_cos(moved) > smallest_angle_cos(tri)
+    }
+
     /// How many triangles hold both `a` and `b`, counted up to three.
     fn shared_count(&self, a: u32, b: u32) -> usize {
         let mut n = 0;
@@ -224,15 +234,19 @@ impl State<'_> {
                     if before == 0.0 || now == 0.0 || (now > 0.0) != (before > 0.0) {
                         return false;
                     }
+                    if self.o.min_angle_deg > 0.0 && self.sharpens([pc, px, py], p.pos) {
+                        return false;
+                    }
                 } else {
                     let old = cross(sub(px, pc), sub(py, pc));
                     let (u, v) = (sub(px, p.pos), sub(py, p.pos));
                     let new = cross(u, v);
-                    let (ln, lo) = (norm(new), norm(old));
+                    let (nn, uu, vv) = (dot(new, new), dot(u, u), dot(v, v));
+                    let (ln, lo) = (nn.sqrt(), norm(old));
                     // A new normal within rounding of zero has no direction to check: the
                     // triangle is degenerate as far as these tests can tell.
                     if ln.is_nan()
-                        || !super::caps::apart(new, u, v)
+                        || !super::caps::apart_squared(nn, uu, vv)
                         || dot(new, old) <= self.cos_dev * ln * lo
                     {
                         return false;
@@ -249,6 +263,16 @@ impl State<'_> {
                     if !faces_along(new, [0, 1, 2].map(|i| gkr[i] + gx[i] + gy[i])) {
                         return false;
                     }
+                    // Most triangles are clear of the shape guard's bound by their area.
+                    if self.o.min_angle_deg > 0.0 {
+                        let w = sub(py, px);
+                        let longest = uu.max(vv).max(dot(w, w));
+                        if !clear_of_angle(ln, longest, self.sin_min_angle)
+                            && self.sharpens([pc, px, py], p.pos)
+                        {
+                            return false;
+                        }
+                    }
                     ring.push(Turned {
                         from: x,
                         to: y,
@@ -257,15 +281,6 @@ impl State<'_> {
                         lo,
                         ln,
                     });
-                }
-                if self.o.min_angle_deg > 0.0 {
-                    // Angles compared by their cosines, which fall as the angles grow; the
-                    // triangle before is looked at only when the new one is under the bound.
-                    if sharper_than([p.pos, px, py], self.cos_min_angle)
-                        && smallest_angle_cos([p.pos, px, py]) > smallest_angle_cos([pc, px, py])
-                    {
-                        return false;
-                    }
                 }
             }
         }
