@@ -7,7 +7,7 @@ use super::compact::compact;
 
 /// A queued collapse: its cost as an ordered integer, the edge's ends, and the number of
 /// collapses made when it was priced (it is out of date once either end changed after that).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub(super) struct Entry {
     key: u32,
     pub a: u32,
@@ -65,6 +65,8 @@ pub(super) struct Queue {
     /// Entries whose keys are at least `bound`.
     rest: Vec<Entry>,
     bound: u32,
+    /// The sort's second buffer, kept between refills.
+    spare: Vec<Entry>,
 }
 
 /// A key's histogram bucket: its float's exponent and four leading mantissa bits (costs a
@@ -81,6 +83,7 @@ impl Queue {
             heap: Heap::default(),
             rest: entries,
             bound: 0,
+            spare: Vec::new(),
         };
         q.refill(|_| true);
         q
@@ -181,8 +184,47 @@ impl Queue {
             }
         }
         self.run = self.rest.split_off(end);
-        self.run.sort_unstable_by_key(|e| std::cmp::Reverse(e.key));
+        sort_dearest_first(&mut self.run, &mut self.spare);
         self.bound = ((last + 1) << 19) as u32;
+    }
+}
+
+/// The bits of a key each pass of [`sort_dearest_first`] sorts on.
+const DIGIT: u32 = 11;
+
+/// Sorts `v` by key, dearest first (ties in their order), by a least-significant-digit radix
+/// sort of three 11-bit digits through `spare`, skipping a digit that all keys share (as the
+/// exponent's mostly is: a refill takes a narrow band of costs). A comparison sort of a
+/// refill's run took a tenth of the bunny's instructions; this takes a few per entry and pass.
+fn sort_dearest_first(v: &mut Vec<Entry>, spare: &mut Vec<Entry>) {
+    const SIZE: usize = 1 << DIGIT;
+    let digit = |e: &Entry, pass: u32| ((!e.key >> (pass * DIGIT)) as usize) & (SIZE - 1);
+    // The three digits' histograms in one reading; the complement sorts dearest first.
+    let mut counts = vec![[0u32; SIZE]; 3];
+    for e in v.iter() {
+        for (pass, c) in counts.iter_mut().enumerate() {
+            c[digit(e, pass as u32)] += 1;
+        }
+    }
+    let n = v.len();
+    spare.clear();
+    spare.resize(n, Entry::default());
+    for (pass, c) in counts.iter_mut().enumerate() {
+        if c.iter().any(|&k| k as usize == n) {
+            continue;
+        }
+        let mut at = 0;
+        for k in c.iter_mut() {
+            let here = *k;
+            *k = at;
+            at += here;
+        }
+        for e in v.iter() {
+            let slot = &mut c[digit(e, pass as u32)];
+            spare[*slot as usize] = *e;
+            *slot += 1;
+        }
+        std::mem::swap(v, spare);
     }
 }
 
@@ -315,6 +357,28 @@ mod tests {
         assert!(Entry::new(1e-300, 0, 0, 0).key < Entry::new(1e-30, 0, 0, 0).key);
         assert!(Entry::new(3.0, 0, 0, 0).key < Entry::new(f64::INFINITY, 0, 0, 0).key);
         assert!(!popped.is_empty());
+    }
+
+    /// The radix sort orders as a stable comparison sort, dearest first, on keys spread over
+    /// all three digits, on keys that share their top digit (which that pass skips), and on
+    /// no entries.
+    #[test]
+    fn radix_sort_orders_dearest_first_and_stably() {
+        let mut seed = 4242u64;
+        let mut rand = move || crate::test_rng::lcg(&mut seed);
+        for spread in [1e30, 1.0, 1e-3] {
+            let mut v: Vec<Entry> = (0..5000)
+                .map(|i| Entry::new((rand() * 50.0).floor() * spread + 1.0, i, 0, 0))
+                .collect();
+            let mut want = v.clone();
+            want.sort_by_key(|e| std::cmp::Reverse(e.key));
+            let mut spare = Vec::new();
+            sort_dearest_first(&mut v, &mut spare);
+            assert_eq!(v, want, "spread {spread}");
+        }
+        let (mut v, mut spare) = (Vec::new(), Vec::new());
+        sort_dearest_first(&mut v, &mut spare);
+        assert!(v.is_empty());
     }
 
     /// The queue pops what a sorted list of its current entries gives first, through pushes
