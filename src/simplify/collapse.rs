@@ -31,7 +31,7 @@ use super::pricing::Plan;
 use super::progressive::Record;
 use super::quadric::{ErrorQuadrics, Quadric};
 use super::setup::{for_each_edge, map_edges};
-use super::validity::faces_along_gathered;
+use super::validity::{Refusal, faces_along_gathered};
 use crate::error::{Error, Result};
 use crate::mesh::TriMesh;
 use std::collections::HashSet;
@@ -531,14 +531,18 @@ fn run_on(
             // one and keep looking.
             continue;
         }
-        if !s.valid(&mut plan) {
-            // Another position of the same collapse may pass: taken while no dearer than the
-            // next entry, else queued at its cost, to be found again in its turn (the next
-            // entry is no cheaper than this one's key, so one that comes back is taken).
+        if let Err(refusal) = s.check(&mut plan) {
+            // Another position of the same collapse may pass (not where the edge itself
+            // failed): taken while no dearer than the next entry, else queued at its cost, to
+            // be found again in its turn (the next entry is no cheaper than this one's key, so
+            // one that comes back is taken).
+            if refusal == Refusal::Edge {
+                continue;
+            }
             let Some(other) = s
                 .other_positions(&plan)
                 .into_iter()
-                .find_map(|mut o| s.valid(&mut o).then_some(o))
+                .find_map(|mut o| s.check_again(&mut o, refusal, plan.closes).then_some(o))
             else {
                 continue;
             };

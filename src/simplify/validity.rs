@@ -40,6 +40,19 @@ struct Turned {
     ln: f64,
 }
 
+/// The triangles around a merged vertex, as they turn.
+type Ring = smallvec::SmallVec<[Turned; 16]>;
+
+/// Why a collapse was refused: by the checks of its edge alone, which no other position of
+/// it can pass; at a triangle, of the fan of the edge's end `.0`, with its index `.1`; or by
+/// the fold between two neighbours.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum Refusal {
+    Edge,
+    Triangle(u32, u32),
+    Fold,
+}
+
 /// Whether normal `n` has a positive component along the gathered orientation `g`.
 fn faces_along(n: [f64; 3], g: [f32; 3]) -> bool {
     let n = n.map(|c| c as f32);
@@ -127,9 +140,36 @@ impl State<'_> {
             .then_some(w)
     }
 
-    /// Whether collapse `p` keeps the mesh valid; where it closes a hole, the hole's third
-    /// corner goes into `p.closes` for the collapse to take the hole's sides off the lines.
-    pub(super) fn valid(&self, p: &mut Plan) -> bool {
+    /// Whether collapse `p` keeps the mesh valid, and if not, why; where it closes a hole,
+    /// the hole's third corner goes into `p.closes` for the collapse to take the hole's sides
+    /// off the lines.
+    pub(super) fn check(&self, p: &mut Plan) -> Result<(), Refusal> {
+        if !self.edge_allows(p) {
+            return Err(Refusal::Edge);
+        }
+        self.placing_allows(p)
+    }
+
+    /// [`check`](Self::check) for another position of a collapse refused with `refusal`, whose
+    /// edge passed (`closes` as its check found it): the checks of the edge alone are not made
+    /// again, and a triangle that failed there is looked at first.
+    pub(super) fn check_again(&self, p: &mut Plan, refusal: Refusal, closes: Option<u32>) -> bool {
+        debug_assert!(refusal != Refusal::Edge);
+        p.closes = closes;
+        if let Refusal::Triangle(c, t) = refusal {
+            let other = if c == p.keep { p.remove } else { p.keep };
+            let gkr = self.gathered_by(p.keep, p.remove);
+            if !self.turned(c, other, t, p.pos, gkr, &mut Ring::new()) {
+                return false;
+            }
+        }
+        self.placing_allows(p).is_ok()
+    }
+
+    /// The checks of collapse `p` that do not depend on where the merged vertex goes (but
+    /// for remeshing's length bound, under which no other position is ever tried): the link
+    /// condition, the non-manifold edges, the boundary loops.
+    fn edge_allows(&self, p: &mut Plan) -> bool {
         let (k, r) = (p.keep, p.remove);
         // The triangles of the edge: each of k's is written to the next slot, which advances
         // past those that hold r (a third would be a non-manifold edge: no collapse there).
@@ -210,94 +250,118 @@ impl State<'_> {
                 return false;
             }
         }
-        // The triangles that stay: no fold-over, no degeneracy, shape kept. Each is walked from
-        // its corner at the end whose fan holds it, which moves to `p.pos`; its other two
-        // corners stay (a triangle with both ends dies).
-        let mut ring: smallvec::SmallVec<[Turned; 16]> = smallvec::SmallVec::new();
+        true
+    }
+
+    /// The checks of collapse `p` that depend on where the merged vertex goes: each triangle
+    /// that stays (see [`turned`](Self::turned)), then the folds between neighbours.
+    fn placing_allows(&self, p: &Plan) -> Result<(), Refusal> {
+        let (k, r) = (p.keep, p.remove);
+        let mut ring = Ring::new();
         let gkr = self.gathered_by(k, r);
         for (c, other) in [(k, r), (r, k)] {
-            let pc = self.v[c as usize].pos;
             for &t in &self.vt[c as usize] {
-                let tri = self.tris[t as usize];
-                // Every triangle of c's fan holds c: it dies if it holds the other end.
-                if has(tri, other) {
-                    continue;
-                }
-                let i = corner_of(tri, c);
-                let (x, y) = (tri[(i + 1) % 3], tri[(i + 2) % 3]);
-                let (px, py) = (self.v[x as usize].pos, self.v[y as usize].pos);
-                if self.planar {
-                    let flat = |p: [f64; 3]| [p[0], p[1]];
-                    let before = orient2d(flat(pc), flat(px), flat(py));
-                    let now = orient2d(flat(p.pos), flat(px), flat(py));
-                    // A degenerate input triangle has no side to keep: its corners stay.
-                    if before == 0.0 || now == 0.0 || (now > 0.0) != (before > 0.0) {
-                        return false;
-                    }
-                    if self.o.min_angle_deg > 0.0 && self.sharpens([pc, px, py], p.pos) {
-                        return false;
-                    }
-                } else {
-                    let old = cross(sub(px, pc), sub(py, pc));
-                    let (u, v) = (sub(px, p.pos), sub(py, p.pos));
-                    let new = cross(u, v);
-                    let (nn, uu, vv) = (dot(new, new), dot(u, u), dot(v, v));
-                    let (ln, lo) = (nn.sqrt(), norm(old));
-                    // A new normal within rounding of zero has no direction to check: the
-                    // triangle is degenerate as far as these tests can tell.
-                    if ln.is_nan()
-                        || !super::caps::apart_squared(nn, uu, vv)
-                        || dot(new, old) <= self.cos_dev * ln * lo
-                    {
-                        return false;
-                    }
-                    // Small turns add up: never past a right angle from the input either.
-                    if dot(new, self.input_normal[t as usize].map(f64::from)) <= 0.0 {
-                        return false;
-                    }
-                    // Nor against the input where it comes to lie, which at a hundredth of the
-                    // input may be far from its slot's triangle: the orientations gathered at
-                    // its corners (on the bunny with creases held, to a hundredth, two faces
-                    // instead of three face the back of the input triangle nearest them).
-                    let (gx, gy) = (self.v[x as usize].gathered, self.v[y as usize].gathered);
-                    if !faces_along(new, [0, 1, 2].map(|i| gkr[i] + gx[i] + gy[i])) {
-                        return false;
-                    }
-                    // Most triangles are clear of the shape guard's bound by their area.
-                    if self.o.min_angle_deg > 0.0 {
-                        let w = sub(py, px);
-                        let longest = uu.max(vv).max(dot(w, w));
-                        if !clear_of_angle(ln, longest, self.sin_min_angle)
-                            && self.sharpens([pc, px, py], p.pos)
-                        {
-                            return false;
-                        }
-                    }
-                    ring.push(Turned {
-                        from: x,
-                        to: y,
-                        old,
-                        new,
-                        lo,
-                        ln,
-                    });
+                if !self.turned(c, other, t, p.pos, gkr, &mut ring) {
+                    return Err(Refusal::Triangle(c, t));
                 }
             }
         }
-        // No new sharp fold between neighbours around the merged vertex: the triangle whose far
-        // edge starts where another's ends follows it round (where the surface is consistently
-        // oriented, the only pairs whose normals compare). A pair that was not adjacent (one
-        // from each end, meeting where a triangle of the edge died) is judged by its old
-        // normals all the same.
-        for a in &ring {
-            if let Some(b) = ring.iter().find(|b| b.from == a.to) {
-                let folds = dot(a.new, b.new) < self.cos_fold * a.ln * b.ln;
-                if folds && dot(a.old, b.old) >= self.cos_fold * a.lo * b.lo {
-                    return false;
-                }
+        if self.folds(&ring) {
+            return Err(Refusal::Fold);
+        }
+        Ok(())
+    }
+
+    /// Whether triangle `t` of `c`'s fan may have `c` moved to `pos`, where `other` is the
+    /// edge's other end and `gkr` the orientation the merged vertex gathers: refused on a
+    /// fold-over, a degeneracy, a turn against the input or a lost shape; in 3D, how it turns
+    /// goes on `ring`. Its other two corners stay; it dies if it holds `other` (and passes).
+    #[inline(always)]
+    fn turned(
+        &self,
+        c: u32,
+        other: u32,
+        t: u32,
+        pos: [f64; 3],
+        gkr: [f32; 3],
+        ring: &mut Ring,
+    ) -> bool {
+        let tri = self.tris[t as usize];
+        // Every triangle of c's fan holds c: it dies if it holds the other end.
+        if has(tri, other) {
+            return true;
+        }
+        let pc = self.v[c as usize].pos;
+        let i = corner_of(tri, c);
+        let (x, y) = (tri[(i + 1) % 3], tri[(i + 2) % 3]);
+        let (px, py) = (self.v[x as usize].pos, self.v[y as usize].pos);
+        if self.planar {
+            let flat = |p: [f64; 3]| [p[0], p[1]];
+            let before = orient2d(flat(pc), flat(px), flat(py));
+            let now = orient2d(flat(pos), flat(px), flat(py));
+            // A degenerate input triangle has no side to keep: its corners stay.
+            if before == 0.0 || now == 0.0 || (now > 0.0) != (before > 0.0) {
+                return false;
+            }
+            return !(self.o.min_angle_deg > 0.0 && self.sharpens([pc, px, py], pos));
+        }
+        let old = cross(sub(px, pc), sub(py, pc));
+        let (u, v) = (sub(px, pos), sub(py, pos));
+        let new = cross(u, v);
+        let (nn, uu, vv) = (dot(new, new), dot(u, u), dot(v, v));
+        let (ln, lo) = (nn.sqrt(), norm(old));
+        // A new normal within rounding of zero has no direction to check: the triangle is
+        // degenerate as far as these tests can tell.
+        if ln.is_nan()
+            || !super::caps::apart_squared(nn, uu, vv)
+            || dot(new, old) <= self.cos_dev * ln * lo
+        {
+            return false;
+        }
+        // Small turns add up: never past a right angle from the input either.
+        if dot(new, self.input_normal[t as usize].map(f64::from)) <= 0.0 {
+            return false;
+        }
+        // Nor against the input where it comes to lie, which at a hundredth of the input may
+        // be far from its slot's triangle: the orientations gathered at its corners (on the
+        // bunny with creases held, to a hundredth, two faces instead of three face the back of
+        // the input triangle nearest them).
+        let (gx, gy) = (self.v[x as usize].gathered, self.v[y as usize].gathered);
+        if !faces_along(new, [0, 1, 2].map(|i| gkr[i] + gx[i] + gy[i])) {
+            return false;
+        }
+        // Most triangles are clear of the shape guard's bound by their area.
+        if self.o.min_angle_deg > 0.0 {
+            let w = sub(py, px);
+            let longest = uu.max(vv).max(dot(w, w));
+            if !clear_of_angle(ln, longest, self.sin_min_angle) && self.sharpens([pc, px, py], pos)
+            {
+                return false;
             }
         }
+        ring.push(Turned {
+            from: x,
+            to: y,
+            old,
+            new,
+            lo,
+            ln,
+        });
         true
+    }
+
+    /// Whether two neighbours around the merged vertex fold sharper than [`MAX_FOLD_DEG`]
+    /// where they did not before. The triangle whose far edge starts where another's ends
+    /// follows it round (where the surface is consistently oriented, the only pairs whose
+    /// normals compare). A pair that was not adjacent (one from each end, meeting where a
+    /// triangle of the edge died) is judged by its old normals all the same.
+    fn folds(&self, ring: &[Turned]) -> bool {
+        ring.iter().any(|a| {
+            ring.iter().find(|b| b.from == a.to).is_some_and(|b| {
+                dot(a.new, b.new) < self.cos_fold * a.ln * b.ln
+                    && dot(a.old, b.old) >= self.cos_fold * a.lo * b.lo
+            })
+        })
     }
 }
 
