@@ -543,6 +543,7 @@ fn run_on(
                 .other_positions(&plan)
                 .into_iter()
                 .find_map(|mut o| s.check_again(&mut o, refusal, plan.closes).then_some(o))
+                .map(|o| s.with_error(o))
             else {
                 continue;
             };

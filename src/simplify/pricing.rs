@@ -93,7 +93,8 @@ impl State<'_> {
     /// cheapest first: for edge collapse by quadric cost with both ends free (elsewhere the
     /// pricing offers no other position it would take). Without them a collapse whose best
     /// position folds a triangle is lost for good, and a small closed part, whose quadric's
-    /// least point lies inside it, stalls the run short of its target.
+    /// least point lies inside it, stalls the run short of its target. Their errors are left
+    /// at 0: most fail the checks too, and [`with_error`](Self::with_error) sets the one taken.
     pub(super) fn other_positions(&self, p: &Plan) -> smallvec::SmallVec<[Plan; 3]> {
         let mut out = smallvec::SmallVec::new();
         let (va, vb) = (&self.v[p.keep as usize], &self.v[p.remove as usize]);
@@ -108,7 +109,7 @@ impl State<'_> {
                 out.push(Plan {
                     pos,
                     cost: q.eval(pos) + tie,
-                    error: self.quadric_error(p.keep, p.remove, pos),
+                    error: 0.0,
                     closes: None,
                     ..*p
                 });
@@ -116,6 +117,14 @@ impl State<'_> {
         }
         out.sort_by(|x, y| x.cost.total_cmp(&y.cost));
         out
+    }
+
+    /// Plan `p` (one of [`other_positions`](Self::other_positions)) with its quadric error.
+    pub(super) fn with_error(&self, p: Plan) -> Plan {
+        Plan {
+            error: self.quadric_error(p.keep, p.remove, p.pos),
+            ..p
+        }
     }
 
     /// Whether collapses are priced by their distance from the input (outside remeshing,
