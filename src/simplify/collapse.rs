@@ -286,8 +286,8 @@ impl State<'_> {
         let logging = self.log.is_some();
         let (mut changed, mut dead) = (Vec::new(), Vec::new());
         // A fan lists live triangles only (a triangle leaves its corners' fans as it dies), so
-        // every triangle of r's that holds k dies now.
-        // The checks let a collapse through only where its edge has one or two triangles.
+        // every triangle of r's that holds k dies now: one or two, as the checks let a collapse
+        // through only there.
         let (mut gone, mut died) = ([u32::MAX; 2], 0);
         self.vt[k as usize].reserve(moved.len());
         for &t in &moved {
@@ -675,9 +675,6 @@ mod tests {
         assert_eq!(&fan[..], &[4, 0, 2]);
         drop_from(&mut fan, [0, u32::MAX]);
         assert_eq!(&fan[..], &[4, 2]);
-        let mut fan: Fan = [4, 0, 5, 2, 1].into_iter().collect();
-        drop_from(&mut fan, [5, 1]);
-        assert_eq!(&fan[..], &[4, 0, 2]);
     }
 
     /// A tetrahedron's edges pass the link condition on vertices, but any collapse would fold

@@ -194,8 +194,8 @@ const DIGIT: u32 = 11;
 
 /// Sorts `v` by key, dearest first (ties in their order), by a least-significant-digit radix
 /// sort of three 11-bit digits through `spare`, skipping a digit that all keys share (as the
-/// exponent's mostly is: a refill takes a narrow band of costs). A comparison sort of a
-/// refill's run took a tenth of the bunny's instructions; this takes a few per entry and pass.
+/// exponent's mostly is: a refill takes a narrow band of costs). A comparison sort of the runs
+/// took about 3 % of the bunny's instructions; this takes a few per entry and pass.
 fn sort_dearest_first(v: &mut Vec<Entry>, spare: &mut Vec<Entry>) {
     const SIZE: usize = 1 << DIGIT;
     let digit = |e: &Entry, pass: u32| ((!e.key >> (pass * DIGIT)) as usize) & (SIZE - 1);
