@@ -7,6 +7,7 @@
 //! and orientation that cover the same surface, so nothing of the geometry changes.
 
 use crate::geom::predicates::collinear;
+use crate::geom::vec3::dot;
 use crate::mesh::TriMesh;
 
 /// Whether the cross product `n` of sides `u` and `v` from one corner, as rounded, is too long
@@ -15,8 +16,7 @@ use crate::mesh::TriMesh;
 /// bound here is some hundred thousand times that). A filter in front of the exact test: it
 /// only ever answers that they are not.
 pub(super) fn apart(n: [f64; 3], u: [f64; 3], v: [f64; 3]) -> bool {
-    let square = |w: [f64; 3]| w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
-    apart_squared(square(n), square(u), square(v))
+    apart_squared(dot(n, n), dot(u, u), dot(v, v))
 }
 
 /// [`apart`] from the squared lengths of the cross product and of the sides.

@@ -106,12 +106,6 @@ impl<'a> IntoIterator for &'a Fan {
     }
 }
 
-impl FromIterator<u32> for Fan {
-    fn from_iter<I: IntoIterator<Item = u32>>(i: I) -> Self {
-        Fan(i.into_iter().collect())
-    }
-}
-
 /// A run's working state: the mesh as the collapses leave it, each vertex's quadrics and
 /// constraints, and what the checks compare with.
 pub(super) struct State<'a> {
@@ -268,10 +262,6 @@ impl State<'_> {
 
     pub(super) fn apply(&mut self, p: &Plan) -> usize {
         let (k, r) = (p.keep, p.remove);
-        // Only a collapse with a constrained end, or one that closes a hole, changes the kept
-        // end's lines; elsewhere its line count, a cache miss on a large mesh, is not read.
-        let lines_change =
-            self.v[k as usize].constrained || self.v[r as usize].constrained || p.closes.is_some();
         // Constrained edges of the removed vertex will run from the kept one (only a
         // constrained vertex has any, and only to constrained ones).
         let carried: Vec<u32> = if self.v[r as usize].constrained {
@@ -350,9 +340,11 @@ impl State<'_> {
         self.v[k as usize].gathered = self.gathered_by(k, r);
         self.v[k as usize].q = q;
         self.v[k as usize].lined = lined;
-        // An open line's end that went along it leaves the line shorter, and the last edge's
+        // Only a collapse with a constrained end, or one that closes a hole, changes the kept
+        // end's lines (elsewhere its line count, a cache miss on a large mesh, is not read): an
+        // open line's end that went along it leaves the line shorter, and the last edge's
         // leaves a free vertex.
-        if lines_change {
+        if self.v[k as usize].constrained || self.v[r as usize].constrained || p.closes.is_some() {
             self.v[k as usize].constrained = self.line_count[k as usize] > 0;
         }
         if !self.absorbed.is_empty() {
@@ -542,7 +534,7 @@ fn run_on(
             let Some(other) = s
                 .other_positions(&plan)
                 .into_iter()
-                .find_map(|mut o| s.check_again(&mut o, refusal, plan.closes).then_some(o))
+                .find(|o| s.check_again(o, refusal))
                 .map(|o| s.with_error(o))
             else {
                 continue;
@@ -670,7 +662,10 @@ mod tests {
         for (i, &v) in t.iter().enumerate() {
             assert_eq!(corner_of(t, v), i);
         }
-        let mut fan: Fan = [4, 0, 5, 2, 1].into_iter().collect();
+        let mut fan = Fan::default();
+        for t in [4, 0, 5, 2, 1] {
+            fan.push(t);
+        }
         drop_from(&mut fan, [5, 1]);
         assert_eq!(&fan[..], &[4, 0, 2]);
         drop_from(&mut fan, [0, u32::MAX]);

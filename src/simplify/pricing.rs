@@ -110,7 +110,6 @@ impl State<'_> {
                     pos,
                     cost: q.eval(pos) + tie,
                     error: 0.0,
-                    closes: None,
                     ..*p
                 });
             }

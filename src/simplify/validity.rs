@@ -93,10 +93,8 @@ impl State<'_> {
         // Every corner is marked and tested; `a` and `b` are unmarked between the passes (no
         // epoch is 0), so that neither counts.
         let epoch = marks.fresh(2) - 1;
-        // The corners' positions and the triangles' input normals are asked for on the way:
-        // the fold checks read them next.
+        // The corners' positions are asked for on the way: the fold checks read them next.
         for &t in &self.vt[a as usize] {
-            prefetch(&self.input_normal[t as usize]);
             for x in self.tris[t as usize] {
                 marks.set(x, epoch);
                 prefetch(&self.v[x as usize].pos);
@@ -106,7 +104,6 @@ impl State<'_> {
         marks.set(b, 0);
         let mut common = 0;
         for &t in &self.vt[b as usize] {
-            prefetch(&self.input_normal[t as usize]);
             for x in self.tris[t as usize] {
                 prefetch(&self.v[x as usize].pos);
                 let m = marks.get(x);
@@ -151,11 +148,10 @@ impl State<'_> {
     }
 
     /// [`check`](Self::check) for another position of a collapse refused with `refusal`, whose
-    /// edge passed (`closes` as its check found it): the checks of the edge alone are not made
-    /// again, and a triangle that failed there is looked at first.
-    pub(super) fn check_again(&self, p: &mut Plan, refusal: Refusal, closes: Option<u32>) -> bool {
+    /// edge passed (`p.closes` as its check found it): the checks of the edge alone are not
+    /// made again, and a triangle that failed there is looked at first.
+    pub(super) fn check_again(&self, p: &Plan, refusal: Refusal) -> bool {
         debug_assert!(refusal != Refusal::Edge);
-        p.closes = closes;
         if let Refusal::Triangle(c, t) = refusal {
             let other = if c == p.keep { p.remove } else { p.keep };
             let gkr = self.gathered_by(p.keep, p.remove);
