@@ -44,11 +44,12 @@ struct Turned {
 type Ring = smallvec::SmallVec<[Turned; 16]>;
 
 /// Why a collapse was refused: by the checks of its edge alone, which no other position of
-/// it can pass; at a triangle, of the fan of the edge's end `.0`, with its index `.1`; or by
-/// the fold between two neighbours.
+/// it can pass; by an edge that would come out too long (remeshing); at a triangle, of the fan
+/// of the edge's end `.0`, with its index `.1`; or by the fold between two neighbours.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(super) enum Refusal {
     Edge,
+    Length,
     Triangle(u32, u32),
     Fold,
 }
@@ -162,8 +163,7 @@ impl State<'_> {
         self.placing_allows(p).is_ok()
     }
 
-    /// The checks of collapse `p` that do not depend on where the merged vertex goes (but
-    /// for remeshing's length bound, under which no other position is ever tried): the link
+    /// The checks of collapse `p` that do not depend on where the merged vertex goes: the link
     /// condition, the non-manifold edges, the boundary loops.
     fn edge_allows(&self, p: &mut Plan) -> bool {
         let (k, r) = (p.keep, p.remove);
@@ -215,17 +215,6 @@ impl State<'_> {
                 return false;
             }
         }
-        // Remeshing: no edge may come out longer than the bound.
-        if let Some((_, longest)) = self.lengths {
-            for x in self.neighbours(k).into_iter().chain(self.neighbours(r)) {
-                if x != k && x != r {
-                    let d = sub(self.v[x as usize].pos, p.pos);
-                    if dot(d, d) > longest * longest {
-                        return false;
-                    }
-                }
-            }
-        }
         // A dying triangle on a non-manifold edge would change how the sheets there join (no
         // collapse makes such an edge, so a mesh with twins has none).
         if !self.two_per_edge {
@@ -249,10 +238,22 @@ impl State<'_> {
         true
     }
 
-    /// The checks of collapse `p` that depend on where the merged vertex goes: each triangle
-    /// that stays (see [`turned`](Self::turned)), then the folds between neighbours.
+    /// The checks of collapse `p` that depend on where the merged vertex goes: remeshing's
+    /// length bound, each triangle that stays (see [`turned`](Self::turned)), then the folds
+    /// between neighbours.
     fn placing_allows(&self, p: &Plan) -> Result<(), Refusal> {
         let (k, r) = (p.keep, p.remove);
+        // Remeshing: no edge may come out longer than the bound.
+        if let Some((_, longest)) = self.lengths {
+            for x in self.neighbours(k).into_iter().chain(self.neighbours(r)) {
+                if x != k && x != r {
+                    let d = sub(self.v[x as usize].pos, p.pos);
+                    if dot(d, d) > longest * longest {
+                        return Err(Refusal::Length);
+                    }
+                }
+            }
+        }
         let mut ring = Ring::new();
         let gkr = self.gathered_by(k, r);
         for (c, other) in [(k, r), (r, k)] {
