@@ -88,9 +88,12 @@ int main(int argc, char **argv) {
   CHECK(umesh_simplify(fandisk, &ho, &hm) == UMESH_OK);
   umesh_mesh_free(hm);
 
-  /* A progressive record: a level equals the direct simplification to its count. */
+  /* A progressive record: a level equals the direct simplification to its count in one
+     queue, and the default (two halves side by side, then one queue) keeps as many
+     triangles. */
   umesh_simplify_options po = umesh_simplify_options_default();
   po.feature_angle_deg = 40;
+  po.single_queue = 1;
   umesh_progressive *prog = NULL;
   CHECK(umesh_simplify_progressive(fandisk, &po, &prog) == UMESH_OK);
   CHECK(umesh_progressive_min_triangles(prog) < 500);
@@ -106,6 +109,11 @@ int main(int argc, char **argv) {
   for (int i = 0; i < 3 * umesh_mesh_num_vertices(level) && same; ++i)
     same = umesh_mesh_coords(level)[i] == umesh_mesh_coords(direct)[i];
   CHECK(same);
+  umesh_mesh *halves = NULL;
+  po.single_queue = 0;
+  CHECK(umesh_simplify(fandisk, &po, &halves) == UMESH_OK);
+  CHECK(umesh_mesh_num_triangles(halves) == umesh_mesh_num_triangles(direct));
+  umesh_mesh_free(halves);
   umesh_mesh_free(level);
   CHECK_ERR(umesh_progressive_extract(prog, -1, &level), UMESH_ERR_INVALID_ARGUMENT, "num_triangles");
   CHECK(level == NULL);

@@ -661,6 +661,15 @@ typedef struct umesh_simplify_options {
    * lock_boundary 0.
    */
   int32_t close_holes;
+  /**
+   * Non-zero: collapse in one queue over the whole mesh, in exact cost order, as
+   * umesh_simplify_progressive does (its levels equal these results). 0 (default): edge and
+   * half-edge collapses of a mesh of 8192 triangles or more (every edge of one or two
+   * triangles) run in two halves side by side, a queue each, up to near the target, and one
+   * queue over the whole finishes; the result differs only in the order of collapses, and
+   * is the same on any number of threads.
+   */
+  int32_t single_queue;
 } umesh_simplify_options;
 
 /**
@@ -2229,10 +2238,11 @@ struct umesh_simplify_options umesh_simplify_options_default(void);
  * (the progress callback returned non-zero). Thread-safe: the input is only read. On an input
  * of 50 000 triangles or more, the setup and the first pricing run on as many threads as the
  * process may run at once (the environment variable UMESH_NUM_THREADS, read at the first
- * such call, sets their number); they start and end within the call (where the system
- * starts no more, their work runs on the calling thread), and the progress callback is
- * called on the calling thread only. The result is the same, bit for bit, whatever their
- * number.
+ * such call, sets their number), and from 8192 triangles edge and half-edge collapses run in
+ * two halves side by side on two threads (unless single_queue); the threads start and end
+ * within the call (where the system starts no more, their work runs on the calling thread),
+ * and the progress callback is called on the calling thread only. The result is the same,
+ * bit for bit, whatever their number.
  */
 enum umesh_status umesh_simplify(const struct umesh_mesh *input,
                                  const struct umesh_simplify_options *options,

@@ -392,6 +392,13 @@ module umesh_c
     ! 0 (default): every boundary loop is kept. Edge and half-edge collapse only, with
     ! lock_boundary 0.
     integer(c_int32_t) :: close_holes
+    ! Non-zero: collapse in one queue over the whole mesh, in exact cost order, as
+    ! umesh_simplify_progressive does (its levels equal these results). 0 (default): edge and
+    ! half-edge collapses of a mesh of 8192 triangles or more (every edge of one or two
+    ! triangles) run in two halves side by side, a queue each, up to near the target, and one
+    ! queue over the whole finishes; the result differs only in the order of collapses, and
+    ! is the same on any number of threads.
+    integer(c_int32_t) :: single_queue
   end type umesh_simplify_options
 
   ! What umesh_mesh_weld changed.

@@ -658,9 +658,12 @@ fn progressive_levels_equal_direct_simplifications() {
     ] {
         let m = mesh(name);
         {
+            // A progressive record collapses in one queue, as a direct simplification asked
+            // for one does.
             let o = SimplifyOptions {
                 operator,
                 feature_angle_deg: 40.0,
+                single_queue: true,
                 ..Default::default()
             };
             let p = simplify_progressive(&m, &o).unwrap();

@@ -225,6 +225,10 @@ enum Command {
         /// Price collapses by the distance from the input instead of the quadric error.
         #[arg(long)]
         distance: bool,
+        /// Collapse in one queue over the whole mesh, in exact cost order (by default a large
+        /// mesh runs in two halves side by side up to near the target).
+        #[arg(long)]
+        single_queue: bool,
     },
     /// Improve a mesh in place: edge swaps for a cost, then smoothing.
     Optimize {
@@ -496,6 +500,7 @@ fn run(cli: Cli) -> Result<(), Error> {
             max_normal_deviation,
             area_weighted,
             distance,
+            single_queue,
         } => {
             use umesh::simplify::{Criterion, Operator, SimplifyOptions};
             let m = umesh::io::read(&input)?;
@@ -525,6 +530,7 @@ fn run(cli: Cli) -> Result<(), Error> {
                 } else {
                     Criterion::Quadric
                 },
+                single_queue,
                 ..Default::default()
             };
             let start = std::time::Instant::now();

@@ -75,6 +75,13 @@ pub struct umesh_simplify_options {
     /// 0 (default): every boundary loop is kept. Edge and half-edge collapse only, with
     /// lock_boundary 0.
     pub close_holes: i32,
+    /// Non-zero: collapse in one queue over the whole mesh, in exact cost order, as
+    /// umesh_simplify_progressive does (its levels equal these results). 0 (default): edge and
+    /// half-edge collapses of a mesh of 8192 triangles or more (every edge of one or two
+    /// triangles) run in two halves side by side, a queue each, up to near the target, and one
+    /// queue over the whole finishes; the result differs only in the order of collapses, and
+    /// is the same on any number of threads.
+    pub single_queue: i32,
 }
 
 const DEFAULT_SIMPLIFY: umesh_simplify_options = umesh_simplify_options {
@@ -93,6 +100,7 @@ const DEFAULT_SIMPLIFY: umesh_simplify_options = umesh_simplify_options {
     progress_user: std::ptr::null_mut(),
     criterion: UMESH_SIMPLIFY_QUADRIC,
     close_holes: 0,
+    single_queue: 0,
 };
 
 /// The default options (no stop criterion yet: set one). Never fails.
@@ -144,6 +152,7 @@ fn read(o: &umesh_simplify_options) -> Result<SimplifyOptions> {
         max_normal_deviation_deg: o.max_normal_deviation_deg,
         min_angle_deg: o.min_angle_deg,
         locked,
+        single_queue: o.single_queue != 0,
     })
 }
 
@@ -169,10 +178,11 @@ fn read(o: &umesh_simplify_options) -> Result<SimplifyOptions> {
 /// (the progress callback returned non-zero). Thread-safe: the input is only read. On an input
 /// of 50 000 triangles or more, the setup and the first pricing run on as many threads as the
 /// process may run at once (the environment variable UMESH_NUM_THREADS, read at the first
-/// such call, sets their number); they start and end within the call (where the system
-/// starts no more, their work runs on the calling thread), and the progress callback is
-/// called on the calling thread only. The result is the same, bit for bit, whatever their
-/// number.
+/// such call, sets their number), and from 8192 triangles edge and half-edge collapses run in
+/// two halves side by side on two threads (unless single_queue); the threads start and end
+/// within the call (where the system starts no more, their work runs on the calling thread),
+/// and the progress callback is called on the calling thread only. The result is the same,
+/// bit for bit, whatever their number.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umesh_simplify(
     input: *const umesh_mesh,

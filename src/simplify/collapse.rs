@@ -16,8 +16,9 @@
 //! and locks hold, so genus and boundary loops are kept unless holes may close); this module
 //! holds the state, makes the collapses and runs the queue; `progressive` records the
 //! collapses for levels of detail. On a large mesh the setup and the first pricing are shared
-//! out over the threads (`parallel`), each piece in a fixed order, so the result never depends
-//! on their number.
+//! out over the threads (`parallel`), each piece in a fixed order, and from some thousands of
+//! triangles the mesh is cut in two halves that collapse side by side up to near the goal
+//! (`halves`); the result never depends on the number of threads.
 
 // Several arrays indexed by the same vertex are walked together.
 #![allow(clippy::needless_range_loop)]
@@ -57,6 +58,9 @@ pub(super) struct Vert {
     /// Holds a line's planes, now or since an earlier collapse: its error quadric is kept apart
     /// from its pricing one (see [`ErrorQuadrics`]).
     pub(super) lined: bool,
+    /// In a half of a cut mesh, on the seam or next to it: no edge of it collapses there (see
+    /// `halves`).
+    pub(super) frozen: bool,
 }
 
 /// A vertex's triangles, held inline up to fourteen, so that walking a fan reads one list
@@ -226,7 +230,7 @@ impl State<'_> {
 
     /// Whether a queue entry still prices its edge: neither end changed since (a removed
     /// vertex changed as it went, and no entry names it after).
-    fn is_current(&self, e: &Entry) -> bool {
+    pub(super) fn is_current(&self, e: &Entry) -> bool {
         (self.changed_at[e.a as usize] <= e.time) & (self.changed_at[e.b as usize] <= e.time)
     }
 
@@ -358,6 +362,153 @@ impl State<'_> {
     }
 }
 
+/// How a run of collapses stands.
+pub(super) struct Tally {
+    /// Triangles left.
+    pub(super) count: usize,
+    /// The largest error of a collapse made.
+    pub(super) error: f64,
+    pub(super) collapses: usize,
+    /// The queue's size after its last pass that dropped stale entries.
+    pub(super) kept: usize,
+}
+
+impl Tally {
+    /// Before any collapse of `count` triangles.
+    pub(super) fn new(count: usize) -> Self {
+        Tally {
+            count,
+            error: 0.0,
+            collapses: 0,
+            kept: 0,
+        }
+    }
+}
+
+/// Where a run of collapses stops, and how its costs are keyed.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Limits {
+    /// The triangle count to stop at.
+    pub(super) goal: usize,
+    /// Entries keyed above this wait (for a later run).
+    pub(super) bound: u32,
+    /// No collapse of a larger error is made.
+    pub(super) max_error: f64,
+    /// One over the bounding box's diagonal, which costs are divided by twice.
+    pub(super) inv_diag: f64,
+}
+
+impl Limits {
+    /// The queue entry of edge (a, b) priced at `cost` after `time` collapses.
+    pub(super) fn priced(&self, cost: f64, a: u32, b: u32, time: u32) -> Entry {
+        Entry::new(cost * self.inv_diag * self.inv_diag, a, b, time)
+    }
+
+    /// The queue entry of edge (a, b) of `s`, if it may collapse.
+    pub(super) fn entry(&self, s: &State, a: u32, b: u32) -> Option<Entry> {
+        let (a, b) = key(a, b);
+        s.cost(a, b).map(|c| self.priced(c, a, b, s.time))
+    }
+}
+
+/// Collapses the cheapest edges of `queue` in turn until `t.count` is down to `lim.goal`, the
+/// next entry is dearer than `lim.bound` or none is left; true when `keep_going`, asked with
+/// the count before each collapse, said stop.
+pub(super) fn drain(
+    s: &mut State,
+    queue: &mut Queue,
+    t: &mut Tally,
+    lim: &Limits,
+    keep_going: &mut impl FnMut(usize) -> bool,
+) -> bool {
+    while t.count > lim.goal {
+        if !keep_going(t.count) {
+            return true;
+        }
+        let Some(e) = queue.pop(|e| s.is_current(e)) else {
+            break;
+        };
+        if !s.is_current(&e) {
+            continue;
+        }
+        if e.key() > lim.bound {
+            queue.push(e);
+            break;
+        }
+        // The next entry's ends are read after this collapse: asked for now, their misses
+        // overlap this one's work.
+        if let Some(later) = queue.peek_later() {
+            s.prefetch_edge(later.a, later.b);
+        }
+        if let Some(next) = queue.peek() {
+            s.prefetch_edge(next.a, next.b);
+            s.prefetch_fans(next.a, next.b);
+        }
+        let (a, b) = (e.a, e.b);
+        let Some(mut plan) = s.plan(a, b) else {
+            continue;
+        };
+        if plan.error > lim.max_error {
+            // The errors grow along the queue only roughly (costs may be weighted): skip this
+            // one and keep looking.
+            continue;
+        }
+        if let Err(refusal) = s.check(&mut plan) {
+            // Another position of the same collapse may pass (not where the edge itself
+            // failed): taken while no dearer than the next entry, else queued at its cost, to
+            // be found again in its turn (the next entry is no cheaper than this one's key, so
+            // one that comes back is taken).
+            if refusal == Refusal::Edge {
+                continue;
+            }
+            let Some(other) = s
+                .other_positions(&plan)
+                .into_iter()
+                .find(|o| s.check_again(o, refusal))
+                .map(|o| s.with_error(o))
+            else {
+                continue;
+            };
+            let later = lim.priced(other.cost, a, b, s.time);
+            if queue.peek().is_some_and(|n| !later.no_dearer_than(n)) {
+                queue.push(later);
+                continue;
+            }
+            if other.error > lim.max_error {
+                continue;
+            }
+            plan = other;
+        }
+        t.count -= s.apply(&plan);
+        if let Some(last) = s.log.as_mut().and_then(|l| l.last_mut()) {
+            last.count_after = t.count;
+        }
+        t.collapses += 1;
+        t.error = t.error.max(plan.error);
+        let k = plan.keep;
+        let around = s.neighbours(k);
+        for &x in &around {
+            s.prefetch_record(x);
+        }
+        for x in around {
+            if let Some(e) = lim.entry(s, k, x) {
+                queue.push(e);
+            }
+        }
+        // Every collapse leaves the entries of its edges stale in the queue. Dropping them
+        // all once it holds two entries per remaining triangle keeps it near the mesh's size
+        // (a fifth faster on the bunny than at four), and changes nothing popped. At least
+        // count / 2 pushes between two passes, against at most some 3 * count live entries
+        // kept, bound their cost per push.
+        let count = t.count;
+        if queue.len() > 2 * count.max(4096) && queue.len() >= t.kept + count / 2 {
+            queue.retain(|e| s.is_current(e));
+            t.kept = queue.len();
+        }
+    }
+    false
+}
+
 /// Simplifies `mesh` (2D or 3D) by edge collapses until the target triangle count, ratio or
 /// error is reached, whichever comes first. Under edge and half-edge collapse, degenerate caps
 /// (a corner exactly inside the opposite side) are flipped away first, which leaves the
@@ -365,9 +516,11 @@ impl State<'_> {
 /// at their corners.
 ///
 /// From 50 000 triangles, the setup and the first pricing run on as many threads as the process
-/// may run at once (`UMESH_NUM_THREADS` sets their number), started and ended within the call
-/// (the work of any that the system does not start runs on the calling thread); the result is
-/// the same, bit for bit, whatever their number.
+/// may run at once (`UMESH_NUM_THREADS` sets their number); from 8192, edge and half-edge
+/// collapses run in two halves side by side, on two threads, up to near the target (unless
+/// [`SimplifyOptions::single_queue`]). The threads are started and ended within the call (the
+/// work of any that the system does not start runs on the calling thread); the result is the
+/// same, bit for bit, whatever their number.
 ///
 /// Errors: `InvalidArgument` for no stop criterion, a ratio outside [0, 1], a negative or
 /// non-finite error or angle, a normal deviation outside (0, 180], a locked vertex out of range.
@@ -458,125 +611,51 @@ fn run_on(
     };
     let (mut s, twins, diag) = super::setup::start(mesh, prepared, o, record, lengths, parallel);
     let (nt, dim, planar) = (mesh.num_triangles(), mesh.dim(), s.planar);
-    let goal = super::run::goal(o, nt);
-    let max_error = super::run::max_error(o, diag);
-    // Costs relative to the squared diagonal, for the queue's single-precision order at any
-    // scale of coordinates.
-    let inv_diag = if diag > 0.0 { 1.0 / diag } else { 1.0 };
-    let priced =
-        |cost: f64, a: u32, b: u32, time: u32| Entry::new(cost * inv_diag * inv_diag, a, b, time);
-    let entry = |s: &State, a: u32, b: u32| {
-        let (a, b) = key(a, b);
-        s.cost(a, b).map(|c| priced(c, a, b, s.time))
+    let lim = Limits {
+        goal: super::run::goal(o, nt),
+        bound: u32::MAX,
+        max_error: super::run::max_error(o, diag),
+        // Costs relative to the squared diagonal, for the queue's single-precision order at
+        // any scale of coordinates.
+        inv_diag: if diag > 0.0 { 1.0 / diag } else { 1.0 },
     };
-    // Every edge priced, on all threads where the pricing marks nothing (the distance
-    // criterion's does, on the state's one set of marks).
-    let first = if s.distance_priced() {
-        let mut first = Vec::with_capacity(3 * nt / 2 + 3);
-        for_each_edge(mesh, twins.as_deref(), |a, b, _| {
-            first.extend(entry(&s, a, b))
-        });
+    let mut t = Tally::new(nt);
+    let mut reporter = super::run::Reporter::new(nt, lim.goal);
+    let mut keep_going = |count: usize| reporter.keep_going(count, progress);
+    let mut cancelled = false;
+    let cut = twins
+        .as_deref()
+        .and_then(|tw| super::halves::worth_cutting(&s, nt, lim.goal, tw).map(|c| (c, tw)));
+    let first = if let Some((cut, twins)) = cut {
+        // The halves collapse side by side up to near the goal (see `halves`); one queue over
+        // the whole finishes.
+        let (stopped, first) =
+            super::halves::collapse_by_halves(&mut s, cut, twins, &lim, &mut t, &mut keep_going);
+        cancelled = stopped;
         first
     } else {
-        map_edges(mesh, twins.as_deref(), parallel, |a, b| entry(&s, a, b))
-    };
-    drop(twins);
-    let mut queue = Queue::new(first);
-    let push = |s: &State, queue: &mut Queue, a: u32, b: u32| {
-        if let Some(e) = entry(s, a, b) {
-            queue.push(e);
-        }
-    };
-    let mut count = nt;
-    let mut error = 0.0f64;
-    let mut collapses = 0;
-    // The queue's size after its last pass that dropped stale entries.
-    let mut kept = queue.len();
-    let mut reporter = super::run::Reporter::new(nt, goal);
-    let mut cancelled = false;
-    while count > goal {
-        if !reporter.keep_going(count, progress) {
-            cancelled = true;
-            break;
-        }
-        let Some(e) = queue.pop(|e| s.is_current(e)) else {
-            break;
+        // Every edge priced, on all threads where the pricing marks nothing (the distance
+        // criterion's does, on the state's one set of marks).
+        let first = if s.distance_priced() {
+            let mut first = Vec::with_capacity(3 * nt / 2 + 3);
+            for_each_edge(mesh, twins.as_deref(), |a, b, _| {
+                first.extend(lim.entry(&s, a, b))
+            });
+            first
+        } else {
+            map_edges(mesh, twins.as_deref(), parallel, |a, b| lim.entry(&s, a, b))
         };
-        if !s.is_current(&e) {
-            continue;
-        }
-        // The next entry's ends are read after this collapse: asked for now, their misses
-        // overlap this one's work.
-        if let Some(later) = queue.peek_later() {
-            s.prefetch_edge(later.a, later.b);
-        }
-        if let Some(next) = queue.peek() {
-            s.prefetch_edge(next.a, next.b);
-            s.prefetch_fans(next.a, next.b);
-        }
-        let (a, b) = (e.a, e.b);
-        let Some(mut plan) = s.plan(a, b) else {
-            continue;
-        };
-        if plan.error > max_error {
-            // The errors grow along the queue only roughly (costs may be weighted): skip this
-            // one and keep looking.
-            continue;
-        }
-        if let Err(refusal) = s.check(&mut plan) {
-            // Another position of the same collapse may pass (not where the edge itself
-            // failed): taken while no dearer than the next entry, else queued at its cost, to
-            // be found again in its turn (the next entry is no cheaper than this one's key, so
-            // one that comes back is taken).
-            if refusal == Refusal::Edge {
-                continue;
-            }
-            let Some(other) = s
-                .other_positions(&plan)
-                .into_iter()
-                .find(|o| s.check_again(o, refusal))
-                .map(|o| s.with_error(o))
-            else {
-                continue;
-            };
-            let later = priced(other.cost, a, b, s.time);
-            if queue.peek().is_some_and(|n| !later.no_dearer_than(n)) {
-                queue.push(later);
-                continue;
-            }
-            if other.error > max_error {
-                continue;
-            }
-            plan = other;
-        }
-        count -= s.apply(&plan);
-        if let Some(last) = s.log.as_mut().and_then(|l| l.last_mut()) {
-            last.count_after = count;
-        }
-        collapses += 1;
-        error = error.max(plan.error);
-        let k = plan.keep;
-        let around = s.neighbours(k);
-        for &x in &around {
-            s.prefetch_record(x);
-        }
-        for x in around {
-            push(&s, &mut queue, k, x);
-        }
-        // Every collapse leaves the entries of its edges stale in the queue. Dropping them
-        // all once it holds two entries per remaining triangle keeps it near the mesh's size
-        // (a fifth faster on the bunny than at four), and changes nothing popped. At least
-        // count / 2 pushes between two passes, against at most some 3 * count live entries
-        // kept, bound their cost per push.
-        if queue.len() > 2 * count.max(4096) && queue.len() >= kept + count / 2 {
-            queue.retain(|e| s.is_current(e));
-            kept = queue.len();
-        }
+        drop(twins);
+        first
+    };
+    if !cancelled {
+        let mut queue = Queue::new(first);
+        t.kept = queue.len();
+        cancelled = drain(&mut s, &mut queue, &mut t, &lim, &mut keep_going);
     }
-    // The queue keeps the capacity of its largest moment: freed before the output is made,
-    // where a light simplification peaks (bunny-loop2 at 99.9999 %: 272 MB to 229 MB, with the
-    // copies above).
-    drop(queue);
+    // The queue keeps the capacity of its largest moment: it is freed (at the end of `drain`'s
+    // caller's block above) before the output is made, where a light simplification peaks
+    // (bunny-loop2 at 99.9999 %: 272 MB to 229 MB, with the copies above).
     debug_assert!(planar || faces_along_gathered(&s));
     let pos: Vec<[f64; 3]> = s.v.iter().map(|v| v.pos).collect();
     let result = super::run::assemble(
@@ -585,8 +664,8 @@ fn run_on(
         &s.tris,
         &s.alive,
         &s.vt,
-        super::run::relative(error, diag),
-        collapses,
+        super::run::relative(t.error, diag),
+        t.collapses,
     );
     (result, s.log, cancelled)
 }

@@ -26,6 +26,11 @@ impl Entry {
         Entry { key, a, b, time }
     }
 
+    /// The entry's place in the queue's order: its cost in single precision, as ordered bits.
+    pub fn key(&self) -> u32 {
+        self.key
+    }
+
     /// Whether this entry comes no later than `o` in the queue's order.
     pub fn no_dearer_than(&self, o: &Entry) -> bool {
         self.key <= o.key
@@ -139,6 +144,17 @@ impl Queue {
                 None => self.refill(&mut current),
             }
         }
+    }
+
+    /// Appends to `out` the key of every `stride`th entry held (in the order they are stored)
+    /// that `current` accepts: a sample of the queue's costs.
+    pub fn sample_keys(&self, stride: usize, current: impl Fn(&Entry) -> bool, out: &mut Vec<u32>) {
+        let all = self.run.iter().chain(&self.heap.v).chain(&self.rest);
+        out.extend(
+            all.step_by(stride.max(1))
+                .filter(|e| current(e))
+                .map(|e| e.key),
+        );
     }
 
     /// Keeps only the entries `keep` accepts.

@@ -4,6 +4,7 @@
 mod caps;
 mod collapse;
 mod compact;
+mod halves;
 mod heap;
 mod marks;
 mod options;

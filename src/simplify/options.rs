@@ -73,6 +73,15 @@ pub struct SimplifyOptions {
     pub min_angle_deg: f64,
     /// Vertices that must stay exactly where they are.
     pub locked: Vec<u32>,
+    /// Collapse in one queue over the whole mesh, in exact cost order, as a progressive record
+    /// does (its levels are these results). Off (default): edge and half-edge collapses of a
+    /// mesh of 8192 triangles or more (with every edge of one or two triangles) run in two
+    /// halves side by side, a queue each, up to near the goal, and one queue over the whole
+    /// finishes; the result differs from one queue's in the order of collapses alone, not in
+    /// what is kept, and is the same on any number of threads. One queue also takes less
+    /// memory at its peak (the halves are copies: bunny-loop2 to a tenth, 261 MB against
+    /// 422 MB).
+    pub single_queue: bool,
 }
 
 impl Default for SimplifyOptions {
@@ -90,6 +99,7 @@ impl Default for SimplifyOptions {
             max_normal_deviation_deg: 60.0,
             min_angle_deg: 5.0,
             locked: Vec::new(),
+            single_queue: false,
         }
     }
 }

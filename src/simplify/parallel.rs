@@ -54,6 +54,15 @@ pub(super) fn with_threads<R>(n: usize, f: impl FnOnce() -> R) -> R {
     r
 }
 
+/// `f()` with every thread it would start refused, as at the system's limit (tests only).
+#[cfg(test)]
+pub(super) fn with_threads_refused<R>(f: impl FnOnce() -> R) -> R {
+    let before = REFUSED.replace(true);
+    let r = f();
+    REFUSED.set(before);
+    r
+}
+
 /// The threads for `parts` parts of work: one when not `parallel`.
 fn threads_for(parallel: bool, parts: usize) -> usize {
     #[cfg(test)]
@@ -65,13 +74,18 @@ fn threads_for(parallel: bool, parts: usize) -> usize {
     }
 }
 
+/// Whether shared-out work has a second thread (under [`threads`], or a test's number).
+pub(super) fn two_threads() -> bool {
+    threads_for(true, 2) > 1
+}
+
 /// The `i`th of `t` runs of `0..n` as near equal as may be, in order.
 fn run(n: usize, t: usize, i: usize) -> Range<usize> {
     i * n / t..(i + 1) * n / t
 }
 
 /// `f` started on a thread of scope `s`, or `None` where the system starts no more threads.
-fn spawn<'scope, R: Send + 'scope>(
+pub(super) fn spawn<'scope, R: Send + 'scope>(
     s: &'scope std::thread::Scope<'scope, '_>,
     f: impl FnOnce() -> R + Send + 'scope,
 ) -> Option<std::thread::ScopedJoinHandle<'scope, R>> {
@@ -114,10 +128,10 @@ fn on_threads<P: Send, R: Send>(parts: Vec<P>, f: impl Fn(P) -> R + Sync) -> Vec
 }
 
 /// `a()` and `b()`, side by side when `parallel` (and there are two threads), else one after
-/// the other (and so too where no thread can be started).
-pub(super) fn both<A: Send, B: Send>(
+/// the other (and so too where no thread can be started). `a` runs on this thread.
+pub(super) fn both<A, B: Send>(
     parallel: bool,
-    a: impl FnOnce() -> A + Send,
+    a: impl FnOnce() -> A,
     b: impl FnOnce() -> B + Send,
 ) -> (A, B) {
     if threads_for(parallel, 2) < 2 {

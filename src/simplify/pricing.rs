@@ -154,6 +154,9 @@ impl State<'_> {
     /// under the distance criterion (`plan` sets the quadric one).
     fn general_plan(&self, a: u32, b: u32) -> Option<Plan> {
         let (ai, bi) = (a as usize, b as usize);
+        if self.v[ai].frozen || self.v[bi].frozen {
+            return None;
+        }
         let (ca, cb) = (self.v[ai].constrained, self.v[bi].constrained);
         // Both ends of a line are constrained (a collapse carries a line only to a kept end
         // that is), so most edges spare the set its hashing.

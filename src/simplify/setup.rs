@@ -140,6 +140,7 @@ fn plane_quadrics(
             locked: false,
             constrained: false,
             lined: false,
+            frozen: false,
             gathered: [0.0; 3],
         })
         .collect();

@@ -1,0 +1,742 @@
+//! The mesh cut in two halves that collapse side by side.
+//!
+//! One queue makes one collapse at a time, and on two cores half the machine would wait. So a
+//! mesh of some thousands of triangles is cut at the median of its bounding box's longest
+//! axis. The seam is the upper half's vertices joined to the lower half; a vertex on the seam
+//! or joined to it is frozen: no edge of it collapses while the mesh is cut. Each half becomes
+//! a state of its own (its vertices, its triangles, and the seam vertices those reach). A
+//! collapse of an edge with no frozen end changes only its own half: its ends, the fans of
+//! their neighbours (none on the seam), the triangles at its ends (none with a seam corner);
+//! and its checks and prices read no further than its ends' neighbours' fans and their
+//! corners' positions, none of which the other half changes. So the halves run at once and go
+//! back without conflict.
+//!
+//! What the halves make together is what one queue over both would make up to the same cost,
+//! but for the seam: they collapse in rounds, each half its cheapest edges up to a bound common
+//! to both, and no collapse in one half changes a cost or a check in the other. Each round's
+//! bound is read from a sample of both queues' costs, as the cost below which lie about as
+//! many entries as collapses are left to make; many of those go stale before their turn, so a
+//! round makes about half of what is left, and each half may remove its share (by the sample)
+//! at most. Short of the goal by the seam's strip and a thirty-second of the work, the halves
+//! go back into the whole, and one queue over every edge finishes: the strip's dense edges are
+//! cheap and go first, and the halves' last costs even out. The second half runs on a thread
+//! of its own for all the rounds (started once: one a round cost fandisk a fifth of its
+//! rounds' time).
+//!
+//! The cut and the rounds depend on the mesh alone, so the result is the same on any number of
+//! threads (on one, the halves take turns).
+
+use super::collapse::{Fan, Limits, State, Tally, drain, key};
+use super::heap::{Entry, Queue};
+use super::marks::Marks;
+use super::parallel::{spawn, two_threads};
+use super::quadric::ErrorQuadrics;
+use std::collections::HashSet;
+use std::sync::atomic::{AtomicBool, Ordering::Relaxed};
+use std::sync::mpsc;
+
+/// The number of triangles from which a mesh is cut: below, copying the halves and starting
+/// a thread cost about what they gain.
+pub(super) const CUT_FROM: usize = 8192;
+
+/// Rounds at most; a round takes about half of what is left, so ten or so usually do.
+const MAX_ROUNDS: usize = 64;
+
+/// Tries for a message before a thread sleeps on it: some hundreds of microseconds.
+const SPINS: usize = 20_000;
+
+/// Queue entries sampled for a round's bound.
+const SAMPLE: usize = 2048;
+
+/// Where the halves go back: the goal, plus the triangles of the seam's strip (which the
+/// halves leave as they are), plus a thirty-second of the work, over which the whole's one
+/// queue evens out the halves' costs.
+fn floor(goal: usize, count: usize, band: usize) -> usize {
+    goal + band + (count - goal) / 32
+}
+
+/// A mesh's cut: its seam and frozen vertices, and each triangle's half.
+pub(super) struct Cut {
+    seam: Vec<bool>,
+    frozen: Vec<bool>,
+    /// The triangles with a frozen corner: the strip along the seam, which the halves leave.
+    band: usize,
+    /// Each triangle's half, or [`NEITHER`] for one of seam corners only.
+    owner: Vec<u8>,
+    /// Each triangle's index in its half.
+    local: Vec<u32>,
+}
+
+/// A triangle of seam vertices alone, in neither half.
+const NEITHER: u8 = 2;
+
+/// The cut of `s` (before any collapse), where it is worth making: plain collapses of a mesh of
+/// [`CUT_FROM`] triangles or more, with twins, no record and no remeshing, and work enough for
+/// the halves beside what the whole must finish.
+pub(super) fn worth_cutting(s: &State, count: usize, goal: usize, twins: &[u32]) -> Option<Cut> {
+    if count < CUT_FROM
+        || s.o.single_queue
+        || goal >= count
+        || s.log.is_some()
+        || s.lengths.is_some()
+        || s.distance_priced()
+        || twins.len() != 3 * s.tris.len()
+    {
+        return None;
+    }
+    let nv = s.v.len();
+    let live: Vec<u32> = (0..nv as u32)
+        .filter(|&v| !s.vt[v as usize].is_empty())
+        .collect();
+    let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
+    for &v in &live {
+        let p = s.v[v as usize].pos;
+        for a in 0..3 {
+            lo[a] = lo[a].min(p[a]);
+            hi[a] = hi[a].max(p[a]);
+        }
+    }
+    let axis = (0..3)
+        .max_by(|&a, &b| (hi[a] - lo[a]).total_cmp(&(hi[b] - lo[b])))
+        .unwrap_or(0);
+    let mut order = live;
+    let mid = order.len() / 2;
+    if mid == 0 {
+        return None;
+    }
+    let at = |v: u32| s.v[v as usize].pos[axis];
+    order.select_nth_unstable_by(mid, |&a, &b| at(a).total_cmp(&at(b)).then(a.cmp(&b)));
+    let mut half = vec![2u8; nv];
+    for (i, &v) in order.iter().enumerate() {
+        half[v as usize] = (i >= mid) as u8;
+    }
+    let mut seam = vec![false; nv];
+    for tri in &s.tris {
+        let h = tri.map(|c| half[c as usize]);
+        if h.contains(&0) && h.contains(&1) {
+            for (&c, &hc) in tri.iter().zip(&h) {
+                seam[c as usize] |= hc == 1;
+            }
+        }
+    }
+    let mut frozen = vec![false; nv];
+    let mut band = 0;
+    for tri in &s.tris {
+        if tri.iter().any(|&c| seam[c as usize]) {
+            band += 1;
+            for &c in tri {
+                frozen[c as usize] = true;
+            }
+        }
+    }
+    if count.saturating_sub(floor(goal, count, band)) < count / 8 {
+        return None;
+    }
+    // Each triangle's half (that of its corners off the seam) and place in it.
+    let mut owner = vec![NEITHER; s.tris.len()];
+    let mut local = vec![0u32; s.tris.len()];
+    let mut sizes = [0u32; 2];
+    for (t, tri) in s.tris.iter().enumerate() {
+        if let Some(&c) = tri.iter().find(|&&c| !seam[c as usize]) {
+            let h = half[c as usize];
+            owner[t] = h;
+            local[t] = sizes[h as usize];
+            sizes[h as usize] += 1;
+        }
+    }
+    Some(Cut {
+        seam,
+        frozen,
+        band,
+        owner,
+        local,
+    })
+}
+
+/// A half of a cut mesh as a state of its own, with its queue. Aligned apart: the two halves
+/// sit side by side while their threads write their queues and tallies.
+#[repr(align(128))]
+struct Half<'a> {
+    s: State<'a>,
+    /// Each local vertex's index in the whole, in the whole's order.
+    verts: Vec<u32>,
+    /// Each local triangle's index in the whole, in the whole's order.
+    tris: Vec<u32>,
+    queue: Queue,
+    t: Tally,
+}
+
+/// Half `k` of `s` under `cut`, its edges priced (`twins` are the whole's).
+fn half<'a>(s: &State<'a>, cut: &Cut, k: u8, twins: &[u32], lim: &Limits) -> Half<'a> {
+    let tris: Vec<u32> = (0..s.tris.len() as u32)
+        .filter(|&t| cut.owner[t as usize] == k)
+        .collect();
+    let mut vmap = vec![u32::MAX; s.v.len()];
+    for &t in &tris {
+        for c in s.tris[t as usize] {
+            vmap[c as usize] = 0;
+        }
+    }
+    let mut verts = Vec::new();
+    for (v, m) in vmap.iter_mut().enumerate() {
+        if *m == 0 {
+            *m = verts.len() as u32;
+            verts.push(v as u32);
+        }
+    }
+    let v = verts
+        .iter()
+        .map(|&g| {
+            let mut x = s.v[g as usize];
+            if cut.frozen[g as usize] {
+                x.frozen = true;
+                x.locked = true;
+            }
+            x
+        })
+        .collect();
+    // A seam vertex's fan here holds this half's triangles only; every other vertex has all
+    // of its triangles here.
+    let vt = verts
+        .iter()
+        .map(|&g| {
+            let mut fan = Fan::default();
+            for &t in &s.vt[g as usize] {
+                if cut.owner[t as usize] == k {
+                    fan.push(cut.local[t as usize]);
+                }
+            }
+            fan
+        })
+        .collect();
+    let qe = match &s.qe {
+        ErrorQuadrics::All(q) => ErrorQuadrics::All(verts.iter().map(|&g| q[g as usize]).collect()),
+        ErrorQuadrics::Lined(m) => ErrorQuadrics::Lined(
+            verts
+                .iter()
+                .enumerate()
+                .filter(|&(_, &g)| s.v[g as usize].lined)
+                .filter_map(|(i, g)| m.get(g).map(|q| (i as u32, *q)))
+                .collect(),
+        ),
+    };
+    let lines: HashSet<(u32, u32)> = s
+        .lines
+        .iter()
+        .filter(|&&(a, b)| vmap[a as usize] != u32::MAX && vmap[b as usize] != u32::MAX)
+        .map(|&(a, b)| key(vmap[a as usize], vmap[b as usize]))
+        .collect();
+    let hs = State {
+        o: s.o,
+        planar: s.planar,
+        v,
+        tris: tris
+            .iter()
+            .map(|&t| s.tris[t as usize].map(|c| vmap[c as usize]))
+            .collect(),
+        alive: vec![true; tris.len()],
+        vt,
+        qe,
+        changed_at: vec![0; verts.len()],
+        time: 0,
+        lines,
+        line_count: verts.iter().map(|&g| s.line_count[g as usize]).collect(),
+        two_per_edge: s.two_per_edge,
+        plain_pricing: s.plain_pricing,
+        cos_dev: s.cos_dev,
+        cos_min_angle: s.cos_min_angle,
+        sin_min_angle: s.sin_min_angle,
+        cos_fold: s.cos_fold,
+        input_normal: tris.iter().map(|&t| s.input_normal[t as usize]).collect(),
+        log: None,
+        marks: Marks::new(verts.len()),
+        absorbed: Vec::new(),
+        input_pos: Vec::new(),
+        lengths: None,
+        pinched: verts.iter().map(|&g| s.pinched[g as usize]).collect(),
+    };
+    // Each edge once, as the whole's edges are found: from the half-edge below its twin. An
+    // edge whose twin's triangle is not here has both ends on the seam, and is frozen.
+    let mut first = Vec::with_capacity(3 * tris.len() / 2 + 3);
+    for (lt, &t) in tris.iter().enumerate() {
+        let tri = hs.tris[lt];
+        for i in 0..3 {
+            let h = 3 * t + i as u32;
+            if h < twins[h as usize] {
+                first.extend(lim.entry(&hs, tri[i], tri[(i + 1) % 3]));
+            }
+        }
+    }
+    let queue = Queue::new(first);
+    let mut t = Tally::new(tris.len());
+    t.kept = queue.len();
+    Half {
+        s: hs,
+        verts,
+        tris,
+        queue,
+        t,
+    }
+}
+
+/// What a half tells after building or a round: whether its `keep_going` said stop, its
+/// triangle count, and a sample of its queue's current keys, each standing for `weight` entries.
+struct Told {
+    cancelled: bool,
+    count: usize,
+    samples: Vec<u32>,
+    weight: usize,
+}
+
+impl Half<'_> {
+    /// A round: collapses up to `lim` (see [`drain`]).
+    fn round(&mut self, lim: &Limits, keep_going: &mut impl FnMut(usize) -> bool) -> Told {
+        let cancelled = drain(&mut self.s, &mut self.queue, &mut self.t, lim, keep_going);
+        self.told(cancelled)
+    }
+
+    /// What the half tells now.
+    fn told(&self, cancelled: bool) -> Told {
+        let weight = (self.queue.len() / (SAMPLE / 2)).max(1);
+        let mut samples = Vec::with_capacity(SAMPLE / 2 + 1);
+        self.queue
+            .sample_keys(weight, |e| self.s.is_current(e), &mut samples);
+        Told {
+            cancelled,
+            count: self.t.count,
+            samples,
+            weight,
+        }
+    }
+
+    /// The queue entries of the half's edges with no frozen end, in the whole's indices, for
+    /// the whole's queue (whose time is 0): the whole prices them the same, from the same
+    /// records.
+    fn whole_entries(&self, lim: &Limits) -> Vec<Entry> {
+        let hs = &self.s;
+        let mut out = Vec::with_capacity(2 * self.t.count);
+        for v in 0..hs.v.len() as u32 {
+            if hs.vt[v as usize].is_empty() || hs.v[v as usize].frozen {
+                continue;
+            }
+            for x in hs.neighbours(v) {
+                if v < x && !hs.v[x as usize].frozen {
+                    let (a, b) = (self.verts[v as usize], self.verts[x as usize]);
+                    out.extend(hs.cost(v, x).map(|c| lim.priced(c, a, b, 0)));
+                }
+            }
+        }
+        out
+    }
+}
+
+/// The next message on `r`, waited for by spinning a while first: a round takes a millisecond
+/// or two, and a thread put to sleep and woken for each took a fifth of fandisk's rounds.
+fn soon<T>(r: &mpsc::Receiver<T>) -> Result<T, mpsc::RecvError> {
+    for _ in 0..SPINS {
+        match r.try_recv() {
+            Ok(m) => return Ok(m),
+            Err(mpsc::TryRecvError::Disconnected) => return Err(mpsc::RecvError),
+            Err(mpsc::TryRecvError::Empty) => std::hint::spin_loop(),
+        }
+    }
+    r.recv()
+}
+
+/// Each half's share of `need` triangles at `bound`, by their samples at or below it.
+fn shares(told: [&Told; 2], bound: u32, need: usize) -> [usize; 2] {
+    let below = told.map(|t| t.weight * t.samples.iter().filter(|&&k| k <= bound).count());
+    let all = (below[0] + below[1]).max(1);
+    below.map(|b| (need * b).div_ceil(all))
+}
+
+/// The key at or below which about `wanted` of the entries the samples stand for lie (the
+/// dearest sampled key where fewer do). Each half's samples are sorted, then walked together.
+fn bound_for(told: [&mut Told; 2], wanted: usize) -> Option<u32> {
+    let [t0, t1] = told;
+    t0.samples.sort_unstable();
+    t1.samples.sort_unstable();
+    let (mut i, mut j, mut seen) = (0, 0, 0);
+    let mut last = None;
+    while i < t0.samples.len() || j < t1.samples.len() {
+        let from0 =
+            j == t1.samples.len() || (i < t0.samples.len() && t0.samples[i] <= t1.samples[j]);
+        let k = if from0 {
+            i += 1;
+            seen += t0.weight;
+            t0.samples[i - 1]
+        } else {
+            j += 1;
+            seen += t1.weight;
+            t1.samples[j - 1]
+        };
+        last = Some(k);
+        if seen >= wanted {
+            break;
+        }
+    }
+    last
+}
+
+/// Collapses `s` (cut by `cut`, before any collapse) by halves, side by side, to near
+/// `lim.goal`, and puts the halves back; `t` then tells where the whole stands. `keep_going`
+/// is asked as in [`drain`], with the count the whole is estimated at. Returns whether it said
+/// stop, and the whole's first queue entries.
+pub(super) fn collapse_by_halves(
+    s: &mut State,
+    cut: Cut,
+    twins: &[u32],
+    lim: &Limits,
+    t: &mut Tally,
+    keep_going: &mut impl FnMut(usize) -> bool,
+) -> (bool, Vec<Entry>) {
+    let count = t.count;
+    let floor = floor(lim.goal, count, cut.band);
+    let smallest_round = ((count - lim.goal) / 64).max(64);
+    let stop = AtomicBool::new(false);
+    let whole: &State = s;
+    let (cut, stop) = (&cut, &stop);
+    // The second half lives on a thread of its own for all the rounds, asked for each round
+    // and telling back; where none starts, it takes its turns here.
+    let (h0, h1, told, cancelled) = std::thread::scope(|scope| {
+        let (ask, asked) = mpsc::channel::<Option<Limits>>();
+        let (tell, told) = mpsc::channel::<Told>();
+        let worker = two_threads()
+            .then(|| {
+                spawn(scope, move || {
+                    let mut h1 = half(whole, cut, 1, twins, lim);
+                    let mut last = h1.told(false);
+                    while tell.send(last).is_ok() {
+                        let Ok(Some(l)) = soon(&asked) else { break };
+                        last = h1.round(&l, &mut |_| !stop.load(Relaxed));
+                    }
+                    let entries = h1.whole_entries(lim);
+                    (h1, entries)
+                })
+            })
+            .flatten();
+        // The second half here, or its thread.
+        let mut other = match worker {
+            Some(w) => Err(w),
+            None => Ok(Box::new(half(whole, cut, 1, twins, lim))),
+        };
+        // The second half's answer to `ask_now` (None: how it stands).
+        let answer = |other: &mut Result<Box<Half>, _>, ask_now: Option<Limits>| -> Told {
+            match other {
+                Ok(h1) => match ask_now {
+                    Some(l) => h1.round(&l, &mut |_| !stop.load(Relaxed)),
+                    None => h1.told(false),
+                },
+                // A thread that ended early panicked: stop, and the join raises it.
+                Err(_) => soon(&told).unwrap_or(Told {
+                    cancelled: true,
+                    count: 0,
+                    samples: Vec::new(),
+                    weight: 1,
+                }),
+            }
+        };
+        let mut h0 = half(whole, cut, 0, twins, lim);
+        let mut told0 = h0.told(false);
+        let mut told1 = answer(&mut other, None);
+        let untouched = count - told0.count - told1.count;
+        let mut cancelled = false;
+        for _ in 0..MAX_ROUNDS {
+            let left = untouched + told0.count + told1.count;
+            let need = left.saturating_sub(floor);
+            if need < smallest_round {
+                break;
+            }
+            // All that is left, at two triangles a collapse: some entries at or below the bound
+            // go stale before their turn, and the shares cap the rest.
+            let Some(bound) = bound_for([&mut told0, &mut told1], need / 2) else {
+                break;
+            };
+            let share = shares([&told0, &told1], bound, need);
+            let before = (told0.count, told1.count);
+            let l0 = Limits {
+                goal: before.0.saturating_sub(share[0]),
+                bound,
+                ..*lim
+            };
+            let l1 = Limits {
+                goal: before.1.saturating_sub(share[1]),
+                bound,
+                ..*lim
+            };
+            if other.is_err() && ask.send(Some(l1)).is_err() {
+                break;
+            }
+            told0 = h0.round(&l0, &mut |c| {
+                // The other half is taken to keep pace.
+                let estimate = left.saturating_sub(2 * (before.0 - c));
+                if keep_going(estimate.max(lim.goal)) && !stop.load(Relaxed) {
+                    return true;
+                }
+                stop.store(true, Relaxed);
+                false
+            });
+            told1 = answer(&mut other, Some(l1));
+            if told0.cancelled || told1.cancelled {
+                cancelled = true;
+                break;
+            }
+            if (told0.count, told1.count) == before {
+                break;
+            }
+        }
+        drop(ask);
+        let entries0 = h0.whole_entries(lim);
+        let (h1, entries1) = match other {
+            Ok(h1) => {
+                let e = h1.whole_entries(lim);
+                (*h1, e)
+            }
+            Err(w) => w.join().unwrap_or_else(|e| std::panic::resume_unwind(e)),
+        };
+        let mut entries = entries0;
+        entries.extend(entries1);
+        (h0, h1, entries, cancelled)
+    });
+    t.count = count - (h0.s.alive.len() - h0.t.count) - (h1.s.alive.len() - h1.t.count);
+    t.error = h0.t.error.max(h1.t.error);
+    t.collapses = h0.t.collapses + h1.t.collapses;
+    let mut lines: HashSet<(u32, u32)> = s
+        .lines
+        .iter()
+        .copied()
+        .filter(|&(a, b)| cut.seam[a as usize] && cut.seam[b as usize])
+        .collect();
+    for h in [h0, h1] {
+        put_back(s, cut, h, &mut lines);
+    }
+    s.lines = lines;
+    // The edges with a frozen end, priced in the whole.
+    let mut entries = told;
+    for v in 0..s.v.len() as u32 {
+        if !cut.frozen[v as usize] || s.vt[v as usize].is_empty() {
+            continue;
+        }
+        for x in s.neighbours(v) {
+            if !cut.frozen[x as usize] || v < x {
+                entries.extend(lim.entry(s, v, x));
+            }
+        }
+    }
+    (cancelled, entries)
+}
+
+/// Writes half `h` back into `s`: everything of its vertices and triangles but the seam's
+/// (which no collapse there changed), and its lines into `lines`.
+fn put_back(s: &mut State, cut: &Cut, h: Half, lines: &mut HashSet<(u32, u32)>) {
+    let Half {
+        s: hs, verts, tris, ..
+    } = h;
+    let ours = |i: usize| !cut.seam[verts[i] as usize];
+    match (&mut s.qe, hs.qe) {
+        (ErrorQuadrics::All(q), ErrorQuadrics::All(hq)) => {
+            for (i, &g) in verts.iter().enumerate() {
+                if ours(i) {
+                    q[g as usize] = hq[i];
+                }
+            }
+        }
+        (ErrorQuadrics::Lined(m), ErrorQuadrics::Lined(hm)) => {
+            // Only a vertex with a line's planes has an entry (and keeps the flag).
+            for (i, &g) in verts.iter().enumerate() {
+                if ours(i) && s.v[g as usize].lined {
+                    m.remove(&g);
+                }
+            }
+            for (i, q) in hm {
+                if ours(i as usize) {
+                    m.insert(verts[i as usize], q);
+                }
+            }
+        }
+        // A half's error quadrics are of the whole's kind.
+        _ => debug_assert!(false, "a half's error quadrics differ in kind"),
+    }
+    for (i, &g) in verts.iter().enumerate() {
+        if !ours(i) {
+            continue;
+        }
+        let g = g as usize;
+        // A vertex that went keeps nothing the whole reads but its empty fan.
+        if hs.vt[i].is_empty() {
+            s.vt[g] = Fan::default();
+            continue;
+        }
+        let mut x = hs.v[i];
+        x.locked = s.v[g].locked;
+        x.frozen = false;
+        s.v[g] = x;
+        let mut fan = Fan::default();
+        for &t in &hs.vt[i] {
+            fan.push(tris[t as usize]);
+        }
+        s.vt[g] = fan;
+        s.line_count[g] = hs.line_count[i];
+    }
+    for (lt, &t) in tris.iter().enumerate() {
+        s.alive[t as usize] = hs.alive[lt];
+        if hs.alive[lt] {
+            s.tris[t as usize] = hs.tris[lt].map(|c| verts[c as usize]);
+        }
+    }
+    lines.extend(
+        hs.lines
+            .iter()
+            .map(|&(a, b)| key(verts[a as usize], verts[b as usize])),
+    );
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::simplify::options::SimplifyOptions;
+    use crate::simplify::parallel::{with_threads, with_threads_refused};
+    use crate::simplify::{simplify, simplify_with_progress};
+
+    fn fandisk() -> crate::mesh::TriMesh {
+        let path = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../shared/data/meshes/fandisk.obj"
+        );
+        crate::io::read(path).unwrap()
+    }
+
+    /// `m` simplified under `o` in one queue.
+    fn one_queue(m: &crate::mesh::TriMesh, o: &SimplifyOptions) -> crate::simplify::Simplified {
+        let o = SimplifyOptions {
+            single_queue: true,
+            ..o.clone()
+        };
+        simplify(m, &o).unwrap()
+    }
+
+    /// The halves run on two threads, or in turns on one, or in turns where the second thread
+    /// does not start, with the same result bit for bit; and they do run (the result is not
+    /// one queue's).
+    #[test]
+    fn halves_make_the_same_on_any_number_of_threads() {
+        let m = fandisk();
+        assert!(m.num_triangles() >= CUT_FROM);
+        for o in [
+            SimplifyOptions {
+                target_ratio: 0.1,
+                ..Default::default()
+            },
+            SimplifyOptions {
+                target_ratio: 0.02,
+                feature_angle_deg: 40.0,
+                area_weighted: true,
+                ..Default::default()
+            },
+            SimplifyOptions {
+                target_ratio: 0.05,
+                operator: crate::simplify::Operator::HalfEdgeCollapse,
+                lock_boundary: true,
+                ..Default::default()
+            },
+        ] {
+            let two = with_threads(2, || simplify(&m, &o).unwrap());
+            let one = with_threads(1, || simplify(&m, &o).unwrap());
+            let here = with_threads_refused(|| with_threads(2, || simplify(&m, &o).unwrap()));
+            for other in [&one, &here] {
+                assert_eq!(two.mesh, other.mesh, "{o:?}");
+                assert_eq!(two.vertex_origin, other.vertex_origin);
+                assert_eq!(two.triangle_origin, other.triangle_origin);
+                assert_eq!(two.error, other.error);
+                assert_eq!(two.num_collapses, other.num_collapses);
+            }
+            let single = one_queue(&m, &o);
+            assert_ne!(two.mesh, single.mesh, "{o:?}");
+            assert_eq!(two.mesh.num_triangles(), single.mesh.num_triangles());
+        }
+    }
+
+    /// Up to the seam the halves collapse as one queue would, so the error reached stays near
+    /// one queue's (the halves' last costs even out in the whole's queue), and so do the
+    /// triangle count and the collapses made.
+    #[test]
+    fn halves_reach_about_the_error_of_one_queue() {
+        let m = fandisk();
+        for ratio in [0.3, 0.1, 0.02] {
+            let o = SimplifyOptions {
+                target_ratio: ratio,
+                ..Default::default()
+            };
+            let halves = simplify(&m, &o).unwrap();
+            let single = one_queue(&m, &o);
+            assert_eq!(halves.mesh.num_triangles(), single.mesh.num_triangles());
+            assert!(
+                halves.error <= 1.25 * single.error && single.error <= 1.25 * halves.error,
+                "{ratio}: halves {} one queue {}",
+                halves.error,
+                single.error
+            );
+        }
+    }
+
+    /// A cancel from the progress callback while the halves run stops the run with no result,
+    /// whenever it comes; the callback hears fractions that never go back.
+    #[test]
+    fn a_cancel_stops_the_halves() {
+        let m = fandisk();
+        let o = SimplifyOptions {
+            target_ratio: 0.1,
+            ..Default::default()
+        };
+        for stop_at in [0.0, 0.3, 0.7] {
+            let mut last = -1.0;
+            let r = simplify_with_progress(&m, &o, &mut |f| {
+                assert!(f >= last, "{f} after {last}");
+                last = f;
+                f < stop_at || stop_at == 0.0 && f < 0.0
+            });
+            assert_eq!(
+                r.unwrap_err().kind(),
+                crate::ErrorKind::Cancelled,
+                "{stop_at}"
+            );
+        }
+    }
+
+    /// A mesh too small or a target too near its size is not cut; under a record, remeshing
+    /// or the distance criterion it is not cut either.
+    #[test]
+    fn only_what_pays_is_cut() {
+        let cut = |m: &crate::mesh::TriMesh, o: &SimplifyOptions, record: bool| {
+            let prepared = crate::simplify::setup::prepare(m, false);
+            let (s, twins, _) = crate::simplify::setup::start(m, prepared, o, record, None, false);
+            let nt = m.num_triangles();
+            let goal = crate::simplify::run::goal(o, nt);
+            worth_cutting(&s, nt, goal, twins.as_deref().unwrap()).is_some()
+        };
+        let o = |ratio: f64| SimplifyOptions {
+            target_ratio: ratio,
+            ..Default::default()
+        };
+        let m = fandisk();
+        assert!(cut(&m, &o(0.1), false));
+        assert!(!cut(&m, &o(0.1), true));
+        assert!(!cut(&m, &o(0.95), false));
+        let single = SimplifyOptions {
+            single_queue: true,
+            ..o(0.1)
+        };
+        assert!(!cut(&m, &single, false));
+        let distance = SimplifyOptions {
+            criterion: crate::simplify::Criterion::Distance,
+            ..o(0.1)
+        };
+        assert!(!cut(&m, &distance, false));
+        let small = crate::simplify::test_meshes::grid(60, 60, 0.1);
+        assert!(small.num_triangles() < CUT_FROM);
+        assert!(!cut(&small, &o(0.1), false));
+        let large = crate::simplify::test_meshes::grid(70, 70, 0.1);
+        assert!(large.num_triangles() >= CUT_FROM);
+        assert!(cut(&large, &o(0.1), false));
+    }
+}
