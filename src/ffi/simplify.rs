@@ -179,10 +179,10 @@ fn read(o: &umesh_simplify_options) -> Result<SimplifyOptions> {
 /// of 50 000 triangles or more, the setup and the first pricing run on as many threads as the
 /// process may run at once (the environment variable UMESH_NUM_THREADS, read at the first
 /// such call, sets their number), and from 8192 triangles edge and half-edge collapses run in
-/// two halves side by side on two threads (unless single_queue); the threads start and end
-/// within the call (where the system starts no more, their work runs on the calling thread),
-/// and the progress callback is called on the calling thread only. The result is the same,
-/// bit for bit, whatever their number.
+/// two halves side by side on two threads, the setup shared out too (unless single_queue);
+/// the threads start and end within the call (where the system starts no more, their work
+/// runs on the calling thread), and the progress callback is called on the calling thread
+/// only. The result is the same, bit for bit, whatever their number.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umesh_simplify(
     input: *const umesh_mesh,

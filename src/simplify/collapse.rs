@@ -518,9 +518,9 @@ pub(super) fn drain(
 /// From 50 000 triangles, the setup and the first pricing run on as many threads as the process
 /// may run at once (`UMESH_NUM_THREADS` sets their number); from 8192, edge and half-edge
 /// collapses run in two halves side by side, on two threads, up to near the target (unless
-/// [`SimplifyOptions::single_queue`]). The threads are started and ended within the call (the
-/// work of any that the system does not start runs on the calling thread); the result is the
-/// same, bit for bit, whatever their number.
+/// [`SimplifyOptions::single_queue`]), and the setup too is shared out. The threads are
+/// started and ended within the call (the work of any that the system does not start runs on
+/// the calling thread); the result is the same, bit for bit, whatever their number.
 ///
 /// Errors: `InvalidArgument` for no stop criterion, a ratio outside [0, 1], a negative or
 /// non-finite error or angle, a normal deviation outside (0, 180], a locked vertex out of range.
@@ -584,7 +584,11 @@ pub(super) fn run(
     record: bool,
     lengths: Option<(f64, f64)>,
 ) -> (Simplified, Option<Vec<Record>>, bool) {
-    let parallel = super::parallel::shared_out(mesh.num_triangles());
+    let nt = mesh.num_triangles();
+    // A run that is cut in halves has two threads at work anyway: its setup goes on both too
+    // (fandisk and the rocker-arm 4 to 6 % faster).
+    let parallel = super::parallel::shared_out(nt)
+        || super::halves::may_cut(o, nt, super::run::goal(o, nt), record, lengths);
     run_on(mesh, o, progress, record, lengths, parallel)
 }
 

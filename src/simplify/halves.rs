@@ -70,18 +70,10 @@ pub(super) struct Cut {
 /// A triangle of seam vertices alone, in neither half.
 const NEITHER: u8 = 2;
 
-/// The cut of `s` (before any collapse), where it is worth making: plain collapses of a mesh of
-/// [`CUT_FROM`] triangles or more, with twins, no record and no remeshing, and work enough for
-/// the halves beside what the whole must finish.
+/// The cut of `s` (before any collapse), where it is worth making: where [`may_cut`] allows,
+/// with twins, and with work enough for the halves beside what the whole must finish.
 pub(super) fn worth_cutting(s: &State, count: usize, goal: usize, twins: &[u32]) -> Option<Cut> {
-    if count < CUT_FROM
-        || s.o.single_queue
-        || goal >= count
-        || s.log.is_some()
-        || s.lengths.is_some()
-        || s.distance_priced()
-        || twins.len() != 3 * s.tris.len()
-    {
+    if !may_cut(s.o, count, goal, s.log.is_some(), s.lengths) || twins.len() != 3 * s.tris.len() {
         return None;
     }
     let nv = s.v.len();
@@ -151,6 +143,25 @@ pub(super) fn worth_cutting(s: &State, count: usize, goal: usize, twins: &[u32])
         owner,
         local,
     })
+}
+
+/// Whether a run of `count` triangles to `goal` under `o` may be cut, as far as the options
+/// tell: plain collapses (edge or half-edge, by quadric cost) of [`CUT_FROM`] triangles or
+/// more, with no record and no remeshing (`lengths`).
+pub(super) fn may_cut(
+    o: &super::options::SimplifyOptions,
+    count: usize,
+    goal: usize,
+    record: bool,
+    lengths: Option<(f64, f64)>,
+) -> bool {
+    count >= CUT_FROM
+        && goal < count
+        && !o.single_queue
+        && !record
+        && lengths.is_none()
+        && o.criterion == super::options::Criterion::Quadric
+        && o.operator != super::options::Operator::VertexRemoval
 }
 
 /// A half of a cut mesh as a state of its own, with its queue. Aligned apart: the two halves
@@ -257,7 +268,9 @@ fn half<'a>(s: &State<'a>, cut: &Cut, k: u8, twins: &[u32], lim: &Limits) -> Hal
     };
     // Each edge once, as the whole's edges are found: from the half-edge below its twin. An
     // edge whose twin's triangle is not here has both ends on the seam, and is frozen.
-    let mut first = Vec::with_capacity(3 * tris.len() / 2 + 3);
+    // Room for the pushes before the queue's first pass that drops stale entries (it holds some
+    // 1.8 entries a triangle then): grown on the half's thread, it was mapped afresh.
+    let mut first = Vec::with_capacity(2 * tris.len() + 64);
     for (lt, &t) in tris.iter().enumerate() {
         let tri = hs.tris[lt];
         for i in 0..3 {

@@ -199,7 +199,11 @@ impl Queue {
                 i += 1;
             }
         }
-        self.run = self.rest.split_off(end);
+        // Into the run's own buffer: a fresh one each refill, above the allocator's threshold
+        // for mapping pages, was mapped and unmapped each time (on a thread of a busy process,
+        // each unmapping interrupts the others to flush their address translations).
+        self.run.clear();
+        self.run.extend(self.rest.drain(end..));
         sort_dearest_first(&mut self.run, &mut self.spare);
         self.bound = ((last + 1) << 19) as u32;
     }

@@ -10,9 +10,10 @@
 use std::ops::Range;
 use std::sync::{Mutex, OnceLock};
 
-/// The number of triangles from which the setup and the first pricing are shared out.
-/// Starting threads costs tens of microseconds; fandisk, of 13 thousand triangles, took 6 %
-/// longer to a tenth with its setup shared out.
+/// The number of triangles from which the setup and the first pricing of a run in one queue
+/// are shared out (a run cut in halves shares its setup from 8192). Starting threads costs
+/// tens of microseconds; fandisk, of 13 thousand triangles, took 6 % longer to a tenth in one
+/// queue with its setup shared out.
 pub(super) const PARALLEL_FROM: usize = 50_000;
 
 /// The items a block of shared-out work holds: enough that cutting the work up costs nothing
