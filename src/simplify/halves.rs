@@ -692,6 +692,23 @@ mod tests {
         }
     }
 
+    /// Under an error bound alone the halves stop where their collapses would pass it, and the
+    /// whole's queue too: the error reached stays within the bound, near one queue's count.
+    #[test]
+    fn halves_keep_to_an_error_bound() {
+        let m = fandisk();
+        let o = SimplifyOptions {
+            max_error: 0.002,
+            ..Default::default()
+        };
+        let cut = with_threads(2, || simplify(&m, &o).unwrap());
+        let single = one_queue(&m, &o);
+        assert!(cut.error <= o.max_error && cut.error > 0.0, "{}", cut.error);
+        let (a, b) = (cut.mesh.num_triangles(), single.mesh.num_triangles());
+        assert!(a < m.num_triangles() / 2, "{a}");
+        assert!(a.abs_diff(b) * 10 < b, "halves {a}, one queue {b}");
+    }
+
     /// A cancel from the progress callback while the halves run stops the run with no result,
     /// whenever it comes; the callback hears fractions that never go back.
     #[test]
