@@ -709,6 +709,48 @@ mod tests {
         assert!(a.abs_diff(b) * 10 < b, "halves {a}, one queue {b}");
     }
 
+    /// A planar mesh is cut like a surface: the halves and one queue keep every triangle
+    /// turning the input's way, with the same number left and the boundary where it was.
+    #[test]
+    fn halves_simplify_a_planar_mesh() {
+        let g = crate::simplify::test_meshes::grid(80, 60, 0.0);
+        // Jittered inside, so that collapses have costs to order.
+        let mut c2 = Vec::new();
+        for (i, p) in g.coords().chunks_exact(3).enumerate() {
+            let inside = p[0] > 0.0 && p[0] < 1.0 && p[1] > 0.0 && p[1] < 1.0;
+            let j = if inside {
+                (i as f64 * 0.37).sin() * 0.003
+            } else {
+                0.0
+            };
+            c2.extend([p[0] + j, p[1] - j]);
+        }
+        let m = crate::mesh::TriMesh::new(2, c2, g.triangles().to_vec()).unwrap();
+        assert!(m.num_triangles() >= CUT_FROM);
+        let o = SimplifyOptions {
+            target_ratio: 0.1,
+            ..Default::default()
+        };
+        let goal = (0.1 * m.num_triangles() as f64).ceil() as usize;
+        for r in [simplify(&m, &o).unwrap(), one_queue(&m, &o)] {
+            // A collapse takes two triangles inside, one on the boundary.
+            let n = r.mesh.num_triangles();
+            assert!(n <= goal && n + 1 >= goal, "{n} for {goal}");
+            let xy = r.mesh.coords();
+            for t in r.mesh.triangles() {
+                let p = t.map(|v| [xy[2 * v as usize], xy[2 * v as usize + 1]]);
+                let area = (p[1][0] - p[0][0]) * (p[2][1] - p[0][1])
+                    - (p[1][1] - p[0][1]) * (p[2][0] - p[0][0]);
+                assert!(area > 0.0, "{t:?}");
+            }
+            let corners = xy
+                .chunks_exact(2)
+                .filter(|p| (p[0] == 0.0 || p[0] == 1.0) && (p[1] == 0.0 || p[1] == 1.0))
+                .count();
+            assert_eq!(corners, 4);
+        }
+    }
+
     /// A cancel from the progress callback while the halves run stops the run with no result,
     /// whenever it comes; the callback hears fractions that never go back.
     #[test]
