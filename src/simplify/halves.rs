@@ -20,8 +20,7 @@
 //! at most. Short of the goal by the seam's strip and a thirty-second of the work, the halves
 //! go back into the whole, and one queue over every edge finishes: the strip's dense edges are
 //! cheap and go first, and the halves' last costs even out. The second half runs on a thread
-//! of its own for all the rounds (started once: one a round cost fandisk a fifth of its
-//! rounds' time).
+//! of its own, started once for all the rounds.
 //!
 //! The cut and the rounds depend on the mesh alone, so the result is the same on any number of
 //! threads (on one, the halves take turns).
@@ -164,9 +163,7 @@ pub(super) fn may_cut(
         && o.operator != super::options::Operator::VertexRemoval
 }
 
-/// A half of a cut mesh as a state of its own, with its queue. Aligned apart: the two halves
-/// sit side by side while their threads write their queues and tallies.
-#[repr(align(128))]
+/// A half of a cut mesh as a state of its own, with its queue.
 struct Half<'a> {
     s: State<'a>,
     /// Each local vertex's index in the whole, in the whole's order.
@@ -344,7 +341,8 @@ impl Half<'_> {
 }
 
 /// The next message on `r`, waited for by spinning a while first: a round takes a millisecond
-/// or two, and a thread put to sleep and woken for each took a fifth of fandisk's rounds.
+/// or so, and each has two hand-overs, which a sleeping thread meets only once woken (spinning
+/// measured 0 to 7 % faster on the small meshes).
 fn soon<T>(r: &mpsc::Receiver<T>) -> Result<T, mpsc::RecvError> {
     for _ in 0..SPINS {
         match r.try_recv() {
@@ -411,7 +409,7 @@ pub(super) fn collapse_by_halves(
     let (cut, stop) = (&cut, &stop);
     // The second half lives on a thread of its own for all the rounds, asked for each round
     // and telling back; where none starts, it takes its turns here.
-    let (h0, h1, told, cancelled) = std::thread::scope(|scope| {
+    let (h0, h1, mut entries, cancelled) = std::thread::scope(|scope| {
         let (ask, asked) = mpsc::channel::<Option<Limits>>();
         let (tell, told) = mpsc::channel::<Told>();
         let worker = two_threads()
@@ -525,7 +523,6 @@ pub(super) fn collapse_by_halves(
     }
     s.lines = lines;
     // The edges with a frozen end, priced in the whole.
-    let mut entries = told;
     for v in 0..s.v.len() as u32 {
         if !cut.frozen[v as usize] || s.vt[v as usize].is_empty() {
             continue;
