@@ -397,7 +397,8 @@ module umesh_c
     ! half-edge collapses of a mesh of 8192 triangles or more (every edge of one or two
     ! triangles) run in two halves side by side, a queue each, up to near the target, and one
     ! queue over the whole finishes; the result differs only in the order of collapses, and
-    ! is the same on any number of threads.
+    ! is the same on any number of threads. On one core, one queue is about a sixth faster
+    ! and peaks lower in memory (the halves are copies).
     integer(c_int32_t) :: single_queue
   end type umesh_simplify_options
 

@@ -78,9 +78,10 @@ pub struct SimplifyOptions {
     /// mesh of 8192 triangles or more (with every edge of one or two triangles) run in two
     /// halves side by side, a queue each, up to near the goal, and one queue over the whole
     /// finishes; the result differs from one queue's in the order of collapses alone, not in
-    /// what is kept, and is the same on any number of threads. One queue also takes less
-    /// memory at its peak (the halves are copies: bunny-loop2 to a tenth, 261 MB against
-    /// 422 MB).
+    /// what is kept, and is the same on any number of threads. On one thread the halves take
+    /// turns, about a sixth slower than one queue (the bunny, fandisk, the rocker-arm), and one
+    /// queue also takes less memory at its peak (the halves are copies: bunny-loop2 to a tenth,
+    /// 261 MB against 422 MB): where a run has one core, one queue is the better choice.
     pub single_queue: bool,
 }
 
