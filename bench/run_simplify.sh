@@ -33,9 +33,9 @@ for mesh in stanford-bunny fandisk rocker-arm bunny-loop2; do
     # umesh and meshoptimizer take REPS runs everywhere (a few seconds on bunny-loop2), so that
     # neither ratio counts a first call's fresh pages: run once, the first umesh run after the
     # big anchors took a fifth longer than alone.
-    # The five take turns run by run (see simplify_rs), so that their time ratios do not hang
+    # The six take turns run by run (see simplify_rs), so that their time ratios do not hang
     # on when each ran: on this machine one tool's median alone moved by a fifth between runs.
-    "$rs" run umesh,umesh-noshape,umesh-features,umesh-area,meshopt "$file" "$ratio" "$reps" \
+    "$rs" run umesh,umesh-single,umesh-noshape,umesh-features,umesh-area,meshopt "$file" "$ratio" "$reps" \
       "$work/simplified/$mesh-$ratio-%.obj" | while read -r tool s; do
       "$rs" measure "$tool" "$file" "$work/simplified/$mesh-$ratio-$tool.obj" "$s" >> "$results"
     done
@@ -63,7 +63,7 @@ for (mesh, _), rs in groups.items():
         print(f"{mesh:16} {target:>6} {r[0]:15} {r[3]:>7} {float(r[4]):8.4f} {float(r[5]):10.4f} {float(r[6]):8.5f} {float(r[7]):6.2f} {r[8]:>4} {r[9]:8} {r[10]}")
     # umesh-features holds creases above 40 degrees, so it may stop short of the target: its
     # triangle count is printed with its ratios.
-    for name in ["umesh", "umesh-noshape", "umesh-features", "umesh-area"]:
+    for name in ["umesh", "umesh-single", "umesh-noshape", "umesh-features", "umesh-area"]:
         u = by[name]
         print(f"{mesh:16} {target:>6} {name}: Hausdorff / CGAL-GH {float(u[5]) / float(by['cgal-gh'][5]):.2f}, "
               f"RMS / CGAL-LT {float(u[6]) / float(by['cgal-lt'][6]):.2f}, time / meshopt {float(u[4]) / float(by['meshopt'][4]):.1f}, "

@@ -23,7 +23,7 @@ use umesh_bench::surface::{Surface, compare};
 fn run(tool: &str, m: &TriMesh, ratio: f64) -> TriMesh {
     let target = (ratio * m.num_triangles() as f64).ceil() as usize;
     match tool {
-        "umesh" | "umesh-features" | "umesh-noshape" | "umesh-area" => {
+        "umesh" | "umesh-features" | "umesh-noshape" | "umesh-area" | "umesh-single" => {
             let o = umesh::simplify::SimplifyOptions {
                 target_triangles: target,
                 feature_angle_deg: if tool == "umesh-features" { 40.0 } else { 0.0 },
@@ -35,6 +35,9 @@ fn run(tool: &str, m: &TriMesh, ratio: f64) -> TriMesh {
                     umesh::simplify::SimplifyOptions::default().min_angle_deg
                 },
                 area_weighted: tool == "umesh-area",
+                // One queue all the way, rather than two halves side by side up to near the
+                // target (the default from 8192 triangles).
+                single_queue: tool == "umesh-single",
                 ..Default::default()
             };
             umesh::simplify::simplify(m, &o).unwrap().mesh
