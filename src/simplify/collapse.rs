@@ -629,7 +629,7 @@ fn run_on(
     let mut cancelled = false;
     let cut = twins
         .as_deref()
-        .and_then(|tw| super::halves::worth_cutting(&s, nt, lim.goal, tw).map(|c| (c, tw)));
+        .and_then(|tw| super::halves::worth_cutting(&s, nt, lim.goal).map(|c| (c, tw)));
     let first = if let Some((cut, twins)) = cut {
         // The halves collapse side by side up to near the goal (see `halves`); one queue over
         // the whole finishes.

@@ -69,10 +69,10 @@ pub(super) struct Cut {
 /// A triangle of seam vertices alone, in neither half.
 const NEITHER: u8 = 2;
 
-/// The cut of `s` (before any collapse), where it is worth making: where [`may_cut`] allows,
-/// with twins, and with work enough for the halves beside what the whole must finish.
-pub(super) fn worth_cutting(s: &State, count: usize, goal: usize, twins: &[u32]) -> Option<Cut> {
-    if !may_cut(s.o, count, goal, s.log.is_some(), s.lengths) || twins.len() != 3 * s.tris.len() {
+/// The cut of `s` (before any collapse, of a mesh with twins), where it is worth making: where
+/// [`may_cut`] allows, and with work enough for the halves beside what the whole must finish.
+pub(super) fn worth_cutting(s: &State, count: usize, goal: usize) -> Option<Cut> {
+    if !may_cut(s.o, count, goal, s.log.is_some(), s.lengths) {
         return None;
     }
     let nv = s.v.len();
@@ -781,7 +781,7 @@ mod tests {
             let (s, twins, _) = crate::simplify::setup::start(m, prepared, o, record, None, false);
             let nt = m.num_triangles();
             let goal = crate::simplify::run::goal(o, nt);
-            worth_cutting(&s, nt, goal, twins.as_deref().unwrap()).is_some()
+            twins.is_some() && worth_cutting(&s, nt, goal).is_some()
         };
         let o = |ratio: f64| SimplifyOptions {
             target_ratio: ratio,

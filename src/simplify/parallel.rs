@@ -129,10 +129,10 @@ fn on_threads<P: Send, R: Send>(parts: Vec<P>, f: impl Fn(P) -> R + Sync) -> Vec
 }
 
 /// `a()` and `b()`, side by side when `parallel` (and there are two threads), else one after
-/// the other (and so too where no thread can be started). `a` runs on this thread.
-pub(super) fn both<A, B: Send>(
+/// the other (and so too where no thread can be started).
+pub(super) fn both<A: Send, B: Send>(
     parallel: bool,
-    a: impl FnOnce() -> A,
+    a: impl FnOnce() -> A + Send,
     b: impl FnOnce() -> B + Send,
 ) -> (A, B) {
     if threads_for(parallel, 2) < 2 {
