@@ -314,18 +314,19 @@ impl Heap {
             if first >= n {
                 break;
             }
-            let end = (first + ARITY).min(n);
-            let mut best = first;
-            for c in first + 1..end {
-                if self.v[c].key < self.v[best].key {
-                    best = c;
+            // The children as one slice: one bounds check for the node, not one a child.
+            let kids = &self.v[first..(first + ARITY).min(n)];
+            let (mut best, mut key) = (0, kids[0].key);
+            for (c, kid) in kids.iter().enumerate().skip(1) {
+                if kid.key < key {
+                    (best, key) = (c, kid.key);
                 }
             }
-            if self.v[best].key >= e.key {
+            if key >= e.key {
                 break;
             }
-            self.v[i] = self.v[best];
-            i = best;
+            self.v[i] = kids[best];
+            i = first + best;
         }
         self.v[i] = e;
     }

@@ -26,11 +26,15 @@ pub(super) struct Plan {
 /// where the quadric has no least point. Apart, so that the common path stays small.
 #[inline(never)]
 fn cheapest_on_edge(q: &Quadric, a: [f64; 3], b: [f64; 3], tie: f64) -> ([f64; 3], f64) {
-    let mut best = (a, q.eval(a) + tie);
-    for p in [b, midpoint(a, b)] {
-        let cost = q.eval(p) + tie;
+    // Flat regions price most of their edges here (over half of fandisk's): the three errors
+    // in one pass.
+    let points = [a, b, midpoint(a, b)];
+    let costs = q.eval4([a, b, points[2], points[2]]);
+    let mut best = (a, costs[0] + tie);
+    for i in 1..3 {
+        let cost = costs[i] + tie;
         if cost < best.1 {
-            best = (p, cost);
+            best = (points[i], cost);
         }
     }
     best

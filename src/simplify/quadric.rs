@@ -55,6 +55,27 @@ impl Quadric {
         v.max(0.0)
     }
 
+    /// The errors at four points at once, each exactly as [`eval`](Self::eval) finds it: the
+    /// same operations in the same order, lane by lane, which the compiler may run two lanes
+    /// to an instruction.
+    pub fn eval4(&self, p: [[f64; 3]; 4]) -> [f64; 4] {
+        let [a00, a01, a02, a11, a12, a22] = self.a;
+        let [b0, b1, b2] = self.b;
+        let (x, y, z) = (p.map(|p| p[0]), p.map(|p| p[1]), p.map(|p| p[2]));
+        let mut out = [0.0; 4];
+        for i in 0..4 {
+            let (x, y, z) = (x[i], y[i], z[i]);
+            let v = a00 * x * x
+                + a11 * y * y
+                + a22 * z * z
+                + 2.0 * (a01 * x * y + a02 * x * z + a12 * y * z)
+                + 2.0 * (b0 * x + b1 * y + b2 * z)
+                + self.c;
+            out[i] = v.max(0.0);
+        }
+        out
+    }
+
     /// The point of least error, when `A` is well conditioned: `A p = -b` by Cramer's rule,
     /// refused when the determinant is small against the matrix's scale (a plane or a line of
     /// minimisers, where the caller picks a point on the edge instead).
@@ -169,6 +190,26 @@ impl ErrorQuadrics {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Four errors at once are the errors one at a time, bit for bit.
+    #[test]
+    fn eval4_is_eval_lane_by_lane() {
+        let q = Quadric::plane([0.6, 0.0, 0.8], [1.0, 2.0, 3.0], 1.5).add(&Quadric::plane(
+            [0.0, 1.0, 0.0],
+            [0.3, -2.0, 0.1],
+            0.7,
+        ));
+        let p = [
+            [0.1, 0.2, 0.3],
+            [-1.5, 2.25, 1e3],
+            [1e-9, -3.0, 7.5],
+            [0.0; 3],
+        ];
+        let four = q.eval4(p);
+        for i in 0..4 {
+            assert_eq!(four[i].to_bits(), q.eval(p[i]).to_bits());
+        }
+    }
 
     /// Kept only where they differ, the error quadrics are those of a full record, bit for
     /// bit, through triangle planes, line planes (weighted ten times in the pricing quadric)
