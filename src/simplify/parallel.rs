@@ -75,6 +75,12 @@ fn threads_for(parallel: bool, parts: usize) -> usize {
     }
 }
 
+/// Whether work shared out within one of two pieces that run side by side (see [`both`]) is
+/// itself shared out: only where `parallel` and a third thread runs beside the two.
+pub(super) fn inner(parallel: bool) -> bool {
+    threads_for(parallel, 3) >= 3
+}
+
 /// Whether shared-out work has a second thread (under [`threads`], or a test's number).
 pub(super) fn two_threads() -> bool {
     threads_for(true, 2) > 1
@@ -243,6 +249,7 @@ mod tests {
         for t in [1, 2, 3, 5] {
             with_threads(t, the_same_on_any_threads);
         }
+        assert!(!with_threads(2, || inner(true)) && with_threads(3, || inner(true)));
     }
 
     /// Where no thread can be started, every part runs on the caller's thread, in its turn.
@@ -290,6 +297,7 @@ mod tests {
         assert_eq!(map_blocks(true, 5, |i| i * i), vec![0, 1, 4, 9, 16]);
         assert_eq!(map_blocks(true, 0, |i| i), Vec::<usize>::new());
         assert_eq!(both(true, || 1, || "two"), (1, "two"));
+        assert!(!inner(false));
         assert!(!shared_out(PARALLEL_FROM - 1) && shared_out(PARALLEL_FROM));
         // Every run of every split covers its share once, in order.
         for (n, t) in [(10, 3), (3, 3), (7, 1), (100, 7)] {

@@ -4,7 +4,7 @@
 
 use super::collapse::{Fan, State, Vert, key};
 use super::options::{Criterion, Operator, SimplifyOptions};
-use super::parallel::{BLOCK, both, in_blocks, map_blocks, map_indices};
+use super::parallel::{BLOCK, both, in_blocks, inner, map_blocks, map_indices};
 use super::quadric::{ErrorQuadrics, Quadric};
 use super::validity::MAX_FOLD_DEG;
 use crate::geom::vec3::{cross, div, dot, is_crease, norm, sub};
@@ -211,11 +211,16 @@ pub(super) fn start<'a, 'm>(
         1.0
     };
     // The quadrics, the fans and the twins read only the input: built side by side (on
-    // bunny-loop2 they took 125, 45 and 90 ms one after the other).
+    // bunny-loop2 they took 125, 45 and 90 ms one after the other). The fans and the twins
+    // share a thread unless there is a third, and so does the work within the pinch points:
+    // three threads on two cores leave one waiting for a time slice (the bunny's setup took
+    // 10.5 ms rather than 9.0, the rocker-arm's 3.6 rather than 3.4, bunny-loop2's 236 rather
+    // than 219).
+    let third = inner(parallel);
     let ((mut verts, mut qe), (vt, twins)) = both(
         parallel,
         || plane_quadrics(&pos, &tris, &normals, o.area_weighted, unit_area),
-        || both(parallel, || fans(nv, &tris), || mesh.twins_once()),
+        || both(third, || fans(nv, &tris), || mesh.twins_once()),
     );
     // Boundary, feature and non-manifold edges.
     let mut locked = vec![false; nv];
@@ -228,7 +233,7 @@ pub(super) fn start<'a, 'm>(
     // The pinch points are found from the fans and twins alone, beside the lines.
     let (pinched, ()) = both(
         parallel,
-        || pinch_points(&tris, twins.as_deref(), &vt, parallel),
+        || pinch_points(&tris, twins.as_deref(), &vt, third),
         || {
             for_each_edge(mesh, twins.as_deref(), |a, b, g| {
                 let is_line = match g.len() {
