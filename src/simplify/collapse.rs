@@ -153,6 +153,11 @@ pub(super) struct State<'a> {
     pub(super) marks: Marks,
     /// The input vertices gathered into each vertex (for the distance criterion).
     pub(super) absorbed: Vec<Vec<u32>>,
+    /// For each input vertex (under the distance criterion), a live triangle of its gatherer's
+    /// fan (the nearest it when last looked for) and the squared distance to that triangle
+    /// where it now lies. A collapse prices a point from there: where the triangle stays, no
+    /// search can find the point farther from the fan.
+    pub(super) nearest: Vec<(u32, f64)>,
     /// The input positions.
     pub(super) input_pos: Vec<[f64; 3]>,
     /// Remeshing mode (shortest, longest): only edges shorter than the first collapse, shortest
@@ -354,6 +359,7 @@ impl State<'_> {
         if !self.absorbed.is_empty() {
             let moved = std::mem::take(&mut self.absorbed[r as usize]);
             self.absorbed[k as usize].extend(moved);
+            self.renew_nearest(k);
         }
         self.time += 1;
         self.changed_at[k as usize] = self.time;

@@ -259,6 +259,7 @@ fn half<'a>(s: &State<'a>, cut: &Cut, k: u8, twins: &[u32], lim: &Limits) -> Hal
         log: None,
         marks: Marks::new(verts.len()),
         absorbed: Vec::new(),
+        nearest: Vec::new(),
         input_pos: Vec::new(),
         lengths: None,
         pinched: verts.iter().map(|&g| s.pinched[g as usize]).collect(),

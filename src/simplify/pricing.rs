@@ -5,6 +5,15 @@ use super::options::{Criterion, Operator};
 use super::quadric::Quadric;
 use crate::geom::vec3::{closest_on_triangle, dot, sub};
 
+/// Triangles by their corners' positions, as a fan after a collapse would have them.
+type Fans = smallvec::SmallVec<[[[f64; 3]; 3]; 24]>;
+
+/// The squared distance from `p` to triangle `t`.
+fn squared_distance(p: [f64; 3], t: [[f64; 3]; 3]) -> f64 {
+    let d = sub(closest_on_triangle(p, t[0], t[1], t[2]), p);
+    dot(d, d)
+}
+
 /// The weight of an edge's squared length in its cost: negligible against any real quadric
 /// error, decisive between equal ones.
 const TIE_BREAK: f64 = 1e-6;
@@ -274,30 +283,53 @@ impl State<'_> {
             let tri = self.tris[t as usize];
             has(tri, k) & has(tri, r)
         };
-        let worst_of = |points: &[u32], fan: &[[[f64; 3]; 3]]| -> f64 {
-            let mut worst = 0.0f64;
-            for &q in points {
+        // The largest over `points` of the squared distance to the nearest triangle of the
+        // fans of `owners` as they would lie, or `worst` if larger. A point no farther than the
+        // largest so far from some triangle cannot raise it, so it is left at the first such
+        // triangle, and first of all at its nearest before the collapse (where that one stays,
+        // at the distance known): most points go at once. The fans' triangles are gathered
+        // into `fan` for the first point that needs them (for most neighbours, none does).
+        // The result is the full search's, bit for bit.
+        let worst_of = |mut worst: f64, points: &[u32], owners: &[u32], fan: &mut Fans| -> f64 {
+            let mut built = false;
+            'points: for &q in points {
                 let p = self.input_pos[q as usize];
-                let nearest = fan
-                    .iter()
-                    .map(|t| {
-                        let c = closest_on_triangle(p, t[0], t[1], t[2]);
-                        let d = sub(c, p);
-                        dot(d, d)
-                    })
-                    .fold(f64::INFINITY, f64::min);
+                let (h, dh) = self.nearest[q as usize];
+                let first = if h == u32::MAX {
+                    f64::INFINITY
+                } else if !(has(self.tris[h as usize], k) | has(self.tris[h as usize], r)) {
+                    dh
+                } else if dies(h) {
+                    f64::INFINITY
+                } else {
+                    squared_distance(p, moved(h))
+                };
+                if first <= worst {
+                    continue;
+                }
+                if !built {
+                    fan.clear();
+                    for &x in owners {
+                        let live = self.vt[x as usize].iter().filter(|&&t| !dies(t));
+                        fan.extend(live.map(|&t| moved(t)));
+                    }
+                    built = true;
+                }
+                let mut nearest = f64::INFINITY;
+                for &t in fan.iter() {
+                    let d2 = squared_distance(p, t);
+                    if d2 <= worst {
+                        continue 'points;
+                    }
+                    nearest = nearest.min(d2);
+                }
                 worst = worst.max(nearest);
             }
             worst
         };
-        let merged: Vec<[[f64; 3]; 3]> = self.vt[k as usize]
-            .iter()
-            .chain(&self.vt[r as usize])
-            .filter(|&&t| !dies(t))
-            .map(|&t| moved(t))
-            .collect();
-        let mut worst = worst_of(&self.absorbed[k as usize], &merged)
-            .max(worst_of(&self.absorbed[r as usize], &merged));
+        let mut fan = Fans::new();
+        let mut worst = worst_of(0.0, &self.absorbed[k as usize], &[k, r], &mut fan);
+        worst = worst_of(worst, &self.absorbed[r as usize], &[k, r], &mut fan);
         let mut ring = self.neighbours(k);
         ring.extend(self.neighbours(r));
         ring.sort_unstable();
@@ -306,17 +338,87 @@ impl State<'_> {
             if x == k || x == r {
                 continue;
             }
-            let fan: Vec<[[f64; 3]; 3]> = self.vt[x as usize]
-                .iter()
-                .filter(|&&t| !dies(t))
-                .map(|&t| moved(t))
-                .collect();
-            worst = worst.max(worst_of(&self.absorbed[x as usize], &fan));
+            worst = worst_of(worst, &self.absorbed[x as usize], &[x], &mut fan);
         }
+        #[cfg(test)]
+        assert_eq!(worst.to_bits(), self.searched_distance(k, r, pos).to_bits());
         if worst.is_finite() {
             worst.sqrt()
         } else {
             f64::INFINITY
+        }
+    }
+
+    /// [`distance_after`](Self::distance_after)'s squared distance by the full search, every
+    /// point against every triangle of its gatherer's fan.
+    #[cfg(test)]
+    fn searched_distance(&self, k: u32, r: u32, pos: [f64; 3]) -> f64 {
+        let tri_at = |t: u32| {
+            self.tris[t as usize].map(|v| {
+                if v == k || v == r {
+                    pos
+                } else {
+                    self.v[v as usize].pos
+                }
+            })
+        };
+        let live = |x: u32| {
+            self.vt[x as usize].iter().copied().filter(move |&t| {
+                let tri = self.tris[t as usize];
+                !(has(tri, k) & has(tri, r))
+            })
+        };
+        let farthest = |points: &[u32], fan: &[u32]| {
+            points
+                .iter()
+                .map(|&q| {
+                    let p = self.input_pos[q as usize];
+                    fan.iter()
+                        .map(|&t| squared_distance(p, tri_at(t)))
+                        .fold(f64::INFINITY, f64::min)
+                })
+                .fold(0.0, f64::max)
+        };
+        let merged: Vec<u32> = live(k).chain(live(r)).collect();
+        let mut worst = farthest(&self.absorbed[k as usize], &merged)
+            .max(farthest(&self.absorbed[r as usize], &merged));
+        for x in self.neighbours(k).into_iter().chain(self.neighbours(r)) {
+            if x != k && x != r {
+                let fan: Vec<u32> = live(x).collect();
+                worst = worst.max(farthest(&self.absorbed[x as usize], &fan));
+            }
+        }
+        worst
+    }
+
+    /// Finds again, after a collapse kept `k`, the nearest triangle of each input vertex whose
+    /// nearest moved or died: those gathered into `k` (all of whose triangles moved) or into a
+    /// neighbour of it (those of whose triangles that held `k` moved).
+    pub(super) fn renew_nearest(&mut self, k: u32) {
+        let mut around = self.neighbours(k);
+        around.push(k);
+        for x in around {
+            let fan = &self.vt[x as usize];
+            for &q in &self.absorbed[x as usize] {
+                let (h, _) = self.nearest[q as usize];
+                if x != k
+                    && h != u32::MAX
+                    && self.alive[h as usize]
+                    && !has(self.tris[h as usize], k)
+                {
+                    continue;
+                }
+                let p = self.input_pos[q as usize];
+                let mut best = (u32::MAX, f64::INFINITY);
+                for &t in fan.iter() {
+                    let d2 =
+                        squared_distance(p, self.tris[t as usize].map(|v| self.v[v as usize].pos));
+                    if d2 < best.1 || best.0 == u32::MAX {
+                        best = (t, d2);
+                    }
+                }
+                self.nearest[q as usize] = best;
+            }
         }
     }
 }

@@ -343,6 +343,14 @@ pub(super) fn start<'a, 'm>(
         drop(pos);
         Vec::new()
     };
+    // Each vertex is a corner of every triangle of its fan, none nearer.
+    let nearest = if o.criterion == Criterion::Distance {
+        vt.iter()
+            .map(|f| (f.first().copied().unwrap_or(u32::MAX), 0.0))
+            .collect()
+    } else {
+        Vec::new()
+    };
     let s = State {
         o,
         planar,
@@ -371,6 +379,7 @@ pub(super) fn start<'a, 'm>(
         } else {
             Vec::new()
         },
+        nearest,
         input_pos,
         lengths,
         pinched,
