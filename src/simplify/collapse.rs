@@ -794,6 +794,64 @@ mod tests {
         assert!(t.is_manifold && t.genus == Some(0) && t.num_boundary_loops == 0);
     }
 
+    /// Under the distance criterion every pricing's largest distance is the full search's
+    /// (asserted within `distance_after` under test), on an open surface with its boundary
+    /// sliding or locked, with creases, and under half-edge collapses; and the error reported
+    /// bounds the distance of every input vertex from the result.
+    #[test]
+    fn distance_pricing_is_the_full_search() {
+        use super::super::options::Criterion;
+        let m = grid(24, 16, 0.3);
+        let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
+        for v in 0..m.num_vertices() {
+            let p = m.point3(v);
+            for a in 0..3 {
+                lo[a] = lo[a].min(p[a]);
+                hi[a] = hi[a].max(p[a]);
+            }
+        }
+        let diag = crate::geom::vec3::norm(crate::geom::vec3::sub(hi, lo));
+        for (lock_boundary, feature_angle_deg, operator) in [
+            (false, 0.0, Operator::EdgeCollapse),
+            (true, 0.0, Operator::EdgeCollapse),
+            (false, 20.0, Operator::EdgeCollapse),
+            (false, 0.0, Operator::HalfEdgeCollapse),
+        ] {
+            let o = SimplifyOptions {
+                target_ratio: 0.05,
+                criterion: Criterion::Distance,
+                lock_boundary,
+                feature_angle_deg,
+                operator,
+                ..Default::default()
+            };
+            let s = simplify(&m, &o).unwrap();
+            assert!(s.mesh.num_triangles() < m.num_triangles() / 4, "{o:?}");
+            let far = (0..m.num_vertices())
+                .map(|v| {
+                    let p = m.point3(v);
+                    s.mesh
+                        .triangles()
+                        .iter()
+                        .map(|t| {
+                            let [a, b, c] = t.map(|i| s.mesh.point3(i as usize));
+                            let d = crate::geom::vec3::sub(
+                                crate::geom::vec3::closest_on_triangle(p, a, b, c),
+                                p,
+                            );
+                            crate::geom::vec3::dot(d, d).sqrt()
+                        })
+                        .fold(f64::INFINITY, f64::min)
+                })
+                .fold(0.0, f64::max);
+            assert!(
+                far <= s.error * diag * (1.0 + 1e-9),
+                "{far} {} {o:?}",
+                s.error
+            );
+        }
+    }
+
     #[test]
     fn flat_grid_simplifies_without_error() {
         let m = grid(20, 20, 0.0);

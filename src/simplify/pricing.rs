@@ -288,10 +288,15 @@ impl State<'_> {
         // largest so far from some triangle cannot raise it, so it is left at the first such
         // triangle, and first of all at its nearest before the collapse (where that one stays,
         // at the distance known): most points go at once. The fans' triangles are gathered
-        // into `fan` for the first point that needs them (for most neighbours, none does).
+        // into `fan` for the first point that needs them, unless `built` says it holds them
+        // (for most neighbours, no point does).
         // The result is the full search's, bit for bit.
-        let worst_of = |mut worst: f64, points: &[u32], owners: &[u32], fan: &mut Fans| -> f64 {
-            let mut built = false;
+        let worst_of = |mut worst: f64,
+                        points: &[u32],
+                        owners: &[u32],
+                        fan: &mut Fans,
+                        built: &mut bool|
+         -> f64 {
             'points: for &q in points {
                 let p = self.input_pos[q as usize];
                 let (h, dh) = self.nearest[q as usize];
@@ -307,13 +312,13 @@ impl State<'_> {
                 if first <= worst {
                     continue;
                 }
-                if !built {
+                if !*built {
                     fan.clear();
                     for &x in owners {
                         let live = self.vt[x as usize].iter().filter(|&&t| !dies(t));
                         fan.extend(live.map(|&t| moved(t)));
                     }
-                    built = true;
+                    *built = true;
                 }
                 let mut nearest = f64::INFINITY;
                 for &t in fan.iter() {
@@ -327,9 +332,21 @@ impl State<'_> {
             }
             worst
         };
-        let mut fan = Fans::new();
-        let mut worst = worst_of(0.0, &self.absorbed[k as usize], &[k, r], &mut fan);
-        worst = worst_of(worst, &self.absorbed[r as usize], &[k, r], &mut fan);
+        let (mut fan, mut built) = (Fans::new(), false);
+        let mut worst = worst_of(
+            0.0,
+            &self.absorbed[k as usize],
+            &[k, r],
+            &mut fan,
+            &mut built,
+        );
+        worst = worst_of(
+            worst,
+            &self.absorbed[r as usize],
+            &[k, r],
+            &mut fan,
+            &mut built,
+        );
         let mut ring = self.neighbours(k);
         ring.extend(self.neighbours(r));
         ring.sort_unstable();
@@ -338,7 +355,13 @@ impl State<'_> {
             if x == k || x == r {
                 continue;
             }
-            worst = worst_of(worst, &self.absorbed[x as usize], &[x], &mut fan);
+            worst = worst_of(
+                worst,
+                &self.absorbed[x as usize],
+                &[x],
+                &mut fan,
+                &mut false,
+            );
         }
         #[cfg(test)]
         assert_eq!(worst.to_bits(), self.searched_distance(k, r, pos).to_bits());
