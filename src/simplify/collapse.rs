@@ -802,15 +802,8 @@ mod tests {
     fn distance_pricing_is_the_full_search() {
         use super::super::options::Criterion;
         let m = grid(24, 16, 0.3);
-        let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
-        for v in 0..m.num_vertices() {
-            let p = m.point3(v);
-            for a in 0..3 {
-                lo[a] = lo[a].min(p[a]);
-                hi[a] = hi[a].max(p[a]);
-            }
-        }
-        let diag = crate::geom::vec3::norm(crate::geom::vec3::sub(hi, lo));
+        let points: Vec<[f64; 3]> = (0..m.num_vertices()).map(|v| m.point3(v)).collect();
+        let diag = super::super::run::bbox_diagonal(&points);
         for (lock_boundary, feature_angle_deg, operator) in [
             (false, 0.0, Operator::EdgeCollapse),
             (true, 0.0, Operator::EdgeCollapse),
@@ -827,22 +820,10 @@ mod tests {
             };
             let s = simplify(&m, &o).unwrap();
             assert!(s.mesh.num_triangles() < m.num_triangles() / 4, "{o:?}");
-            let far = (0..m.num_vertices())
-                .map(|v| {
-                    let p = m.point3(v);
-                    s.mesh
-                        .triangles()
-                        .iter()
-                        .map(|t| {
-                            let [a, b, c] = t.map(|i| s.mesh.point3(i as usize));
-                            let d = crate::geom::vec3::sub(
-                                crate::geom::vec3::closest_on_triangle(p, a, b, c),
-                                p,
-                            );
-                            crate::geom::vec3::dot(d, d).sqrt()
-                        })
-                        .fold(f64::INFINITY, f64::min)
-                })
+            let result = crate::geom::nearest::SurfaceGrid::new(&s.mesh);
+            let far = points
+                .iter()
+                .map(|&p| result.nearest(p).map_or(f64::INFINITY, |n| n.dist2.sqrt()))
                 .fold(0.0, f64::max);
             assert!(
                 far <= s.error * diag * (1.0 + 1e-9),

@@ -270,33 +270,16 @@ impl State<'_> {
     /// triangles the collapse changes (the merged vertex's and its neighbours'), which keeps
     /// the invariant that each input vertex lies within the bound of its gatherer's fan.
     fn distance_after(&self, k: u32, r: u32, pos: [f64; 3]) -> f64 {
-        let moved = |t: u32| {
-            self.tris[t as usize].map(|v| {
-                if v == k || v == r {
-                    pos
-                } else {
-                    self.v[v as usize].pos
-                }
-            })
-        };
-        let dies = |t: u32| {
-            let tri = self.tris[t as usize];
-            has(tri, k) & has(tri, r)
-        };
+        let moved = |t: u32| self.moved_by(t, k, r, pos);
+        let dies = |t: u32| self.dies_by(t, k, r);
         // The largest over `points` of the squared distance to the nearest triangle of the
         // fans of `owners` as they would lie, or `worst` if larger. A point no farther than the
         // largest so far from some triangle cannot raise it, so it is left at the first such
         // triangle, and first of all at its nearest before the collapse (where that one stays,
         // at the distance known): most points go at once. The fans' triangles are gathered
-        // into `fan` for the first point that needs them, unless `built` says it holds them
-        // (for most neighbours, no point does).
-        // The result is the full search's, bit for bit.
-        let worst_of = |mut worst: f64,
-                        points: &[u32],
-                        owners: &[u32],
-                        fan: &mut Fans,
-                        built: &mut bool|
-         -> f64 {
+        // into `fan` for the first point that needs them, unless it holds them already (for
+        // most neighbours, no point does). The result is the full search's, bit for bit.
+        let worst_of = |mut worst: f64, points: &[u32], owners: &[u32], fan: &mut Fans| -> f64 {
             'points: for &q in points {
                 let p = self.input_pos[q as usize];
                 let (h, dh) = self.nearest[q as usize];
@@ -312,13 +295,11 @@ impl State<'_> {
                 if first <= worst {
                     continue;
                 }
-                if !*built {
-                    fan.clear();
+                if fan.is_empty() {
                     for &x in owners {
                         let live = self.vt[x as usize].iter().filter(|&&t| !dies(t));
                         fan.extend(live.map(|&t| moved(t)));
                     }
-                    *built = true;
                 }
                 let mut nearest = f64::INFINITY;
                 for &t in fan.iter() {
@@ -332,21 +313,10 @@ impl State<'_> {
             }
             worst
         };
-        let (mut fan, mut built) = (Fans::new(), false);
-        let mut worst = worst_of(
-            0.0,
-            &self.absorbed[k as usize],
-            &[k, r],
-            &mut fan,
-            &mut built,
-        );
-        worst = worst_of(
-            worst,
-            &self.absorbed[r as usize],
-            &[k, r],
-            &mut fan,
-            &mut built,
-        );
+        // The two ends' points share one gathering of the merged fan.
+        let mut fan = Fans::new();
+        let mut worst = worst_of(0.0, &self.absorbed[k as usize], &[k, r], &mut fan);
+        worst = worst_of(worst, &self.absorbed[r as usize], &[k, r], &mut fan);
         let mut ring = self.neighbours(k);
         ring.extend(self.neighbours(r));
         ring.sort_unstable();
@@ -355,13 +325,8 @@ impl State<'_> {
             if x == k || x == r {
                 continue;
             }
-            worst = worst_of(
-                worst,
-                &self.absorbed[x as usize],
-                &[x],
-                &mut fan,
-                &mut false,
-            );
+            fan.clear();
+            worst = worst_of(worst, &self.absorbed[x as usize], &[x], &mut fan);
         }
         #[cfg(test)]
         assert_eq!(worst.to_bits(), self.searched_distance(k, r, pos).to_bits());
@@ -372,24 +337,37 @@ impl State<'_> {
         }
     }
 
+    /// Triangle `t`'s corners once edge (k, r) has merged at `pos`.
+    #[inline]
+    fn moved_by(&self, t: u32, k: u32, r: u32, pos: [f64; 3]) -> [[f64; 3]; 3] {
+        let at = |v: u32| {
+            if v == k || v == r {
+                pos
+            } else {
+                self.v[v as usize].pos
+            }
+        };
+        let [a, b, c] = self.tris[t as usize];
+        [at(a), at(b), at(c)]
+    }
+
+    /// Whether triangle `t` dies with the collapse of edge (k, r): it holds both ends.
+    #[inline]
+    fn dies_by(&self, t: u32, k: u32, r: u32) -> bool {
+        let tri = self.tris[t as usize];
+        has(tri, k) & has(tri, r)
+    }
+
     /// [`distance_after`](Self::distance_after)'s squared distance by the full search, every
     /// point against every triangle of its gatherer's fan.
     #[cfg(test)]
     fn searched_distance(&self, k: u32, r: u32, pos: [f64; 3]) -> f64 {
-        let tri_at = |t: u32| {
-            self.tris[t as usize].map(|v| {
-                if v == k || v == r {
-                    pos
-                } else {
-                    self.v[v as usize].pos
-                }
-            })
-        };
+        let tri_at = |t: u32| self.moved_by(t, k, r, pos);
         let live = |x: u32| {
-            self.vt[x as usize].iter().copied().filter(move |&t| {
-                let tri = self.tris[t as usize];
-                !(has(tri, k) & has(tri, r))
-            })
+            self.vt[x as usize]
+                .iter()
+                .copied()
+                .filter(move |&t| !self.dies_by(t, k, r))
         };
         let farthest = |points: &[u32], fan: &[u32]| {
             points
