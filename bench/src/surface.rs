@@ -1,11 +1,11 @@
 //! Distances between surfaces for the simplification benchmark: points sampled on each
 //! triangle (centroid, an edge midpoint, a corner) and their distance to the nearest triangle
-//! of the other surface (umesh's `SurfaceGrid`); the Hausdorff distance also takes every
+//! of the other surface (umesh's `SurfaceTree`); the Hausdorff distance also takes every
 //! corner and edge midpoint, so that no vertex's spike goes unseen.
 
 use umesh::TriMesh;
 
-use umesh::geom::nearest::SurfaceGrid;
+use umesh::geom::nearest::SurfaceTree;
 use umesh::geom::vec3::{P3 as P, div, dot, min_angle, sub, triangle_normal};
 
 /// The middle of segment (p, q) (the same whichever end comes first).
@@ -13,29 +13,29 @@ fn mid(p: P, q: P) -> P {
     div([p[0] + q[0], p[1] + q[1], p[2] + q[2]], 2.0)
 }
 
-/// A triangle surface with a grid for nearest-triangle queries.
+/// A triangle surface with a tree for nearest-triangle queries.
 pub struct Surface {
-    grid: SurfaceGrid,
+    tree: SurfaceTree,
     pub diag: f64,
 }
 
 impl Surface {
     pub fn new(m: &TriMesh) -> Self {
-        let grid = SurfaceGrid::new(m);
+        let tree = SurfaceTree::new(m);
         let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
-        for q in grid.points() {
+        for q in tree.points() {
             for a in 0..3 {
                 lo[a] = lo[a].min(q[a]);
                 hi[a] = hi[a].max(q[a]);
             }
         }
         let diag = dot(sub(hi, lo), sub(hi, lo)).sqrt();
-        Surface { grid, diag }
+        Surface { tree, diag }
     }
 
     /// The nearest triangle to q and its squared distance.
     pub fn nearest(&self, q: P) -> (u32, f64) {
-        self.grid
+        self.tree
             .nearest(q)
             .map_or((u32::MAX, f64::INFINITY), |n| (n.triangle, n.dist2))
     }
@@ -43,8 +43,8 @@ impl Surface {
     /// Points on each triangle that the RMS figure averages over, alike for every triangle:
     /// its centroid, the middle of its first edge and its first corner.
     fn samples(&self) -> impl Iterator<Item = [P; 3]> + '_ {
-        self.grid.triangles().iter().map(move |tri| {
-            let [a, b, c] = tri.map(|v| self.grid.points()[v as usize]);
+        self.tree.triangles().iter().map(move |tri| {
+            let [a, b, c] = tri.map(|v| self.tree.points()[v as usize]);
             let centroid = div(
                 [a[0] + b[0] + c[0], a[1] + b[1] + c[1], a[2] + b[2] + c[2]],
                 3.0,
@@ -57,10 +57,10 @@ impl Surface {
     /// besides the samples (so that a spike at a vertex counts whichever triangle lists it
     /// first).
     fn corners_and_middles(&self) -> Vec<P> {
-        let points = self.grid.points();
+        let points = self.tree.points();
         let mut corner = vec![false; points.len()];
         let mut edges = std::collections::HashSet::new();
-        for tri in self.grid.triangles() {
+        for tri in self.tree.triangles() {
             for i in 0..3 {
                 let (a, b) = (tri[i], tri[(i + 1) % 3]);
                 corner[a as usize] = true;
@@ -75,16 +75,16 @@ impl Surface {
     }
 
     fn normal(&self, t: u32) -> P {
-        let [a, b, c] = self.grid.triangles()[t as usize].map(|v| self.grid.points()[v as usize]);
+        let [a, b, c] = self.tree.triangles()[t as usize].map(|v| self.tree.points()[v as usize]);
         triangle_normal(a, b, c)
     }
 
     /// The smallest angle of any triangle, degrees.
     pub fn min_angle_deg(&self) -> f64 {
-        self.grid
+        self.tree
             .triangles()
             .iter()
-            .map(|tri| min_angle(tri.map(|v| self.grid.points()[v as usize])).to_degrees())
+            .map(|tri| min_angle(tri.map(|v| self.tree.points()[v as usize])).to_degrees())
             .fold(180.0, f64::min)
     }
 
@@ -93,10 +93,10 @@ impl Surface {
     /// of the other's triangle from that triangle's centroid.
     pub fn new_slivers(&self, other: &Surface, bound_deg: f64) -> usize {
         let slivers = |s: &Surface| -> Vec<(P, f64)> {
-            s.grid
+            s.tree
                 .triangles()
                 .iter()
-                .map(|tri| tri.map(|v| s.grid.points()[v as usize]))
+                .map(|tri| tri.map(|v| s.tree.points()[v as usize]))
                 .filter(|&p| min_angle(p).to_degrees() < bound_deg)
                 .map(|[a, b, c]| {
                     let centroid = [
@@ -127,12 +127,12 @@ impl Surface {
     /// Triangles of `other` facing against the triangle of this surface nearest their centroid.
     pub fn inverted(&self, other: &Surface) -> usize {
         other
-            .grid
+            .tree
             .triangles()
             .iter()
             .enumerate()
             .filter(|(i, tri)| {
-                let [a, b, c] = tri.map(|v| other.grid.points()[v as usize]);
+                let [a, b, c] = tri.map(|v| other.tree.points()[v as usize]);
                 let centroid = [
                     (a[0] + b[0] + c[0]) / 3.0,
                     (a[1] + b[1] + c[1]) / 3.0,

@@ -7,7 +7,7 @@
 use super::smooth::{Smoothing, smooth};
 use super::swap::{SwapCriterion, swap_edges};
 use crate::error::{Error, Result};
-use crate::geom::nearest::SurfaceGrid;
+use crate::geom::nearest::SurfaceTree;
 use crate::geom::vec3::{P3, dot, sub};
 use crate::mesh::TriMesh;
 use crate::mesh::edges::{EdgeGroups, origin, target};
@@ -121,7 +121,7 @@ pub fn remesh_with_progress(
     }
     mesh.twins()?;
     let (longest, shortest) = (4.0 / 3.0 * target_edge_length, 0.8 * target_edge_length);
-    let input = SurfaceGrid::new(mesh);
+    let input = SurfaceTree::new(mesh);
     let mut m = mesh.clone();
     for round in 0..iterations {
         if !progress(round as f64 / iterations as f64) {

@@ -820,7 +820,7 @@ mod tests {
             };
             let s = simplify(&m, &o).unwrap();
             assert!(s.mesh.num_triangles() < m.num_triangles() / 4, "{o:?}");
-            let result = crate::geom::nearest::SurfaceGrid::new(&s.mesh);
+            let result = crate::geom::nearest::SurfaceTree::new(&s.mesh);
             let far = points
                 .iter()
                 .map(|&p| result.nearest(p).map_or(f64::INFINITY, |n| n.dist2.sqrt()))
