@@ -76,11 +76,11 @@ impl SurfaceTree {
         let t = m.triangles().to_vec();
         // The computed closest points stray from their triangle by a few rounding units of
         // its coordinates: the boxes are widened by more.
-        let largest =
-            p.iter().flatten().fold(
-                0.0f64,
-                |m, &c| if c.is_finite() { m.max(c.abs()) } else { m },
-            );
+        let largest = p
+            .iter()
+            .flatten()
+            .filter(|c| c.is_finite())
+            .fold(0.0f64, |m, c| m.max(c.abs()));
         let widen = 64.0 * f64::EPSILON * largest;
         let boxes: Vec<(P3, P3)> = t
             .iter()
