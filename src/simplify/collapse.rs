@@ -25,6 +25,7 @@
 
 use super::compact::compact;
 use super::heap::{Entry, Queue};
+use super::helper::with_helper;
 use super::marks::Marks;
 use super::options::{Operator, Simplified, SimplifyOptions, check_options};
 use super::prefetch::prefetch;
@@ -608,42 +609,51 @@ fn run_on(
     lengths: Option<(f64, f64)>,
     parallel: bool,
 ) -> (Simplified, Option<Vec<Record>>, bool) {
-    // A mesh with degenerate caps starts from a copy with them flipped away (see `caps`).
-    let mut prepared = super::setup::prepare(mesh, parallel);
-    let flipped;
-    let mesh = match super::caps::flip_caps(mesh, &prepared.maybe_caps) {
-        Some(f) => {
-            flipped = f;
-            prepared = super::setup::prepare(&flipped, parallel);
-            &flipped
-        }
-        None => mesh,
-    };
-    let (mut s, twins, diag) = super::setup::start(mesh, prepared, o, record, lengths, parallel);
-    let (nt, dim, planar) = (mesh.num_triangles(), mesh.dim(), s.planar);
-    let lim = Limits {
-        goal: super::run::goal(o, nt),
-        bound: u32::MAX,
-        max_error: super::run::max_error(o, diag),
-        // Costs relative to the squared diagonal, for the queue's single-precision order at
-        // any scale of coordinates.
-        inv_diag: if diag > 0.0 { 1.0 / diag } else { 1.0 },
-    };
-    let mut t = Tally::new(nt);
-    let mut reporter = super::run::Reporter::new(nt, lim.goal);
+    let nt = mesh.num_triangles();
+    let mut reporter = super::run::Reporter::new(nt, super::run::goal(o, nt));
     let mut keep_going = |count: usize| reporter.keep_going(count, progress);
-    let mut cancelled = false;
-    let cut = twins
-        .as_deref()
-        .and_then(|tw| super::halves::worth_cutting(&s, nt, lim.goal).map(|c| (c, tw)));
-    let first = if let Some((cut, twins)) = cut {
-        // The halves collapse side by side up to near the goal (see `halves`); one queue over
-        // the whole finishes.
-        let (stopped, first) =
-            super::halves::collapse_by_halves(&mut s, cut, twins, &lim, &mut t, &mut keep_going);
-        cancelled = stopped;
-        first
-    } else {
+    // The setup and the halves on two threads where `parallel`: one kept for both (see
+    // `helper`), and ended before the one queue that finishes.
+    let (mut s, mut t, lim, diag, first, mut cancelled) = with_helper(parallel, || {
+        // A mesh with degenerate caps starts from a copy with them flipped away (see `caps`),
+        // which has as many triangles.
+        let mut prepared = super::setup::prepare(mesh, parallel);
+        let flipped;
+        let mesh = match super::caps::flip_caps(mesh, &prepared.maybe_caps) {
+            Some(f) => {
+                flipped = f;
+                prepared = super::setup::prepare(&flipped, parallel);
+                &flipped
+            }
+            None => mesh,
+        };
+        let (mut s, twins, diag) =
+            super::setup::start(mesh, prepared, o, record, lengths, parallel);
+        let lim = Limits {
+            goal: super::run::goal(o, nt),
+            bound: u32::MAX,
+            max_error: super::run::max_error(o, diag),
+            // Costs relative to the squared diagonal, for the queue's single-precision order
+            // at any scale of coordinates.
+            inv_diag: if diag > 0.0 { 1.0 / diag } else { 1.0 },
+        };
+        let mut t = Tally::new(nt);
+        let cut = twins
+            .as_deref()
+            .and_then(|tw| super::halves::worth_cutting(&s, nt, lim.goal).map(|c| (c, tw)));
+        if let Some((cut, twins)) = cut {
+            // The halves collapse side by side up to near the goal (see `halves`); one queue
+            // over the whole finishes.
+            let (stopped, first) = super::halves::collapse_by_halves(
+                &mut s,
+                cut,
+                twins,
+                &lim,
+                &mut t,
+                &mut keep_going,
+            );
+            return (s, t, lim, diag, first, stopped);
+        }
         // Every edge priced, on all threads where the pricing marks nothing (the distance
         // criterion's does, on the state's one set of marks).
         let first = if s.distance_priced() {
@@ -655,9 +665,9 @@ fn run_on(
         } else {
             map_edges(mesh, twins.as_deref(), parallel, |a, b| lim.entry(&s, a, b))
         };
-        drop(twins);
-        first
-    };
+        (s, t, lim, diag, first, false)
+    });
+    let (dim, planar) = (mesh.dim(), s.planar);
     if !cancelled {
         let mut queue = Queue::new(first);
         t.kept = queue.len();

@@ -19,16 +19,17 @@
 //! round makes about half of what is left, and each half may remove its share (by the sample)
 //! at most. Short of the goal by the seam's strip and a thirty-second of the work, the halves
 //! go back into the whole, and one queue over every edge finishes: the strip's dense edges are
-//! cheap and go first, and the halves' last costs even out. The second half runs on a thread
-//! of its own, started once for all the rounds.
+//! cheap and go first, and the halves' last costs even out. The second half runs on the run's
+//! helper thread (see `helper`) for all the rounds.
 //!
 //! The cut and the rounds depend on the mesh alone, so the result is the same on any number of
 //! threads (on one, the halves take turns).
 
 use super::collapse::{Fan, Limits, State, Tally, drain, key};
 use super::heap::{Entry, Queue};
+use super::helper;
 use super::marks::Marks;
-use super::parallel::{spawn, two_threads};
+use super::parallel::both;
 use super::quadric::ErrorQuadrics;
 use std::collections::HashSet;
 use std::sync::atomic::{AtomicBool, Ordering::Relaxed};
@@ -41,7 +42,7 @@ pub(super) const CUT_FROM: usize = 8192;
 /// Rounds at most; a round takes about half of what is left, so ten or so usually do.
 const MAX_ROUNDS: usize = 64;
 
-/// Tries for a message before a thread sleeps on it: some hundreds of microseconds.
+/// Tries for a message before a thread sleeps on it: some milliseconds.
 const SPINS: usize = 20_000;
 
 /// Queue entries sampled for a round's bound.
@@ -341,15 +342,17 @@ impl Half<'_> {
     }
 }
 
-/// The next message on `r`, waited for by spinning a while first: a round takes a millisecond
-/// or so, and each has two hand-overs, which a sleeping thread meets only once woken (spinning
-/// measured 0 to 7 % faster on the small meshes).
+/// The next message on `r`, waited for by yielding the core a while first: a round takes a
+/// millisecond or so, and each has two hand-overs, which a sleeping thread meets only once woken
+/// (waiting awake measured 0 to 7 % faster on the small meshes). Yielding rather than spinning:
+/// where the two threads share one core, as on a busy virtual machine, the one with work then
+/// runs.
 fn soon<T>(r: &mpsc::Receiver<T>) -> Result<T, mpsc::RecvError> {
     for _ in 0..SPINS {
         match r.try_recv() {
             Ok(m) => return Ok(m),
             Err(mpsc::TryRecvError::Disconnected) => return Err(mpsc::RecvError),
-            Err(mpsc::TryRecvError::Empty) => std::hint::spin_loop(),
+            Err(mpsc::TryRecvError::Empty) => std::thread::yield_now(),
         }
     }
     r.recv()
@@ -408,39 +411,40 @@ pub(super) fn collapse_by_halves(
     let stop = AtomicBool::new(false);
     let whole: &State = s;
     let (cut, stop) = (&cut, &stop);
-    // The second half lives on a thread of its own for all the rounds, asked for each round
-    // and telling back; where none starts, it takes its turns here.
-    let (h0, h1, mut entries, cancelled) = std::thread::scope(|scope| {
-        let (ask, asked) = mpsc::channel::<Option<Limits>>();
-        let (tell, told) = mpsc::channel::<Told>();
-        let worker = two_threads()
-            .then(|| {
-                spawn(scope, move || {
-                    let mut h1 = half(whole, cut, 1, twins, lim);
-                    let mut last = h1.told(false);
-                    while tell.send(last).is_ok() {
-                        let Ok(Some(l)) = soon(&asked) else { break };
-                        last = h1.round(&l, &mut |_| !stop.load(Relaxed));
-                    }
-                    let entries = h1.whole_entries(lim);
-                    (h1, entries)
-                })
-            })
-            .flatten();
-        // The second half here, or its thread.
-        let mut other = match worker {
-            Some(w) => Err(w),
-            None => Ok(Box::new(half(whole, cut, 1, twins, lim))),
+    let (ask, asked) = mpsc::channel::<Option<Limits>>();
+    let (tell, told) = mpsc::channel::<Told>();
+    // The second half on the helper for all the rounds, asked for each round and telling back;
+    // where there is none, it takes its turns here.
+    let second = move || {
+        let mut h1 = half(whole, cut, 1, twins, lim);
+        let mut last = h1.told(false);
+        while tell.send(last).is_ok() {
+            let Ok(Some(l)) = soon(&asked) else { break };
+            last = h1.round(&l, &mut |_| !stop.load(Relaxed));
+        }
+        let entries = h1.whole_entries(lim);
+        (h1, entries)
+    };
+    // The first half here, with the rounds; with the second half too where `beside` is false.
+    // Returns the first half, its entries, whether `keep_going` said stop, and the second half
+    // with its entries where it ran here.
+    let first = move |beside: bool| {
+        // The second half here, or Err where it runs beside.
+        let mut other = if beside {
+            Err(())
+        } else {
+            Ok(Box::new(half(whole, cut, 1, twins, lim)))
         };
         // The second half's answer to `ask_now` (None: how it stands).
-        let answer = |other: &mut Result<Box<Half>, _>, ask_now: Option<Limits>| -> Told {
+        let answer = |other: &mut Result<Box<Half>, ()>, ask_now: Option<Limits>| -> Told {
             match other {
                 Ok(h1) => match ask_now {
                     Some(l) => h1.round(&l, &mut |_| !stop.load(Relaxed)),
                     None => h1.told(false),
                 },
-                // A thread that ended early panicked: stop, and the join raises it.
-                Err(_) => soon(&told).unwrap_or(Told {
+                // Told by the second half beside; where it stopped telling, it panicked, and
+                // the panic comes back once this side ends.
+                Err(()) => soon(&told).unwrap_or(Told {
                     cancelled: true,
                     count: 0,
                     samples: Vec::new(),
@@ -499,17 +503,22 @@ pub(super) fn collapse_by_halves(
         }
         drop(ask);
         let entries0 = h0.whole_entries(lim);
-        let (h1, entries1) = match other {
-            Ok(h1) => {
-                let e = h1.whole_entries(lim);
-                (*h1, e)
-            }
-            Err(w) => w.join().unwrap_or_else(|e| std::panic::resume_unwind(e)),
-        };
-        let mut entries = entries0;
-        entries.extend(entries1);
-        (h0, h1, entries, cancelled)
-    });
+        let second_here = other.ok().map(|h1| {
+            let e = h1.whole_entries(lim);
+            (*h1, e)
+        });
+        (h0, entries0, cancelled, second_here)
+    };
+    let ((h0, mut entries, cancelled, second_here), (h1, entries1)) = match helper::free() {
+        Some(h) => h.beside(second, || first(true)),
+        None => {
+            let mut mine = first(false);
+            let theirs = mine.3.take().expect("the second half ran here");
+            (mine, theirs)
+        }
+    };
+    debug_assert!(second_here.is_none());
+    entries.extend(entries1);
     t.count = count - (h0.s.alive.len() - h0.t.count) - (h1.s.alive.len() - h1.t.count);
     t.error = h0.t.error.max(h1.t.error);
     t.collapses = h0.t.collapses + h1.t.collapses;
@@ -523,17 +532,31 @@ pub(super) fn collapse_by_halves(
         put_back(s, cut, h, &mut lines);
     }
     s.lines = lines;
-    // The edges with a frozen end, priced in the whole.
-    for v in 0..s.v.len() as u32 {
-        if !cut.frozen[v as usize] || s.vt[v as usize].is_empty() {
-            continue;
-        }
-        for x in s.neighbours(v) {
-            if !cut.frozen[x as usize] || v < x {
-                entries.extend(lim.entry(s, v, x));
+    // The edges with a frozen end, priced in the whole: the vertices' two halves by index side
+    // by side, in their order.
+    let whole: &State = s;
+    let frozen_entries = |vs: std::ops::Range<u32>| {
+        let mut out = Vec::new();
+        for v in vs {
+            if !cut.frozen[v as usize] || whole.vt[v as usize].is_empty() {
+                continue;
+            }
+            for x in whole.neighbours(v) {
+                if !cut.frozen[x as usize] || v < x {
+                    out.extend(lim.entry(whole, v, x));
+                }
             }
         }
-    }
+        out
+    };
+    let nv = whole.v.len() as u32;
+    let (low, high) = both(
+        true,
+        || frozen_entries(0..nv / 2),
+        || frozen_entries(nv / 2..nv),
+    );
+    entries.extend(low);
+    entries.extend(high);
     (cancelled, entries)
 }
 

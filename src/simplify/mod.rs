@@ -6,6 +6,7 @@ mod collapse;
 mod compact;
 mod halves;
 mod heap;
+mod helper;
 mod marks;
 mod options;
 mod parallel;
