@@ -627,7 +627,7 @@ fn run_on(
             }
             None => mesh,
         };
-        let (mut s, twins, diag) =
+        let (mut s, twins, diag, cut) =
             super::setup::start(mesh, prepared, o, record, lengths, parallel);
         let lim = Limits {
             goal: super::run::goal(o, nt),
@@ -638,9 +638,7 @@ fn run_on(
             inv_diag: if diag > 0.0 { 1.0 / diag } else { 1.0 },
         };
         let mut t = Tally::new(nt);
-        let cut = twins
-            .as_deref()
-            .and_then(|tw| super::halves::worth_cutting(&s, nt, lim.goal).map(|c| (c, tw)));
+        let cut = twins.as_deref().and_then(|tw| cut.map(|c| (c, tw)));
         if let Some((cut, twins)) = cut {
             // The halves collapse side by side up to near the goal (see `halves`); one queue
             // over the whole finishes.

@@ -70,19 +70,33 @@ pub(super) struct Cut {
 /// A triangle of seam vertices alone, in neither half.
 const NEITHER: u8 = 2;
 
-/// The cut of `s` (before any collapse, of a mesh with twins), where it is worth making: where
-/// [`may_cut`] allows, and with work enough for the halves beside what the whole must finish.
-pub(super) fn worth_cutting(s: &State, count: usize, goal: usize) -> Option<Cut> {
-    if !may_cut(s.o, count, goal, s.log.is_some(), s.lengths) {
+/// The cut of the mesh of positions `pos` and triangles `tris` (before any collapse; used
+/// where it has twins), where it is worth making: where [`may_cut`] allows a run to `goal`
+/// (with a `record`, remeshing's `lengths`), and with work enough for the halves beside what
+/// the whole must finish. It reads only the input, so the setup makes it beside the quadrics.
+pub(super) fn worth_cutting(
+    o: &super::options::SimplifyOptions,
+    pos: &[[f64; 3]],
+    tris: &[[u32; 3]],
+    goal: usize,
+    record: bool,
+    lengths: Option<(f64, f64)>,
+) -> Option<Cut> {
+    let count = tris.len();
+    if !may_cut(o, count, goal, record, lengths) {
         return None;
     }
-    let nv = s.v.len();
-    let live: Vec<u32> = (0..nv as u32)
-        .filter(|&v| !s.vt[v as usize].is_empty())
-        .collect();
+    let nv = pos.len();
+    let mut referenced = vec![false; nv];
+    for tri in tris {
+        for &c in tri {
+            referenced[c as usize] = true;
+        }
+    }
+    let live: Vec<u32> = (0..nv as u32).filter(|&v| referenced[v as usize]).collect();
     let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
     for &v in &live {
-        let p = s.v[v as usize].pos;
+        let p = pos[v as usize];
         for a in 0..3 {
             lo[a] = lo[a].min(p[a]);
             hi[a] = hi[a].max(p[a]);
@@ -96,14 +110,14 @@ pub(super) fn worth_cutting(s: &State, count: usize, goal: usize) -> Option<Cut>
     if mid == 0 {
         return None;
     }
-    let at = |v: u32| s.v[v as usize].pos[axis];
+    let at = |v: u32| pos[v as usize][axis];
     order.select_nth_unstable_by(mid, |&a, &b| at(a).total_cmp(&at(b)).then(a.cmp(&b)));
     let mut half = vec![2u8; nv];
     for (i, &v) in order.iter().enumerate() {
         half[v as usize] = (i >= mid) as u8;
     }
     let mut seam = vec![false; nv];
-    for tri in &s.tris {
+    for tri in tris {
         let h = tri.map(|c| half[c as usize]);
         if h.contains(&0) && h.contains(&1) {
             for (&c, &hc) in tri.iter().zip(&h) {
@@ -113,7 +127,7 @@ pub(super) fn worth_cutting(s: &State, count: usize, goal: usize) -> Option<Cut>
     }
     let mut frozen = vec![false; nv];
     let mut band = 0;
-    for tri in &s.tris {
+    for tri in tris {
         if tri.iter().any(|&c| seam[c as usize]) {
             band += 1;
             for &c in tri {
@@ -125,10 +139,10 @@ pub(super) fn worth_cutting(s: &State, count: usize, goal: usize) -> Option<Cut>
         return None;
     }
     // Each triangle's half (that of its corners off the seam) and place in it.
-    let mut owner = vec![NEITHER; s.tris.len()];
-    let mut local = vec![0u32; s.tris.len()];
+    let mut owner = vec![NEITHER; count];
+    let mut local = vec![0u32; count];
     let mut sizes = [0u32; 2];
-    for (t, tri) in s.tris.iter().enumerate() {
+    for (t, tri) in tris.iter().enumerate() {
         if let Some(&c) = tri.iter().find(|&&c| !seam[c as usize]) {
             let h = half[c as usize];
             owner[t] = h;
@@ -802,10 +816,9 @@ mod tests {
     fn only_what_pays_is_cut() {
         let cut = |m: &crate::mesh::TriMesh, o: &SimplifyOptions, record: bool| {
             let prepared = crate::simplify::setup::prepare(m, false);
-            let (s, twins, _) = crate::simplify::setup::start(m, prepared, o, record, None, false);
-            let nt = m.num_triangles();
-            let goal = crate::simplify::run::goal(o, nt);
-            twins.is_some() && worth_cutting(&s, nt, goal).is_some()
+            let (_, twins, _, cut) =
+                crate::simplify::setup::start(m, prepared, o, record, None, false);
+            twins.is_some() && cut.is_some()
         };
         let o = |ratio: f64| SimplifyOptions {
             target_ratio: ratio,

@@ -70,9 +70,14 @@ fn mean_area(normals: &[[f64; 3]]) -> f64 {
     if count > 0 { sum / count as f64 } else { 1.0 }
 }
 
-/// What a run starts from: the state, the input's twins (for the first queue entries) and its
-/// bounding-box diagonal.
-pub(super) type Start<'a, 'm> = (State<'a>, Option<std::borrow::Cow<'m, [u32]>>, f64);
+/// What a run starts from: the state, the input's twins (for the first queue entries), its
+/// bounding-box diagonal, and its cut in halves where one is worth making (see `halves`).
+pub(super) type Start<'a, 'm> = (
+    State<'a>,
+    Option<std::borrow::Cow<'m, [u32]>>,
+    f64,
+    Option<super::halves::Cut>,
+);
 
 /// What the setup reads of the mesh first: the positions, the triangles and their normals, and
 /// the triangles that may be degenerate (where the caller looks for caps to flip: see `caps`).
@@ -228,9 +233,17 @@ pub(super) fn start<'a, 'm>(
     // 10.5 ms rather than 9.0, the rocker-arm's 3.6 rather than 3.4, bunny-loop2's 236 rather
     // than 219).
     let third = inner(parallel);
-    let ((mut verts, mut qe), (vt, twins)) = both(
+    let (((mut verts, mut qe), cut), (vt, twins)) = both(
         parallel,
-        || plane_quadrics(&pos, &tris, &normals, o.area_weighted, unit_area),
+        || {
+            // The cut reads the input alone, and the quadrics are the shorter side (fandisk's
+            // 0.65 ms against 0.8 for the fans and twins, the rocker-arm's 1.0 against 1.7).
+            let goal = super::run::goal(o, nt);
+            (
+                plane_quadrics(&pos, &tris, &normals, o.area_weighted, unit_area),
+                super::halves::worth_cutting(o, &pos, &tris, goal, record, lengths),
+            )
+        },
         || both(third, || fans(nv, &tris), || mesh.twins_once()),
     );
     // Boundary, feature and non-manifold edges.
@@ -395,7 +408,7 @@ pub(super) fn start<'a, 'm>(
         lengths,
         pinched,
     };
-    (s, twins, diag)
+    (s, twins, diag, cut)
 }
 
 /// The vertices whose triangles form more than one fan (pinch points). They never move, as the
