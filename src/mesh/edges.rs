@@ -109,6 +109,17 @@ impl EdgeGroups {
     }
 }
 
+/// Whether each of `num_vertices` vertices is a corner of some triangle of `tris`.
+pub(crate) fn referenced_vertices(tris: &[[u32; 3]], num_vertices: usize) -> Vec<bool> {
+    let mut referenced = vec![false; num_vertices];
+    for tri in tris {
+        for &v in tri {
+            referenced[v as usize] = true;
+        }
+    }
+    referenced
+}
+
 /// The triangles of each of `num_vertices` vertices, by increasing triangle.
 pub fn vertex_triangles(tris: &[[u32; 3]], num_vertices: usize) -> Vec<Vec<u32>> {
     // Counted first, so that each list is allocated once at its size.

@@ -1,7 +1,7 @@
 //! The combinatorial topology of a triangle mesh: counts, manifoldness, orientation, genus.
 
 use super::TriMesh;
-use super::edges::{EdgeGroups, next, origin};
+use super::edges::{EdgeGroups, next, origin, referenced_vertices};
 use crate::graph::UnionFind;
 
 /// What [`topology`] reports. Counts are of the mesh as stored; no vertex is welded by position.
@@ -63,12 +63,7 @@ pub fn topology(mesh: &TriMesh) -> Topology {
     let nt = tris.len();
     let groups = EdgeGroups::new(mesh);
 
-    let mut referenced = vec![false; nv];
-    for t in tris {
-        for &v in t {
-            referenced[v as usize] = true;
-        }
-    }
+    let referenced = referenced_vertices(tris, nv);
     let num_referenced = referenced.iter().filter(|&&r| r).count();
 
     // Triangles joined across edges, corners joined into fans, and the partner of each half-edge

@@ -211,12 +211,7 @@ impl SoupWelder {
             report.duplicate_triangles = tris.len() - unique.len();
             tris = unique.iter().map(|&i| tris[i as usize]).collect();
         }
-        let mut used = vec![false; nv];
-        for t in &tris {
-            for &v in t {
-                used[v as usize] = true;
-            }
-        }
+        let used = super::edges::referenced_vertices(&tris, nv);
         if used.iter().any(|u| !u) {
             // Vertices that only collapsed triangles had: drop them, keeping the order.
             let mut new_index = vec![NONE; nv];

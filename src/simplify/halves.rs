@@ -87,12 +87,7 @@ pub(super) fn worth_cutting(
         return None;
     }
     let nv = pos.len();
-    let mut referenced = vec![false; nv];
-    for tri in tris {
-        for &c in tri {
-            referenced[c as usize] = true;
-        }
-    }
+    let referenced = crate::mesh::edges::referenced_vertices(tris, nv);
     let live: Vec<u32> = (0..nv as u32).filter(|&v| referenced[v as usize]).collect();
     let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
     for &v in &live {
@@ -411,8 +406,8 @@ fn bound_for(told: [&mut Told; 2], wanted: usize) -> Option<u32> {
 /// `lim.goal`, and puts the halves back; `t` then tells where the whole stands. `keep_going`
 /// is asked as in [`drain`], with the count the whole is estimated at. Returns whether it said
 /// stop, and the whole's first queue entries.
-pub(super) fn collapse_by_halves(
-    s: &mut State,
+pub(super) fn collapse_by_halves<'o>(
+    s: &mut State<'o>,
     cut: Cut,
     twins: &[u32],
     lim: &Limits,
@@ -439,26 +434,20 @@ pub(super) fn collapse_by_halves(
         let entries = h1.whole_entries(lim);
         (h1, entries)
     };
-    // The first half here, with the rounds; with the second half too where `beside` is false.
-    // Returns the first half, its entries, whether `keep_going` said stop, and the second half
-    // with its entries where it ran here.
-    let first = move |beside: bool| {
-        // The second half here, or Err where it runs beside.
-        let mut other = if beside {
-            Err(())
-        } else {
-            Ok(Box::new(half(whole, cut, 1, twins, lim)))
-        };
+    // The first half here, with the rounds; with the second half too where it is given here
+    // (`None`: it runs beside). Returns the first half, its entries, whether `keep_going` said
+    // stop, and the second half given.
+    let first = move |mut here: Option<Box<Half<'o>>>| {
         // The second half's answer to `ask_now` (None: how it stands).
-        let answer = |other: &mut Result<Box<Half>, ()>, ask_now: Option<Limits>| -> Told {
-            match other {
-                Ok(h1) => match ask_now {
+        let answer = |here: &mut Option<Box<Half>>, ask_now: Option<Limits>| -> Told {
+            match here {
+                Some(h1) => match ask_now {
                     Some(l) => h1.round(&l, &mut |_| !stop.load(Relaxed)),
                     None => h1.told(false),
                 },
                 // Told by the second half beside; where it stopped telling, it panicked, and
                 // the panic comes back once this side ends.
-                Err(()) => soon(&told).unwrap_or(Told {
+                None => soon(&told).unwrap_or(Told {
                     cancelled: true,
                     count: 0,
                     samples: Vec::new(),
@@ -468,7 +457,7 @@ pub(super) fn collapse_by_halves(
         };
         let mut h0 = half(whole, cut, 0, twins, lim);
         let mut told0 = h0.told(false);
-        let mut told1 = answer(&mut other, None);
+        let mut told1 = answer(&mut here, None);
         let untouched = count - told0.count - told1.count;
         let mut cancelled = false;
         for _ in 0..MAX_ROUNDS {
@@ -494,7 +483,7 @@ pub(super) fn collapse_by_halves(
                 bound,
                 ..*lim
             };
-            if other.is_err() && ask.send(Some(l1)).is_err() {
+            if here.is_none() && ask.send(Some(l1)).is_err() {
                 break;
             }
             told0 = h0.round(&l0, &mut |c| {
@@ -506,7 +495,7 @@ pub(super) fn collapse_by_halves(
                 stop.store(true, Relaxed);
                 false
             });
-            told1 = answer(&mut other, Some(l1));
+            told1 = answer(&mut here, Some(l1));
             if told0.cancelled || told1.cancelled {
                 cancelled = true;
                 break;
@@ -517,21 +506,21 @@ pub(super) fn collapse_by_halves(
         }
         drop(ask);
         let entries0 = h0.whole_entries(lim);
-        let second_here = other.ok().map(|h1| {
-            let e = h1.whole_entries(lim);
-            (*h1, e)
-        });
-        (h0, entries0, cancelled, second_here)
+        (h0, entries0, cancelled, here)
     };
-    let ((h0, mut entries, cancelled, second_here), (h1, entries1)) = match helper::free() {
-        Some(h) => h.beside(second, || first(true)),
+    let ((h0, mut entries, cancelled), (h1, entries1)) = match helper::free() {
+        Some(h) => {
+            let ((h0, entries0, cancelled, _), second) = h.beside(second, || first(None));
+            ((h0, entries0, cancelled), second)
+        }
         None => {
-            let mut mine = first(false);
-            let theirs = mine.3.take().expect("the second half ran here");
-            (mine, theirs)
+            let (h0, entries0, cancelled, h1) =
+                first(Some(Box::new(half(whole, cut, 1, twins, lim))));
+            let h1 = *h1.expect("the second half given is given back");
+            let entries1 = h1.whole_entries(lim);
+            ((h0, entries0, cancelled), (h1, entries1))
         }
     };
-    debug_assert!(second_here.is_none());
     entries.extend(entries1);
     t.count = count - (h0.s.alive.len() - h0.t.count) - (h1.s.alive.len() - h1.t.count);
     t.error = h0.t.error.max(h1.t.error);

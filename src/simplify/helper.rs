@@ -56,8 +56,8 @@ impl Helper {
         }
     }
 
-    /// `a(true)` here while `b()` runs on the helper, both answers returned; a panic in either
-    /// is raised here once both have ended. The helper takes one piece at a time: `b` is not
+    /// `a()` here while `b()` runs on the helper, both answers returned; a panic in either is
+    /// raised here once both have ended. The helper takes one piece at a time: `b` is not
     /// nested in another piece.
     pub(super) fn beside<A, B: Send>(
         &self,

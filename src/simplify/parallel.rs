@@ -109,15 +109,16 @@ pub(super) fn spawn<'scope, R: Send + 'scope>(
 /// any part is raised again here.
 fn on_threads<P: Send, R: Send>(parts: Vec<P>, f: impl Fn(P) -> R + Sync) -> Vec<R> {
     // Two parts go to the run's helper thread where it is free (see `helper`).
-    if parts.len() == 2 {
-        if let Some(h) = super::helper::free() {
-            let mut parts = parts.into_iter();
-            let (p0, p1) = (parts.next(), parts.next());
-            let (p0, p1) = (p0.expect("two parts"), p1.expect("two parts"));
-            let (r0, r1) = h.beside(|| f(p1), || f(p0));
-            return vec![r0, r1];
-        }
-    }
+    let parts = match <[P; 2]>::try_from(parts) {
+        Ok([p0, p1]) => match super::helper::free() {
+            Some(h) => {
+                let (r0, r1) = h.beside(|| f(p1), || f(p0));
+                return vec![r0, r1];
+            }
+            None => vec![p0, p1],
+        },
+        Err(parts) => parts,
+    };
     // Each part waits in a slot its thread takes it from: a thread that fails to start drops
     // its closure, and the part is then still there to run here.
     let slots: Vec<Mutex<Option<P>>> = parts.into_iter().map(|p| Mutex::new(Some(p))).collect();

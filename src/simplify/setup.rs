@@ -88,19 +88,15 @@ pub(super) struct Prepared {
     pub(super) maybe_caps: Vec<u32>,
 }
 
-/// Whether the run's first pass, of a few operations an item over `n` items, is shared out
-/// where the setup is (`parallel`): only from [`shared_out`]'s size. Below, the helper thread
-/// (see `helper`), just started, would keep it waiting (fandisk's and the rocker-arm's
-/// positions and normals, whose setup is shared out because they are cut in halves, took 0.30
-/// and 0.47 ms on two threads against 0.20 and 0.26 ms on one), and starts meanwhile.
-fn light(parallel: bool, n: usize) -> bool {
-    parallel && shared_out(n)
-}
-
 /// The positions, triangles and normals of `mesh`; on all threads when `parallel` and the mesh
-/// is large (see [`light`]).
+/// is large.
 pub(super) fn prepare(mesh: &TriMesh, parallel: bool) -> Prepared {
-    let parallel = light(parallel, mesh.num_triangles());
+    // The run's first pass, of a few operations an item, is shared out only from
+    // `shared_out`'s size. Below, the helper thread (see `helper`), just started, would keep
+    // it waiting (fandisk's and the rocker-arm's positions and normals, whose setup is shared
+    // out because they are cut in halves, took 0.30 and 0.47 ms on two threads against 0.20
+    // and 0.26 ms on one), and starts meanwhile.
+    let parallel = parallel && shared_out(mesh.num_triangles());
     let pos: Vec<[f64; 3]> = map_indices(parallel, mesh.num_vertices(), |v| mesh.point3(v));
     let tris: Vec<[u32; 3]> = mesh.triangles().to_vec();
     // The normals tell, as they come, which triangles may be degenerate (rarely any).
