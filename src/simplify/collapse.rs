@@ -33,7 +33,7 @@ use super::pricing::Plan;
 use super::progressive::Record;
 use super::quadric::{ErrorQuadrics, Quadric};
 use super::setup::{for_each_edge, map_edges};
-use super::validity::{Refusal, faces_along_gathered};
+use super::validity::{Refusal, Refusals, faces_along_gathered};
 use crate::error::{Error, Result};
 use crate::mesh::TriMesh;
 use std::collections::HashSet;
@@ -468,10 +468,11 @@ pub(super) fn drain(
             if refusal == Refusal::Edge {
                 continue;
             }
+            let mut refused = Refusals::from_elem(refusal, 1);
             let Some(other) = s
                 .other_positions(&plan)
                 .into_iter()
-                .find(|o| s.check_again(o, refusal))
+                .find(|o| s.check_again(o, &mut refused))
                 .map(|o| s.with_error(o))
             else {
                 continue;

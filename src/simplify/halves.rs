@@ -652,6 +652,84 @@ mod tests {
         simplify(m, &o).unwrap()
     }
 
+    /// After the halves, the whole's fans list exactly its live triangles at each vertex, and
+    /// its line counts its lines, where lines run across the seam (creases on fandisk at 40 and
+    /// 30 degrees, the boundary of a grid).
+    #[test]
+    fn the_whole_after_the_halves_is_consistent() {
+        let grid = crate::simplify::test_meshes::grid(80, 60, 0.3);
+        let options = [
+            SimplifyOptions {
+                target_ratio: 0.05,
+                feature_angle_deg: 40.0,
+                ..Default::default()
+            },
+            SimplifyOptions {
+                target_ratio: 0.1,
+                operator: crate::simplify::Operator::HalfEdgeCollapse,
+                feature_angle_deg: 30.0,
+                ..Default::default()
+            },
+        ];
+        for (m, o) in [
+            (fandisk(), &options[0]),
+            (fandisk(), &options[1]),
+            (grid, &options[0]),
+        ] {
+            let prepared = crate::simplify::setup::prepare(&m, false);
+            assert!(prepared.maybe_caps.is_empty());
+            let (mut s, twins, diag, cut) =
+                crate::simplify::setup::start(&m, prepared, o, false, None, false);
+            let cut = cut.expect("cut");
+            let nt = m.num_triangles();
+            let lim = Limits {
+                goal: crate::simplify::run::goal(o, nt),
+                bound: u32::MAX,
+                max_error: f64::INFINITY,
+                inv_diag: 1.0 / diag,
+            };
+            let seam_lines = s
+                .lines
+                .iter()
+                .filter(|&&(a, b)| cut.seam[a as usize] || cut.seam[b as usize])
+                .count();
+            assert!(seam_lines > 0, "{o:?}: no line at the seam");
+            let mut t = Tally::new(nt);
+            collapse_by_halves(
+                &mut s,
+                cut,
+                twins.as_deref().unwrap(),
+                &lim,
+                &mut t,
+                &mut |_| true,
+            );
+            let live = (0..nt).filter(|&t| s.alive[t]).count();
+            assert_eq!(live, t.count);
+            assert!(live < nt / 2);
+            let mut fans = vec![Vec::new(); s.vt.len()];
+            for t in (0..nt).filter(|&t| s.alive[t]) {
+                for c in s.tris[t] {
+                    fans[c as usize].push(t as u32);
+                }
+            }
+            let mut counts = vec![0u32; s.vt.len()];
+            for &(a, b) in &s.lines {
+                assert!(s.shared_count(a, b) > 0, "line ({a}, {b}) on no triangle");
+                counts[a as usize] += 1;
+                counts[b as usize] += 1;
+            }
+            for v in 0..s.vt.len() {
+                let mut fan = s.vt[v].to_vec();
+                fan.sort_unstable();
+                assert_eq!(fan, fans[v], "vertex {v}'s fan");
+                // A vertex that went keeps its count, which nothing reads.
+                if !fan.is_empty() {
+                    assert_eq!(s.line_count[v], counts[v], "vertex {v}'s lines");
+                }
+            }
+        }
+    }
+
     /// The halves run on two threads, or in turns on one, or in turns where the second thread
     /// does not start, with the same result bit for bit; and they do run (the result is not
     /// one queue's).

@@ -43,6 +43,9 @@ struct Turned {
 /// The triangles around a merged vertex, as they turn.
 type Ring = smallvec::SmallVec<[Turned; 16]>;
 
+/// The refusals met by the positions of one collapse tried so far.
+pub(super) type Refusals = smallvec::SmallVec<[Refusal; 4]>;
+
 /// Why a collapse was refused: by the checks of its edge alone, which no other position of
 /// it can pass; by an edge that would come out too long (remeshing); at a triangle, of the fan
 /// of the edge's end `.0`, with its index `.1`; or by the fold between two neighbours.
@@ -72,7 +75,7 @@ impl State<'_> {
     }
 
     /// How many triangles hold both `a` and `b`, counted up to three.
-    fn shared_count(&self, a: u32, b: u32) -> usize {
+    pub(super) fn shared_count(&self, a: u32, b: u32) -> usize {
         let mut n = 0;
         for &t in &self.vt[a as usize] {
             if has(self.tris[t as usize], b) {
@@ -148,19 +151,31 @@ impl State<'_> {
         self.placing_allows(p)
     }
 
-    /// [`check`](Self::check) for another position of a collapse refused with `refusal`, whose
-    /// edge passed (`p.closes` as its check found it): the checks of the edge alone are not
-    /// made again, and a triangle that failed there is looked at first.
-    pub(super) fn check_again(&self, p: &Plan, refusal: Refusal) -> bool {
-        debug_assert!(refusal != Refusal::Edge);
-        if let Refusal::Triangle(c, t) = refusal {
-            let other = if c == p.keep { p.remove } else { p.keep };
-            let gkr = self.gathered_by(p.keep, p.remove);
-            if !self.turned(c, other, t, p.pos, gkr, &mut Ring::new()) {
-                return false;
+    /// [`check`](Self::check) for another position of a collapse whose edge passed (`p.closes`
+    /// as its check found it), refused so far for `refused` (its positions'): the checks of the
+    /// edge alone are not made again, and the triangles that failed are looked at first (a
+    /// triangle that folds under one position of the merged vertex often folds under the
+    /// others). A new refusal at a triangle joins them.
+    pub(super) fn check_again(&self, p: &Plan, refused: &mut Refusals) -> bool {
+        debug_assert!(!refused.contains(&Refusal::Edge));
+        let gkr = self.gathered_by(p.keep, p.remove);
+        for &r in refused.iter() {
+            if let Refusal::Triangle(c, t) = r {
+                let other = if c == p.keep { p.remove } else { p.keep };
+                if !self.turned(c, other, t, p.pos, gkr, &mut Ring::new()) {
+                    return false;
+                }
             }
         }
-        self.placing_allows(p).is_ok()
+        match self.placing_allows(p) {
+            Ok(()) => true,
+            Err(r) => {
+                if matches!(r, Refusal::Triangle(..)) && !refused.contains(&r) {
+                    refused.push(r);
+                }
+                false
+            }
+        }
     }
 
     /// The checks of collapse `p` that do not depend on where the merged vertex goes: the link
