@@ -406,6 +406,19 @@ pub(super) struct Limits {
 }
 
 impl Limits {
+    /// The limits of a run under `o` on `count` triangles whose bounding box has diagonal
+    /// `diag`: its goal and error bound, and no cost bound.
+    pub(super) fn of_run(o: &SimplifyOptions, count: usize, diag: f64) -> Self {
+        Limits {
+            goal: super::run::goal(o, count),
+            bound: u32::MAX,
+            max_error: super::run::max_error(o, diag),
+            // Costs relative to the squared diagonal, for the queue's single-precision order
+            // at any scale of coordinates.
+            inv_diag: if diag > 0.0 { 1.0 / diag } else { 1.0 },
+        }
+    }
+
     /// The queue entry of edge (a, b) priced at `cost` after `time` collapses.
     pub(super) fn priced(&self, cost: f64, a: u32, b: u32, time: u32) -> Entry {
         Entry::new(cost * self.inv_diag * self.inv_diag, a, b, time)
@@ -630,14 +643,7 @@ fn run_on(
         };
         let (mut s, twins, diag, cut) =
             super::setup::start(mesh, prepared, o, record, lengths, parallel);
-        let lim = Limits {
-            goal: super::run::goal(o, nt),
-            bound: u32::MAX,
-            max_error: super::run::max_error(o, diag),
-            // Costs relative to the squared diagonal, for the queue's single-precision order
-            // at any scale of coordinates.
-            inv_diag: if diag > 0.0 { 1.0 / diag } else { 1.0 },
-        };
+        let lim = Limits::of_run(o, nt, diag);
         let mut t = Tally::new(nt);
         let cut = twins.as_deref().and_then(|tw| cut.map(|c| (c, tw)));
         if let Some((cut, twins)) = cut {

@@ -682,12 +682,7 @@ mod tests {
                 crate::simplify::setup::start(&m, prepared, o, false, None, false);
             let cut = cut.expect("cut");
             let nt = m.num_triangles();
-            let lim = Limits {
-                goal: crate::simplify::run::goal(o, nt),
-                bound: u32::MAX,
-                max_error: f64::INFINITY,
-                inv_diag: 1.0 / diag,
-            };
+            let lim = Limits::of_run(o, nt, diag);
             let seam_lines = s
                 .lines
                 .iter()
