@@ -301,7 +301,8 @@ fn half<'a>(s: &State<'a>, cut: &Cut, k: u8, twins: &[u32], lim: &Limits) -> Hal
 }
 
 /// What a half tells after building or a round: whether its `keep_going` said stop, its
-/// triangle count, and a sample of its queue's current keys, each standing for `weight` entries.
+/// triangle count, and a sample of its queue's current keys in order, each standing for
+/// `weight` entries.
 struct Told {
     cancelled: bool,
     count: usize,
@@ -322,6 +323,9 @@ impl Half<'_> {
         let mut samples = Vec::with_capacity(SAMPLE / 2 + 1);
         self.queue
             .sample_keys(weight, |e| self.s.is_current(e), &mut samples);
+        // Sorted here, on the half's own thread: where the bound is read, the two sorts took
+        // 0.9 % of fandisk's instructions to 1 %, with the other half waiting.
+        samples.sort_unstable();
         Told {
             cancelled,
             count: self.t.count,
@@ -375,11 +379,9 @@ fn shares(told: [&Told; 2], bound: u32, need: usize) -> [usize; 2] {
 }
 
 /// The key at or below which about `wanted` of the entries the samples stand for lie (the
-/// dearest sampled key where fewer do). Each half's samples are sorted, then walked together.
-fn bound_for(told: [&mut Told; 2], wanted: usize) -> Option<u32> {
+/// dearest sampled key where fewer do). The halves' sorted samples are walked together.
+fn bound_for(told: [&Told; 2], wanted: usize) -> Option<u32> {
     let [t0, t1] = told;
-    t0.samples.sort_unstable();
-    t1.samples.sort_unstable();
     let (mut i, mut j, mut seen) = (0, 0, 0);
     let mut last = None;
     while i < t0.samples.len() || j < t1.samples.len() {
@@ -468,7 +470,7 @@ pub(super) fn collapse_by_halves<'o>(
             }
             // All that is left, at two triangles a collapse: some entries at or below the bound
             // go stale before their turn, and the shares cap the rest.
-            let Some(bound) = bound_for([&mut told0, &mut told1], need / 2) else {
+            let Some(bound) = bound_for([&told0, &told1], need / 2) else {
                 break;
             };
             let share = shares([&told0, &told1], bound, need);
