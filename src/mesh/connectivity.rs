@@ -159,7 +159,8 @@ impl<'a> Connectivity<'a> {
 
     /// Whether `v`'s triangles form one fan (an isolated vertex's none do too).
     pub fn is_one_fan(&self, v: usize) -> bool {
-        self.fan(v).count() == self.degree[v] as usize
+        let start = self.vertex_out[v];
+        start == NONE || walks_one_fan(self.twin, start, self.degree[v] as usize)
     }
 
     /// The half-edges out of `v` counter-clockwise from its first one, through the fan that
@@ -256,6 +257,34 @@ pub fn edge_list(mesh: &TriMesh) -> Result<EdgeList> {
         triangles,
         of_triangle,
     })
+}
+
+/// Whether the `degree` triangles around the vertex that half-edge `start` leaves form one fan
+/// (edge to edge, round the vertex or from one boundary edge to another): walked from `start`
+/// counter-clockwise, and where that meets the boundary, clockwise from it too. Without the
+/// connectivity's arrays: for a caller that holds each vertex's triangles already.
+pub(crate) fn walks_one_fan(twin: &[u32], start: u32, degree: usize) -> bool {
+    let mut walked = 1;
+    let mut h = start;
+    // The previous half-edge of the triangle ends at the vertex; its twin leaves it next.
+    loop {
+        let t = twin[next(next(h)) as usize];
+        if t == start {
+            return walked == degree;
+        }
+        if t == NONE || walked > degree {
+            break;
+        }
+        h = t;
+        walked += 1;
+    }
+    // Clockwise: the twin ends at the vertex, and the next half-edge of its triangle leaves it.
+    h = start;
+    while twin[h as usize] != NONE && walked <= degree {
+        h = next(twin[h as usize]);
+        walked += 1;
+    }
+    walked == degree
 }
 
 #[cfg(test)]

@@ -2,7 +2,7 @@
 //! tangent plane and of the boundary and feature lines, the lines themselves, and the vertices
 //! that never move.
 
-use super::collapse::{Fan, State, Vert, key};
+use super::collapse::{Fan, State, Vert, corner_of, key};
 use super::options::{Criterion, Operator, SimplifyOptions};
 use super::parallel::{BLOCK, both, in_blocks, inner, map_blocks, map_indices, shared_out};
 use super::quadric::{ErrorQuadrics, Quadric};
@@ -10,6 +10,7 @@ use super::validity::MAX_FOLD_DEG;
 use crate::geom::vec3::{cross, div, dot, is_crease, norm, sub};
 use crate::graph::UnionFind;
 use crate::mesh::TriMesh;
+use crate::mesh::connectivity::walks_one_fan;
 use crate::mesh::edges::{EdgeGroups, origin, target};
 use std::collections::HashSet;
 
@@ -250,12 +251,18 @@ pub(super) fn start<'a, 'm>(
     let mut lines: HashSet<(u32, u32)> = HashSet::new();
     let mut line_count = vec![0u32; nv];
     let mut on_boundary = vec![false; nv];
-    // The pinch points are found from the fans and twins alone, beside the lines.
-    let (pinched, ()) = both(
-        parallel,
-        || pinch_points(&tris, twins.as_deref(), &vt, third),
-        || {
-            for_each_edge(mesh, twins.as_deref(), |a, b, g| {
+    // The pinch points are found from the fans and twins alone, by halves of the vertices, the
+    // first beside the lines. Found whole (through the connectivity's arrays) beside the lines
+    // (from a walk of every edge), they kept the other thread waiting: the two took 0.71 ms on
+    // fandisk, 0.99 on the rocker-arm and 3.0 on the bunny; so, 0.21, 0.43 and 1.8.
+    let pinched_in =
+        |vs: std::ops::Range<usize>| pinch_points(&tris, twins.as_deref(), &vt, vs, third);
+    let mut find_lines = || {
+        lines_of(
+            mesh,
+            twins.as_deref(),
+            o.feature_angle_deg > 0.0,
+            |a, b, g| {
                 let is_line = match g.len() {
                     1 => {
                         on_boundary[a as usize] = true;
@@ -317,9 +324,15 @@ pub(super) fn start<'a, 'm>(
                         }
                     }
                 }
-            });
-        },
+            },
+        )
+    };
+    let ((mut pinched, ()), high) = both(
+        parallel,
+        || (pinched_in(0..nv / 2), find_lines()),
+        || pinched_in(nv / 2..nv),
     );
+    pinched.extend(high);
     for v in 0..nv {
         // Corners of feature lines stay. The ends of open ones move along them, each step
         // priced by its quadric, so that a line may shorten and a short one vanish: scan noise
@@ -407,24 +420,29 @@ pub(super) fn start<'a, 'm>(
     (s, twins, diag, cut)
 }
 
-/// The vertices whose triangles form more than one fan (pinch points). They never move, as the
-/// link condition assumes a disk or half-disk around each vertex; and a gap with one at a corner
-/// may lie between two surfaces that touch there, which closing it would join.
+/// Which of the vertices `vs` have triangles that form more than one fan (pinch points): walked
+/// round through the `twins` from each vertex's first triangle where the mesh has them, else
+/// grouped by shared edges (on all threads where `parallel`).
+/// They never move, as the link condition assumes a disk or half-disk around each vertex; and
+/// a gap with one at a corner may lie between two surfaces that touch there, which closing it
+/// would join.
 fn pinch_points<F: std::ops::Deref<Target = [u32]> + Sync>(
     tris: &[[u32; 3]],
     twins: Option<&[u32]>,
     vt: &[F],
+    vs: std::ops::Range<usize>,
     parallel: bool,
 ) -> Vec<bool> {
-    let fans =
-        twins.map(|t| crate::mesh::connectivity::Connectivity::from_twins(tris, vt.len(), t));
-    map_indices(parallel, vt.len(), |v| {
+    map_indices(parallel, vs.len(), |i| {
+        let v = vs.start + i;
         let ts = &vt[v];
         if ts.len() < 2 {
             return false;
         }
-        if let Some(c) = &fans {
-            return !c.is_one_fan(v);
+        if let Some(twin) = twins {
+            let t = ts[0];
+            let start = 3 * t + corner_of(tris[t as usize], v as u32) as u32;
+            return !walks_one_fan(twin, start, ts.len());
         }
         let mut uf = UnionFind::new(ts.len());
         for i in 0..ts.len() {
@@ -458,6 +476,30 @@ pub(super) fn for_each_edge(
         None => EdgeGroups::new(mesh)
             .iter()
             .for_each(|g| f(origin(tris, g[0]), target(tris, g[0]), g)),
+    }
+}
+
+/// [`for_each_edge`] where `creases` are looked for; else, where the mesh has twins (and so no
+/// non-manifold edge), for its boundary edges only, in the same order: without creases no other
+/// edge is a line, and the edges' walk read every twin (fandisk's, none on a boundary, took
+/// 0.2 ms, the bunny's 2 ms).
+fn lines_of(
+    mesh: &TriMesh,
+    twins: Option<&[u32]>,
+    creases: bool,
+    mut f: impl FnMut(u32, u32, &[u32]),
+) {
+    let Some(twin) = twins.filter(|_| !creases) else {
+        return for_each_edge(mesh, twins, f);
+    };
+    let tris = mesh.triangles();
+    for (h, _) in twin
+        .iter()
+        .enumerate()
+        .filter(|&(_, &t)| t == crate::mesh::NONE)
+    {
+        let (t, i) = (h / 3, h % 3);
+        f(tris[t][i], tris[t][(i + 1) % 3], &[h as u32]);
     }
 }
 
@@ -522,6 +564,27 @@ mod tests {
     use super::*;
     use crate::simplify::test_meshes::{grid, octahedron};
 
+    /// Without creases, the lines' walk meets the boundary edges the edges' walk meets, in the
+    /// same order (the quadrics are summed in it); with creases, every edge.
+    #[test]
+    fn lines_walk_the_boundary_as_the_edges_do() {
+        let m = grid(7, 5, 0.3);
+        let twins = m.twins_once().expect("a grid has twins");
+        let collect = |creases: Option<bool>| {
+            let mut out: Vec<(u32, u32, Vec<u32>)> = Vec::new();
+            match creases {
+                Some(c) => lines_of(&m, Some(&twins), c, |a, b, g| out.push((a, b, g.to_vec()))),
+                None => for_each_edge(&m, Some(&twins), |a, b, g| out.push((a, b, g.to_vec()))),
+            }
+            out
+        };
+        let all = collect(None);
+        let boundary: Vec<_> = all.iter().filter(|e| e.2.len() == 1).cloned().collect();
+        assert_eq!(boundary.len(), 2 * (7 + 5));
+        assert_eq!(collect(Some(false)), boundary);
+        assert_eq!(collect(Some(true)), all);
+    }
+
     /// The fan walk through twins and the grouping of a vertex's triangles by shared edges lock
     /// the same vertices: the apex where two fans touch, and no other, on closed, open and
     /// pinched surfaces.
@@ -546,10 +609,21 @@ mod tests {
             let tris = m.triangles();
             let vt = crate::mesh::edges::vertex_triangles(tris, m.num_vertices());
             let twins = m.twins_once().expect("consistent surfaces have twins");
-            let by_walk = pinch_points(tris, Some(&twins), &vt, false);
-            let by_grouping = pinch_points(tris, None, &vt, true);
+            let all = 0..vt.len();
+            let by_walk = pinch_points(tris, Some(&twins), &vt, all.clone(), false);
+            let by_grouping = pinch_points(tris, None, &vt, all.clone(), true);
             assert_eq!(by_walk, by_grouping);
-            assert_eq!(by_walk, pinch_points(tris, Some(&twins), &vt, true));
+            assert_eq!(by_walk, pinch_points(tris, Some(&twins), &vt, all, true));
+            // As the connectivity walks them, and by parts, as the setup finds them.
+            let c = crate::mesh::connectivity::Connectivity::from_twins(tris, vt.len(), &twins);
+            let by_connectivity: Vec<bool> = (0..vt.len())
+                .map(|v| vt[v].len() >= 2 && !c.is_one_fan(v))
+                .collect();
+            assert_eq!(by_walk, by_connectivity);
+            let mid = vt.len() / 2;
+            let mut parts = pinch_points(tris, Some(&twins), &vt, 0..mid, false);
+            parts.extend(pinch_points(tris, None, &vt, mid..vt.len(), false));
+            assert_eq!(by_walk, parts);
             let locked: Vec<usize> = (0..by_walk.len()).filter(|&v| by_walk[v]).collect();
             assert_eq!(locked, expect.into_iter().collect::<Vec<_>>());
         }
