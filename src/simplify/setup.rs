@@ -254,7 +254,7 @@ pub(super) fn start<'a, 'm>(
     // The pinch points are found from the fans and twins alone, by halves of the vertices, the
     // first beside the lines. Found whole (through the connectivity's arrays) beside the lines
     // (from a walk of every edge), they kept the other thread waiting: the two took 0.71 ms on
-    // fandisk, 0.99 on the rocker-arm and 3.0 on the bunny; so, 0.21, 0.43 and 1.8.
+    // fandisk, 0.99 on the rocker-arm and 3.0 on the bunny, against 0.21, 0.43 and 1.8 now.
     let pinched_in =
         |vs: std::ops::Range<usize>| pinch_points(&tris, twins.as_deref(), &vt, vs, third);
     let mut find_lines = || {
@@ -422,10 +422,9 @@ pub(super) fn start<'a, 'm>(
 
 /// Which of the vertices `vs` have triangles that form more than one fan (pinch points): walked
 /// round through the `twins` from each vertex's first triangle where the mesh has them, else
-/// grouped by shared edges (on all threads where `parallel`).
-/// They never move, as the link condition assumes a disk or half-disk around each vertex; and
-/// a gap with one at a corner may lie between two surfaces that touch there, which closing it
-/// would join.
+/// grouped by shared edges (on all threads where `parallel`). They never move, as the link
+/// condition assumes a disk or half-disk around each vertex; and a gap with one at a corner may
+/// lie between two surfaces that touch there, which closing it would join.
 fn pinch_points<F: std::ops::Deref<Target = [u32]> + Sync>(
     tris: &[[u32; 3]],
     twins: Option<&[u32]>,
