@@ -141,7 +141,7 @@ impl<'a> Connectivity<'a> {
             ring.triangles.push(h / 3);
             last = h;
         }
-        if last != NONE && self.twin[next(next(last)) as usize] == NONE {
+        if last != NONE && turn(self.twin, last) == NONE {
             ring.boundary = true;
             ring.vertices.push(origin(tris, next(next(last))));
         }
@@ -176,8 +176,7 @@ impl<'a> Connectivity<'a> {
             }
             let out = h;
             left -= 1;
-            // The previous half-edge of the triangle ends at v; its twin leaves v next.
-            let t = self.twin[next(next(h)) as usize];
+            let t = turn(self.twin, h);
             h = if t == start { NONE } else { t };
             Some(out)
         })
@@ -259,6 +258,12 @@ pub fn edge_list(mesh: &TriMesh) -> Result<EdgeList> {
     })
 }
 
+/// The half-edge that leaves the vertex half-edge `h` leaves next counter-clockwise (`NONE` at
+/// the boundary): the twin of the previous half-edge of `h`'s triangle, which ends there.
+fn turn(twin: &[u32], h: u32) -> u32 {
+    twin[next(next(h)) as usize]
+}
+
 /// Whether the `degree` triangles around the vertex that half-edge `start` leaves form one fan
 /// (edge to edge, round the vertex or from one boundary edge to another): walked from `start`
 /// counter-clockwise, and where that meets the boundary, clockwise from it too. Without the
@@ -266,9 +271,8 @@ pub fn edge_list(mesh: &TriMesh) -> Result<EdgeList> {
 pub(crate) fn walks_one_fan(twin: &[u32], start: u32, degree: usize) -> bool {
     let mut walked = 1;
     let mut h = start;
-    // The previous half-edge of the triangle ends at the vertex; its twin leaves it next.
     loop {
-        let t = twin[next(next(h)) as usize];
+        let t = turn(twin, h);
         if t == start {
             return walked == degree;
         }

@@ -492,13 +492,8 @@ fn lines_of(
         return for_each_edge(mesh, twins, f);
     };
     let tris = mesh.triangles();
-    for (h, _) in twin
-        .iter()
-        .enumerate()
-        .filter(|&(_, &t)| t == crate::mesh::NONE)
-    {
-        let (t, i) = (h / 3, h % 3);
-        f(tris[t][i], tris[t][(i + 1) % 3], &[h as u32]);
+    for h in (0..twin.len() as u32).filter(|&h| twin[h as usize] == crate::mesh::NONE) {
+        f(origin(tris, h), target(tris, h), &[h]);
     }
 }
 

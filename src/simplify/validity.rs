@@ -170,7 +170,9 @@ impl State<'_> {
         match self.placing_allows(p) {
             Ok(()) => true,
             Err(r) => {
-                if matches!(r, Refusal::Triangle(..)) && !refused.contains(&r) {
+                // A triangle refused before passed above, so this one is new.
+                if matches!(r, Refusal::Triangle(..)) {
+                    debug_assert!(!refused.contains(&r));
                     refused.push(r);
                 }
                 false
