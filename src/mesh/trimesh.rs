@@ -1,7 +1,7 @@
 //! `TriMesh`: the one mesh structure, vertices and triangles as flat arrays.
 
 use crate::error::{Error, ErrorKind, Result};
-use crate::mesh::edges::{EdgeGroups, origin};
+use crate::mesh::edges::{EdgeGroups, origin, target};
 use std::sync::OnceLock;
 
 /// Marks "no such element" in index arrays (a boundary half-edge's twin, say).
@@ -233,8 +233,9 @@ fn build_twins(mesh: &TriMesh) -> Result<Vec<u32>> {
     // buckets, one per smaller endpoint; each "up" half-edge then looks for its twin in the
     // bucket of its origin. That halves the scatter and the memory of a sort of every
     // half-edge. Anything not two opposite half-edges (a third on an edge, or two the same
-    // way round) shows as a taken or doubled match, or as a repeated edge among the few left
-    // unmatched, and goes to the general grouping, which names the edge.
+    // way round) shows as a taken match, as a down half-edge left unmatched beside a matched
+    // one of its edge, or as a repeated edge among the few left unmatched, and goes to the
+    // general grouping, which names the edge.
     let tris = mesh.triangles();
     let nv = mesh.num_vertices();
     let nh = 3 * tris.len();
@@ -244,9 +245,11 @@ fn build_twins(mesh: &TriMesh) -> Result<Vec<u32>> {
     }
     // The half-edges of triangle t, h = 3t + i from corner i to corner i + 1, unrolled.
     let sides = |t: &[u32; 3]| [(t[0], t[1]), (t[1], t[2]), (t[2], t[0])];
-    // Whether a half-edge runs down is as good as random, so the two passes that sort the
-    // down ones are branch-free: an up half-edge adds zero, and is written to a spare entry
-    // past the end through the spare counter `start[nv + 1]`.
+    // Whether a half-edge runs down is as good as random where the triangles' order follows
+    // no strip (a branch on it mispredicted on the rocker-arm some 40 % of the time), so the
+    // passes are branch-free: an up half-edge adds zero to the bucket counts and is written
+    // to a spare entry past the end through the spare counter `start[nv + 1]`, and a down
+    // one is written past the end of the list of up half-edges, which it does not lengthen.
     let mut start = vec![0u32; nv + 2];
     for t in tris {
         for (a, b) in sides(t) {
@@ -260,16 +263,23 @@ fn build_twins(mesh: &TriMesh) -> Result<Vec<u32>> {
     start[nv + 1] = num_down as u32;
     // Entry: (origin of the down half-edge, the half-edge), in the bucket of its target.
     let mut down = vec![(0u32, 0u32); num_down + 1];
+    // The up half-edges, in the triangles' order (their ends are read again from there).
+    let mut up = vec![0u32; nh - num_down + 1];
+    let mut num_up = 0;
     for (t, tri) in tris.iter().enumerate() {
         for (i, (a, b)) in sides(tri).into_iter().enumerate() {
             let is_down = a > b;
+            let h = (3 * t + i) as u32;
             let slot = if is_down { b as usize } else { nv + 1 };
             let s = &mut start[slot];
-            down[*s as usize] = (a, (3 * t + i) as u32);
+            down[*s as usize] = (a, h);
             *s += is_down as u32;
+            up[num_up] = h;
+            num_up += !is_down as usize;
         }
     }
     down.truncate(num_down);
+    up.truncate(num_up);
     // Each bucket's fill moved its start to the next bucket's; shift back.
     for v in (1..=nv).rev() {
         start[v] = start[v - 1];
@@ -280,29 +290,30 @@ fn build_twins(mesh: &TriMesh) -> Result<Vec<u32>> {
     const TAKEN: u32 = 1 << 31;
     let mut twin = vec![NONE; nh];
     let mut unmatched: Vec<(u32, u32)> = Vec::new();
-    for (t, tri) in tris.iter().enumerate() {
-        for (i, (a, b)) in sides(tri).into_iter().enumerate() {
-            if a > b {
-                continue;
-            }
-            let h = 3 * t + i;
-            let bucket = &mut down[start[a as usize] as usize..start[a as usize + 1] as usize];
-            let Some(k) = bucket.iter().position(|e| e.0 == b) else {
-                unmatched.push((a, b));
-                continue;
-            };
-            let d = bucket[k].1;
-            if d & TAKEN != 0 || bucket[k + 1..].iter().any(|e| e.0 == b) {
-                return build_twins_grouped(mesh);
-            }
-            bucket[k].1 |= TAKEN;
-            twin[h] = d;
-            twin[d as usize] = h as u32;
+    for &h in &up {
+        let (a, b) = (origin(tris, h), target(tris, h));
+        let bucket = &mut down[start[a as usize] as usize..start[a as usize + 1] as usize];
+        let Some(k) = bucket.iter().position(|e| e.0 == b) else {
+            unmatched.push((a, b));
+            continue;
+        };
+        let d = bucket[k].1;
+        if d & TAKEN != 0 {
+            return build_twins_grouped(mesh);
         }
+        bucket[k].1 |= TAKEN;
+        twin[h as usize] = d;
+        twin[d as usize] = h;
     }
     for v in 0..nv {
-        for &(o, d) in &down[start[v] as usize..start[v + 1] as usize] {
+        let bucket = &down[start[v] as usize..start[v + 1] as usize];
+        for &(o, d) in bucket {
             if d & TAKEN == 0 {
+                // A second down half-edge of a matched edge comes after the matched one (the
+                // search takes the first): the edge has three half-edges or more.
+                if bucket.iter().any(|e| e.0 == o && e.1 & TAKEN != 0) {
+                    return build_twins_grouped(mesh);
+                }
                 unmatched.push((v as u32, o));
             }
         }
@@ -319,7 +330,7 @@ fn build_twins_grouped(mesh: &TriMesh) -> Result<Vec<u32>> {
     let mut twin = vec![NONE; 3 * tris.len()];
     for g in EdgeGroups::new(mesh).iter() {
         let named = |what: &str| {
-            let (a, b) = (origin(tris, g[0]), crate::mesh::edges::target(tris, g[0]));
+            let (a, b) = (origin(tris, g[0]), target(tris, g[0]));
             Error::new(ErrorKind::Topology, format!("edge ({a}, {b}) {what}"))
         };
         match g.len() {
