@@ -276,17 +276,24 @@ fn half<'a>(s: &State<'a>, cut: &Cut, k: u8, twins: &[u32], lim: &Limits) -> Hal
     };
     // Each edge once, as the whole's edges are found: from the half-edge below its twin. An
     // edge whose twin's triangle is not here has both ends on the seam, and is frozen.
-    // Room for the pushes before the queue's first pass that drops stale entries (it holds some
-    // 1.8 entries a triangle then): grown on the half's thread, it was mapped afresh.
-    let mut first = Vec::with_capacity(2 * tris.len() + 64);
+    // The edges are listed first without a branch on each half-edge (which is below its twin
+    // as often as not, in no pattern: a mispredicted branch every other half-edge), then
+    // priced.
+    let mut edges = vec![(0u32, 0u32); 3 * tris.len() + 1];
+    let mut num_edges = 0;
     for (lt, &t) in tris.iter().enumerate() {
         let tri = hs.tris[lt];
         for i in 0..3 {
             let h = 3 * t + i as u32;
-            if h < twins[h as usize] {
-                first.extend(lim.entry(&hs, tri[i], tri[(i + 1) % 3]));
-            }
+            edges[num_edges] = (tri[i], tri[(i + 1) % 3]);
+            num_edges += (h < twins[h as usize]) as usize;
         }
+    }
+    // Room for the pushes before the queue's first pass that drops stale entries (it holds some
+    // 1.8 entries a triangle then): grown on the half's thread, it was mapped afresh.
+    let mut first = Vec::with_capacity(2 * tris.len() + 64);
+    for &(a, b) in &edges[..num_edges] {
+        first.extend(lim.entry(&hs, a, b));
     }
     let queue = Queue::new(first);
     let mut t = Tally::new(tris.len());

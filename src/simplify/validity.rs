@@ -371,7 +371,16 @@ impl State<'_> {
     /// triangle of the edge died) is judged by its old normals all the same.
     fn folds(&self, ring: &[Turned]) -> bool {
         ring.iter().any(|a| {
-            ring.iter().find(|b| b.from == a.to).is_some_and(|b| {
+            // The first triangle that follows, by a scan of the whole ring without a branch on
+            // each: a search that stops where it finds mispredicts its exit at every triangle
+            // (callgrind's branch simulation: fandisk to 1 %, 547 000 mispredictions in all
+            // before, 482 000 after, for 2 % more instructions; the rocker-arm 648 000 and
+            // 562 000).
+            let mut next = None;
+            for b in ring.iter().rev() {
+                next = if b.from == a.to { Some(b) } else { next };
+            }
+            next.is_some_and(|b| {
                 dot(a.new, b.new) < self.cos_fold * a.ln * b.ln
                     && dot(a.old, b.old) >= self.cos_fold * a.lo * b.lo
             })
