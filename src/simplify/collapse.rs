@@ -264,6 +264,22 @@ impl State<'_> {
         smallvec::SmallVec::from_slice(&slots[..len])
     }
 
+    /// [`neighbours`](Self::neighbours), in the same order, without the marks: for threads that
+    /// read the state side by side. The marks are one set for the state's own thread; two
+    /// threads taking epochs from them at once could take the same one, or overwrite each
+    /// other's marks, and so miss a neighbour or list one twice.
+    pub(super) fn neighbours_unmarked(&self, v: u32) -> smallvec::SmallVec<[u32; 16]> {
+        let mut out = smallvec::SmallVec::new();
+        for &t in &self.vt[v as usize] {
+            for x in self.tris[t as usize] {
+                if x != v && !out.contains(&x) {
+                    out.push(x);
+                }
+            }
+        }
+        out
+    }
+
     /// The orientation the merged vertex gathers from `k` and `r`.
     pub(super) fn gathered_by(&self, k: u32, r: u32) -> [f32; 3] {
         let (gk, gr) = (self.v[k as usize].gathered, self.v[r as usize].gathered);
@@ -751,6 +767,24 @@ mod tests {
                 assert_eq!(a.triangle_origin, b.triangle_origin, "{what}");
                 assert_eq!(a.error.to_bits(), b.error.to_bits(), "{what}");
                 assert_eq!(format!("{log_a:?}"), format!("{log_b:?}"), "{what}");
+            }
+        }
+    }
+
+    /// The neighbours found without the marks (by threads that share a state) are those found
+    /// with them, in the same order: on a closed surface and on a grid with a boundary.
+    #[test]
+    fn neighbours_without_marks_are_the_same() {
+        let o = SimplifyOptions {
+            target_ratio: 0.1,
+            ..Default::default()
+        };
+        for m in [octahedron(), grid(12, 9, 0.2)] {
+            let prepared = super::super::setup::prepare(&m, false);
+            let (s, ..) = super::super::setup::start(&m, prepared, &o, false, None, false);
+            for v in 0..m.num_vertices() as u32 {
+                assert_eq!(s.neighbours(v), s.neighbours_unmarked(v), "vertex {v}");
+                assert!(!s.neighbours_unmarked(v).is_empty());
             }
         }
     }

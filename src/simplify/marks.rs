@@ -2,7 +2,8 @@
 //!
 //! The marks are relaxed atomics: their loads and stores compile to plain ones (on x86-64 and
 //! AArch64), and as atomics they let the run's state be shared by the threads that price the
-//! first queue entries. Those never mark; only the run's own thread does, one query at a time.
+//! first queue entries, or the edges of the seam's strip once the halves are back. Those never
+//! mark; only the run's own thread does, one query at a time.
 
 use std::sync::atomic::{AtomicU32, Ordering::Relaxed};
 
