@@ -242,7 +242,14 @@ impl State<'_> {
 
     /// The vertices joined to `v`, held inline up to sixteen (this runs after every collapse).
     pub(super) fn neighbours(&self, v: u32) -> smallvec::SmallVec<[u32; 16]> {
-        let marks = &self.marks;
+        self.neighbours_by(v, &self.marks)
+    }
+
+    /// [`neighbours`](Self::neighbours) through the marks `marks`: a thread that reads the
+    /// state beside another brings its own. The state's marks are its own thread's; two
+    /// threads taking epochs from one set at once could take the same one, or overwrite each
+    /// other's marks, and so miss a neighbour or list one twice.
+    pub(super) fn neighbours_by(&self, v: u32, marks: &Marks) -> smallvec::SmallVec<[u32; 16]> {
         let epoch = marks.fresh(1);
         let fan = &self.vt[v as usize];
         marks.set(v, epoch);
@@ -262,22 +269,6 @@ impl State<'_> {
             }
         }
         smallvec::SmallVec::from_slice(&slots[..len])
-    }
-
-    /// [`neighbours`](Self::neighbours), in the same order, without the marks: for threads that
-    /// read the state side by side. The marks are one set for the state's own thread; two
-    /// threads taking epochs from them at once could take the same one, or overwrite each
-    /// other's marks, and so miss a neighbour or list one twice.
-    pub(super) fn neighbours_unmarked(&self, v: u32) -> smallvec::SmallVec<[u32; 16]> {
-        let mut out = smallvec::SmallVec::new();
-        for &t in &self.vt[v as usize] {
-            for x in self.tris[t as usize] {
-                if x != v && !out.contains(&x) {
-                    out.push(x);
-                }
-            }
-        }
-        out
     }
 
     /// The orientation the merged vertex gathers from `k` and `r`.
@@ -771,10 +762,11 @@ mod tests {
         }
     }
 
-    /// The neighbours found without the marks (by threads that share a state) are those found
-    /// with them, in the same order: on a closed surface and on a grid with a boundary.
+    /// The neighbours found through marks of a thread's own are those found through the
+    /// state's, in the same order, whatever the two sets of marks held before: on a closed
+    /// surface and on a grid with a boundary.
     #[test]
-    fn neighbours_without_marks_are_the_same() {
+    fn neighbours_by_other_marks_are_the_same() {
         let o = SimplifyOptions {
             target_ratio: 0.1,
             ..Default::default()
@@ -782,9 +774,20 @@ mod tests {
         for m in [octahedron(), grid(12, 9, 0.2)] {
             let prepared = super::super::setup::prepare(&m, false);
             let (s, ..) = super::super::setup::start(&m, prepared, &o, false, None, false);
-            for v in 0..m.num_vertices() as u32 {
-                assert_eq!(s.neighbours(v), s.neighbours_unmarked(v), "vertex {v}");
-                assert!(!s.neighbours_unmarked(v).is_empty());
+            let nv = m.num_vertices() as u32;
+            let own = Marks::new(nv as usize);
+            for v in 0..nv {
+                let found = s.neighbours_by(v, &own);
+                assert_eq!(s.neighbours(v), found, "vertex {v}");
+                // Every neighbour once, each a corner of a triangle of v's.
+                let mut sorted = found.to_vec();
+                sorted.sort_unstable();
+                sorted.dedup();
+                assert_eq!(sorted.len(), found.len(), "vertex {v}");
+                assert!(!found.is_empty() && !found.contains(&v));
+                for x in found {
+                    assert!(s.vt[v as usize].iter().any(|&t| has(s.tris[t as usize], x)));
+                }
             }
         }
     }

@@ -545,16 +545,18 @@ pub(super) fn collapse_by_halves<'o>(
     }
     s.lines = lines;
     // The edges with a frozen end, priced in the whole: the vertices' two halves by index side
-    // by side, in their order, each finding neighbours without the whole's marks (its own
-    // thread's: shared, they made one run in thirty differ from the others on the bunny).
+    // by side, in their order, each finding neighbours through marks of its own (the whole's
+    // are this thread's: shared, they made one run in thirty differ from the others on the
+    // bunny).
     let whole: &State = s;
     let frozen_entries = |vs: std::ops::Range<u32>| {
+        let marks = Marks::new(whole.v.len());
         let mut out = Vec::new();
         for v in vs {
             if !cut.frozen[v as usize] || whole.vt[v as usize].is_empty() {
                 continue;
             }
-            for x in whole.neighbours_unmarked(v) {
+            for x in whole.neighbours_by(v, &marks) {
                 if !cut.frozen[x as usize] || v < x {
                     out.extend(lim.entry(whole, v, x));
                 }
