@@ -38,15 +38,16 @@ fn cheapest_on_edge(q: &Quadric, a: [f64; 3], b: [f64; 3], tie: f64) -> ([f64; 3
     // Flat regions price most of their edges here (over half of fandisk's): the three errors
     // in one pass.
     let points = [a, b, midpoint(a, b)];
-    let costs = q.eval4([a, b, points[2], points[2]]);
-    let mut best = (a, costs[0] + tie);
-    for i in 1..3 {
-        let cost = costs[i] + tie;
-        if cost < best.1 {
-            best = (points[i], cost);
-        }
-    }
-    best
+    let costs = q.eval4([a, b, points[2], points[2]]).map(|c| c + tie);
+    // The cheapest's index chosen without a branch: which of the three is cheapest follows
+    // no pattern from one edge to the next.
+    let first_two = (costs[1] < costs[0]) as usize;
+    let i = if costs[2] < costs[first_two] {
+        2
+    } else {
+        first_two
+    };
+    (points[i], costs[i])
 }
 
 /// The middle of segment (a, b).
