@@ -309,8 +309,8 @@ fn build_twins(mesh: &TriMesh) -> Result<Vec<u32>> {
         let bucket = &down[start[v] as usize..start[v + 1] as usize];
         for &(o, d) in bucket {
             if d & TAKEN == 0 {
-                // A second down half-edge of a matched edge comes after the matched one (the
-                // search takes the first): the edge has three half-edges or more.
+                // Left unmatched where another down half-edge of its edge matched: the edge
+                // has three half-edges or more.
                 if bucket.iter().any(|e| e.0 == o && e.1 & TAKEN != 0) {
                     return build_twins_grouped(mesh);
                 }

@@ -2,8 +2,9 @@
 //!
 //! The marks are relaxed atomics: their loads and stores compile to plain ones (on x86-64 and
 //! AArch64), and as atomics they let the run's state be shared by the threads that price the
-//! first queue entries, or the edges of the seam's strip once the halves are back. Those never
-//! mark; only the run's own thread does, one query at a time.
+//! first queue entries. Those never mark the state's; only the run's own thread does, one query
+//! at a time (the two that price the seam's strip once the halves are back bring marks of their
+//! own).
 
 use std::sync::atomic::{AtomicU32, Ordering::Relaxed};
 
