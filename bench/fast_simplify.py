@@ -27,4 +27,4 @@ with open(out, "w") as f:
         f.write(f"v {float(v[0])!r} {float(v[1])!r} {float(v[2])!r}\n")
     for t in t2:
         f.write(f"f {t[0] + 1} {t[1] + 1} {t[2] + 1}\n")
-print(f"{sorted(times)[len(times) // 2]:.4f}")
+print(f"{sorted(times)[len(times) // 2]:.6f}")

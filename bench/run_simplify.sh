@@ -52,7 +52,7 @@ done
 python3 - "$results" <<'PY'
 import sys
 rows = [l.split() for l in open(sys.argv[1]) if l.strip()]
-print(f"{'mesh':16} {'target':>6} {'tool':15} {'tris':>7} {'seconds':>8} {'Hausdorff%':>10} {'RMS%':>8} {'minang':>6} {'inv':>4} {'topology':8} new<5deg")
+print(f"{'mesh':16} {'target':>6} {'tool':15} {'tris':>7} {'seconds':>9} {'Hausdorff%':>10} {'RMS%':>8} {'minang':>6} {'inv':>4} {'topology':8} new<5deg")
 groups = {}
 for r in rows:
     groups.setdefault((r[1], round(float(r[2]), 2) if float(r[2]) > 0.05 else 0.01), []).append(r)
@@ -60,7 +60,7 @@ for (mesh, _), rs in groups.items():
     target = "10%" if float(rs[0][2]) > 0.05 else "1%"
     by = {r[0]: r for r in rs}
     for r in rs:
-        print(f"{mesh:16} {target:>6} {r[0]:15} {r[3]:>7} {float(r[4]):8.4f} {float(r[5]):10.4f} {float(r[6]):8.5f} {float(r[7]):6.2f} {r[8]:>4} {r[9]:8} {r[10]}")
+        print(f"{mesh:16} {target:>6} {r[0]:15} {r[3]:>7} {float(r[4]):9.5f} {float(r[5]):10.4f} {float(r[6]):8.5f} {float(r[7]):6.2f} {r[8]:>4} {r[9]:8} {r[10]}")
     # umesh-features holds creases above 40 degrees, so it may stop short of the target: its
     # triangle count is printed with its ratios.
     for name in ["umesh", "umesh-single", "umesh-noshape", "umesh-features", "umesh-area"]:

@@ -79,6 +79,6 @@ int main(int argc, char **argv) {
     }
   }
   std::sort(times.begin(), times.end());
-  std::printf("%.4f\n", times[times.size() / 2]);
+  std::printf("%.6f\n", times[times.size() / 2]);
   return 0;
 }

@@ -99,7 +99,7 @@ fn main() {
             }
             for ((tool, out), times) in tools.iter().zip(outs).zip(times) {
                 umesh::io::write(&out.unwrap(), a[6].replace('%', tool)).unwrap();
-                println!("{tool} {:.4}", median(times));
+                println!("{tool} {:.6}", median(times));
             }
         }
         "big-bunny" => {
@@ -134,7 +134,7 @@ fn main() {
                 .to_string_lossy()
                 .into_owned();
             println!(
-                "{} {name} {:.3} {} {seconds:.4} {:.4} {:.5} {:.2} {} {} {}",
+                "{} {name} {:.3} {} {seconds:.6} {:.4} {:.5} {:.2} {} {} {}",
                 a[2],
                 result.num_triangles() as f64 / input.num_triangles() as f64,
                 result.num_triangles(),
