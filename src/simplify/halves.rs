@@ -26,6 +26,7 @@
 //! threads (on one, the halves take turns).
 
 use super::collapse::{Fan, Limits, State, Tally, drain, key};
+use super::compact::compact;
 use super::heap::{Entry, Queue};
 use super::helper;
 use super::marks::Marks;
@@ -276,23 +277,19 @@ fn half<'a>(s: &State<'a>, cut: &Cut, k: u8, twins: &[u32], lim: &Limits) -> Hal
     };
     // Each edge once, as the whole's edges are found: from the half-edge below its twin. An
     // edge whose twin's triangle is not here has both ends on the seam, and is frozen.
-    // The edges are listed first without a branch on each half-edge (which is below its twin
-    // as often as not, in no pattern: a mispredicted branch every other half-edge), then
-    // priced.
-    let mut edges = vec![(0u32, 0u32); 3 * tris.len() + 1];
-    let mut num_edges = 0;
-    for (lt, &t) in tris.iter().enumerate() {
-        let tri = hs.tris[lt];
+    // The half-edges are compacted to those below their twins (as often as not, in no pattern:
+    // a branch on it mispredicted every other half-edge), then priced.
+    let mut edges = Vec::with_capacity(3 * tris.len());
+    for (&t, tri) in tris.iter().zip(&hs.tris) {
         for i in 0..3 {
-            let h = 3 * t + i as u32;
-            edges[num_edges] = (tri[i], tri[(i + 1) % 3]);
-            num_edges += (h < twins[h as usize]) as usize;
+            edges.push((tri[i], tri[(i + 1) % 3], 3 * t + i as u32));
         }
     }
+    let below = compact(&mut edges, |&(_, _, h)| h < twins[h as usize]);
     // Room for the pushes before the queue's first pass that drops stale entries (it holds some
     // 1.8 entries a triangle then): grown on the half's thread, it was mapped afresh.
     let mut first = Vec::with_capacity(2 * tris.len() + 64);
-    for &(a, b) in &edges[..num_edges] {
+    for &(a, b, _) in &edges[..below] {
         first.extend(lim.entry(&hs, a, b));
     }
     let queue = Queue::new(first);
