@@ -149,12 +149,22 @@ impl Queue {
     /// Appends to `out` the key of every `stride`th entry held (in the order they are stored)
     /// that `current` accepts: a sample of the queue's costs.
     pub fn sample_keys(&self, stride: usize, current: impl Fn(&Entry) -> bool, out: &mut Vec<u32>) {
-        let all = self.run.iter().chain(&self.heap.v).chain(&self.rest);
-        out.extend(
-            all.step_by(stride.max(1))
-                .filter(|e| current(e))
-                .map(|e| e.key),
-        );
+        // Each part stepped through on its own, from where the stride lands in it: a step
+        // through the three chained cost a hundred instructions a sample.
+        let stride = stride.max(1);
+        let mut skip = 0;
+        for part in [&self.run[..], &self.heap.v[..], &self.rest[..]] {
+            let Some(from) = part.get(skip..) else {
+                skip -= part.len();
+                continue;
+            };
+            for e in from.iter().step_by(stride) {
+                if current(e) {
+                    out.push(e.key);
+                }
+            }
+            skip = (stride - from.len() % stride) % stride;
+        }
     }
 
     /// Keeps only the entries `keep` accepts.
@@ -400,6 +410,40 @@ mod tests {
         let (mut v, mut spare) = (Vec::new(), Vec::new());
         sort_dearest_first(&mut v, &mut spare);
         assert!(v.is_empty());
+    }
+
+    /// The samples are every `stride`th entry of the run, the heap and the rest read as one
+    /// list, the current ones, whatever the parts' lengths against the stride.
+    #[test]
+    fn samples_step_through_the_parts_as_one_list() {
+        let mut seed = 99u64;
+        let mut rand = move || (crate::test_rng::lcg(&mut seed) * 65536.0) as u64;
+        let stale = |e: &Entry| e.time % 3 == 0;
+        for case in 0..40u32 {
+            let n = (rand() % 9000) as u32;
+            let first: Vec<Entry> = (0..n)
+                .map(|i| Entry::new((rand() % 5000) as f64, i, 0, (rand() % 5) as u32))
+                .collect();
+            let mut q = Queue::new(first);
+            // Pops fill the run from the rest, pushes below its bound the heap.
+            for i in 0..(rand() % 400) as u32 {
+                q.pop(|e| !stale(e));
+                q.push(Entry::new((rand() % 300) as f64, i, 1, (rand() % 5) as u32));
+            }
+            let stride = 1 + (rand() % 12) as usize;
+            let mut got = Vec::new();
+            q.sample_keys(stride, |e| !stale(e), &mut got);
+            let want: Vec<u32> = q
+                .run
+                .iter()
+                .chain(&q.heap.v)
+                .chain(&q.rest)
+                .step_by(stride)
+                .filter(|e| !stale(e))
+                .map(|e| e.key)
+                .collect();
+            assert_eq!(got, want, "case {case}, stride {stride}");
+        }
     }
 
     /// The queue pops what a sorted list of its current entries gives first, through pushes
