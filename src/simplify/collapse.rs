@@ -525,11 +525,13 @@ pub(super) fn drain(
         }
         // Every collapse leaves the entries of its edges stale in the queue. Dropping them
         // all once it holds two entries per remaining triangle keeps it near the mesh's size
-        // (a fifth faster on the bunny than at four), and changes nothing popped. At least
-        // count / 2 pushes between two passes, against at most some 3 * count live entries
-        // kept, bound their cost per push.
+        // (a fifth faster on the bunny than at four), and changes what pops only among equal
+        // costs (the heap of the latest pushes is rebuilt). At least count / 2 pushes between
+        // two passes, against at most some 3 * count live entries kept, bound their cost per
+        // push. Small queues too: from 512 entries rather than 8192, fandisk's halves, whose
+        // late rounds popped 7 to 15 stale entries a collapse, make 0.9 % fewer instructions.
         let count = t.count;
-        if queue.len() > 2 * count.max(4096) && queue.len() >= t.kept + count / 2 {
+        if queue.len() > 2 * count.max(256) && queue.len() >= t.kept + count / 2 {
             queue.retain(|e| s.is_current(e));
             t.kept = queue.len();
         }
