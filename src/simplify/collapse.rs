@@ -452,12 +452,13 @@ pub(super) fn drain(
         if !keep_going(t.count) {
             return true;
         }
-        let Some(e) = queue.pop(|e| s.is_current(e)) else {
+        // Stale entries come off without a word to `keep_going`: the count is the same
+        // (late in a run, up to fifteen of them a collapse).
+        let Some(e) =
+            std::iter::from_fn(|| queue.pop(|e| s.is_current(e))).find(|e| s.is_current(e))
+        else {
             break;
         };
-        if !s.is_current(&e) {
-            continue;
-        }
         if e.key() > lim.bound {
             queue.push(e);
             break;
