@@ -454,9 +454,7 @@ pub(super) fn drain(
         }
         // Stale entries come off without a word to `keep_going`: the count is the same
         // (late in a run, up to fifteen of them a collapse).
-        let Some(e) =
-            std::iter::from_fn(|| queue.pop(|e| s.is_current(e))).find(|e| s.is_current(e))
-        else {
+        let Some(e) = queue.pop_current(|e| s.is_current(e)) else {
             break;
         };
         if e.key() > lim.bound {

@@ -146,6 +146,12 @@ impl Queue {
         }
     }
 
+    /// The cheapest entry that `current` accepts, removed with the stale ones before it.
+    #[inline]
+    pub fn pop_current(&mut self, current: impl Fn(&Entry) -> bool) -> Option<Entry> {
+        std::iter::from_fn(|| self.pop(&current)).find(|e| current(e))
+    }
+
     /// Appends to `out` the key of every `stride`th entry held (in the order they are stored)
     /// that `current` accepts: a sample of the queue's costs.
     pub fn sample_keys(&self, stride: usize, current: impl Fn(&Entry) -> bool, out: &mut Vec<u32>) {
