@@ -273,7 +273,19 @@ impl State<'_> {
         }
         let mut ring = Ring::new();
         let gkr = self.gathered_by(k, r);
-        for (c, other) in [(k, r), (r, k)] {
+        // The end that moves farther first: its triangles turn the most, and a refusal found
+        // sooner checks fewer triangles (fandisk to 1 %: 41 % fewer triangles checked in the
+        // collapses refused). Which triangle refuses first is all the order changes.
+        let (dk, dr) = (
+            sub(self.v[k as usize].pos, p.pos),
+            sub(self.v[r as usize].pos, p.pos),
+        );
+        let ends = if dot(dr, dr) > dot(dk, dk) {
+            [(r, k), (k, r)]
+        } else {
+            [(k, r), (r, k)]
+        };
+        for (c, other) in ends {
             for &t in &self.vt[c as usize] {
                 if !self.turned(c, other, t, p.pos, gkr, &mut ring) {
                     return Err(Refusal::Triangle(c, t));
