@@ -29,6 +29,12 @@ use crate::geom::vec3::{clear_of_angle, cross, dot, norm, sharper_than, smallest
 /// grows from 0.93 % to 2.45 % of the diagonal).
 pub(super) const MAX_FOLD_DEG: f64 = 100.0;
 
+/// The largest cosine of the normal-deviation bound under which a triangle that does not turn
+/// passes its test: there the test compares a normal's squared length with the product of its
+/// length twice over, which rounding may make a little smaller, so that at a bound of 0
+/// degrees (cosine 1) even an unmoved triangle may fail it.
+const STILL_TURNS_BY_NONE: f64 = 1.0 - 1e-12;
+
 /// A triangle around the merged vertex, seen from it: its far edge (`from`, `to`) in the
 /// triangle's order, and its normals before and after the collapse, with their lengths.
 struct Turned {
@@ -275,20 +281,40 @@ impl State<'_> {
         let gkr = self.gathered_by(k, r);
         // The end that moves farther first: its triangles turn the most, and a refusal found
         // sooner checks fewer triangles (fandisk to 1 %: 41 % fewer triangles checked in the
-        // collapses refused). Which triangle refuses first is all the order changes.
+        // collapses refused). Only which triangle refuses first changes, and the ring's order,
+        // in which the fold test looks for each triangle's follower wherever it sits.
         let (dk, dr) = (
             sub(self.v[k as usize].pos, p.pos),
             sub(self.v[r as usize].pos, p.pos),
         );
-        let ends = if dot(dr, dr) > dot(dk, dk) {
+        let r_first = dot(dr, dr) > dot(dk, dk);
+        let ends = if r_first {
             [(r, k), (k, r)]
         } else {
             [(k, r), (r, k)]
         };
-        for (c, other) in ends {
-            for &t in &self.vt[c as usize] {
-                if !self.turned(c, other, t, p.pos, gkr, &mut ring) {
-                    return Err(Refusal::Triangle(c, t));
+        // The end checked second, the nearer, may be where the merged vertex goes: then its
+        // triangles stay as they are (a third of fandisk's checks to 1 %, where flat regions
+        // price most edges at an end).
+        let second_stays = !self.planar
+            && self.cos_dev <= STILL_TURNS_BY_NONE
+            && (if r_first { dk } else { dr }) == [0.0; 3];
+        let [(c, other), (c2, other2)] = ends;
+        for &t in &self.vt[c as usize] {
+            if !self.turned(c, other, t, p.pos, gkr, &mut ring) {
+                return Err(Refusal::Triangle(c, t));
+            }
+        }
+        if second_stays {
+            for &t in &self.vt[c2 as usize] {
+                if !self.stays(c2, other2, t, gkr, &mut ring) {
+                    return Err(Refusal::Triangle(c2, t));
+                }
+            }
+        } else {
+            for &t in &self.vt[c2 as usize] {
+                if !self.turned(c2, other2, t, p.pos, gkr, &mut ring) {
+                    return Err(Refusal::Triangle(c2, t));
                 }
             }
         }
@@ -374,6 +400,50 @@ impl State<'_> {
             ln,
         });
         true
+    }
+
+    /// [`turned`](Self::turned) for a triangle of the fan of an end `c` that stays where it
+    /// is, in 3D. The triangle keeps its shape and normal: it passed each test of them when it
+    /// last changed (a collapse checks every triangle it moves), and an input triangle faces
+    /// along its own input normal; a turn of none passes the deviation bound (see
+    /// [`STILL_TURNS_BY_NONE`]), and the shape guard finds the triangle no sharper than itself.
+    /// Left are whether it is degenerate (an input triangle may be, never checked) and the test
+    /// of the orientation the merged vertex gathers, which the collapse changes; the ring gets
+    /// it unturned.
+    #[inline(always)]
+    fn stays(&self, c: u32, other: u32, t: u32, gkr: [f32; 3], ring: &mut Ring) -> bool {
+        let tri = self.tris[t as usize];
+        if has(tri, other) {
+            return true;
+        }
+        let pc = self.v[c as usize].pos;
+        let i = corner_of(tri, c);
+        let (x, y) = (tri[(i + 1) % 3], tri[(i + 2) % 3]);
+        let (px, py) = (self.v[x as usize].pos, self.v[y as usize].pos);
+        let (u, v) = (sub(px, pc), sub(py, pc));
+        let n = cross(u, v);
+        let nn = dot(n, n);
+        let (gx, gy) = (self.v[x as usize].gathered, self.v[y as usize].gathered);
+        // False for a NaN normal too.
+        let passes = super::caps::apart_squared(nn, dot(u, u), dot(v, v))
+            && faces_along(n, [0, 1, 2].map(|i| gkr[i] + gx[i] + gy[i]));
+        debug_assert_eq!(
+            passes,
+            self.turned(c, other, t, pc, gkr, &mut Ring::new()),
+            "triangle {t} as it stands"
+        );
+        if passes {
+            let l = nn.sqrt();
+            ring.push(Turned {
+                from: x,
+                to: y,
+                old: n,
+                new: n,
+                lo: l,
+                ln: l,
+            });
+        }
+        passes
     }
 
     /// Whether two neighbours around the merged vertex fold sharper than [`MAX_FOLD_DEG`]
