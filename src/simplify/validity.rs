@@ -29,11 +29,11 @@ use crate::geom::vec3::{clear_of_angle, cross, dot, norm, sharper_than, smallest
 /// grows from 0.93 % to 2.45 % of the diagonal).
 pub(super) const MAX_FOLD_DEG: f64 = 100.0;
 
-/// The largest cosine of the normal-deviation bound under which a triangle that does not turn
-/// passes its test: there the test compares a normal's squared length with the product of its
-/// length twice over, which rounding may make a little smaller, so that at a bound of 0
-/// degrees (cosine 1) even an unmoved triangle may fail it.
-const STILL_TURNS_BY_NONE: f64 = 1.0 - 1e-12;
+/// The largest cosine of the normal-deviation bound at which a triangle that does not turn
+/// passes its test for sure: the test then compares a normal's squared length with its length
+/// times itself, which rounding may make a little smaller, so that at a bound within rounding
+/// of 0 degrees (cosine 1) even an unmoved triangle may fail it.
+const UNTURNED_PASSES_TO: f64 = 1.0 - 1e-12;
 
 /// A triangle around the merged vertex, seen from it: its far edge (`from`, `to`) in the
 /// triangle's order, and its normals before and after the collapse, with their lengths.
@@ -281,8 +281,9 @@ impl State<'_> {
         let gkr = self.gathered_by(k, r);
         // The end that moves farther first: its triangles turn the most, and a refusal found
         // sooner checks fewer triangles (fandisk to 1 %: 41 % fewer triangles checked in the
-        // collapses refused). Only which triangle refuses first changes, and the ring's order,
-        // in which the fold test looks for each triangle's follower wherever it sits.
+        // collapses refused). Only which triangle refuses first changes, and the ring's order:
+        // the fold test finds each triangle's follower by its vertices, wherever it sits (on a
+        // consistently oriented surface there is one).
         let (dk, dr) = (
             sub(self.v[k as usize].pos, p.pos),
             sub(self.v[r as usize].pos, p.pos),
@@ -294,10 +295,10 @@ impl State<'_> {
             [(k, r), (r, k)]
         };
         // The end checked second, the nearer, may be where the merged vertex goes: then its
-        // triangles stay as they are (a third of fandisk's checks to 1 %, where flat regions
-        // price most edges at an end).
-        let second_stays = !self.planar
-            && self.cos_dev <= STILL_TURNS_BY_NONE
+        // triangles do not move (a third of fandisk's checks to 1 %, where flat regions price
+        // most edges at an end).
+        let second_unmoved = !self.planar
+            && self.cos_dev <= UNTURNED_PASSES_TO
             && (if r_first { dk } else { dr }) == [0.0; 3];
         let [(c, other), (c2, other2)] = ends;
         for &t in &self.vt[c as usize] {
@@ -305,9 +306,9 @@ impl State<'_> {
                 return Err(Refusal::Triangle(c, t));
             }
         }
-        if second_stays {
+        if second_unmoved {
             for &t in &self.vt[c2 as usize] {
-                if !self.stays(c2, other2, t, gkr, &mut ring) {
+                if !self.unmoved(c2, other2, t, gkr, &mut ring) {
                     return Err(Refusal::Triangle(c2, t));
                 }
             }
@@ -402,16 +403,16 @@ impl State<'_> {
         true
     }
 
-    /// [`turned`](Self::turned) for a triangle of the fan of an end `c` that stays where it
-    /// is, in 3D. The triangle keeps its shape and normal: it passed each test of them when it
+    /// [`turned`](Self::turned) for a triangle of the fan of an end `c` that the merged vertex
+    /// does not move from, in 3D. The triangle keeps its shape and normal: it passed each test of them when it
     /// last changed (a collapse checks every triangle it moves), and an input triangle faces
     /// along its own input normal; a turn of none passes the deviation bound (see
-    /// [`STILL_TURNS_BY_NONE`]), and the shape guard finds the triangle no sharper than itself.
+    /// [`UNTURNED_PASSES_TO`]), and the shape guard finds the triangle no sharper than itself.
     /// Left are whether it is degenerate (an input triangle may be, never checked) and the test
     /// of the orientation the merged vertex gathers, which the collapse changes; the ring gets
     /// it unturned.
     #[inline(always)]
-    fn stays(&self, c: u32, other: u32, t: u32, gkr: [f32; 3], ring: &mut Ring) -> bool {
+    fn unmoved(&self, c: u32, other: u32, t: u32, gkr: [f32; 3], ring: &mut Ring) -> bool {
         let tri = self.tris[t as usize];
         if has(tri, other) {
             return true;
