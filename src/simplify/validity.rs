@@ -296,7 +296,9 @@ impl State<'_> {
         };
         // The end checked second, the nearer, may be where the merged vertex goes: then its
         // triangles do not move (a third of fandisk's checks to 1 %, where flat regions price
-        // most edges at an end).
+        // most edges at an end). Each kind of check walks that fan in a loop of its own: one
+        // loop asking which at each triangle, or one walk taking the check as a closure, cost
+        // the rocker-arm and the bunny 0.15-0.3 % more instructions.
         let second_unmoved = !self.planar
             && self.cos_dev <= UNTURNED_PASSES_TO
             && (if r_first { dk } else { dr }) == [0.0; 3];
@@ -325,6 +327,20 @@ impl State<'_> {
         Ok(())
     }
 
+    /// Triangle `t` of `c`'s fan seen from `c`: its far edge's corners (x, y) in the
+    /// triangle's order; None where it holds `other` (and dies when the edge (c, other)
+    /// collapses).
+    #[inline(always)]
+    fn far_edge(&self, c: u32, other: u32, t: u32) -> Option<(u32, u32)> {
+        let tri = self.tris[t as usize];
+        // Every triangle of c's fan holds c.
+        if has(tri, other) {
+            return None;
+        }
+        let i = corner_of(tri, c);
+        Some((tri[(i + 1) % 3], tri[(i + 2) % 3]))
+    }
+
     /// Whether triangle `t` of `c`'s fan may have `c` moved to `pos`, where `other` is the
     /// edge's other end and `gkr` the orientation the merged vertex gathers: refused on a
     /// fold-over, a degeneracy, a turn against the input or a lost shape; in 3D, how it turns
@@ -339,15 +355,10 @@ impl State<'_> {
         gkr: [f32; 3],
         ring: &mut Ring,
     ) -> bool {
-        let tri = self.tris[t as usize];
-        // Every triangle of c's fan holds c: it dies if it holds the other end.
-        if has(tri, other) {
+        let Some((x, y)) = self.far_edge(c, other, t) else {
             return true;
-        }
-        let pc = self.v[c as usize].pos;
-        let i = corner_of(tri, c);
-        let (x, y) = (tri[(i + 1) % 3], tri[(i + 2) % 3]);
-        let (px, py) = (self.v[x as usize].pos, self.v[y as usize].pos);
+        };
+        let [pc, px, py] = [c, x, y].map(|v| self.v[v as usize].pos);
         if self.planar {
             let flat = |p: [f64; 3]| [p[0], p[1]];
             let before = orient2d(flat(pc), flat(px), flat(py));
@@ -404,23 +415,19 @@ impl State<'_> {
     }
 
     /// [`turned`](Self::turned) for a triangle of the fan of an end `c` that the merged vertex
-    /// does not move from, in 3D. The triangle keeps its shape and normal: it passed each test of them when it
-    /// last changed (a collapse checks every triangle it moves), and an input triangle faces
-    /// along its own input normal; a turn of none passes the deviation bound (see
-    /// [`UNTURNED_PASSES_TO`]), and the shape guard finds the triangle no sharper than itself.
-    /// Left are whether it is degenerate (an input triangle may be, never checked) and the test
-    /// of the orientation the merged vertex gathers, which the collapse changes; the ring gets
-    /// it unturned.
+    /// does not move from, in 3D. The triangle keeps its shape and normal: it passed each test
+    /// of them when it last changed (a collapse checks every triangle it moves), and an input
+    /// triangle faces along its own input normal; a turn of none passes the deviation bound
+    /// (see [`UNTURNED_PASSES_TO`]), and the shape guard finds the triangle no sharper than
+    /// itself. Left are whether it is degenerate (an input triangle may be, never checked) and
+    /// the test of the orientation the merged vertex gathers, which the collapse changes; the
+    /// ring gets it unturned.
     #[inline(always)]
     fn unmoved(&self, c: u32, other: u32, t: u32, gkr: [f32; 3], ring: &mut Ring) -> bool {
-        let tri = self.tris[t as usize];
-        if has(tri, other) {
+        let Some((x, y)) = self.far_edge(c, other, t) else {
             return true;
-        }
-        let pc = self.v[c as usize].pos;
-        let i = corner_of(tri, c);
-        let (x, y) = (tri[(i + 1) % 3], tri[(i + 2) % 3]);
-        let (px, py) = (self.v[x as usize].pos, self.v[y as usize].pos);
+        };
+        let [pc, px, py] = [c, x, y].map(|v| self.v[v as usize].pos);
         let (u, v) = (sub(px, pc), sub(py, pc));
         let n = cross(u, v);
         let nn = dot(n, n);
