@@ -17,10 +17,13 @@
 //! bound is read from a sample of both queues' costs, as the cost below which lie about as
 //! many entries as collapses are left to make; many of those go stale before their turn, so a
 //! round makes about half of what is left, and each half may remove its share (by the sample)
-//! at most. Short of the goal by the seam's strip and a thirty-second of the work, the halves
-//! go back into the whole, and one queue over every edge finishes: the strip's dense edges are
-//! cheap and go first, and the halves' last costs even out. The second half runs on the run's
-//! helper thread (see `helper`) for all the rounds.
+//! at most, nor more than the other half is expected to (at the pace of the last round that ran
+//! to the bound): a round lasts as long as its longer half, and a half with more cheap edges
+//! than the other makes the rest in later rounds, where the other often has more. Short of the
+//! goal by the seam's strip and a thirty-second of the work, the halves go back into the whole,
+//! and one queue over every edge finishes: the strip's dense edges are cheap and go first, and
+//! the halves' last costs even out. The second half runs on the run's helper thread (see
+//! `helper`) for all the rounds.
 //!
 //! The cut and the rounds depend on the mesh alone, so the result is the same on any number of
 //! threads (on one, the halves take turns).
@@ -48,6 +51,13 @@ const SPINS: usize = 20_000;
 
 /// Queue entries sampled for a round's bound.
 const SAMPLE: usize = 2048;
+
+/// The rounds whose shares are capped at the other half's pace: while what is left to make is
+/// at least this many of the smallest rounds (an eighth of the work, as a round is at least a
+/// sixty-fourth). The rounds after run both halves to the bound, so that they end at one cost
+/// and the whole takes what a capped half left in cost order: capped to the end, a boundary
+/// edge of the bunny to 1 % lay 24 % farther from the input.
+const UNCAPPED: usize = 8;
 
 /// Where the halves go back: the goal, plus the triangles of the seam's strip (which the
 /// halves leave as they are), plus a thirty-second of the work, over which the whole's one
@@ -375,11 +385,73 @@ fn soon<T>(r: &mpsc::Receiver<T>) -> Result<T, mpsc::RecvError> {
     r.recv()
 }
 
-/// Each half's share of `need` triangles at `bound`, by their samples at or below it.
-fn shares(told: [&Told; 2], bound: u32, need: usize) -> [usize; 2] {
-    let below = told.map(|t| t.weight * t.samples.iter().filter(|&&k| k <= bound).count());
+/// The entries each half's samples stand for at or below `bound`.
+fn below(told: [&Told; 2], bound: u32) -> [usize; 2] {
+    told.map(|t| t.weight * t.samples.iter().filter(|&&k| k <= bound).count())
+}
+
+/// Each half's share of `need` triangles, by its entries `below` the round's bound.
+fn shares(below: [usize; 2], need: usize) -> [usize; 2] {
     let all = (below[0] + below[1]).max(1);
     below.map(|b| (need * b).div_ceil(all))
+}
+
+/// The triangles the halves removed in a round, against the entries their samples showed at or
+/// below its bound (most of the rest go stale before their turn): over the halves that ran to
+/// the bound, in the last round where one did.
+#[derive(Debug, Clone, Copy)]
+struct Pace {
+    removed: u64,
+    below: u64,
+}
+
+impl Pace {
+    /// What a half with `below` entries at or below a round's bound is expected to remove.
+    fn expected(&self, below: usize) -> usize {
+        (below as u64 * self.removed / self.below.max(1)) as usize
+    }
+}
+
+/// A round's plan: its bound, the entries each half's samples stand for at or below it, and
+/// each half's share of the triangles to remove.
+#[derive(Debug, PartialEq, Eq)]
+struct Round {
+    bound: u32,
+    below: [usize; 2],
+    share: [usize; 2],
+}
+
+impl Round {
+    /// The next round, where `need` triangles are left to remove and the halves last went at
+    /// `pace`; None where the samples hold no bound.
+    fn plan(
+        told: [&Told; 2],
+        need: usize,
+        smallest_round: usize,
+        pace: Option<Pace>,
+    ) -> Option<Round> {
+        // All that is left, at two triangles a collapse: some entries at or below the bound
+        // go stale before their turn, and the shares cap the rest.
+        let bound = bound_for(told, need / 2)?;
+        let below = below(told, bound);
+        let mut share = shares(below, need);
+        // Neither half removes more than the other is expected to (by the last pace known; a
+        // round of at least half the smallest): the one with fewer cheap edges runs to the
+        // bound about where the other stops, and neither waits long for the other. Not in the
+        // last rounds, which run both halves to the bound (see `UNCAPPED`).
+        if let Some(p) = pace.filter(|_| need >= UNCAPPED * smallest_round) {
+            let cap = p
+                .expected(below[0])
+                .min(p.expected(below[1]))
+                .max(smallest_round / 2);
+            share = share.map(|s| s.min(cap));
+        }
+        Some(Round {
+            bound,
+            below,
+            share,
+        })
+    }
 }
 
 /// The key at or below which about `wanted` of the entries the samples stand for lie (the
@@ -466,18 +538,21 @@ pub(super) fn collapse_by_halves<'o>(
         let mut told1 = answer(&mut here, None);
         let untouched = count - told0.count - told1.count;
         let mut cancelled = false;
+        let mut pace: Option<Pace> = None;
         for _ in 0..MAX_ROUNDS {
             let left = untouched + told0.count + told1.count;
             let need = left.saturating_sub(floor);
             if need < smallest_round {
                 break;
             }
-            // All that is left, at two triangles a collapse: some entries at or below the bound
-            // go stale before their turn, and the shares cap the rest.
-            let Some(bound) = bound_for([&told0, &told1], need / 2) else {
+            let Some(Round {
+                bound,
+                below,
+                share,
+            }) = Round::plan([&told0, &told1], need, smallest_round, pace)
+            else {
                 break;
             };
-            let share = shares([&told0, &told1], bound, need);
             let before = (told0.count, told1.count);
             let l0 = Limits {
                 goal: before.0.saturating_sub(share[0]),
@@ -508,6 +583,26 @@ pub(super) fn collapse_by_halves<'o>(
             }
             if (told0.count, told1.count) == before {
                 break;
+            }
+            // The pace of the halves that stopped short of their shares, at the bound.
+            let mut ran = Pace {
+                removed: 0,
+                below: 0,
+            };
+            for (h, (from, after, goal)) in [
+                (before.0, told0.count, l0.goal),
+                (before.1, told1.count, l1.goal),
+            ]
+            .into_iter()
+            .enumerate()
+            {
+                if after > goal {
+                    ran.removed += (from - after) as u64;
+                    ran.below += below[h] as u64;
+                }
+            }
+            if ran.below > 0 {
+                pace = Some(ran);
             }
         }
         drop(ask);
@@ -773,6 +868,38 @@ mod tests {
             assert_ne!(two.mesh, single.mesh, "{o:?}");
             assert_eq!(two.mesh.num_triangles(), single.mesh.num_triangles());
         }
+    }
+
+    /// A round's bound holds about half of what is left in both halves' samples; the shares
+    /// split what is left by the entries below it, and, once the halves' pace is known and
+    /// while an eighth of the work is left, neither exceeds what the half with fewer cheap
+    /// edges is expected to remove (at least half a smallest round).
+    #[test]
+    fn rounds_keep_the_halves_to_one_pace() {
+        let told = |samples: Vec<u32>| Told {
+            cancelled: false,
+            count: 1000,
+            samples,
+            weight: 1,
+        };
+        // Half 0 has twice half 1's cheap entries: 40 and 20 at keys up to 40.
+        let t0 = told((1..=100).collect());
+        let t1 = told((1..=100).map(|k| 2 * k).collect());
+        let plan = |need, smallest, pace| Round::plan([&t0, &t1], need, smallest, pace).unwrap();
+        let free = Round {
+            bound: 40,
+            below: [40, 20],
+            share: [80, 40],
+        };
+        assert_eq!(plan(120, 10, None), free);
+        let capped = |share| Round { share, ..free };
+        let pace = |removed, below| Some(Pace { removed, below });
+        // Each is expected to remove half its entries: half 1's 10 caps both.
+        assert_eq!(plan(120, 10, pace(1, 2)), capped([10, 10]));
+        // Within the last eighth of the work, both run to the bound.
+        assert_eq!(plan(120, 20, pace(1, 2)), free);
+        // A round is never capped below half the smallest.
+        assert_eq!(plan(120, 10, pace(1, 100)), capped([5, 5]));
     }
 
     /// Up to the seam the halves collapse as one queue would, so the error reached stays near
