@@ -636,18 +636,19 @@ pub(super) fn collapse_by_halves<'o>(
         put_back(s, cut, h, &mut lines);
     }
     s.lines = lines;
-    // The edges with a frozen end, priced in the whole: the vertices' two halves by index side
-    // by side, in their order, each finding neighbours through marks of its own (the whole's
+    // The edges with a frozen end, priced in the whole: the frozen vertices' two halves side by
+    // side, in their order, each finding neighbours through marks of its own (the whole's
     // are this thread's: shared, they made one run in thirty differ from the others on the
-    // bunny).
+    // bunny). Halved by count, not by index: on fandisk the lower indices' half took four fifths
+    // of the work.
     let whole: &State = s;
-    let frozen_entries = |vs: std::ops::Range<u32>| {
+    let frozen: Vec<u32> = (0..whole.v.len() as u32)
+        .filter(|&v| cut.frozen[v as usize] && !whole.vt[v as usize].is_empty())
+        .collect();
+    let frozen_entries = |vs: &[u32]| {
         let marks = Marks::new(whole.v.len());
         let mut out = Vec::new();
-        for v in vs {
-            if !cut.frozen[v as usize] || whole.vt[v as usize].is_empty() {
-                continue;
-            }
+        for &v in vs {
             for x in whole.neighbours_by(v, &marks) {
                 if !cut.frozen[x as usize] || v < x {
                     out.extend(lim.entry(whole, v, x));
@@ -656,12 +657,8 @@ pub(super) fn collapse_by_halves<'o>(
         }
         out
     };
-    let nv = whole.v.len() as u32;
-    let (low, high) = both(
-        true,
-        || frozen_entries(0..nv / 2),
-        || frozen_entries(nv / 2..nv),
-    );
+    let (first, second) = frozen.split_at(frozen.len() / 2);
+    let (low, high) = both(true, || frozen_entries(first), || frozen_entries(second));
     entries.extend(low);
     entries.extend(high);
     (cancelled, entries)
