@@ -452,6 +452,21 @@ impl Round {
             share,
         })
     }
+
+    /// Each half's goal, its count `before` the round less its share.
+    fn goals(&self, before: [usize; 2]) -> [usize; 2] {
+        [0, 1].map(|h| before[h].saturating_sub(self.share[h]))
+    }
+
+    /// The pace of the halves that stopped short of their goals (at the bound), from their
+    /// counts `before` and `after` the round; None where both reached their goals.
+    fn pace(&self, before: [usize; 2], after: [usize; 2]) -> Option<Pace> {
+        let goals = self.goals(before);
+        let ran = (0..2).filter(|&h| after[h] > goals[h]);
+        let removed = ran.clone().map(|h| (before[h] - after[h]) as u64).sum();
+        let below: u64 = ran.map(|h| self.below[h] as u64).sum();
+        (below > 0).then_some(Pace { removed, below })
+    }
 }
 
 /// The key at or below which about `wanted` of the entries the samples stand for lie (the
@@ -545,31 +560,21 @@ pub(super) fn collapse_by_halves<'o>(
             if need < smallest_round {
                 break;
             }
-            let Some(Round {
-                bound,
-                below,
-                share,
-            }) = Round::plan([&told0, &told1], need, smallest_round, pace)
-            else {
+            let Some(round) = Round::plan([&told0, &told1], need, smallest_round, pace) else {
                 break;
             };
-            let before = (told0.count, told1.count);
-            let l0 = Limits {
-                goal: before.0.saturating_sub(share[0]),
-                bound,
+            let before = [told0.count, told1.count];
+            let [l0, l1] = round.goals(before).map(|goal| Limits {
+                goal,
+                bound: round.bound,
                 ..*lim
-            };
-            let l1 = Limits {
-                goal: before.1.saturating_sub(share[1]),
-                bound,
-                ..*lim
-            };
+            });
             if here.is_none() && ask.send(Some(l1)).is_err() {
                 break;
             }
             told0 = h0.round(&l0, &mut |c| {
                 // The other half is taken to keep pace.
-                let estimate = left.saturating_sub(2 * (before.0 - c));
+                let estimate = left.saturating_sub(2 * (before[0] - c));
                 if keep_going(estimate.max(lim.goal)) && !stop.load(Relaxed) {
                     return true;
                 }
@@ -581,29 +586,11 @@ pub(super) fn collapse_by_halves<'o>(
                 cancelled = true;
                 break;
             }
-            if (told0.count, told1.count) == before {
+            let after = [told0.count, told1.count];
+            if after == before {
                 break;
             }
-            // The pace of the halves that stopped short of their shares, at the bound.
-            let mut ran = Pace {
-                removed: 0,
-                below: 0,
-            };
-            for (h, (from, after, goal)) in [
-                (before.0, told0.count, l0.goal),
-                (before.1, told1.count, l1.goal),
-            ]
-            .into_iter()
-            .enumerate()
-            {
-                if after > goal {
-                    ran.removed += (from - after) as u64;
-                    ran.below += below[h] as u64;
-                }
-            }
-            if ran.below > 0 {
-                pace = Some(ran);
-            }
+            pace = round.pace(before, after).or(pace);
         }
         drop(ask);
         let entries0 = h0.whole_entries(lim);
