@@ -327,6 +327,14 @@ impl State<'_> {
         Ok(())
     }
 
+    /// Whether normal `n` of a triangle of the merged vertex (which gathers `gkr`) and corners
+    /// `x`, `y` faces along the orientation gathered at its corners.
+    #[inline(always)]
+    fn faces_gathered(&self, n: [f64; 3], gkr: [f32; 3], x: u32, y: u32) -> bool {
+        let (gx, gy) = (self.v[x as usize].gathered, self.v[y as usize].gathered);
+        faces_along(n, [0, 1, 2].map(|i| gkr[i] + gx[i] + gy[i]))
+    }
+
     /// Triangle `t` of `c`'s fan seen from `c`: its far edge's corners (x, y) in the
     /// triangle's order; None where it holds `other` (and dies when the edge (c, other)
     /// collapses).
@@ -390,8 +398,7 @@ impl State<'_> {
         // be far from its slot's triangle: the orientations gathered at its corners (on the
         // bunny with creases held, to a hundredth, two faces instead of three face the back of
         // the input triangle nearest them).
-        let (gx, gy) = (self.v[x as usize].gathered, self.v[y as usize].gathered);
-        if !faces_along(new, [0, 1, 2].map(|i| gkr[i] + gx[i] + gy[i])) {
+        if !self.faces_gathered(new, gkr, x, y) {
             return false;
         }
         // Most triangles are clear of the shape guard's bound by their area.
@@ -431,10 +438,9 @@ impl State<'_> {
         let (u, v) = (sub(px, pc), sub(py, pc));
         let n = cross(u, v);
         let nn = dot(n, n);
-        let (gx, gy) = (self.v[x as usize].gathered, self.v[y as usize].gathered);
         // False for a NaN normal too.
         let passes = super::caps::apart_squared(nn, dot(u, u), dot(v, v))
-            && faces_along(n, [0, 1, 2].map(|i| gkr[i] + gx[i] + gy[i]));
+            && self.faces_gathered(n, gkr, x, y);
         debug_assert_eq!(
             passes,
             self.turned(c, other, t, pc, gkr, &mut Ring::new()),
