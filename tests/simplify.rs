@@ -764,6 +764,50 @@ fn remeshing_evens_the_edges_and_keeps_the_surface() {
     );
 }
 
+/// The smallest angle of each triangle of `m`, degrees, by the sine and cosine at each corner.
+fn smallest_angles(m: &umesh::TriMesh) -> Vec<f64> {
+    m.triangles()
+        .iter()
+        .map(|t| {
+            let p = t.map(|v| m.point3(v as usize));
+            (0..3)
+                .map(|i| {
+                    let (a, b, c) = (p[i], p[(i + 1) % 3], p[(i + 2) % 3]);
+                    let u = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
+                    let v = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
+                    let n = [
+                        u[1] * v[2] - u[2] * v[1],
+                        u[2] * v[0] - u[0] * v[2],
+                        u[0] * v[1] - u[1] * v[0],
+                    ];
+                    let sin = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
+                    sin.atan2(u[0] * v[0] + u[1] * v[1] + u[2] * v[2])
+                        .to_degrees()
+                })
+                .fold(f64::INFINITY, f64::min)
+        })
+        .collect()
+}
+
+/// A swap across three vertices of a straight feature line (which the splits make) passed on
+/// its normal's rounding, and the next split put two vertices an ulp apart: the bunny with
+/// its scan's creases held had triangles of angle 0 after one round.
+#[test]
+fn remeshing_makes_no_triangle_on_a_line() {
+    let m = mesh("stanford-bunny");
+    let (mut sum, mut count) = (0.0, 0);
+    for t in m.triangles() {
+        for i in 0..3 {
+            let (a, b) = (m.point3(t[i] as usize), m.point3(t[(i + 1) % 3] as usize));
+            sum += ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt();
+            count += 1;
+        }
+    }
+    let r = umesh::optimize::remesh(&m, sum / count as f64, 1, 40.0).unwrap();
+    let flat = smallest_angles(&r).iter().filter(|&&a| a < 1e-6).count();
+    assert_eq!(flat, 0, "triangles within rounding of a line");
+}
+
 #[test]
 fn vertex_removal_keeps_input_vertices_and_the_boundary() {
     for name in ["stanford-bunny", "fandisk", "rocker-arm"] {

@@ -21,6 +21,21 @@ pub fn cross(a: P3, b: P3) -> P3 {
     ]
 }
 
+/// Whether the cross product `n` of sides `u` and `v` from one corner, as rounded, is too long
+/// for the three corners to be on one line (for points on a line each of its components is a
+/// rounding error, a few units in the last place of the product of the sides' lengths; the
+/// bound here is some hundred thousand times that). A filter in front of the exact test: it
+/// only ever answers that they are not.
+pub fn apart(n: [f64; 3], u: [f64; 3], v: [f64; 3]) -> bool {
+    apart_squared(dot(n, n), dot(u, u), dot(v, v))
+}
+
+/// [`apart`] from the squared lengths of the cross product and of the sides.
+#[inline]
+pub fn apart_squared(nn: f64, uu: f64, vv: f64) -> bool {
+    nn > 1e-24 * uu * vv
+}
+
 /// The dot product.
 #[inline]
 pub fn dot(a: P3, b: P3) -> f64 {

@@ -8,7 +8,7 @@
 
 use crate::error::{Error, Result};
 use crate::geom::predicates::{incircle, orient2d};
-use crate::geom::vec3::{P3, cross, dot, is_crease, min_angle, norm, sub};
+use crate::geom::vec3::{P3, apart, cross, dot, is_crease, min_angle, norm, sub};
 use crate::mesh::{NONE, TriMesh};
 
 /// What a swap must lower.
@@ -127,14 +127,15 @@ pub fn swap_edges(
                 }
             } else {
                 let (o1, o2) = (normal(&tris, t1), normal(&tris, t2));
-                let (n1, n2) = (
-                    cross(sub(pa, pc), sub(pd, pc)),
-                    cross(sub(pb, pd), sub(pc, pd)),
-                );
-                let ok = |n: P3, o: P3| {
-                    let (ln, lo) = (norm(n), norm(o));
-                    ln > 0.0 && dot(n, o) > cos_dev * ln * lo
-                };
+                let (u1, v1, u2, v2) = (sub(pa, pc), sub(pd, pc), sub(pb, pd), sub(pc, pd));
+                let (n1, n2) = (cross(u1, v1), cross(u2, v2));
+                // A normal within rounding of zero points anywhere: a swap across a straight
+                // feature line's three vertices (which remeshing makes, splitting it) passed
+                // on its rounding, and the next split put two vertices an ulp apart.
+                if !(apart(n1, u1, v1) && apart(n2, u2, v2)) {
+                    continue;
+                }
+                let ok = |n: P3, o: P3| dot(n, o) > cos_dev * norm(n) * norm(o);
                 if !(ok(n1, o1) && ok(n1, o2) && ok(n2, o1) && ok(n2, o2)) {
                     continue;
                 }

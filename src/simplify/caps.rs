@@ -7,23 +7,9 @@
 //! and orientation that cover the same surface, so nothing of the geometry changes.
 
 use crate::geom::predicates::collinear;
-use crate::geom::vec3::dot;
 use crate::mesh::TriMesh;
 
-/// Whether the cross product `n` of sides `u` and `v` from one corner, as rounded, is too long
-/// for the three corners to be on one line (for points on a line each of its components is a
-/// rounding error, a few units in the last place of the product of the sides' lengths; the
-/// bound here is some hundred thousand times that). A filter in front of the exact test: it
-/// only ever answers that they are not.
-pub(super) fn apart(n: [f64; 3], u: [f64; 3], v: [f64; 3]) -> bool {
-    apart_squared(dot(n, n), dot(u, u), dot(v, v))
-}
-
-/// [`apart`] from the squared lengths of the cross product and of the sides.
-#[inline]
-pub(super) fn apart_squared(nn: f64, uu: f64, vv: f64) -> bool {
-    nn > 1e-24 * uu * vv
-}
+pub(super) use crate::geom::vec3::{apart, apart_squared};
 
 /// Whether `c` lies strictly between `a` and `b`, all three exactly on one line.
 fn strictly_between(a: [f64; 3], b: [f64; 3], c: [f64; 3]) -> bool {
