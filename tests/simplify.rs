@@ -808,6 +808,62 @@ fn remeshing_makes_no_triangle_on_a_line() {
     assert_eq!(flat, 0, "triangles within rounding of a line");
 }
 
+/// The octahedron with one apex moved onto the other: a closed sheet covered twice, once each
+/// way, whose corners' gathered orientations cancel to rounding. Its simplification and its
+/// remeshing come out closed and of its genus (and the debug build's checks of the result
+/// allow for that rounding).
+#[test]
+fn a_sheet_covered_twice_simplifies_and_remeshes() {
+    let mut c = vec![
+        1.1463894807324515,
+        0.0,
+        0.0,
+        -0.8932993065980789,
+        0.0,
+        0.0,
+        0.0,
+        0.8693181911167089,
+        0.0,
+        0.0,
+        -0.9659136330682492,
+        0.0,
+        0.0,
+        0.0,
+        0.8,
+        0.0,
+        0.0,
+        -0.8089058641633341,
+    ];
+    c[14] = c[17];
+    let t = vec![
+        [0, 2, 4],
+        [2, 1, 4],
+        [1, 3, 4],
+        [3, 0, 4],
+        [2, 0, 5],
+        [1, 2, 5],
+        [3, 1, 5],
+        [0, 3, 5],
+    ];
+    let m = umesh::TriMesh::new(3, c, t).unwrap();
+    let o = SimplifyOptions {
+        target_triangles: 4,
+        area_weighted: true,
+        min_angle_deg: 20.0,
+        ..Default::default()
+    };
+    let s = simplify(&m, &o).unwrap().mesh;
+    let r = umesh::optimize::remesh(&m, 2.1, 3, 0.0).unwrap();
+    let t0 = umesh::topology(&m);
+    for out in [s, r] {
+        let t1 = umesh::topology(&out);
+        assert_eq!(
+            (t1.genus, t1.num_boundary_loops, t1.is_manifold),
+            (t0.genus, 0, true)
+        );
+    }
+}
+
 #[test]
 fn vertex_removal_keeps_input_vertices_and_the_boundary() {
     for name in ["stanford-bunny", "fandisk", "rocker-arm"] {

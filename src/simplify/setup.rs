@@ -89,6 +89,22 @@ pub(super) struct Prepared {
     pub(super) maybe_caps: Vec<u32>,
 }
 
+/// The normal (unnormalised, in the corners' order) of the triangle of corners `p`, from the
+/// corner across its longest side, and whether it is [`apart`](super::caps::apart) there.
+fn normal_across_longest(p: [[f64; 3]; 3]) -> ([f64; 3], bool) {
+    let side = |i: usize| sub(p[(i + 2) % 3], p[(i + 1) % 3]);
+    let length = |i: usize| {
+        let s = side(i);
+        dot(s, s)
+    };
+    let i = (0..3)
+        .max_by(|&a, &b| length(a).total_cmp(&length(b)))
+        .unwrap_or(0);
+    let (u, v) = (sub(p[(i + 1) % 3], p[i]), sub(p[(i + 2) % 3], p[i]));
+    let n = cross(u, v);
+    (n, super::caps::apart(n, u, v))
+}
+
 /// The positions, triangles and normals of `mesh`; on all threads when `parallel` and the mesh
 /// is large.
 pub(super) fn prepare(mesh: &TriMesh, parallel: bool) -> Prepared {
@@ -109,7 +125,15 @@ pub(super) fn prepare(mesh: &TriMesh, parallel: bool) -> Prepared {
             let (u, v) = (sub(pos[tri[1] as usize], p0), sub(pos[tri[2] as usize], p0));
             *n = cross(u, v);
             if !super::caps::apart(*n, u, v) {
-                caps.push((first + t) as u32);
+                // From a corner with two long sides the product may be all rounding (a needle
+                // whose other two corners are an ulp apart, as remeshing made one, had its
+                // normal turned 100 degrees); from the corner across the longest side it is
+                // as exact as it gets.
+                let (best, apart) = normal_across_longest(tri.map(|c| pos[c as usize]));
+                *n = best;
+                if !apart {
+                    caps.push((first + t) as u32);
+                }
             }
         }
         caps
@@ -557,6 +581,34 @@ pub(super) fn map_edges<T: Send>(
 mod tests {
     use super::*;
     use crate::simplify::test_meshes::{grid, octahedron};
+
+    /// A needle whose two near corners are an ulp apart (as remeshing once made one) has its
+    /// normal from the corner across its long sides: each component's sign is the exact
+    /// orientation of the corners projected across that axis. From its far corner, the
+    /// product was rounding alone and pointed some 100 degrees away.
+    #[test]
+    fn a_needle_has_its_normal_from_its_near_corners() {
+        use crate::geom::predicates::orient2d;
+        let far = [0.5886783697149283, -0.084360705062684, 0.15569322304764693];
+        let near = [
+            0.36851363580512764,
+            -0.168721410125368,
+            -0.023647337258015474,
+        ];
+        let nearer = [
+            0.3685136358051277,
+            -0.16872141012536798,
+            -0.023647337258015433,
+        ];
+        let c = [far, near, nearer].concat();
+        let m = TriMesh::new(3, c, vec![[0, 1, 2]]).unwrap();
+        let n = prepare(&m, false).normals[0];
+        let p = [far, near, nearer];
+        for (axis, (i, j)) in [(1, 2), (2, 0), (0, 1)].into_iter().enumerate() {
+            let o = orient2d([p[0][i], p[0][j]], [p[1][i], p[1][j]], [p[2][i], p[2][j]]);
+            assert_eq!(n[axis].signum(), o.signum(), "component {axis} of {n:?}");
+        }
+    }
 
     /// Without creases, the lines' walk meets the boundary edges the edges' walk meets, in the
     /// same order (the quadrics are summed in it); with creases, every edge.

@@ -506,11 +506,13 @@ pub(super) fn faces_along_gathered(s: &State) -> bool {
             .max_by(|x, y| x.0.total_cmp(&y.0))
             .map_or([0.0; 3], |(_, n)| n)
             .map(|x| x as f32);
-        let g = tri.map(|v| s.v[v as usize].gathered);
-        let g = [0, 1, 2].map(|i| g[0][i] + g[1][i] + g[2][i]);
+        let gs = tri.map(|v| s.v[v as usize].gathered);
+        let g = [0, 1, 2].map(|i| gs[0][i] + gs[1][i] + gs[2][i]);
         let d = n[0] * g[0] + n[1] * g[1] + n[2] * g[2];
-        let scale =
-            (n.iter().map(|x| x * x).sum::<f32>() * g.iter().map(|x| x * x).sum::<f32>()).sqrt();
-        d >= -1e-5 * scale
+        // The sum's rounding is relative to its terms, not to itself: where the corners'
+        // orientations cancel (a sheet covered twice, once each way), the sum is rounding
+        // alone, and its sign follows the order of the terms.
+        let length = |v: [f32; 3]| v.iter().map(|x| x * x).sum::<f32>().sqrt();
+        d >= -1e-5 * length(n) * gs.iter().map(|&v| length(v)).sum::<f32>()
     })
 }
