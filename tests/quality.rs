@@ -576,3 +576,146 @@ fn smoothing_raises_the_mean_angle_and_keeps_every_bound() {
         }
     }
 }
+
+/// Refinement of `pslg` with crossings split to `min_angle_deg` (and the area bounds given),
+/// under a budget far beyond what it needs: it must end on its own, every triangle
+/// counter-clockwise, no two of its vertices at one place.
+fn ends_whole(pslg: &umesh::refine::Pslg, convex_hull: bool, q: &QualityOptions) -> usize {
+    let co = CdtOptions {
+        convex_hull,
+        ..Default::default()
+    };
+    let r = refine_pslg(pslg, &co, q).unwrap();
+    assert_eq!(r.outcome, Outcome::Complete, "{} points added", r.num_added);
+    let m = &r.cdt.mesh;
+    assert_eq!(m.first_non_ccw_triangle(), None);
+    // Of the vertices triangles use (an input point's duplicates stay, unused).
+    let mut used: Vec<u32> = m.triangles().iter().flatten().copied().collect();
+    used.sort_unstable();
+    used.dedup();
+    let mut at: Vec<[u64; 2]> = used
+        .iter()
+        .map(|&v| m.point(v as usize))
+        .map(|p| [p[0].to_bits(), p[1].to_bits()])
+        .collect();
+    at.sort_unstable();
+    at.dedup();
+    assert_eq!(at.len(), used.len(), "two vertices at one place");
+    r.num_added
+}
+
+/// Three segments through one point, two of them within rounding of one line (their points
+/// jittered by some 1e-14): the two encroached on each other's pieces all along, each split
+/// making the next, until memory ran out; and the coordinates' rounding gave no size floor.
+#[test]
+fn segments_within_rounding_of_one_line_end() {
+    let pslg = umesh::refine::Pslg {
+        points: vec![
+            [0.20000000000000778, 0.30000000000000293],
+            [0.5000000000000092, 0.20000000000000173],
+            [0.400000000000001, 0.5000000000000031],
+            [0.10000000000000911, 0.5000000000000084],
+            [0.5000000000000037, 0.20000000000000104],
+            [0.3000000000000086, 0.4000000000000028],
+            [0.1000000000000087, 4.9462237788242796e-15],
+            [0.5000000000000052, 0.40000000000000435],
+            [0.10000000000000671, 0.3000000000000044],
+            [5.441954561288491e-15, 0.5000000000000067],
+            [0.3000000000000018, 2.251940844102202e-15],
+            [0.3000000000000046, 0.20000000000000925],
+            [0.40000000000000774, 0.3000000000000042],
+            [0.10000000000000511, 0.5000000000000048],
+            [0.30000000000000515, 6.780609744875501e-15],
+            [0.3000000000000023, 0.5000000000000075],
+            [0.10000000000000984, 0.40000000000000047],
+            [0.30000000000000426, 0.10000000000000937],
+        ],
+        segments: vec![
+            [3, 15],
+            [12, 0],
+            [3, 0],
+            [15, 0],
+            [17, 13],
+            [10, 12],
+            [1, 6],
+            [2, 8],
+        ],
+        regions: vec![umesh::refine::Region {
+            point: [0.15879206689300113, 0.2712497294723785],
+            attribute: 2.0,
+            max_area: 0.0005,
+        }],
+        ..Default::default()
+    };
+    let q = QualityOptions {
+        min_angle_deg: 10.0,
+        max_area: 0.0072,
+        max_steiner: Some(200_000),
+        smoothing_passes: 1,
+        ..Default::default()
+    };
+    assert!(ends_whole(&pslg, false, &q) < 1000);
+}
+
+/// A segment given twice (its end and that end's duplicate) was recovered twice, the second
+/// walk finding the first's crossings again a unit in the last place off: two vertices an ulp
+/// apart, the concentric shells put a point on each copy at one place, and a triangle with two
+/// corners there came out turned over.
+#[test]
+fn a_segment_given_twice_is_recovered_once() {
+    let pslg = umesh::refine::Pslg {
+        points: vec![
+            [1.0, 4.0],
+            [3.0, 3.0],
+            [2.0, 2.0],
+            [3.0, 3.0],
+            [4.0, 0.0],
+            [4.0, 3.0],
+            [4.0, 4.0],
+            [0.0, 0.0],
+            [3.0, 4.0],
+            [1.0, 3.0],
+            [0.0, 0.0],
+            [0.0, 4.0],
+            [1.0, 4.0],
+            [0.0, 0.0],
+            [3.0, 1.0],
+            [4.0, 3.0],
+            [1.0, 4.0],
+            [2.0, 0.0],
+            [4.0, 3.0],
+            [0.0, 2.0],
+            [1.0, 0.0],
+            [2.0, 4.0],
+            [3.0, 1.0],
+            [3.0, 4.0],
+            [1.0, 1.0],
+            [2.0, 1.0],
+        ],
+        segments: vec![
+            [8, 13],
+            [5, 25],
+            [8, 20],
+            [2, 4],
+            [14, 15],
+            [24, 18],
+            [25, 0],
+            [20, 18],
+            [12, 25],
+        ],
+        holes: vec![[0.24171205389298012, 0.0838229077415431]],
+        ..Default::default()
+    };
+    for convex_hull in [false, true] {
+        for no_boundary_steiner in [false, true] {
+            let q = QualityOptions {
+                min_angle_deg: 20.0,
+                max_steiner: Some(200_000),
+                no_boundary_steiner,
+                smoothing_passes: 2,
+                ..Default::default()
+            };
+            ends_whole(&pslg, convex_hull, &q);
+        }
+    }
+}

@@ -481,12 +481,17 @@ pub(crate) fn build(pslg: &Pslg, options: &CdtOptions) -> Result<Built> {
     };
     b.rebuild_vt();
 
-    // Pieces still to recover: (from, to, input segment).
+    // Pieces still to recover: (from, to, input segment). A segment given twice (its ends, or
+    // their duplicates, either way round) is recovered once, as the first: the second, walked
+    // across the first's crossings, found them again a unit in the last place off, and the
+    // two copies' pieces made triangles of rounding's width.
+    let mut seen = std::collections::HashSet::new();
     let mut work: VecDeque<(u32, u32, u32)> = pslg
         .segments
         .iter()
         .enumerate()
         .map(|(s, seg)| (canon(seg[0]), canon(seg[1]), s as u32))
+        .filter(|&(a, b, _)| seen.insert((a.min(b), a.max(b))))
         .collect();
     let mut steiner = 0usize;
     loop {

@@ -94,6 +94,10 @@ pub struct Refined {
 /// The segment index recorded for hull edges that bound a convex-hull domain.
 pub const HULL_EDGE: u32 = u32::MAX;
 
+/// The size floor's least, relative to the largest coordinate's magnitude: 2^-40, some four
+/// thousand units in the last place.
+const RESOLVED: f64 = 1.0 / (1u64 << 40) as f64;
+
 struct Refiner<'a> {
     /// The edge length wanted at a point; triangles with more area than the equilateral one
     /// of that edge are refined.
@@ -498,10 +502,15 @@ impl Refiner<'_> {
     }
 
     /// Whether the constrained edge of half-edge h has a vertex in its diametral circle
-    /// (an apex of its triangles strictly inside).
+    /// (an apex of its triangles strictly inside), farther than the size floor from its line.
+    /// Nearer, splitting does not end: two segments within rounding of one line, crossing
+    /// once, encroached on each other's pieces all along, each split making the next, down to
+    /// the floor (a jittered PSLG took points until memory ran out).
     fn encroached(&self, h: u32) -> bool {
         let (a, b) = (self.p(self.b.t.vert(h)), self.p(self.b.t.vert(next(h))));
-        let inside = |q: [f64; 2]| in_diametral_circle(q, a, b);
+        let off_line = self.floor * (b[0] - a[0]).hypot(b[1] - a[1]);
+        let inside =
+            |q: [f64; 2]| in_diametral_circle(q, a, b) && orient2d(a, b, q).abs() >= off_line;
         let g = self.b.t.twin[h as usize];
         inside(self.p(self.b.t.vert(prev(h))))
             || (g != NONE && inside(self.p(self.b.t.vert(prev(g)))))
@@ -933,7 +942,14 @@ pub fn refine_pslg_with(
         .chain([q.max_area])
         .filter(|&a| a > 0.0)
         .fold(f64::INFINITY, f64::min);
-    let floor = (shortest / 64.0).min(smallest_bound.sqrt() / 16.0);
+    // Nor may it go below what the coordinates resolve: some four thousand units in their last
+    // place. Two segments within rounding of one line (or of a point) would otherwise ask for
+    // points along their whole length at the width between them: a jittered PSLG with two such
+    // segments a hundred-millionth of a millionth apart took points until memory ran out.
+    let magnitude = b.t.pts.iter().fold(0.0f64, |m, &c| m.max(c.abs()));
+    let floor = (shortest / 64.0)
+        .min(smallest_bound.sqrt() / 16.0)
+        .max(RESOLVED * magnitude);
     let mut segment_vertex = vec![false; b.t.pts.len() / 2];
     for &(x, y) in b.constrained.keys() {
         segment_vertex[x as usize] = true;
