@@ -719,3 +719,49 @@ fn a_segment_given_twice_is_recovered_once() {
         }
     }
 }
+
+/// Points in clusters some 1e-13 across at a square's corners: a segment and a hull edge along
+/// one side lay within rounding of one line, and each sliver between them (above the size floor
+/// in its sides, not in its height) put its circumcentre beyond one of them, asking for the next
+/// split, until memory ran out. A triangle lower than the floor is left.
+#[test]
+fn slivers_lower_than_the_floor_are_left() {
+    let pslg = umesh::refine::Pslg {
+        points: vec![
+            [3.700000000000002, 3.70000000000015],
+            [3.700000000000324, 3.7000000000003626],
+            [3.7000000000002657, 2.3328298818464902e-14],
+            [1.2629470828418417e-13, 1.4966712825974943e-14],
+            [3.700000000000259, 2.613448819177068e-13],
+            [1.0579544888542734e-13, 3.7000000000002062],
+            [1.0698287166836266e-14, 3.700000000000185],
+            [3.7000000000001836, 3.7000000000001627],
+            [3.7000000000002515, 3.70000000000015],
+            [2.4926189376267516e-13, 3.700000000000144],
+            [3.7000000000002853, 3.700000000000319],
+            [3.7000000000002777, 3.070908577401731e-13],
+            [3.70000000000003, 3.7000000000002244],
+            [2.3947346933706965e-13, 9.021022155699222e-16],
+            [1.5680710791073331e-13, 3.520279124809038e-13],
+            [3.7000000000000957, 2.8132711802046414e-13],
+            [3.7000000000003026, 3.700000000000172],
+            [2.3136811338181535e-13, 3.700000000000296],
+            [3.7000000000000135, 3.7000000000003377],
+        ],
+        segments: vec![[11, 17], [6, 12], [4, 2], [3, 4]],
+        regions: vec![umesh::refine::Region {
+            point: [1.2038867241675826, 2.888349255157712],
+            attribute: 2.0,
+            max_area: 0.6845,
+        }],
+        ..Default::default()
+    };
+    let q = QualityOptions {
+        min_angle_deg: 20.0,
+        max_area: 1.0952,
+        max_steiner: Some(200_000),
+        smoothing_passes: 1,
+        ..Default::default()
+    };
+    assert!(ends_whole(&pslg, true, &q) < 1000);
+}

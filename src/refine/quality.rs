@@ -309,9 +309,21 @@ impl Refiner<'_> {
         d2(a, b).min(d2(b, c)).min(d2(c, a))
     }
 
+    /// Whether triangle t is lower than the size floor over its longest side: a sliver between
+    /// two segments within rounding of one line (a segment and a hull edge some 1e-13 apart
+    /// along a side 3.7 long took points until memory ran out), whose circumcentre only asks for
+    /// the next split of one of them.
+    fn below_floor(&self, t: u32) -> bool {
+        let [a, b, c] = self.corners(t);
+        let d2 = |p: [f64; 2], q: [f64; 2]| (p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2);
+        let longest = d2(a, b).max(d2(b, c)).max(d2(c, a)).sqrt();
+        orient2d(a, b, c).abs() < self.floor * longest
+    }
+
     /// A bad triangle that refinement leaves alone.
     fn unfixable(&self, t: u32) -> bool {
         self.shortest_edge_squared(t) < self.floor * self.floor
+            || self.below_floor(t)
             || self.in_small_input_angle(t)
             || self.in_shell_of_small_angle(t)
     }
