@@ -520,9 +520,10 @@ impl Refiner<'_> {
     /// the floor (a jittered PSLG took points until memory ran out).
     fn encroached(&self, h: u32) -> bool {
         let (a, b) = (self.p(self.b.t.vert(h)), self.p(self.b.t.vert(next(h))));
-        let off_line = self.floor * (b[0] - a[0]).hypot(b[1] - a[1]);
-        let inside =
-            |q: [f64; 2]| in_diametral_circle(q, a, b) && orient2d(a, b, q).abs() >= off_line;
+        let inside = |q: [f64; 2]| {
+            in_diametral_circle(q, a, b)
+                && orient2d(a, b, q).abs() >= self.floor * (b[0] - a[0]).hypot(b[1] - a[1])
+        };
         let g = self.b.t.twin[h as usize];
         inside(self.p(self.b.t.vert(prev(h))))
             || (g != NONE && inside(self.p(self.b.t.vert(prev(g)))))

@@ -9,8 +9,6 @@
 use crate::geom::predicates::collinear;
 use crate::mesh::TriMesh;
 
-pub(super) use crate::geom::vec3::{apart, apart_squared};
-
 /// Whether `c` lies strictly between `a` and `b`, all three exactly on one line.
 fn strictly_between(a: [f64; 3], b: [f64; 3], c: [f64; 3]) -> bool {
     // On the line through distinct a and b, c is inside the segment where each coordinate lies
@@ -31,7 +29,7 @@ fn holding(tris: &[[u32; 3]], fan: &[u32], v: u32) -> Vec<u32> {
 }
 
 /// `mesh` with every cap that can be flipped flipped (see the module), or None when it has
-/// none; `maybe` are the triangles [`apart`] could not rule out (the others are no caps). A cap
+/// none; `maybe` are the triangles [`apart`](crate::geom::vec3::apart) could not rule out (the others are no caps). A cap
 /// stays where its long side is a boundary or non-manifold edge, where the triangle across is
 /// degenerate too or turns the other way, or where its middle corner is joined to the vertex
 /// across already. Triangle slots keep their number: the cap's and its neighbour's hold the two

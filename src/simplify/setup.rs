@@ -90,7 +90,7 @@ pub(super) struct Prepared {
 }
 
 /// The normal (unnormalised, in the corners' order) of the triangle of corners `p`, from the
-/// corner across its longest side, and whether it is [`apart`](super::caps::apart) there.
+/// corner across its longest side, and whether it is [`apart`](crate::geom::vec3::apart) there.
 fn normal_across_longest(p: [[f64; 3]; 3]) -> ([f64; 3], bool) {
     let side = |i: usize| sub(p[(i + 2) % 3], p[(i + 1) % 3]);
     let length = |i: usize| {
@@ -102,7 +102,7 @@ fn normal_across_longest(p: [[f64; 3]; 3]) -> ([f64; 3], bool) {
         .unwrap_or(0);
     let (u, v) = (sub(p[(i + 1) % 3], p[i]), sub(p[(i + 2) % 3], p[i]));
     let n = cross(u, v);
-    (n, super::caps::apart(n, u, v))
+    (n, crate::geom::vec3::apart(n, u, v))
 }
 
 /// The positions, triangles and normals of `mesh`; on all threads when `parallel` and the mesh
@@ -124,7 +124,7 @@ pub(super) fn prepare(mesh: &TriMesh, parallel: bool) -> Prepared {
             let p0 = pos[tri[0] as usize];
             let (u, v) = (sub(pos[tri[1] as usize], p0), sub(pos[tri[2] as usize], p0));
             *n = cross(u, v);
-            if !super::caps::apart(*n, u, v) {
+            if !crate::geom::vec3::apart(*n, u, v) {
                 // From a corner with two long sides the product may be all rounding (a needle
                 // whose other two corners are an ulp apart, as remeshing made one, had its
                 // normal turned 100 degrees); from the corner across the longest side it is

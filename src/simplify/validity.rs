@@ -385,7 +385,7 @@ impl State<'_> {
         // A new normal within rounding of zero has no direction to check: the triangle is
         // degenerate as far as these tests can tell.
         if ln.is_nan()
-            || !super::caps::apart_squared(nn, uu, vv)
+            || !crate::geom::vec3::apart_squared(nn, uu, vv)
             || dot(new, old) <= self.cos_dev * ln * lo
         {
             return false;
@@ -439,7 +439,7 @@ impl State<'_> {
         let n = cross(u, v);
         let nn = dot(n, n);
         // False for a NaN normal too.
-        let passes = super::caps::apart_squared(nn, dot(u, u), dot(v, v))
+        let passes = crate::geom::vec3::apart_squared(nn, dot(u, u), dot(v, v))
             && self.faces_gathered(n, gkr, x, y);
         debug_assert_eq!(
             passes,
