@@ -86,7 +86,16 @@ fn nested_area(ls: &[Vec<[f64; 2]>]) -> f64 {
         .sum()
 }
 
-fn check_cdt(p: &Pslg, o: &CdtOptions, what: &str) -> umesh::refine::cdt::Cdt {
+/// The triangulation of `p` is constrained Delaunay (exactly), with no triangle turned over;
+/// its constrained edges.
+fn constrained_delaunay(
+    p: &Pslg,
+    o: &CdtOptions,
+    what: &str,
+) -> (
+    umesh::refine::cdt::Cdt,
+    std::collections::HashSet<(u32, u32)>,
+) {
     let c = triangulate_pslg(p, o).unwrap();
     let cons: std::collections::HashSet<(u32, u32)> =
         c.constrained_edges.iter().map(|e| (e[0], e[1])).collect();
@@ -100,6 +109,11 @@ fn check_cdt(p: &Pslg, o: &CdtOptions, what: &str) -> umesh::refine::cdt::Cdt {
         (0, 0, 0),
         "{what}"
     );
+    (c, cons)
+}
+
+fn check_cdt(p: &Pslg, o: &CdtOptions, what: &str) -> umesh::refine::cdt::Cdt {
+    let (c, _) = constrained_delaunay(p, o, what);
     // Every segment: its pieces are edges of the output, lie on it and add up to its length.
     let canon = |v: u32| {
         if c.duplicate_of[v as usize] == u32::MAX {
@@ -326,4 +340,201 @@ fn regions_and_bad_input() {
     let mut bad = p;
     bad.points[2][1] = f64::NAN;
     assert!(failure(&bad).contains("point 2"));
+}
+
+/// Segments along one line, their points on a 3.7 lattice (so off it by rounding), overlapping
+/// and crossing others there: the crossings of pieces along the line were computed at infinity.
+/// Where an end of one segment lies within rounding of another, they meet at that end.
+#[test]
+fn segments_along_one_line_meet_at_their_ends() {
+    let l = |k: f64| 3.7 * k;
+    let points: Vec<[f64; 2]> = [
+        (0., 1.),
+        (1., 2.),
+        (2., 2.),
+        (0., 3.),
+        (2., 1.),
+        (4., 6.),
+        (5., 6.),
+        (5., 3.),
+        (2., 3.),
+        (5., 6.),
+        (3., 5.),
+        (4., 5.),
+        (3., 6.),
+        (5., 0.),
+        (4., 3.),
+    ]
+    .iter()
+    .map(|&(x, y)| [l(x), l(y)])
+    .collect();
+    let p = Pslg {
+        points,
+        segments: vec![
+            [1, 6],
+            [1, 8],
+            [1, 0],
+            [3, 9],
+            [1, 11],
+            [10, 2],
+            [0, 13],
+            [6, 0],
+            [7, 3],
+            [6, 4],
+            [5, 12],
+            [9, 3],
+            [4, 12],
+            [1, 14],
+            [3, 0],
+            [13, 5],
+        ],
+        ..Default::default()
+    };
+    let o = CdtOptions {
+        convex_hull: true,
+        ..Default::default()
+    };
+    check_cdt(&p, &o, "along one line");
+}
+
+/// Points in clusters some 1e-13 across at a square's corners, joined by segments within
+/// rounding of one another: each rounded crossing made pieces that crossed again a hair off,
+/// without end. Crossings within the coordinates' resolution (2^-40 of the largest) of an end
+/// are at that end; the result is a constrained Delaunay triangulation whose every segment is a
+/// chain of constrained edges within that resolution of it.
+#[test]
+fn crossings_within_rounding_of_an_end_end() {
+    let points: Vec<[f64; 2]> = vec![
+        [7.92457214682023e-14, 1.0000000000000537],
+        [8.857046239580513e-14, 1.0000000000000606],
+        [5.702902963173033e-14, 4.321832121474286e-14],
+        [1.0000000000000748, 1.0000000000000795],
+        [1.0000000000000786, 2.1111070792032193e-14],
+        [1.000000000000067, 7.35852274957482e-14],
+        [4.2005056510659814e-14, 9.042165169168906e-14],
+        [7.231813756977757e-14, 5.782294517848353e-14],
+        [1.0000000000000298, 1.0000000000000304],
+        [1.0000000000000966, 6.847749126549708e-14],
+        [1.0000000000000195, 1.0000000000000493],
+        [6.9898846255533e-15, 1.0000000000000164],
+        [5.367164859151619e-15, 1.0000000000000782],
+        [1.000000000000037, 1.000000000000098],
+        [7.338165681589431e-14, 2.5249178648820837e-14],
+        [1.0000000000000708, 1.0000000000000049],
+        [3.8399369690387865e-14, 1.000000000000097],
+        [5.037145124748735e-14, 1.000000000000048],
+        [1.00000000000005, 8.260891902079835e-14],
+        [1.0000000000000255, 1.000000000000056],
+        [9.776324085007963e-14, 6.990678433609e-14],
+        [4.8615452902858624e-14, 1.0000000000000897],
+        [1.00000000000004, 2.0187230580916515e-14],
+        [1.000000000000081, 3.539805027491616e-14],
+        [1.000000000000065, 8.731923574350201e-14],
+        [1.000000000000084, 7.606403839229408e-14],
+    ];
+    let segments: Vec<[u32; 2]> = [
+        [21, 19],
+        [6, 17],
+        [3, 7],
+        [11, 7],
+        [21, 24],
+        [6, 25],
+        [9, 24],
+        [8, 11],
+        [5, 20],
+        [24, 22],
+        [22, 15],
+        [11, 21],
+        [18, 17],
+        [16, 24],
+        [2, 0],
+        [16, 18],
+        [17, 12],
+        [7, 25],
+        [21, 0],
+        [16, 8],
+        [17, 23],
+    ]
+    .to_vec();
+    let p = Pslg {
+        points,
+        segments,
+        ..Default::default()
+    };
+    let o = CdtOptions {
+        convex_hull: true,
+        ..Default::default()
+    };
+    let (c, cons) = constrained_delaunay(&p, &o, "clusters");
+    let magnitude = p
+        .points
+        .iter()
+        .flatten()
+        .fold(0.0f64, |m, &x| m.max(x.abs()));
+    let resolution = 2f64.powi(-40) * magnitude;
+    let pt = |v: u32| [c.mesh.point(v as usize)[0], c.mesh.point(v as usize)[1]];
+    let canon = |v: u32| match c.duplicate_of[v as usize] {
+        u32::MAX => v,
+        d => d,
+    };
+    for (s, seg) in p.segments.iter().enumerate() {
+        let (a, b) = (canon(seg[0]), canon(seg[1]));
+        let (pa, pb) = (pt(a), pt(b));
+        let len = (pb[0] - pa[0]).hypot(pb[1] - pa[1]);
+        let near = |v: u32| {
+            let q = pt(v);
+            let cross = (pb[0] - pa[0]) * (q[1] - pa[1]) - (pb[1] - pa[1]) * (q[0] - pa[0]);
+            cross.abs() <= 2.0 * resolution * len
+        };
+        // A path from a to b along constrained edges through vertices near the segment.
+        let mut seen = std::collections::HashSet::from([a]);
+        let mut stack = vec![a];
+        while let Some(v) = stack.pop() {
+            for &(x, y) in &cons {
+                let w = if x == v {
+                    y
+                } else if y == v {
+                    x
+                } else {
+                    continue;
+                };
+                if near(w) && seen.insert(w) {
+                    stack.push(w);
+                }
+            }
+        }
+        assert!(
+            seen.contains(&b),
+            "segment {s} is not a chain of constrained edges"
+        );
+    }
+}
+
+/// A segment from a point within rounding of another segment (0.1 steps are not exact: (0.1,
+/// 0.2) lies a hair off (0.2, 0.1)-(0, 0.3)) touches it, and one along it overlaps it; neither
+/// crosses it, so they are no error when crossings may not be split.
+#[test]
+fn segments_touching_within_rounding_do_not_cross() {
+    let p = Pslg {
+        points: vec![
+            [0.4, 0.30000000000000004],
+            [0.4, 0.1],
+            [0.2, 0.1],
+            [0.0, 0.30000000000000004],
+            [0.1, 0.2],
+            [0.0, 0.2],
+            [0.2, 0.30000000000000004],
+        ],
+        segments: vec![[0, 1], [4, 2], [2, 3], [4, 6]],
+        ..Default::default()
+    };
+    for split_crossing in [true, false] {
+        let o = CdtOptions {
+            split_crossing,
+            convex_hull: true,
+            ..Default::default()
+        };
+        let c = check_cdt(&p, &o, "touching");
+        assert_eq!(c.num_steiner, 0);
+    }
 }

@@ -765,3 +765,36 @@ fn slivers_lower_than_the_floor_are_left() {
     };
     assert!(ends_whole(&pslg, true, &q) < 1000);
 }
+
+/// Two segments along one line at rounding's width (0.1 steps are not exact: the midpoint of
+/// (0.2, 0.1)-(0, 0.3) is a hair off the line through (0.1, 0.2)), the shorter from a point of
+/// the longer. Splitting the longer at its rounded midpoint put the new vertex on the far side
+/// of the point within rounding of it, and the split's triangle came out turned over. A split
+/// that would turn a triangle over is not made.
+#[test]
+fn a_split_point_off_its_line_turns_no_triangle_over() {
+    let pslg = umesh::refine::Pslg {
+        points: vec![
+            [0.4, 0.30000000000000004],
+            [0.4, 0.1],
+            [0.2, 0.1],
+            [0.0, 0.30000000000000004],
+            [0.1, 0.2],
+            [0.0, 0.2],
+        ],
+        segments: vec![[0, 1], [4, 2], [3, 1], [2, 3]],
+        ..Default::default()
+    };
+    for frontal in [false, true] {
+        for min_angle_deg in [0.0, 20.0] {
+            let q = QualityOptions {
+                min_angle_deg,
+                conforming: true,
+                frontal,
+                max_steiner: Some(200_000),
+                ..Default::default()
+            };
+            ends_whole(&pslg, true, &q);
+        }
+    }
+}

@@ -284,10 +284,15 @@ enum Walk {
     Crossed(Vec<(u32, u32)>, u32),
     /// A constrained edge (u, w) crosses the piece.
     Blocked(u32, u32),
+    /// A vertex lies within the tolerance of the piece, its foot inside: the piece goes
+    /// through it.
+    Through(u32),
 }
 
-fn walk(b: &Builder, a: u32, z: u32) -> Walk {
+/// Walks piece a->z; a vertex within `tolerance` of it (its foot inside) counts as on it.
+fn walk(b: &Builder, a: u32, z: u32, tolerance: f64) -> Walk {
     let (pa, pz) = (b.p(a), b.p(z));
+    let near = |v: u32| offset(b.p(v), pa, pz).is_some_and(|d| d <= tolerance);
     // The triangle around a that the ray a->z enters.
     for h in b.around(a) {
         let (x, y) = (b.t.vert(next(h)), b.t.vert(prev(h)));
@@ -301,6 +306,12 @@ fn walk(b: &Builder, a: u32, z: u32) -> Walk {
         }
         if oy == 0.0 && ahead(y) {
             return Walk::Crossed(Vec::new(), y);
+        }
+        if near(x) {
+            return Walk::Through(x);
+        }
+        if near(y) {
+            return Walk::Through(y);
         }
         if !(ox < 0.0 && oy > 0.0) {
             continue;
@@ -323,6 +334,9 @@ fn walk(b: &Builder, a: u32, z: u32) -> Walk {
             if o == 0.0 {
                 return Walk::Crossed(crossed, w);
             }
+            if near(w) {
+                return Walk::Through(w);
+            }
             // In triangle (y, x, w): leave through x->w when w is left, else through w->y.
             e = if o > 0.0 { next(g) } else { prev(g) };
         }
@@ -336,13 +350,30 @@ fn intersection(p: [f64; 2], q: [f64; 2], r: [f64; 2], s: [f64; 2]) -> [f64; 2] 
     [p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1])]
 }
 
-/// Recovers every piece on `work` as an edge, splitting at crossings when allowed.
+/// The distance of v from the line x-y when its foot lies strictly between x and y.
+fn offset(v: [f64; 2], x: [f64; 2], y: [f64; 2]) -> Option<f64> {
+    let d = [y[0] - x[0], y[1] - x[1]];
+    let len2 = d[0] * d[0] + d[1] * d[1];
+    let t = ((v[0] - x[0]) * d[0] + (v[1] - x[1]) * d[1]) / len2;
+    (t > 0.0 && t < 1.0).then(|| orient2d(x, y, v).abs() / len2.sqrt())
+}
+
+/// What the coordinates resolve, relative to the largest one's magnitude: 2^-40, some four
+/// thousand units in the last place. Nearer than this, places are one place to the size floor
+/// of refinement and to the crossing points of segments.
+pub(crate) const RESOLVED: f64 = 1.0 / (1u64 << 40) as f64;
+
+/// Recovers every piece on `work` as an edge, splitting at crossings when allowed. Within
+/// `resolution`, a piece goes through a vertex near it, and two segments meet at an end of one
+/// near the other.
 fn recover(
     b: &mut Builder,
     work: &mut VecDeque<(u32, u32, u32)>,
     options: &CdtOptions,
+    resolution: f64,
     steiner: &mut usize,
 ) -> Result<()> {
+    let mut snapped = std::collections::HashSet::new();
     while let Some((a, z, s)) = work.pop_front() {
         if a == z {
             continue;
@@ -351,7 +382,19 @@ fn recover(
             b.constrained.entry(key(a, z)).or_insert(s);
             continue;
         }
-        match walk(b, a, z) {
+        // A piece split at a vertex near it once is walked exactly when it comes again: at
+        // rounding's scale, pieces through near vertices could lead back to themselves.
+        let tolerance = if snapped.contains(&(a, z, NONE, NONE)) {
+            0.0
+        } else {
+            resolution
+        };
+        match walk(b, a, z, tolerance) {
+            Walk::Through(v) => {
+                snapped.insert((a, z, NONE, NONE));
+                work.push_front((v, z, s));
+                work.push_front((a, v, s));
+            }
             Walk::Crossed(crossed, end) => {
                 if end != z {
                     work.push_front((end, z, s));
@@ -383,13 +426,41 @@ fn recover(
             }
             Walk::Blocked(u, w) => {
                 let other = b.constrained[&key(u, w)];
+                // Where an end of one lies within the coordinates' resolution of the other (its
+                // foot inside the other), they meet there: no new point, and no crossing. Segments within
+                // rounding of one another, crossing at rounded points, made pieces that crossed
+                // again a hair off, each crossing the next, without end (points jittered by
+                // 1e-13 about a square's corners); and for segments along one line the crossing
+                // is nowhere (its computed point at infinity).
+                let meets = [(u, a, z), (w, a, z), (a, u, w), (z, u, w)]
+                    .into_iter()
+                    .filter_map(|(v, x, y)| Some((v, offset(b.p(v), b.p(x), b.p(y))?)))
+                    .filter(|&(_, d)| d <= resolution)
+                    .min_by(|m, n| m.1.total_cmp(&n.1));
+                if let Some((v, _)) = meets.filter(|_| snapped.insert((a, z, u, w))) {
+                    if v == u || v == w {
+                        work.push_front((v, z, s));
+                        work.push_front((a, v, s));
+                    } else {
+                        b.constrained.remove(&key(u, w));
+                        work.push_front((v, w, other));
+                        work.push_front((u, v, other));
+                        work.push_front((a, z, s));
+                    }
+                    continue;
+                }
                 if !options.split_crossing {
                     return Err(Error::invalid_input(format!(
                         "segments {s} and {other} cross"
                     )));
                 }
-                // A new point where they cross; both become two pieces through it.
                 let q = intersection(b.p(a), b.p(z), b.p(u), b.p(w));
+                if !(q[0].is_finite() && q[1].is_finite()) {
+                    return Err(Error::invalid_input(format!(
+                        "segments {s} and {other} cross where their crossing cannot be computed"
+                    )));
+                }
+                // A new point where they cross; both become two pieces through it.
                 let i = (b.t.pts.len() / 2) as u32;
                 b.t.pts.extend_from_slice(&q);
                 b.constrained.remove(&key(u, w));
@@ -493,10 +564,12 @@ pub(crate) fn build(pslg: &Pslg, options: &CdtOptions) -> Result<Built> {
         .map(|(s, seg)| (canon(seg[0]), canon(seg[1]), s as u32))
         .filter(|&(a, b, _)| seen.insert((a.min(b), a.max(b))))
         .collect();
+    let magnitude = b.t.pts.iter().fold(0.0f64, |m, &c| m.max(c.abs()));
+    let resolution = RESOLVED * magnitude;
     let mut steiner = 0usize;
     loop {
         let before = steiner;
-        recover(&mut b, &mut work, options, &mut steiner)?;
+        recover(&mut b, &mut work, options, resolution, &mut steiner)?;
         if steiner == before {
             // Only a new point can take a constrained edge away (recovery and the Delaunay
             // flips never flip one), so without one every recovered edge is still there.

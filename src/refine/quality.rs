@@ -94,9 +94,7 @@ pub struct Refined {
 /// The segment index recorded for hull edges that bound a convex-hull domain.
 pub const HULL_EDGE: u32 = u32::MAX;
 
-/// The size floor's least, relative to the largest coordinate's magnitude: 2^-40, some four
-/// thousand units in the last place.
-const RESOLVED: f64 = 1.0 / (1u64 << 40) as f64;
+use super::cdt::RESOLVED;
 
 struct Refiner<'a> {
     /// The edge length wanted at a point; triangles with more area than the equilateral one
@@ -631,7 +629,9 @@ impl Refiner<'_> {
     /// Splits the constrained edge of half-edge h, at its midpoint or, next to a junction of
     /// segments, where a circle of power-of-two radius around the junction crosses it (so that
     /// splits near a small angle meet on concentric circles instead of chasing each other).
-    fn split_segment(&mut self, h: u32) -> u32 {
+    /// None, and nothing changed, when the rounded point would turn a triangle over: an apex
+    /// within rounding of the edge's line, where the point may land on its far side.
+    fn split_segment(&mut self, h: u32) -> Option<u32> {
         let (a, b) = (self.b.t.vert(h), self.b.t.vert(next(h)));
         let (pa, pb) = (self.p(a), self.p(b));
         let len = (pb[0] - pa[0]).hypot(pb[1] - pa[1]);
@@ -642,6 +642,19 @@ impl Refiner<'_> {
             _ => 0.5,
         };
         let q = [pa[0] + t * (pb[0] - pa[0]), pa[1] + t * (pb[1] - pa[1])];
+        // The split's triangles before any flip; the flips keep triangles counter-clockwise.
+        let keeps_turn = |e: u32| {
+            let (x, y, c) = (
+                self.p(self.b.t.vert(e)),
+                self.p(self.b.t.vert(next(e))),
+                self.p(self.b.t.vert(prev(e))),
+            );
+            orient2d(x, q, c) > 0.0 && orient2d(q, y, c) > 0.0
+        };
+        let g = self.b.t.twin[h as usize];
+        if !keeps_turn(h) || (g != NONE && !keeps_turn(g)) {
+            return None;
+        }
         let s = self
             .b
             .constrained
@@ -654,7 +667,7 @@ impl Refiner<'_> {
         self.segment_vertex[m as usize] = true;
         self.b.constrained.insert(key(a, m), s);
         self.b.constrained.insert(key(m, b), s);
-        m
+        Some(m)
     }
 
     /// The first constrained edge crossed walking from inside triangle t to point c, or, when
@@ -1044,7 +1057,9 @@ pub fn refine_pslg_with(
             }
             check_progress(&r, &bad)?;
             let (x, y) = (r.b.t.vert(h), r.b.t.vert(next(h)));
-            let m = r.split_segment(h);
+            let Some(m) = r.split_segment(h) else {
+                continue;
+            };
             segments.push(pair(x, m));
             segments.push(pair(m, y));
             revisit(&r, m, &mut bad, Some(&mut segments));
@@ -1092,11 +1107,14 @@ pub fn refine_pslg_with(
         let near = match r.blocking_segment(t, centre) {
             Ok(u) => u,
             Err(h) => {
-                if r.b.is_constrained(h) && seg_len(&r, h) >= 2.0 * r.floor && r.may_split(h) {
-                    let (u, w) = (r.b.t.vert(h), r.b.t.vert(next(h)));
+                let (u, w) = (r.b.t.vert(h), r.b.t.vert(next(h)));
+                // Force the split: the centre lies beyond this segment.
+                let split =
+                    (r.b.is_constrained(h) && seg_len(&r, h) >= 2.0 * r.floor && r.may_split(h))
+                        .then(|| r.split_segment(h))
+                        .flatten();
+                if let Some(m) = split {
                     segments.push(pair(u, w));
-                    // Force the split: the centre lies beyond this segment.
-                    let m = r.split_segment(h);
                     segments.push(pair(u, m));
                     segments.push(pair(m, w));
                     revisit(&r, m, &mut bad, None);
@@ -1144,7 +1162,9 @@ pub fn refine_pslg_with(
                 outcome = Outcome::Budget;
                 break 'refine;
             }
-            let m = r.split_segment(h);
+            let Some(m) = r.split_segment(h) else {
+                continue;
+            };
             split_any = true;
             revisit(&r, m, &mut bad, None);
             segments.push(pair(u, m));
