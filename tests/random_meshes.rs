@@ -5,11 +5,26 @@
 //! simplification and remeshing closed and of its Euler characteristic. A failed optimisation
 //! leaves the mesh as it was.
 //!
-//! A sweep of this kind found the needles and the doubly covered sheet in `tests/simplify.rs`.
+//!
+//! Small random planar straight-line graphs (points on a lattice, exact, jittered by rounding's
+//! width or by a third of a step, at scales from 1e-7 to 1e9; segments crossing, overlapping
+//! and given twice; holes and regions) through the constrained triangulation, quality
+//! refinement under random options, the Delaunay triangulation, the Voronoi diagram and the
+//! farthest-point diagrams: every call returns, every triangle is counter-clockwise, and every
+//! segment of a triangulation with its hull as boundary is a chain of constrained edges within
+//! the coordinates' resolution of it.
+//!
+//! Sweeps of this kind found the needles and the doubly covered sheet in `tests/simplify.rs`,
+//! the refinement runaways in `tests/quality.rs` and the endless crossings in `tests/cdt.rs`.
 
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 use umesh::TriMesh;
+use umesh::delaunay::voronoi::{Clip, voronoi};
+use umesh::delaunay::{Algorithm, DelaunayOptions, delaunay, farthest};
 use umesh::optimize::{OptimizeOptions, Smoothing, SwapCriterion, optimize, remesh};
+use umesh::refine::cdt::{Cdt, CdtOptions, triangulate_pslg};
+use umesh::refine::quality::{QualityOptions, refine_pslg};
+use umesh::refine::{Pslg, Region};
 use umesh::simplify::{Criterion, Operator, SimplifyOptions, simplify, simplify_progressive};
 
 /// Cases per run: a few seconds in the debug build. `UMESH_RANDOM_CASES` asks for more (a
@@ -342,6 +357,173 @@ fn random_meshes_come_through_whole() {
         .unwrap_or(CASES);
     let failed: Vec<u64> = (1..=cases)
         .filter(|&seed| std::panic::catch_unwind(|| run_case(seed)).is_err())
+        .collect();
+    assert!(failed.is_empty(), "seeds that failed: {failed:?}");
+}
+
+/// A random PSLG and the options to triangulate and refine it with.
+fn random_pslg(r: &mut Rng) -> (Pslg, CdtOptions, QualityOptions) {
+    let np = 3 + r.below(25);
+    let lat = 2 + r.below(6);
+    let scale = r.pick(&[1.0, 0.1, 1e-7, 1e9, 3.7]);
+    let jitter = r.pick(&[0.0, 0.0, 1e-13, 0.3]);
+    let points: Vec<[f64; 2]> = (0..np)
+        .map(|_| {
+            [
+                (r.below(lat) as f64 + jitter * r.unit()) * scale,
+                (r.below(lat) as f64 + jitter * r.unit()) * scale,
+            ]
+        })
+        .collect();
+    let mut segments = vec![];
+    for _ in 0..r.below(np + 3) {
+        let (a, b) = (r.below(np) as u32, r.below(np) as u32);
+        if a != b {
+            segments.push([a, b]);
+        }
+    }
+    let extent = lat as f64 * scale;
+    let mut p = Pslg {
+        points,
+        segments,
+        ..Default::default()
+    };
+    if r.below(4) == 0 {
+        p.holes.push([r.unit() * extent, r.unit() * extent]);
+    }
+    if r.below(4) == 0 {
+        p.regions.push(Region {
+            point: [r.unit() * extent, r.unit() * extent],
+            attribute: 2.0,
+            max_area: if r.below(2) == 0 {
+                0.05 * scale * scale
+            } else {
+                0.0
+            },
+        });
+    }
+    let co = CdtOptions {
+        split_crossing: r.below(4) != 0,
+        convex_hull: r.below(2) == 0,
+        auto_holes: r.pick(&[None, Some(true), Some(false)]),
+    };
+    let q = QualityOptions {
+        min_angle_deg: r.pick(&[0.0, 20.0, 30.0, 33.8, 10.0]),
+        max_area: if r.below(3) == 0 {
+            0.02 * extent * extent
+        } else {
+            0.0
+        },
+        max_steiner: if r.below(4) == 0 {
+            Some(r.below(50))
+        } else {
+            None
+        },
+        conforming: r.below(3) == 0,
+        no_boundary_steiner: r.below(4) == 0,
+        frontal: r.below(3) == 0,
+        smoothing_passes: r.below(3) as u32,
+    };
+    (p, co, q)
+}
+
+fn assert_ccw(m: &TriMesh, what: &str) {
+    assert_a_mesh(m, what);
+    assert_eq!(
+        m.first_non_ccw_triangle(),
+        None,
+        "{what}: a triangle turned over"
+    );
+}
+
+/// Every segment joined end to end by constrained edges through vertices within four times
+/// the coordinates' resolution (2^-40 of the largest magnitude) of its line.
+fn assert_segments_are_chains(p: &Pslg, c: &Cdt) {
+    let magnitude = p
+        .points
+        .iter()
+        .flatten()
+        .fold(0.0f64, |m, &x| m.max(x.abs()));
+    let resolution = 2f64.powi(-40) * magnitude;
+    let mut joined: HashMap<u32, Vec<u32>> = HashMap::new();
+    for e in &c.constrained_edges {
+        joined.entry(e[0]).or_default().push(e[1]);
+        joined.entry(e[1]).or_default().push(e[0]);
+    }
+    let at = |v: u32| c.mesh.point(v as usize);
+    let canon = |v: u32| match c.duplicate_of[v as usize] {
+        u32::MAX => v,
+        d => d,
+    };
+    for (s, seg) in p.segments.iter().enumerate() {
+        let (a, b) = (canon(seg[0]), canon(seg[1]));
+        let (pa, pb) = (at(a), at(b));
+        let len = (pb[0] - pa[0]).hypot(pb[1] - pa[1]);
+        let near = |v: u32| {
+            let q = at(v);
+            let cross = (pb[0] - pa[0]) * (q[1] - pa[1]) - (pb[1] - pa[1]) * (q[0] - pa[0]);
+            cross.abs() <= 4.0 * resolution * len
+        };
+        let mut seen = HashSet::from([a]);
+        let mut stack = vec![a];
+        while let Some(v) = stack.pop() {
+            for &w in joined.get(&v).map_or(&[][..], |x| x.as_slice()) {
+                if near(w) && seen.insert(w) {
+                    stack.push(w);
+                }
+            }
+        }
+        assert!(
+            seen.contains(&b),
+            "cdt: segment {s} is no chain of constrained edges"
+        );
+    }
+}
+
+fn run_planar_case(seed: u64) {
+    let mut r = Rng::new(seed);
+    let (p, co, q) = random_pslg(&mut r);
+    if let Ok(c) = triangulate_pslg(&p, &co) {
+        assert_ccw(&c.mesh, "cdt");
+        if co.convex_hull && c.mesh.num_triangles() > 0 {
+            assert_segments_are_chains(&p, &c);
+        }
+    }
+    if let Ok(c) = refine_pslg(&p, &co, &q) {
+        assert_ccw(&c.cdt.mesh, "refine");
+    }
+    let xy: Vec<f64> = p.points.iter().flatten().copied().collect();
+    let o = DelaunayOptions {
+        algorithm: [
+            Algorithm::Auto,
+            Algorithm::Incremental,
+            Algorithm::DivideAndConquer,
+        ][(seed % 3) as usize],
+    };
+    if let Ok(d) = delaunay(&xy, &o) {
+        assert_ccw(&d.mesh, "delaunay");
+    }
+    let far = p
+        .points
+        .iter()
+        .flatten()
+        .fold(1.0f64, |m, &x| m.max(x.abs()))
+        + 1.0;
+    let clip =
+        [Clip::None, Clip::Hull, Clip::Box([-far, -far, far, far])][(seed % 3) as usize].clone();
+    let _ = voronoi(&xy, &clip);
+    let _ = farthest::farthest_delaunay(&xy);
+    let _ = farthest::farthest_voronoi(&xy);
+}
+
+#[test]
+fn random_pslgs_come_through_whole() {
+    let cases = std::env::var("UMESH_RANDOM_CASES")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(4 * CASES);
+    let failed: Vec<u64> = (1..=cases)
+        .filter(|&seed| std::panic::catch_unwind(|| run_planar_case(seed)).is_err())
         .collect();
     assert!(failed.is_empty(), "seeds that failed: {failed:?}");
 }
