@@ -14,16 +14,66 @@ pub fn circumcentre(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> [f64; 2] {
     ]
 }
 
-/// Barycentric coordinates of `q` in the triangle (a, b, c), from exact orientation
-/// determinants divided in floating point.
+/// Barycentric coordinates of `q` in the triangle (a, b, c): each the area of the triangle
+/// `q` makes with the opposite side over the whole, signs exact (zero exactly on a side's
+/// line), summing to one.
+///
+/// The areas are not the orientation test's value: that one is sure of its sign only, and for
+/// a sliver is a difference of large products with a few digits left (a triangle of two points
+/// 1e-13 apart interpolated linear data 1e-3 off, a cap 2 % off). They are computed to the last
+/// digit instead (see [`twice_area`]).
 #[inline]
 pub fn barycentric(a: [f64; 2], b: [f64; 2], c: [f64; 2], q: [f64; 2]) -> [f64; 3] {
-    let area = super::orient2d(a, b, c);
-    [
-        super::orient2d(b, c, q) / area,
-        super::orient2d(c, a, q) / area,
-        super::orient2d(a, b, q) / area,
-    ]
+    let parts = [
+        twice_area(b, c, q),
+        twice_area(c, a, q),
+        twice_area(a, b, q),
+    ];
+    let whole = parts[0] + parts[1] + parts[2];
+    parts.map(|x| x / whole)
+}
+
+/// Twice the signed area of (a, b, c), its sign the exact orientation's and its value correct
+/// to rounding: the differences of coordinates kept whole as sums of two doubles, the larger
+/// products split exactly (fused multiply-add), and the cancelling difference of products
+/// taken exactly before the small terms are added.
+#[inline]
+pub fn twice_area(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> f64 {
+    let exact = super::orient2d(a, b, c);
+    if exact == 0.0 {
+        return 0.0;
+    }
+    // x = b - a and y = c - a, each coordinate as hi + lo exactly.
+    let (x0, x0l) = two_sum(b[0], -a[0]);
+    let (x1, x1l) = two_sum(b[1], -a[1]);
+    let (y0, y0l) = two_sum(c[0], -a[0]);
+    let (y1, y1l) = two_sum(c[1], -a[1]);
+    // x0 y1 - x1 y0: the leading products and their difference exactly, the rest small.
+    let (p, pe) = two_product(x0, y1);
+    let (m, me) = two_product(x1, y0);
+    let (s, se) = two_sum(p, -m);
+    let small = (pe - me) + (x0 * y1l + x0l * y1 + x0l * y1l) - (x1 * y0l + x1l * y0 + x1l * y0l);
+    let value = s + (se + small);
+    if (value > 0.0) == (exact > 0.0) {
+        value
+    } else {
+        exact
+    }
+}
+
+/// a + b as s + e exactly (Knuth).
+#[inline]
+fn two_sum(a: f64, b: f64) -> (f64, f64) {
+    let s = a + b;
+    let bb = s - a;
+    (s, (a - (s - bb)) + (b - bb))
+}
+
+/// a b as p + e exactly.
+#[inline]
+fn two_product(a: f64, b: f64) -> (f64, f64) {
+    let p = a * b;
+    (p, a.mul_add(b, -p))
 }
 
 /// The angle at `b` of the corner a-b-c, in radians, in [0, π].
@@ -38,6 +88,43 @@ pub fn angle_at(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A sliver (two corners 1e-13 apart, from a jittered lattice) and a cap (a corner 2e-13
+    /// off the far side): the coordinates rebuild the point and sum to one to rounding, where
+    /// the orientation test's values left a few digits.
+    #[test]
+    fn barycentric_rebuilds_points_in_slivers_and_caps() {
+        let cases = [
+            (
+                [7.40000000000003, 7.400000000000367],
+                [3.700000000000239, 3.700000000000036],
+                [7.40000000000012, 7.400000000000319],
+                [5.550000000000001, 5.550000000000001],
+            ),
+            (
+                [0.0, 0.0],
+                [7.4, 7.4],
+                [3.7, 3.7 + 2e-13],
+                [3.7, 3.7 + 1e-13],
+            ),
+        ];
+        for (a, b, c, q) in cases {
+            let w = barycentric(a, b, c, q);
+            let x = w[0] * a[0] + w[1] * b[0] + w[2] * c[0];
+            let y = w[0] * a[1] + w[1] * b[1] + w[2] * c[1];
+            assert!(
+                (x - q[0]).abs() < 1e-14 && (y - q[1]).abs() < 1e-14,
+                "{w:?} rebuilds ({x}, {y}), not {q:?}"
+            );
+            assert!((w.iter().sum::<f64>() - 1.0).abs() < 1e-15, "{w:?}");
+            assert!(w.iter().all(|&x| x > 0.0), "{w:?}: the point is inside");
+        }
+        // On a side: that coordinate exactly zero.
+        assert_eq!(
+            barycentric([0.0, 0.0], [0.3, 0.0], [0.1, 0.7], [0.1, 0.0])[2],
+            0.0
+        );
+    }
 
     #[test]
     fn circumcentre_is_equidistant_and_barycentric_rebuilds_points() {
