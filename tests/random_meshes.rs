@@ -480,6 +480,88 @@ fn assert_segments_are_chains(p: &Pslg, c: &Cdt) {
     }
 }
 
+/// Points on the lines between two of `p`'s points (where its slivers lie), between or
+/// beyond them (some outside its hull).
+fn lattice_point(r: &mut Rng, p: &Pslg) -> [f64; 2] {
+    let (a, b) = (r.pick(&p.points), r.pick(&p.points));
+    let u = r.unit();
+    let t = r.pick(&[0.5, 0.25, 1.5, -0.5]) * r.pick(&[1.0, u]);
+    [a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])]
+}
+
+/// Interpolation of linear data (reproduced to rounding by the piecewise-linear interpolant;
+/// natural-neighbour interpolation only run), the nearest-neighbour graph and the minimum
+/// spanning tree, then insertions into the triangulation, which stays Delaunay.
+fn planar_edits(r: &mut Rng, d: &umesh::delaunay::Delaunay, p: &Pslg) {
+    use umesh::delaunay::{edit, queries, verify};
+    let linear = |q: [f64; 2]| q[0] + 2.0 * q[1];
+    let values: Vec<f64> = (0..d.mesh.num_vertices())
+        .map(|v| linear(d.mesh.point(v).try_into().unwrap()))
+        .collect();
+    let qs: Vec<f64> = (0..6).flat_map(|_| lattice_point(r, p)).collect();
+    let scale = p
+        .points
+        .iter()
+        .flatten()
+        .fold(1.0f64, |m, &x| m.max(x.abs()));
+    let f = queries::interpolate_linear(d, &values, &qs).unwrap();
+    for (k, q) in qs.chunks_exact(2).enumerate() {
+        let want = linear([q[0], q[1]]);
+        assert!(
+            f[k].is_nan() || (f[k] - want).abs() <= 1e-12 * scale,
+            "linear interpolation at {q:?}: {} for {want}",
+            f[k]
+        );
+    }
+    let _ = queries::interpolate_natural(d, &values, &qs).unwrap();
+    let _ = queries::nearest_neighbours(d).unwrap();
+    let _ = queries::euclidean_mst(d).unwrap();
+    let mut m = d.mesh.clone();
+    for _ in 0..4 {
+        let q = lattice_point(r, p);
+        edit::insert(&mut m, q).unwrap();
+        assert_ccw(&m, "insert");
+        assert!(
+            verify::check_delaunay(&m).unwrap().is_delaunay(),
+            "insert: not Delaunay"
+        );
+        assert!(edit::locate(&m, q, None).unwrap().triangle.is_some());
+    }
+}
+
+/// A constrained triangulation refined to random areas per triangle, and optimised.
+fn mesh_operations(r: &mut Rng, c: &Cdt) {
+    let scale = c.mesh.coords().iter().fold(0.0f64, |m, &x| m.max(x.abs()));
+    let areas: Vec<f64> = (0..c.mesh.num_triangles())
+        .map(|_| r.pick(&[0.0, 0.01, 0.1]) * scale * scale)
+        .collect();
+    let q = QualityOptions {
+        min_angle_deg: 20.0,
+        max_steiner: Some(20_000),
+        ..Default::default()
+    };
+    if let Ok(a) =
+        umesh::refine::adapt::refine_mesh(&c.mesh, &c.constrained_edges, &areas, &q, None, None)
+    {
+        assert_ccw(&a.refined.cdt.mesh, "refine_mesh");
+    }
+    let o = OptimizeOptions {
+        swap: Some(r.pick(&[
+            SwapCriterion::MaxMinAngle,
+            SwapCriterion::Delaunay,
+            SwapCriterion::Valence,
+        ])),
+        smoothing: Some(r.pick(&[Smoothing::Laplacian, Smoothing::Taubin])),
+        smoothing_iterations: 3,
+        ..Default::default()
+    };
+    let mut m = c.mesh.clone();
+    match optimize(&mut m, &o, &|_, _| false) {
+        Ok(_) => assert_ccw(&m, "optimize (planar)"),
+        Err(_) => assert_eq!(m, c.mesh, "optimize failed and changed the mesh"),
+    }
+}
+
 fn run_planar_case(seed: u64) {
     let mut r = Rng::new(seed);
     let (p, co, q) = random_pslg(&mut r);
@@ -492,6 +574,11 @@ fn run_planar_case(seed: u64) {
     if let Ok(c) = refine_pslg(&p, &co, &q) {
         assert_ccw(&c.cdt.mesh, "refine");
     }
+    if let Ok(c) = triangulate_pslg(&p, &co) {
+        if c.mesh.num_triangles() > 0 {
+            mesh_operations(&mut r, &c);
+        }
+    }
     let xy: Vec<f64> = p.points.iter().flatten().copied().collect();
     let o = DelaunayOptions {
         algorithm: [
@@ -502,6 +589,9 @@ fn run_planar_case(seed: u64) {
     };
     if let Ok(d) = delaunay(&xy, &o) {
         assert_ccw(&d.mesh, "delaunay");
+        if d.mesh.num_triangles() > 0 {
+            planar_edits(&mut r, &d, &p);
+        }
     }
     let far = p
         .points
