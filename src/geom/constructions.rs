@@ -19,9 +19,9 @@ pub fn circumcentre(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> [f64; 2] {
 /// line), summing to one.
 ///
 /// The areas are not the orientation test's value: that one is sure of its sign only, and for
-/// a sliver is a difference of large products with a few digits left (a triangle of two points
-/// 1e-13 apart interpolated linear data 1e-3 off, a cap 2 % off). They are computed to the last
-/// digit instead (see [`twice_area`]).
+/// a sliver is a difference of large products with a few digits left (in a triangle of two
+/// points 1e-13 apart the coordinates summed to 1.0005, and linear data came out 1e-3 off).
+/// They are computed to rounding instead (see [`twice_area`]).
 #[inline]
 pub fn barycentric(a: [f64; 2], b: [f64; 2], c: [f64; 2], q: [f64; 2]) -> [f64; 3] {
     let parts = [
