@@ -2,6 +2,8 @@
 //! a union of output edges, every other edge is locally Delaunay (exactly), and the area is the
 //! domain's, computed from the segment loops alone.
 
+mod common;
+
 use std::path::Path;
 use umesh::delaunay::verify::check_delaunay_with;
 use umesh::refine::cdt::{CdtOptions, triangulate_pslg};
@@ -465,49 +467,8 @@ fn crossings_within_rounding_of_an_end_end() {
         convex_hull: true,
         ..Default::default()
     };
-    let (c, cons) = constrained_delaunay(&p, &o, "clusters");
-    let magnitude = p
-        .points
-        .iter()
-        .flatten()
-        .fold(0.0f64, |m, &x| m.max(x.abs()));
-    let resolution = 2f64.powi(-40) * magnitude;
-    let pt = |v: u32| [c.mesh.point(v as usize)[0], c.mesh.point(v as usize)[1]];
-    let canon = |v: u32| match c.duplicate_of[v as usize] {
-        u32::MAX => v,
-        d => d,
-    };
-    for (s, seg) in p.segments.iter().enumerate() {
-        let (a, b) = (canon(seg[0]), canon(seg[1]));
-        let (pa, pb) = (pt(a), pt(b));
-        let len = (pb[0] - pa[0]).hypot(pb[1] - pa[1]);
-        let near = |v: u32| {
-            let q = pt(v);
-            let cross = (pb[0] - pa[0]) * (q[1] - pa[1]) - (pb[1] - pa[1]) * (q[0] - pa[0]);
-            cross.abs() <= 2.0 * resolution * len
-        };
-        // A path from a to b along constrained edges through vertices near the segment.
-        let mut seen = std::collections::HashSet::from([a]);
-        let mut stack = vec![a];
-        while let Some(v) = stack.pop() {
-            for &(x, y) in &cons {
-                let w = if x == v {
-                    y
-                } else if y == v {
-                    x
-                } else {
-                    continue;
-                };
-                if near(w) && seen.insert(w) {
-                    stack.push(w);
-                }
-            }
-        }
-        assert!(
-            seen.contains(&b),
-            "segment {s} is not a chain of constrained edges"
-        );
-    }
+    let (c, _) = constrained_delaunay(&p, &o, "clusters");
+    common::assert_segments_are_chains(&p, &c, 2.0);
 }
 
 /// A segment from a point within rounding of another segment (0.1 steps are not exact: (0.1,

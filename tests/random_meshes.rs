@@ -17,7 +17,9 @@
 //! Sweeps of this kind found the needles and the doubly covered sheet in `tests/simplify.rs`,
 //! the refinement runaways in `tests/quality.rs` and the endless crossings in `tests/cdt.rs`.
 
-use std::collections::{HashMap, HashSet};
+mod common;
+
+use std::collections::HashMap;
 use umesh::TriMesh;
 use umesh::delaunay::voronoi::{Clip, voronoi};
 use umesh::delaunay::{Algorithm, DelaunayOptions, delaunay, farthest};
@@ -436,53 +438,9 @@ fn assert_ccw(m: &TriMesh, what: &str) {
     );
 }
 
-/// Every segment joined end to end by constrained edges through vertices within four times
-/// the coordinates' resolution (2^-40 of the largest magnitude) of its line.
-fn assert_segments_are_chains(p: &Pslg, c: &Cdt) {
-    let magnitude = p
-        .points
-        .iter()
-        .flatten()
-        .fold(0.0f64, |m, &x| m.max(x.abs()));
-    let resolution = 2f64.powi(-40) * magnitude;
-    let mut joined: HashMap<u32, Vec<u32>> = HashMap::new();
-    for e in &c.constrained_edges {
-        joined.entry(e[0]).or_default().push(e[1]);
-        joined.entry(e[1]).or_default().push(e[0]);
-    }
-    let at = |v: u32| c.mesh.point(v as usize);
-    let canon = |v: u32| match c.duplicate_of[v as usize] {
-        u32::MAX => v,
-        d => d,
-    };
-    for (s, seg) in p.segments.iter().enumerate() {
-        let (a, b) = (canon(seg[0]), canon(seg[1]));
-        let (pa, pb) = (at(a), at(b));
-        let len = (pb[0] - pa[0]).hypot(pb[1] - pa[1]);
-        let near = |v: u32| {
-            let q = at(v);
-            let cross = (pb[0] - pa[0]) * (q[1] - pa[1]) - (pb[1] - pa[1]) * (q[0] - pa[0]);
-            cross.abs() <= 4.0 * resolution * len
-        };
-        let mut seen = HashSet::from([a]);
-        let mut stack = vec![a];
-        while let Some(v) = stack.pop() {
-            for &w in joined.get(&v).map_or(&[][..], |x| x.as_slice()) {
-                if near(w) && seen.insert(w) {
-                    stack.push(w);
-                }
-            }
-        }
-        assert!(
-            seen.contains(&b),
-            "cdt: segment {s} is no chain of constrained edges"
-        );
-    }
-}
-
 /// Points on the lines between two of `p`'s points (where its slivers lie), between or
 /// beyond them (some outside its hull).
-fn lattice_point(r: &mut Rng, p: &Pslg) -> [f64; 2] {
+fn point_between(r: &mut Rng, p: &Pslg) -> [f64; 2] {
     let (a, b) = (r.pick(&p.points), r.pick(&p.points));
     let u = r.unit();
     let t = r.pick(&[0.5, 0.25, 1.5, -0.5]) * r.pick(&[1.0, u]);
@@ -498,7 +456,7 @@ fn planar_edits(r: &mut Rng, d: &umesh::delaunay::Delaunay, p: &Pslg) {
     let values: Vec<f64> = (0..d.mesh.num_vertices())
         .map(|v| linear(d.mesh.point(v).try_into().unwrap()))
         .collect();
-    let qs: Vec<f64> = (0..6).flat_map(|_| lattice_point(r, p)).collect();
+    let qs: Vec<f64> = (0..6).flat_map(|_| point_between(r, p)).collect();
     let scale = p
         .points
         .iter()
@@ -518,7 +476,7 @@ fn planar_edits(r: &mut Rng, d: &umesh::delaunay::Delaunay, p: &Pslg) {
     let _ = queries::euclidean_mst(d).unwrap();
     let mut m = d.mesh.clone();
     for _ in 0..4 {
-        let q = lattice_point(r, p);
+        let q = point_between(r, p);
         edit::insert(&mut m, q).unwrap();
         assert_ccw(&m, "insert");
         assert!(
@@ -568,7 +526,7 @@ fn run_planar_case(seed: u64) {
     if let Ok(c) = triangulate_pslg(&p, &co) {
         assert_ccw(&c.mesh, "cdt");
         if co.convex_hull && c.mesh.num_triangles() > 0 {
-            assert_segments_are_chains(&p, &c);
+            common::assert_segments_are_chains(&p, &c, 4.0);
         }
     }
     if let Ok(c) = refine_pslg(&p, &co, &q) {

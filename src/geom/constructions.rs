@@ -39,6 +39,7 @@ pub fn barycentric(a: [f64; 2], b: [f64; 2], c: [f64; 2], q: [f64; 2]) -> [f64; 
 /// taken exactly before the small terms are added.
 #[inline]
 pub fn twice_area(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> f64 {
+    use super::expansion::{two_product, two_sum};
     let exact = super::orient2d(a, b, c);
     if exact == 0.0 {
         return 0.0;
@@ -59,21 +60,6 @@ pub fn twice_area(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> f64 {
     } else {
         exact
     }
-}
-
-/// a + b as s + e exactly (Knuth).
-#[inline]
-fn two_sum(a: f64, b: f64) -> (f64, f64) {
-    let s = a + b;
-    let bb = s - a;
-    (s, (a - (s - bb)) + (b - bb))
-}
-
-/// a b as p + e exactly.
-#[inline]
-fn two_product(a: f64, b: f64) -> (f64, f64) {
-    let p = a * b;
-    (p, a.mul_add(b, -p))
 }
 
 /// The angle at `b` of the corner a-b-c, in radians, in [0, π].

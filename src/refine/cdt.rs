@@ -61,6 +61,9 @@ pub(crate) struct Builder {
     pub(crate) vt: Vec<u32>,
     /// Constrained edges (smaller, larger) -> input segment.
     pub(crate) constrained: IndexMap<(u32, u32), u32>,
+    /// What the input's coordinates resolve: [`RESOLVED`] of the largest magnitude. Nearer,
+    /// segments meet (here) and refinement stops (its size floor's least).
+    pub(crate) resolution: f64,
 }
 
 /// A hasher for vertex-index keys: a multiply per word, its high half folded down (the map
@@ -292,7 +295,16 @@ enum Walk {
 /// Walks piece a->z; a vertex within `tolerance` of it (its foot inside) counts as on it.
 fn walk(b: &Builder, a: u32, z: u32, tolerance: f64) -> Walk {
     let (pa, pz) = (b.p(a), b.p(z));
-    let near = |v: u32| offset(b.p(v), pa, pz).is_some_and(|d| d <= tolerance);
+    let d = [pz[0] - pa[0], pz[1] - pa[1]];
+    let len2 = d[0] * d[0] + d[1] * d[1];
+    // Within the tolerance: |orientation| = distance * length; the foot inside: the projection
+    // onto a->z strictly between its ends. From the orientation the walk has already taken.
+    let reach = tolerance * len2.sqrt();
+    let near = |v: u32, o: f64| {
+        let q = b.p(v);
+        let along = (q[0] - pa[0]) * d[0] + (q[1] - pa[1]) * d[1];
+        o.abs() <= reach && along > 0.0 && along < len2
+    };
     // The triangle around a that the ray a->z enters.
     for h in b.around(a) {
         let (x, y) = (b.t.vert(next(h)), b.t.vert(prev(h)));
@@ -307,10 +319,10 @@ fn walk(b: &Builder, a: u32, z: u32, tolerance: f64) -> Walk {
         if oy == 0.0 && ahead(y) {
             return Walk::Crossed(Vec::new(), y);
         }
-        if near(x) {
+        if near(x, ox) {
             return Walk::Through(x);
         }
-        if near(y) {
+        if near(y, oy) {
             return Walk::Through(y);
         }
         if !(ox < 0.0 && oy > 0.0) {
@@ -334,7 +346,7 @@ fn walk(b: &Builder, a: u32, z: u32, tolerance: f64) -> Walk {
             if o == 0.0 {
                 return Walk::Crossed(crossed, w);
             }
-            if near(w) {
+            if near(w, o) {
                 return Walk::Through(w);
             }
             // In triangle (y, x, w): leave through x->w when w is left, else through w->y.
@@ -359,21 +371,22 @@ fn offset(v: [f64; 2], x: [f64; 2], y: [f64; 2]) -> Option<f64> {
 }
 
 /// What the coordinates resolve, relative to the largest one's magnitude: 2^-40, some four
-/// thousand units in the last place. Nearer than this, places are one place to the size floor
-/// of refinement and to the crossing points of segments.
-pub(crate) const RESOLVED: f64 = 1.0 / (1u64 << 40) as f64;
+/// thousand units in the last place.
+const RESOLVED: f64 = 1.0 / (1u64 << 40) as f64;
 
-/// Recovers every piece on `work` as an edge, splitting at crossings when allowed. Within
-/// `resolution`, a piece goes through a vertex near it, and two segments meet at an end of one
-/// near the other.
+/// Recovers every piece on `work` as an edge, splitting at crossings when allowed. Within the
+/// builder's resolution, a piece goes through a vertex near it, and two segments meet at an
+/// end of one near the other.
 fn recover(
     b: &mut Builder,
     work: &mut VecDeque<(u32, u32, u32)>,
     options: &CdtOptions,
-    resolution: f64,
     steiner: &mut usize,
 ) -> Result<()> {
-    let mut snapped = std::collections::HashSet::new();
+    let resolution = b.resolution;
+    // Pieces split at a vertex near them, and (piece, blocking edge) pairs met at an end.
+    let mut through = std::collections::HashSet::new();
+    let mut met = std::collections::HashSet::new();
     while let Some((a, z, s)) = work.pop_front() {
         if a == z {
             continue;
@@ -384,14 +397,14 @@ fn recover(
         }
         // A piece split at a vertex near it once is walked exactly when it comes again: at
         // rounding's scale, pieces through near vertices could lead back to themselves.
-        let tolerance = if snapped.contains(&(a, z, NONE, NONE)) {
+        let tolerance = if through.contains(&(a, z)) {
             0.0
         } else {
             resolution
         };
         match walk(b, a, z, tolerance) {
             Walk::Through(v) => {
-                snapped.insert((a, z, NONE, NONE));
+                through.insert((a, z));
                 work.push_front((v, z, s));
                 work.push_front((a, v, s));
             }
@@ -437,7 +450,7 @@ fn recover(
                     .filter_map(|(v, x, y)| Some((v, offset(b.p(v), b.p(x), b.p(y))?)))
                     .filter(|&(_, d)| d <= resolution)
                     .min_by(|m, n| m.1.total_cmp(&n.1));
-                if let Some((v, _)) = meets.filter(|_| snapped.insert((a, z, u, w))) {
+                if let Some((v, _)) = meets.filter(|_| met.insert((a, z, u, w))) {
                     if v == u || v == w {
                         work.push_front((v, z, s));
                         work.push_front((a, v, s));
@@ -545,10 +558,12 @@ pub(crate) fn build(pslg: &Pslg, options: &CdtOptions) -> Result<Built> {
         let (_, c, t) = d.mesh.into_parts();
         (c, t)
     };
+    let magnitude = coords.iter().fold(0.0f64, |m, &c| m.max(c.abs()));
     let mut b = Builder {
         t: Triangulation::from_parts(coords, None, tris, twin),
         vt: Vec::new(),
         constrained: IndexMap::default(),
+        resolution: RESOLVED * magnitude,
     };
     b.rebuild_vt();
 
@@ -564,12 +579,10 @@ pub(crate) fn build(pslg: &Pslg, options: &CdtOptions) -> Result<Built> {
         .map(|(s, seg)| (canon(seg[0]), canon(seg[1]), s as u32))
         .filter(|&(a, b, _)| seen.insert((a.min(b), a.max(b))))
         .collect();
-    let magnitude = b.t.pts.iter().fold(0.0f64, |m, &c| m.max(c.abs()));
-    let resolution = RESOLVED * magnitude;
     let mut steiner = 0usize;
     loop {
         let before = steiner;
-        recover(&mut b, &mut work, options, resolution, &mut steiner)?;
+        recover(&mut b, &mut work, options, &mut steiner)?;
         if steiner == before {
             // Only a new point can take a constrained edge away (recovery and the Delaunay
             // flips never flip one), so without one every recovered edge is still there.

@@ -94,8 +94,6 @@ pub struct Refined {
 /// The segment index recorded for hull edges that bound a convex-hull domain.
 pub const HULL_EDGE: u32 = u32::MAX;
 
-use super::cdt::RESOLVED;
-
 struct Refiner<'a> {
     /// The edge length wanted at a point; triangles with more area than the equilateral one
     /// of that edge are refined.
@@ -972,10 +970,9 @@ pub fn refine_pslg_with(
     // place. Two segments within rounding of one line (or of a point) would otherwise ask for
     // points along their whole length at the width between them: a jittered PSLG with two such
     // segments a hundred-millionth of a millionth apart took points until memory ran out.
-    let magnitude = b.t.pts.iter().fold(0.0f64, |m, &c| m.max(c.abs()));
     let floor = (shortest / 64.0)
         .min(smallest_bound.sqrt() / 16.0)
-        .max(RESOLVED * magnitude);
+        .max(b.resolution);
     let mut segment_vertex = vec![false; b.t.pts.len() / 2];
     for &(x, y) in b.constrained.keys() {
         segment_vertex[x as usize] = true;
@@ -1110,9 +1107,11 @@ pub fn refine_pslg_with(
                 let (u, w) = (r.b.t.vert(h), r.b.t.vert(next(h)));
                 // Force the split: the centre lies beyond this segment.
                 let split =
-                    (r.b.is_constrained(h) && seg_len(&r, h) >= 2.0 * r.floor && r.may_split(h))
-                        .then(|| r.split_segment(h))
-                        .flatten();
+                    if r.b.is_constrained(h) && seg_len(&r, h) >= 2.0 * r.floor && r.may_split(h) {
+                        r.split_segment(h)
+                    } else {
+                        None
+                    };
                 if let Some(m) = split {
                     segments.push(pair(u, w));
                     segments.push(pair(u, m));
