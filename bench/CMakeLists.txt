@@ -26,3 +26,6 @@ target_link_libraries(surface_anchors PRIVATE CGAL::CGAL OpenMeshCore)
 # Meshing anchors (bench/run_mesh.sh): CGAL Constrained_Delaunay_triangulation_2 and Mesh_2.
 add_executable(cgal_mesh cgal_mesh.cpp)
 target_link_libraries(cgal_mesh PRIVATE CGAL::CGAL)
+# Remeshing anchor (bench/run_remesh.sh): CGAL Polygon_mesh_processing::isotropic_remeshing.
+add_executable(remesh_anchors remesh_anchors.cpp)
+target_link_libraries(remesh_anchors PRIVATE CGAL::CGAL)
