@@ -77,7 +77,9 @@
 #define UMESH_SWAP_DIHEDRAL 3
 
 /**
- * umesh_optimize_options.swap: the valences' deviation from 6 (4 on the boundary) must shrink.
+ * umesh_optimize_options.swap: the valences' deviation from 6 (4 on the boundary) must shrink,
+ * and neither new triangle's smallest angle may fall below 20 degrees unless the pair's
+ * smallest angle grows.
  */
 #define UMESH_SWAP_VALENCE 4
 

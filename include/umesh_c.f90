@@ -36,7 +36,9 @@ module umesh_c
   integer(c_int32_t), parameter :: UMESH_SWAP_MAX_MIN_ANGLE = 2
   ! umesh_optimize_options.swap: the angle between the two normals must shrink.
   integer(c_int32_t), parameter :: UMESH_SWAP_DIHEDRAL = 3
-  ! umesh_optimize_options.swap: the valences' deviation from 6 (4 on the boundary) must shrink.
+  ! umesh_optimize_options.swap: the valences' deviation from 6 (4 on the boundary) must shrink,
+  ! and neither new triangle's smallest angle may fall below 20 degrees unless the pair's
+  ! smallest angle grows.
   integer(c_int32_t), parameter :: UMESH_SWAP_VALENCE = 4
   ! umesh_optimize_options.smoothing: none.
   integer(c_int32_t), parameter :: UMESH_SMOOTH_NONE = 0

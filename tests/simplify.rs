@@ -596,6 +596,35 @@ fn optimizing_a_simplified_surface_keeps_it() {
     assert_eq!(e.kind(), umesh::ErrorKind::Topology);
 }
 
+/// A valence swap makes its pair's smallest angle no smaller, or leaves it at 20 degrees or
+/// more, so that the mesh's smallest angle never falls below the smaller of its own and 20
+/// degrees. For valence alone, fandisk's 17 degrees fell to 0.3 and suzanne's 7.2 to 1.4.
+#[test]
+fn valence_swaps_keep_the_smallest_angle() {
+    use umesh::optimize::{SwapCriterion, VALENCE_SWAP_MIN_ANGLE_DEG, swap_edges};
+    for name in ["fandisk", "suzanne", "spot"] {
+        let m = mesh(name);
+        let smallest = |m: &umesh::TriMesh| smallest_angles(m).into_iter().fold(180.0, f64::min);
+        let mut swapped = m.clone();
+        let n = swap_edges(
+            &mut swapped,
+            SwapCriterion::Valence,
+            0.0,
+            60.0,
+            100,
+            &|_, _| false,
+        )
+        .unwrap();
+        assert!(n > 0, "{name}: no swap made");
+        let bound = smallest(&m).min(VALENCE_SWAP_MIN_ANGLE_DEG);
+        assert!(
+            smallest(&swapped) >= bound - 1e-9,
+            "{name}: {} degrees after {n} swaps, below {bound}",
+            smallest(&swapped)
+        );
+    }
+}
+
 /// The diagonal of the bounding box of `m`'s vertices.
 fn diagonal(m: &umesh::TriMesh) -> f64 {
     let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);

@@ -16,7 +16,9 @@ pub const UMESH_SWAP_DELAUNAY: i32 = 1;
 pub const UMESH_SWAP_MAX_MIN_ANGLE: i32 = 2;
 /// umesh_optimize_options.swap: the angle between the two normals must shrink.
 pub const UMESH_SWAP_DIHEDRAL: i32 = 3;
-/// umesh_optimize_options.swap: the valences' deviation from 6 (4 on the boundary) must shrink.
+/// umesh_optimize_options.swap: the valences' deviation from 6 (4 on the boundary) must shrink,
+/// and neither new triangle's smallest angle may fall below 20 degrees unless the pair's
+/// smallest angle grows.
 pub const UMESH_SWAP_VALENCE: i32 = 4;
 
 /// umesh_optimize_options.smoothing: none.

@@ -6,7 +6,7 @@ pub mod swap;
 
 pub use remesh::{remesh, remesh_with_progress};
 pub use smooth::{Smoothing, smooth};
-pub use swap::{SwapCriterion, swap_edges};
+pub use swap::{SwapCriterion, VALENCE_SWAP_MIN_ANGLE_DEG, swap_edges};
 
 use crate::error::Result;
 use crate::mesh::TriMesh;

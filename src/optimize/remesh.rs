@@ -1,8 +1,10 @@
 //! Isotropic remeshing (Botsch and Kobbelt, 2004): repeatedly split edges longer than 4/3 of
 //! the target length, collapse edges shorter than 4/5 of it (unless that makes an edge longer
-//! than 4/3), swap edges towards valence 6, relax vertices tangentially and project them back
-//! onto the input surface. Boundary and feature vertices stay; boundary and feature lines are
-//! split and collapsed only along themselves.
+//! than 4/3; two free ends merge at the midpoint, or at an end that lies nearer the planes of
+//! the triangles around them, so that thin parts keep their tips), swap edges towards valence 6
+//! (never bringing a triangle under 20 degrees where the pair was above it), relax vertices
+//! tangentially and project them back onto the input surface. Boundary and feature vertices
+//! stay; boundary and feature lines are split and collapsed only along themselves.
 
 use super::smooth::{Smoothing, smooth};
 use super::swap::{SwapCriterion, swap_edges};

@@ -763,6 +763,41 @@ mod tests {
         }
     }
 
+    /// Remeshing's collapses of two free ends go to the midpoint unless an end lies nearer the
+    /// planes around the edge: a cone (height 0.3 over a base of radius 0.5) whose tip is cut
+    /// finer than the length keeps its apex, which lies on every plane there (collapses to
+    /// midpoints moved it down to 0.285).
+    #[test]
+    fn short_edges_collapse_onto_a_tip() {
+        let n = 12;
+        let ring = |r: f64, z: f64| {
+            (0..n).flat_map(move |i| {
+                let a = std::f64::consts::TAU * i as f64 / n as f64;
+                [r * a.cos(), r * a.sin(), z]
+            })
+        };
+        // The apex 0, a ring near it 1..=n (on the cone), the base's ring n+1..=2n and its
+        // centre 2n+1.
+        let mut coords = vec![0.0, 0.0, 0.3];
+        coords.extend(ring(0.05, 0.27));
+        coords.extend(ring(0.5, 0.0));
+        coords.extend([0.0, 0.0, 0.0]);
+        let mut tris = Vec::new();
+        for i in 0..n as u32 {
+            let j = (i + 1) % n as u32;
+            let (u, v) = (1 + i, 1 + j);
+            let (p, q) = (1 + n as u32 + i, 1 + n as u32 + j);
+            tris.extend([[0, u, v], [u, p, q], [u, q, v], [2 * n as u32 + 1, q, p]]);
+        }
+        let m = TriMesh::new(3, coords, tris).unwrap();
+        let r = collapse_short_edges(&m, 0.24, 10.0, 0.0);
+        assert!(r.num_triangles() < m.num_triangles());
+        let top = (0..r.num_vertices())
+            .map(|v| r.point3(v)[2])
+            .fold(f64::NEG_INFINITY, f64::max);
+        assert_eq!(top, 0.3, "the apex went to height {top}");
+    }
+
     /// The neighbours found through marks of a thread's own are those found through the
     /// state's, in the same order, whatever the two sets of marks held before: on a closed
     /// surface and on a grid with a boundary.

@@ -200,7 +200,21 @@ impl State<'_> {
                 (true, true) => return None,
                 (true, false) => (a, b, pa),
                 (false, true) => (b, a, pb),
-                (false, false) => (a, b, midpoint(pa, pb)),
+                (false, false) => {
+                    // The midpoint, unless an end lies nearer the planes around the edge: at
+                    // a thin part's tip the midpoint cuts the tip off, and projecting it back
+                    // onto the input does not bring the tip back (cheburashka's hands lost 2 %
+                    // of the diagonal, against CGAL's isotropic remeshing's 1 %).
+                    let m = midpoint(pa, pb);
+                    let [cm, ca, cb] = [m, pa, pb].map(|p| q.eval(p));
+                    if ca < cm && ca <= cb {
+                        (a, b, pa)
+                    } else if cb < cm {
+                        (b, a, pb)
+                    } else {
+                        (a, b, m)
+                    }
+                }
             };
             return Some(Plan {
                 keep,
