@@ -99,7 +99,8 @@
 #define UMESH_SMOOTH_TAUBIN 2
 
 /**
- * umesh_optimize_options.smoothing: tangential steps projected back onto the input surface.
+ * umesh_optimize_options.smoothing: tangential steps projected back onto the input surface; a
+ * vertex with a triangle facing at a right angle or more from its normal (a bent tip) stays.
  */
 #define UMESH_SMOOTH_TANGENTIAL 3
 

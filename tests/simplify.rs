@@ -625,6 +625,62 @@ fn valence_swaps_keep_the_smallest_angle() {
     }
 }
 
+/// Cheburashka's fingers end in bent tips: vertices with a triangle facing at a right angle or
+/// more from their normal. Remeshed at its mean edge length, their tips stay nearer the result
+/// than CGAL's isotropic remeshing keeps them (0.9 % of the diagonal; bench/run_remesh.sh);
+/// relaxed in their tangent planes and projected back, they sank 1.45 %.
+#[test]
+fn remeshing_keeps_bent_tips() {
+    let m = mesh("cheburashka");
+    let p = |v: u32| m.point3(v as usize);
+    let normal = |t: &[u32; 3]| {
+        let (a, b, c) = (p(t[0]), p(t[1]), p(t[2]));
+        let (u, w) = (
+            [b[0] - a[0], b[1] - a[1], b[2] - a[2]],
+            [c[0] - a[0], c[1] - a[1], c[2] - a[2]],
+        );
+        [
+            u[1] * w[2] - u[2] * w[1],
+            u[2] * w[0] - u[0] * w[2],
+            u[0] * w[1] - u[1] * w[0],
+        ]
+    };
+    let dot = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    let mut fans = vec![Vec::new(); m.num_vertices()];
+    for t in m.triangles() {
+        for &v in t {
+            fans[v as usize].push(normal(t));
+        }
+    }
+    let tips: Vec<usize> = (0..m.num_vertices())
+        .filter(|&v| {
+            let n = fans[v]
+                .iter()
+                .fold([0.0; 3], |s, x| [s[0] + x[0], s[1] + x[1], s[2] + x[2]]);
+            fans[v].iter().any(|&x| dot(x, n) <= 0.0)
+        })
+        .collect();
+    assert!(tips.len() > 10, "{} tips", tips.len());
+    let (mut sum, mut count) = (0.0, 0);
+    for t in m.triangles() {
+        for i in 0..3 {
+            let (a, b) = (p(t[i]), p(t[(i + 1) % 3]));
+            sum += ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt();
+            count += 1;
+        }
+    }
+    let r = umesh::optimize::remesh(&m, sum / count as f64, 5, 0.0).unwrap();
+    let far = tips
+        .iter()
+        .map(|&v| distance_to_surface(m.point3(v), &r))
+        .fold(0.0, f64::max);
+    assert!(
+        far < 0.009 * diagonal(&m),
+        "a tip is {:.3} % of the diagonal from the result",
+        100.0 * far / diagonal(&m)
+    );
+}
+
 /// The diagonal of the bounding box of `m`'s vertices.
 fn diagonal(m: &umesh::TriMesh) -> f64 {
     let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);

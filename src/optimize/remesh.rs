@@ -3,8 +3,9 @@
 //! than 4/3; two free ends merge at the midpoint, or at an end that lies nearer the planes of
 //! the triangles around them, so that thin parts keep their tips), swap edges towards valence 6
 //! (never bringing a triangle under 20 degrees where the pair was above it), relax vertices
-//! tangentially and project them back onto the input surface. Boundary and feature vertices
-//! stay; boundary and feature lines are split and collapsed only along themselves.
+//! tangentially (but bent tips) and project them back onto the input surface. Boundary and
+//! feature vertices stay; boundary and feature lines are split and collapsed only along
+//! themselves.
 
 use super::smooth::{Smoothing, smooth};
 use super::swap::{SwapCriterion, swap_edges};

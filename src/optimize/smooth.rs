@@ -17,7 +17,8 @@ pub enum Smoothing {
     /// Alternating Laplacian steps of +0.5 and -0.53 (Taubin, 1995): smooth without shrinking.
     Taubin,
     /// Laplacian steps within each vertex's tangent plane, then back onto the input surface;
-    /// the shape stays, the triangles even out.
+    /// the shape stays, the triangles even out. A vertex with a triangle facing at a right
+    /// angle or more from its normal (a bent tip) stays.
     Tangential,
 }
 
@@ -94,6 +95,16 @@ pub fn smooth(
                     for a in 0..3 {
                         n[a] += tn[a];
                     }
+                }
+                // Where a triangle around v faces at a right angle or more from v's normal,
+                // its fan is no height field over the tangent plane (the tip of a bent finger,
+                // cheburashka's): a step in that plane carries v off the tip, and the
+                // projection brings it back lower down, a little more each round.
+                if vt[v]
+                    .iter()
+                    .any(|&t| dot(normal(&old, t as usize), n) <= 0.0)
+                {
+                    continue;
                 }
                 let nn = dot(n, n);
                 if nn > 0.0 {
