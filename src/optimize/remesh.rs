@@ -7,7 +7,7 @@
 //! feature vertices stay; boundary and feature lines are split and collapsed only along
 //! themselves.
 
-use super::smooth::{Smoothing, smooth};
+use super::smooth::{Smoothing, smooth_projected};
 use super::swap::{SwapCriterion, swap_edges};
 use crate::error::{Error, Result};
 use crate::geom::nearest::SurfaceTree;
@@ -150,7 +150,14 @@ pub fn remesh_with_progress(
             100,
             &|_, _| false,
         )?;
-        smooth(&mut m, Smoothing::Tangential, 1, feature_angle_deg, &[])?;
+        smooth_projected(
+            &mut m,
+            Smoothing::Tangential,
+            1,
+            feature_angle_deg,
+            &[],
+            false,
+        )?;
         // Every vertex back onto the input: collapses along curved boundary and feature lines
         // leave midpoints a little off them too.
         if m.dim() == 3 {

@@ -35,6 +35,20 @@ pub fn smooth(
     feature_angle_deg: f64,
     locked: &[u32],
 ) -> Result<()> {
+    smooth_projected(mesh, method, iterations, feature_angle_deg, locked, true)
+}
+
+/// [`smooth`], with tangential steps projected back onto the mesh's own surface only where
+/// `project`: a caller that projects every vertex onto a surface of its own next (remeshing,
+/// onto its input) spares the search of two rings of triangles around each vertex.
+pub(crate) fn smooth_projected(
+    mesh: &mut TriMesh,
+    method: Smoothing,
+    iterations: usize,
+    feature_angle_deg: f64,
+    locked: &[u32],
+    project: bool,
+) -> Result<()> {
     if !(feature_angle_deg.is_finite() && feature_angle_deg >= 0.0) {
         return Err(Error::invalid_argument(format!(
             "feature_angle_deg is {feature_angle_deg}; it must be finite and >= 0"
@@ -72,8 +86,8 @@ pub fn smooth(
             .map(|i| if i % 2 == 0 { 0.5 } else { -0.53 })
             .collect(),
     };
-    let projector =
-        (method == Smoothing::Tangential && dim == 3).then(|| Projector::new(&vt, &tris));
+    let projector = (project && method == Smoothing::Tangential && dim == 3)
+        .then(|| Projector::new(&vt, &tris));
     for lambda in steps {
         let old = pos.clone();
         for v in 0..nv {
