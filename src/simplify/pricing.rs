@@ -203,8 +203,9 @@ impl State<'_> {
                 (false, false) => {
                     // The midpoint, unless an end lies nearer the planes around the edge: at
                     // a thin part's tip the midpoint cuts the tip off, and projecting it back
-                    // onto the input does not bring the tip back (cheburashka's hands lost 2 %
-                    // of the diagonal, against CGAL's isotropic remeshing's 1 %).
+                    // onto the input does not bring the tip back (remeshed at its mean edge
+                    // length, cheburashka's finger tips ended 2.0 % of the diagonal from the
+                    // result with midpoints only, 1.45 % with this choice).
                     let m = midpoint(pa, pb);
                     let [cm, ca, cb] = [m, pa, pb].map(|p| q.eval(p));
                     if ca < cm && ca <= cb {
