@@ -681,6 +681,26 @@ fn remeshing_keeps_bent_tips() {
     );
 }
 
+/// A tetrahedron stretched into a spike, remeshed to edges of a fifth of its base: the tip's
+/// triangles lean past a right angle from its normal, so relaxation leaves it (relaxed, it sank
+/// to 3.79 of 4 in five rounds).
+#[test]
+fn remeshing_keeps_a_spike_tip() {
+    let m = umesh::TriMesh::new(
+        3,
+        vec![
+            0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.5, 0.866, 0.0, 0.5, 0.289, 4.0,
+        ],
+        vec![[0, 2, 1], [0, 1, 3], [1, 2, 3], [2, 0, 3]],
+    )
+    .unwrap();
+    let r = umesh::optimize::remesh(&m, 0.2, 5, 0.0).unwrap();
+    let top = (0..r.num_vertices())
+        .map(|v| r.point3(v)[2])
+        .fold(f64::NEG_INFINITY, f64::max);
+    assert!(top > 3.99, "the spike's tip is at height {top} of 4");
+}
+
 /// The diagonal of the bounding box of `m`'s vertices.
 fn diagonal(m: &umesh::TriMesh) -> f64 {
     let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
