@@ -100,7 +100,8 @@
 
 /**
  * umesh_optimize_options.smoothing: tangential steps projected back onto the input surface; a
- * vertex with a triangle facing at a right angle or more from its normal (a bent tip) stays.
+ * vertex with a triangle facing at a right angle or more from its normal (a bent tip; triangles
+ * under a quarter of the fan's mean area aside) stays.
  */
 #define UMESH_SMOOTH_TANGENTIAL 3
 

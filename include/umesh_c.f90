@@ -47,7 +47,8 @@ module umesh_c
   ! umesh_optimize_options.smoothing: Taubin's shrink-free lambda|mu steps.
   integer(c_int32_t), parameter :: UMESH_SMOOTH_TAUBIN = 2
   ! umesh_optimize_options.smoothing: tangential steps projected back onto the input surface; a
-  ! vertex with a triangle facing at a right angle or more from its normal (a bent tip) stays.
+  ! vertex with a triangle facing at a right angle or more from its normal (a bent tip; triangles
+  ! under a quarter of the fan's mean area aside) stays.
   integer(c_int32_t), parameter :: UMESH_SMOOTH_TANGENTIAL = 3
   ! umesh_simplify_options.collapse: both ends merge at the point of least quadric error.
   integer(c_int32_t), parameter :: UMESH_SIMPLIFY_EDGE_COLLAPSE = 0

@@ -628,7 +628,8 @@ fn valence_swaps_keep_the_smallest_angle() {
 /// Cheburashka's fingers end in bent tips: vertices with a triangle facing at a right angle or
 /// more from their normal. Remeshed at its mean edge length, their tips stay nearer the result
 /// than CGAL's isotropic remeshing keeps them (0.9 % of the diagonal; bench/run_remesh.sh);
-/// relaxed in their tangent planes and projected back, they sank 1.45 %.
+/// relaxed in their tangent planes and projected back, they sank 1.45 %. The input's caps are
+/// not taken for tips (held, they left triangles of 1.2 degrees).
 #[test]
 fn remeshing_keeps_bent_tips() {
     let m = mesh("cheburashka");
@@ -679,6 +680,9 @@ fn remeshing_keeps_bent_tips() {
         "a tip is {:.3} % of the diagonal from the result",
         100.0 * far / diagonal(&m)
     );
+    // Nor are the input's caps held as tips: their normals point anywhere.
+    let sharpest = smallest_angles(&r).into_iter().fold(180.0, f64::min);
+    assert!(sharpest > 10.0, "a triangle of {sharpest} degrees");
 }
 
 /// A tetrahedron stretched into a spike, remeshed to edges of a fifth of its base: the tip's

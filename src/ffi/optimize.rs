@@ -28,7 +28,8 @@ pub const UMESH_SMOOTH_LAPLACIAN: i32 = 1;
 /// umesh_optimize_options.smoothing: Taubin's shrink-free lambda|mu steps.
 pub const UMESH_SMOOTH_TAUBIN: i32 = 2;
 /// umesh_optimize_options.smoothing: tangential steps projected back onto the input surface; a
-/// vertex with a triangle facing at a right angle or more from its normal (a bent tip) stays.
+/// vertex with a triangle facing at a right angle or more from its normal (a bent tip; triangles
+/// under a quarter of the fan's mean area aside) stays.
 pub const UMESH_SMOOTH_TANGENTIAL: i32 = 3;
 
 /// Options of umesh_optimize(); fill with umesh_optimize_options_default().

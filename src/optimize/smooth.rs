@@ -6,7 +6,7 @@
 
 use crate::error::{Error, Result};
 use crate::geom::predicates::orient2d;
-use crate::geom::vec3::{P3, closest_on_triangle, cross, dot, sub};
+use crate::geom::vec3::{P3, closest_on_triangle, cross, dot, norm, sub};
 use crate::mesh::TriMesh;
 
 /// A smoothing method.
@@ -18,9 +18,14 @@ pub enum Smoothing {
     Taubin,
     /// Laplacian steps within each vertex's tangent plane, then back onto the input surface;
     /// the shape stays, the triangles even out. A vertex with a triangle facing at a right
-    /// angle or more from its normal (a bent tip) stays.
+    /// angle or more from its normal (a bent tip; triangles under a quarter of the fan's mean
+    /// area aside) stays.
     Tangential,
 }
+
+/// The share of its fan's mean area from which a triangle facing away from a vertex's normal
+/// makes the vertex a bent tip, which tangential smoothing leaves.
+const TIP_AREA_SHARE: f64 = 0.25;
 
 /// Smooths the free vertices of `mesh` for `iterations` rounds. Fixed: boundary vertices,
 /// vertices on edges sharper than `feature_angle_deg` (0: no features), vertices of
@@ -104,20 +109,27 @@ pub(crate) fn smooth_projected(
             let mut step = sub(mean, old[v]);
             if method == Smoothing::Tangential && dim == 3 {
                 let mut n = [0.0; 3];
+                let mut area = 0.0;
                 for &t in &vt[v] {
                     let tn = normal(&old, t as usize);
                     for a in 0..3 {
                         n[a] += tn[a];
                     }
+                    area += norm(tn);
                 }
                 // Where a triangle around v faces at a right angle or more from v's normal,
                 // its fan is no height field over the tangent plane (the tip of a bent finger,
                 // cheburashka's): a step in that plane carries v off the tip, and the
-                // projection brings it back lower down, a little more each round.
-                if vt[v]
-                    .iter()
-                    .any(|&t| dot(normal(&old, t as usize), n) <= 0.0)
-                {
+                // projection brings it back lower down, a little more each round. Triangles
+                // under a quarter of the fan's mean area do not count: a cap's or a needle's
+                // normal follows its corners' noise more than the surface, and counted, they
+                // held cheburashka's caps of the input in place (five triangles under 5
+                // degrees; a tenth gives the same result, a half lets tips sink).
+                let small = TIP_AREA_SHARE * area / vt[v].len() as f64;
+                if vt[v].iter().any(|&t| {
+                    let tn = normal(&old, t as usize);
+                    dot(tn, n) <= 0.0 && norm(tn) >= small
+                }) {
                     continue;
                 }
                 let nn = dot(n, n);
