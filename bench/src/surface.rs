@@ -172,3 +172,13 @@ pub fn compare(a: &Surface, b: &Surface) -> Comparison {
         rms: r1.max(r2) / a.diag,
     }
 }
+
+/// Whether `result` keeps `input`'s genus, boundary loops and components, and makes no
+/// non-manifold edge it did not have.
+pub fn topology_kept(input: &TriMesh, result: &TriMesh) -> bool {
+    let (t0, t1) = (umesh::topology(input), umesh::topology(result));
+    t0.genus == t1.genus
+        && t0.num_boundary_loops == t1.num_boundary_loops
+        && t0.num_components == t1.num_components
+        && t1.num_nonmanifold_edges <= t0.num_nonmanifold_edges
+}

@@ -15,32 +15,31 @@
 //! program.
 use umesh::TriMesh;
 use umesh::geom::vec3::{dot, min_angle, sub};
+use umesh::graph::{Graph, MeshGraph};
 use umesh_bench::points::median;
-use umesh_bench::surface::{Surface, compare};
+use umesh_bench::surface::{Surface, compare, topology_kept};
 
 const USAGE: &str = "usage: remesh_rs run MESH LENGTH ITERATIONS FEATURE_DEG REPS OUT \
     | remesh_rs length MESH | remesh_rs measure TOOL MESH RESULT LENGTH SECONDS";
 
-/// Each edge once, by its ends in order.
-fn edges(m: &TriMesh) -> Vec<(u32, u32)> {
-    let mut e: Vec<(u32, u32)> = m
-        .triangles()
-        .iter()
-        .flat_map(|t| (0..3).map(move |i| (t[i].min(t[(i + 1) % 3]), t[i].max(t[(i + 1) % 3]))))
-        .collect();
-    e.sort_unstable();
-    e.dedup();
-    e
+/// Each edge's length, once per edge (from its lower end).
+fn edge_lengths(m: &TriMesh) -> Vec<f64> {
+    let g = Graph::of_mesh(m, MeshGraph::Vertex);
+    (0..g.num_vertices())
+        .flat_map(|v| {
+            g.neighbours(v)
+                .iter()
+                .filter(move |&&u| u as usize > v)
+                .map(move |&u| {
+                    let d = sub(m.point3(v), m.point3(u as usize));
+                    dot(d, d).sqrt()
+                })
+        })
+        .collect()
 }
 
-fn length(m: &TriMesh, (a, b): (u32, u32)) -> f64 {
-    let d = sub(m.point3(a as usize), m.point3(b as usize));
-    dot(d, d).sqrt()
-}
-
-fn mean_edge_length(m: &TriMesh) -> f64 {
-    let e = edges(m);
-    e.iter().map(|&x| length(m, x)).sum::<f64>() / e.len() as f64
+fn mean(x: &[f64]) -> f64 {
+    x.iter().sum::<f64>() / x.len() as f64
 }
 
 fn arg<T: std::str::FromStr>(s: &str, what: &str) -> T {
@@ -81,7 +80,10 @@ fn main() {
             umesh::io::write(&out.unwrap(), &a[7]).unwrap();
             println!("{:.6}", median(times));
         }
-        "length" => println!("{:.9e}", mean_edge_length(&umesh::io::read(&a[2]).unwrap())),
+        "length" => println!(
+            "{:.9e}",
+            mean(&edge_lengths(&umesh::io::read(&a[2]).unwrap()))
+        ),
         "measure" => {
             let input = umesh::io::read(&a[3]).unwrap();
             let result = umesh::io::read(&a[4]).unwrap();
@@ -94,39 +96,22 @@ fn main() {
                 .map(|t| min_angle(t.map(|v| result.point3(v as usize))).to_degrees())
                 .collect();
             let under = |b: f64| angles.iter().filter(|&&x| x < b).count();
-            let lengths: Vec<f64> = edges(&result).iter().map(|&e| length(&result, e)).collect();
-            let mean = lengths.iter().sum::<f64>() / lengths.len() as f64;
-            let var =
-                lengths.iter().map(|l| (l - mean) * (l - mean)).sum::<f64>() / lengths.len() as f64;
+            let lengths = edge_lengths(&result);
+            let mean_length = mean(&lengths);
+            let var = lengths
+                .iter()
+                .map(|l| (l - mean_length) * (l - mean_length))
+                .sum::<f64>()
+                / lengths.len() as f64;
             // Valence by edges, interior vertices only (a boundary vertex's ideal is 4).
-            let nv = result.num_vertices();
-            let mut valence = vec![0u32; nv];
-            let mut boundary = vec![false; nv];
-            let mut uses = std::collections::HashMap::new();
-            for t in result.triangles() {
-                for i in 0..3 {
-                    let (p, q) = (t[i].min(t[(i + 1) % 3]), t[i].max(t[(i + 1) % 3]));
-                    *uses.entry((p, q)).or_insert(0u32) += 1;
-                }
-            }
-            for (&(p, q), &n) in &uses {
-                valence[p as usize] += 1;
-                valence[q as usize] += 1;
-                if n == 1 {
-                    boundary[p as usize] = true;
-                    boundary[q as usize] = true;
-                }
-            }
-            let interior: Vec<u32> = (0..nv)
-                .filter(|&v| !boundary[v] && valence[v] > 0)
-                .map(|v| valence[v])
+            let g = Graph::of_mesh(&result, MeshGraph::Vertex);
+            let boundary = umesh::mesh::boundary_vertices(&result);
+            let interior: Vec<usize> = (0..result.num_vertices())
+                .filter(|&v| !boundary[v] && g.degree(v) > 0)
+                .map(|v| g.degree(v))
                 .collect();
             let six = interior.iter().filter(|&&k| k == 6).count() as f64 / interior.len() as f64;
-            let (t0, t1) = (umesh::topology(&input), umesh::topology(&result));
-            let kept = t0.genus == t1.genus
-                && t0.num_boundary_loops == t1.num_boundary_loops
-                && t0.num_components == t1.num_components
-                && t1.num_nonmanifold_edges <= t0.num_nonmanifold_edges;
+            let kept = topology_kept(&input, &result);
             let name = std::path::Path::new(&a[3])
                 .file_stem()
                 .unwrap()
@@ -142,9 +127,9 @@ fn main() {
                 under(5.0),
                 under(10.0),
                 under(20.0),
-                angles.iter().sum::<f64>() / angles.len() as f64,
-                mean / target,
-                var.sqrt() / mean,
+                mean(&angles),
+                mean_length / target,
+                var.sqrt() / mean_length,
                 six,
                 if kept { "kept" } else { "changed" }
             );

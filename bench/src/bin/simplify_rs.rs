@@ -18,7 +18,7 @@
 //! Every tool's result is measured by this one program.
 use umesh::TriMesh;
 use umesh_bench::points::median;
-use umesh_bench::surface::{Surface, compare};
+use umesh_bench::surface::{Surface, compare, topology_kept};
 
 fn run(tool: &str, m: &TriMesh, ratio: f64) -> TriMesh {
     let target = (ratio * m.num_triangles() as f64).ceil() as usize;
@@ -123,11 +123,7 @@ fn main() {
             let seconds: f64 = a[5].parse().unwrap();
             let (si, sr) = (Surface::new(&input), Surface::new(&result));
             let c = compare(&si, &sr);
-            let (t0, t1) = (umesh::topology(&input), umesh::topology(&result));
-            let kept = t0.genus == t1.genus
-                && t0.num_boundary_loops == t1.num_boundary_loops
-                && t0.num_components == t1.num_components
-                && t1.num_nonmanifold_edges <= t0.num_nonmanifold_edges;
+            let kept = topology_kept(&input, &result);
             let name = std::path::Path::new(&a[3])
                 .file_stem()
                 .unwrap()
