@@ -662,15 +662,7 @@ fn remeshing_keeps_bent_tips() {
         })
         .collect();
     assert!(tips.len() > 10, "{} tips", tips.len());
-    let (mut sum, mut count) = (0.0, 0);
-    for t in m.triangles() {
-        for i in 0..3 {
-            let (a, b) = (p(t[i]), p(t[(i + 1) % 3]));
-            sum += ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt();
-            count += 1;
-        }
-    }
-    let r = umesh::optimize::remesh(&m, sum / count as f64, 5, 0.0).unwrap();
+    let r = umesh::optimize::remesh(&m, mean_side(&m), 5, 0.0).unwrap();
     let far = tips
         .iter()
         .map(|&v| distance_to_surface(m.point3(v), &r))
@@ -873,6 +865,19 @@ fn remeshing_evens_the_edges_and_keeps_the_surface() {
     );
 }
 
+/// The mean length of the triangles' sides (each inner edge counted twice).
+fn mean_side(m: &umesh::TriMesh) -> f64 {
+    let (mut sum, mut count) = (0.0, 0);
+    for t in m.triangles() {
+        for i in 0..3 {
+            let (a, b) = (m.point3(t[i] as usize), m.point3(t[(i + 1) % 3] as usize));
+            sum += ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt();
+            count += 1;
+        }
+    }
+    sum / count as f64
+}
+
 /// The smallest angle of each triangle of `m`, degrees, by the sine and cosine at each corner.
 fn smallest_angles(m: &umesh::TriMesh) -> Vec<f64> {
     m.triangles()
@@ -904,15 +909,7 @@ fn smallest_angles(m: &umesh::TriMesh) -> Vec<f64> {
 #[test]
 fn remeshing_makes_no_triangle_on_a_line() {
     let m = mesh("stanford-bunny");
-    let (mut sum, mut count) = (0.0, 0);
-    for t in m.triangles() {
-        for i in 0..3 {
-            let (a, b) = (m.point3(t[i] as usize), m.point3(t[(i + 1) % 3] as usize));
-            sum += ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt();
-            count += 1;
-        }
-    }
-    let r = umesh::optimize::remesh(&m, sum / count as f64, 1, 40.0).unwrap();
+    let r = umesh::optimize::remesh(&m, mean_side(&m), 1, 40.0).unwrap();
     let flat = smallest_angles(&r).iter().filter(|&&a| a < 1e-6).count();
     assert_eq!(flat, 0, "triangles within rounding of a line");
 }

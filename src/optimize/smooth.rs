@@ -27,6 +27,22 @@ pub enum Smoothing {
 /// makes the vertex a bent tip, which tangential smoothing leaves.
 const TIP_AREA_SHARE: f64 = 0.25;
 
+/// Whether a vertex with fan normals `normals` (not normalised) summing to `n` is a bent tip:
+/// a triangle around it faces at a right angle or more from `n`, so that its fan is no height
+/// field over the tangent plane (the tip of a bent finger, cheburashka's), where a step in that
+/// plane carries the vertex off the tip and the projection brings it back lower down, a little
+/// more each round. Triangles under [`TIP_AREA_SHARE`] of the fan's mean area do not count: a
+/// cap's or a needle's normal follows its corners' noise more than the surface, and counted,
+/// they held cheburashka's caps of the input in place (five triangles under 5 degrees; a tenth
+/// gives the same result, a half lets tips sink).
+fn bent_tip(normals: &[P3], n: P3) -> bool {
+    let area = normals.iter().map(|&x| norm(x)).sum::<f64>();
+    let small = TIP_AREA_SHARE * area / normals.len() as f64;
+    normals
+        .iter()
+        .any(|&x| dot(x, n) <= 0.0 && norm(x) >= small)
+}
+
 /// Smooths the free vertices of `mesh` for `iterations` rounds. Fixed: boundary vertices,
 /// vertices on edges sharper than `feature_angle_deg` (0: no features), vertices of
 /// non-manifold edges, and `locked`.
@@ -108,28 +124,12 @@ pub(crate) fn smooth_projected(
             }
             let mut step = sub(mean, old[v]);
             if method == Smoothing::Tangential && dim == 3 {
-                let mut n = [0.0; 3];
-                let mut area = 0.0;
-                for &t in &vt[v] {
-                    let tn = normal(&old, t as usize);
-                    for a in 0..3 {
-                        n[a] += tn[a];
-                    }
-                    area += norm(tn);
-                }
-                // Where a triangle around v faces at a right angle or more from v's normal,
-                // its fan is no height field over the tangent plane (the tip of a bent finger,
-                // cheburashka's): a step in that plane carries v off the tip, and the
-                // projection brings it back lower down, a little more each round. Triangles
-                // under a quarter of the fan's mean area do not count: a cap's or a needle's
-                // normal follows its corners' noise more than the surface, and counted, they
-                // held cheburashka's caps of the input in place (five triangles under 5
-                // degrees; a tenth gives the same result, a half lets tips sink).
-                let small = TIP_AREA_SHARE * area / vt[v].len() as f64;
-                if vt[v].iter().any(|&t| {
-                    let tn = normal(&old, t as usize);
-                    dot(tn, n) <= 0.0 && norm(tn) >= small
-                }) {
+                let normals: smallvec::SmallVec<[P3; 16]> =
+                    vt[v].iter().map(|&t| normal(&old, t as usize)).collect();
+                let n = normals
+                    .iter()
+                    .fold([0.0; 3], |s, x| [s[0] + x[0], s[1] + x[1], s[2] + x[2]]);
+                if bent_tip(&normals, n) {
                     continue;
                 }
                 let nn = dot(n, n);

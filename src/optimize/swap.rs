@@ -148,6 +148,13 @@ pub fn swap_edges(
                     continue;
                 }
             }
+            // The pair's smallest angle before and after the swap.
+            let shapes = || {
+                (
+                    min_angle([pa, pb, pc]).min(min_angle([pb, pa, pd])),
+                    min_angle([pc, pa, pd]).min(min_angle([pd, pb, pc])),
+                )
+            };
             let better = match criterion {
                 SwapCriterion::Delaunay => {
                     incircle(
@@ -158,8 +165,7 @@ pub fn swap_edges(
                     ) > 0.0
                 }
                 SwapCriterion::MaxMinAngle => {
-                    let before = min_angle([pa, pb, pc]).min(min_angle([pb, pa, pd]));
-                    let after = min_angle([pc, pa, pd]).min(min_angle([pd, pb, pc]));
+                    let (before, after) = shapes();
                     after > before
                 }
                 SwapCriterion::DihedralSmoothness => {
@@ -181,8 +187,7 @@ pub fn swap_edges(
                     // line's vertices stay on it), and elsewhere leaves needles for the
                     // smoothing to undo.
                     after < before && {
-                        let old = min_angle([pa, pb, pc]).min(min_angle([pb, pa, pd]));
-                        let new = min_angle([pc, pa, pd]).min(min_angle([pd, pb, pc]));
+                        let (old, new) = shapes();
                         new >= old || new >= VALENCE_SWAP_MIN_ANGLE_DEG.to_radians()
                     }
                 }
