@@ -1389,3 +1389,119 @@ fn a_needle_keeps_its_tip() {
         height / diag
     );
 }
+
+/// Vertex removal on every shared mesh at three ratios: input vertices at their input
+/// positions, topology and manifoldness kept, no triangle without area or facing against the
+/// input triangle whose slot it holds (one of those it replaced), and no smallest angle made
+/// under the default 5 degrees. Where a mesh reaches a ratio by collapses, removal may stop
+/// short (corners and saddles whose every triangulation folds), but not on the closed smooth
+/// ones: the bunny and the rocker-arm reach 1 %.
+#[test]
+fn vertex_removal_on_every_shared_mesh() {
+    let names = [
+        "beetle",
+        "cheburashka",
+        "cow",
+        "fandisk",
+        "rocker-arm",
+        "spot",
+        "stanford-bunny",
+        "suzanne",
+        "teapot",
+    ];
+    for name in names {
+        let m = mesh(name);
+        let t0 = umesh::topology(&m);
+        let sharpest_input = m
+            .triangles()
+            .iter()
+            .map(|&t| smallest_angle_deg(&m, t))
+            .fold(5.0, f64::min);
+        for ratio in [0.5, 0.1, 0.01] {
+            let o = SimplifyOptions {
+                target_ratio: ratio,
+                operator: Operator::VertexRemoval,
+                ..Default::default()
+            };
+            let s = simplify(&m, &o).unwrap();
+            let what = format!("{name} {ratio}");
+            let t1 = umesh::topology(&s.mesh);
+            assert_eq!(
+                (t1.genus, t1.num_boundary_loops, t1.num_components),
+                (t0.genus, t0.num_boundary_loops, t0.num_components),
+                "{what}"
+            );
+            assert!(
+                t1.num_nonmanifold_edges <= t0.num_nonmanifold_edges,
+                "{what}"
+            );
+            if t0.is_manifold {
+                assert!(t1.is_manifold, "{what}");
+            }
+            if ["stanford-bunny", "rocker-arm"].contains(&name) {
+                let target = (ratio * m.num_triangles() as f64).ceil() as usize;
+                assert!(s.mesh.num_triangles() <= target + 2, "{what}");
+            }
+            for (v, &orig) in s.vertex_origin.iter().enumerate() {
+                assert_eq!(s.mesh.point(v), m.point(orig as usize), "{what}");
+            }
+            for t in 0..s.mesh.num_triangles() {
+                let n = normal(&s.mesh, t);
+                assert!(
+                    n.iter().any(|&x| x != 0.0),
+                    "{what}: triangle {t} has no area"
+                );
+                let local = normal(&m, s.triangle_origin[t] as usize);
+                let d = n[0] * local[0] + n[1] * local[1] + n[2] * local[2];
+                assert!(d > 0.0, "{what}: triangle {t} is flipped against the input");
+                let a = smallest_angle_deg(&s.mesh, s.mesh.triangles()[t]);
+                assert!(
+                    a >= sharpest_input - 1e-9,
+                    "{what}: triangle {t} has a {a} degree angle, the input's sharpest {sharpest_input}"
+                );
+            }
+        }
+    }
+}
+
+/// The mean distance of every `step`-th used vertex of `from` to the surface of `to`.
+fn mean_distance(from: &umesh::TriMesh, to: &umesh::TriMesh, step: usize) -> f64 {
+    let mut used = vec![false; from.num_vertices()];
+    for &v in from.triangles().as_flattened() {
+        used[v as usize] = true;
+    }
+    let d: Vec<f64> = (0..from.num_vertices())
+        .filter(|&v| used[v])
+        .step_by(step)
+        .map(|v| distance_to_surface(from.point3(v), to))
+        .collect();
+    d.iter().sum::<f64>() / d.len() as f64
+}
+
+/// Vertex removal keeps the input vertices it does not remove, as half-edge collapse does, and
+/// its errors add up through the quadrics the removed vertices hand on: the input lies about as
+/// near its result as near half-edge collapse's (to a tenth: fandisk's 1.9 times as far on
+/// average, its creases cut where no feature angle holds them; the rocker-arm's and the bunny's
+/// 0.8 times). Priced by the distance to each fan's mean plane alone (the method's original
+/// cost, which forgets earlier removals), they came out 23.8, 2.4 and 1.8 times as far.
+#[test]
+fn vertex_removal_is_as_near_the_input_as_half_edge_collapse() {
+    for (name, bound) in [
+        ("fandisk", 2.5),
+        ("rocker-arm", 1.0),
+        ("stanford-bunny", 1.0),
+    ] {
+        let m = mesh(name);
+        let run = |operator| {
+            let o = SimplifyOptions {
+                target_ratio: 0.1,
+                operator,
+                ..Default::default()
+            };
+            simplify(&m, &o).unwrap().mesh
+        };
+        let removal = mean_distance(&m, &run(Operator::VertexRemoval), 5);
+        let half = mean_distance(&m, &run(Operator::HalfEdgeCollapse), 5);
+        assert!(removal <= bound * half, "{name}: {removal} against {half}");
+    }
+}

@@ -11,8 +11,10 @@ pub enum Operator {
     EdgeCollapse,
     /// One end moves onto the other: the output's vertices are input vertices, unmoved.
     HalfEdgeCollapse,
-    /// A vertex is removed and its hole triangulated for the largest smallest angle; only
-    /// interior vertices go, so the boundary stays exactly (see [`super::removal`]).
+    /// A vertex is removed and its hole triangulated anew, priced by quadric error as the
+    /// collapses are; the hole's triangulation is the valid one of least quadric error, the
+    /// better shaped between equal ones. Only interior vertices go, so the boundary stays
+    /// exactly (see [`super::removal`]).
     VertexRemoval,
 }
 
@@ -131,7 +133,7 @@ pub(super) fn check_options(mesh: &TriMesh, o: &SimplifyOptions) -> Result<()> {
     }
     if o.criterion == Criterion::Distance && o.operator == Operator::VertexRemoval {
         return Err(Error::invalid_argument(
-            "the distance criterion prices collapses; vertex removal prices by plane distance",
+            "the distance criterion prices collapses; vertex removal prices by quadric error",
         ));
     }
     if o.close_holes && o.operator == Operator::VertexRemoval {

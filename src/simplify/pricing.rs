@@ -16,7 +16,7 @@ fn squared_distance(p: [f64; 3], t: [[f64; 3]; 3]) -> f64 {
 
 /// The weight of an edge's squared length in its cost: negligible against any real quadric
 /// error, decisive between equal ones.
-const TIE_BREAK: f64 = 1e-6;
+pub(super) const TIE_BREAK: f64 = 1e-6;
 
 /// A priced collapse: `remove` merges into `keep`, which goes to `pos`.
 #[derive(Debug, Clone, Copy)]

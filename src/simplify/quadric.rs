@@ -42,6 +42,15 @@ impl Quadric {
         q
     }
 
+    /// The quadric times `w`.
+    pub fn scaled(&self, w: f64) -> Quadric {
+        Quadric {
+            a: self.a.map(|x| w * x),
+            b: self.b.map(|x| w * x),
+            c: w * self.c,
+        }
+    }
+
     /// The error at `p` (never negative).
     pub fn eval(&self, p: [f64; 3]) -> f64 {
         let [a00, a01, a02, a11, a12, a22] = self.a;

@@ -1,25 +1,51 @@
 //! Simplification by vertex removal (Schroeder, Zarge and Lorensen, 1992): a vertex is taken
-//! out and the polygon of its neighbours triangulated anew, by the triangulation of the hole
-//! whose smallest angle is largest among those that keep the mesh valid (dynamic programming
-//! over the polygon, O(k^3) for k neighbours). The cost of a removal is the squared distance
-//! of the vertex to the area-weighted mean plane of its fan; the cheapest goes first, from a
-//! heap with per-vertex version stamps.
+//! out and the polygon of its neighbours triangulated anew, by the triangulation of least
+//! error among those that keep the mesh valid, the better shaped between equal ones (dynamic
+//! programming over the polygon, O(k^3) for k neighbours).
+//!
+//! Removals are priced by error quadrics (Garland and Heckbert), as edge collapses are: each
+//! vertex carries the planes of its input triangles and its tangent plane, and a removal costs
+//! the removed vertex's quadric at the point of the new triangulation nearest to it. Its planes
+//! then pass to the corners of the triangle holding that point, by barycentric weight, so that
+//! the error of earlier removals counts in the later ones around them (priced by the distance
+//! to the fan's mean plane alone, as the original method does, the error does not add up:
+//! fandisk to a tenth came out 2.8 % of the diagonal from the input, against 0.04 % by edge
+//! collapse). The cheapest removal goes first, from a heap with per-vertex version stamps.
 //!
 //! Only interior vertices with a single closed fan are removed; boundary, feature, locked and
 //! non-manifold vertices stay, so the output's vertices are input vertices at their input
 //! positions and genus and boundary loops are kept. A new triangle must not duplicate an edge
-//! already in the mesh (the graph stays simple), must not be degenerate, and its normal must
-//! stay within the normal-deviation bound of the fan's and of the input triangles it replaces.
+//! already in the mesh (the graph stays simple), must not be degenerate (in 2D by exact
+//! orientation tests), must keep within the normal-deviation bound of the fan's normal, must
+//! face along the input triangles it replaces and the input orientation gathered at its
+//! corners, and must not fold sharper than [`MAX_FOLD_DEG`] against a neighbour where the fan
+//! did not.
 
-// Several arrays indexed by the same vertex are walked together.
+// Several arrays indexed by ring position are walked together.
 #![allow(clippy::needless_range_loop)]
 
 use super::options::{Simplified, SimplifyOptions};
+use super::pricing::TIE_BREAK;
+use super::quadric::{ErrorQuadrics, Quadric};
+use super::validity::MAX_FOLD_DEG;
 use crate::error::Result;
-use crate::geom::vec3::{P3, cross, dot, min_angle, sub};
+use crate::geom::predicates::orient2d;
+use crate::geom::vec3::{
+    P3, apart_squared, closest_on_triangle, cross, dot, smallest_angle_cos, sub,
+};
 use crate::mesh::TriMesh;
+use smallvec::SmallVec;
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
+
+/// The most neighbours a removed vertex may have: the edges among them are held in one 64-bit
+/// mask per neighbour. A vertex of more stays (no shared mesh has one, and the hole's
+/// triangulation would cost some 40 000 candidate triangles).
+const MAX_RING: usize = 64;
+
+/// The weight of the new triangles' shapes in the choice of the hole's triangulation,
+/// against the removed vertex's quadric error, in the ring's mean squared edge length.
+const SHAPE_WEIGHT: f64 = 1e-3;
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Entry {
@@ -39,24 +65,96 @@ impl PartialOrd for Entry {
     }
 }
 
+type Ring = SmallVec<[u32; 16]>;
+
+/// A planned removal: the ring, the fan's triangles (the ring's edge i is the far edge of
+/// triangle i), the new triangles, its cost and error, and where the removed vertex's planes
+/// go: the new triangle nearest it, with the barycentric weights of the nearest point.
+struct Removal {
+    ring: Ring,
+    fan: Ring,
+    new: SmallVec<[[u32; 3]; 14]>,
+    cost: f64,
+    error: f64,
+    nearest: usize,
+    weights: [f64; 3],
+}
+
+/// The dynamic programme's tables, k by k, kept between plans.
+#[derive(Default)]
+struct Scratch {
+    /// The least cost (error and shape, see [`State::plan`]) over the valid triangulations of
+    /// ring[i..=j].
+    best: Vec<f64>,
+    /// The apex of that triangulation's triangle on (i, j).
+    split: Vec<usize>,
+    /// That triangle's normal.
+    normal: Vec<P3>,
+    /// Per ring position, the ring positions it is joined to by an edge outside the fan.
+    outside: Vec<u64>,
+    /// Per pair of ring positions, the squared distance and the removed vertex's quadric at
+    /// the midpoint.
+    pairs: Vec<(f64, f64)>,
+}
+
 struct State {
     pos: Vec<P3>,
+    planar: bool,
     tris: Vec<[u32; 3]>,
     alive: Vec<bool>,
     vt: Vec<Vec<u32>>,
     removable: Vec<bool>,
     removed: Vec<bool>,
     stamp: Vec<u32>,
+    /// The quadric that prices removals, per vertex.
+    q: Vec<Quadric>,
+    /// The unit-weight quadric for the error reported, where it differs (area weighting).
+    qe: Option<Vec<Quadric>>,
+    /// The input's orientation around each vertex: its input triangles' normals, summed, and
+    /// those of the vertices whose planes it took on.
+    gathered: Vec<[f32; 3]>,
     input_normal: Vec<P3>,
     cos_dev: f64,
-    min_angle: f64,
+    cos_fold: f64,
+    /// The shape guard's bound, as minus the cosine of the smallest angle (None: no guard).
+    min_quality: Option<f64>,
 }
 
-/// A planned removal: the ring, and the new triangles (ring positions) replacing the fan.
-struct Removal {
-    ring: Vec<u32>,
-    fan: Vec<u32>,
-    new: Vec<[u32; 3]>,
+/// Whether `n` has a positive component along `g`.
+fn faces_along(n: P3, g: [f32; 3]) -> bool {
+    n[0] * g[0] as f64 + n[1] * g[1] as f64 + n[2] * g[2] as f64 > 0.0
+}
+
+/// The cosine of the smallest angle of a triangle of squared sides `a`, `b`, `c` (1 for a
+/// degenerate one): the angle opposite the shortest side.
+fn smallest_cos(a: f64, b: f64, c: f64) -> f64 {
+    let (short, x, y) = if a <= b && a <= c {
+        (a, b, c)
+    } else if b <= c {
+        (b, a, c)
+    } else {
+        (c, a, b)
+    };
+    let den = 2.0 * (x * y).sqrt();
+    if den > 0.0 {
+        ((x + y - short) / den).min(1.0)
+    } else {
+        1.0
+    }
+}
+
+/// The barycentric weights of `p`, a point of triangle `t`, clamped into the triangle.
+fn barycentric(p: P3, t: [P3; 3]) -> [f64; 3] {
+    let (e0, e1, d) = (sub(t[1], t[0]), sub(t[2], t[0]), sub(p, t[0]));
+    let (a, b, c) = (dot(e0, e0), dot(e0, e1), dot(e1, e1));
+    let (x, y) = (dot(d, e0), dot(d, e1));
+    let den = a * c - b * b;
+    if den <= 0.0 {
+        return [1.0 / 3.0; 3];
+    }
+    let v = ((c * x - b * y) / den).clamp(0.0, 1.0);
+    let w = ((a * y - b * x) / den).clamp(0.0, 1.0 - v);
+    [1.0 - v - w, v, w]
 }
 
 impl State {
@@ -65,22 +163,24 @@ impl State {
         cross(sub(b, a), sub(c, a))
     }
 
-    /// The neighbours of `v` in the order of its fan, and the fan's triangles; `None` unless
-    /// the fan is one closed disk.
-    fn ring(&self, v: u32) -> Option<(Vec<u32>, Vec<u32>)> {
+    /// The neighbours of `v` in the order of its fan, and the fan's triangles (triangle i
+    /// holds ring[i] and ring[i + 1]); `None` unless the fan is one closed disk.
+    fn ring(&self, v: u32) -> Option<(Ring, Ring)> {
         let fan = &self.vt[v as usize];
-        if fan.len() < 3 {
+        if fan.len() < 3 || fan.len() > MAX_RING {
             return None;
         }
         // Each triangle (v, a, b) gives the ring step a -> b.
-        let mut next: Vec<(u32, u32, u32)> = Vec::with_capacity(fan.len());
+        let mut next: SmallVec<[(u32, u32, u32); 16]> = SmallVec::new();
         for &t in fan {
             let tri = self.tris[t as usize];
             let i = tri.iter().position(|&x| x == v)?;
             next.push((tri[(i + 1) % 3], tri[(i + 2) % 3], t));
         }
-        let mut ring = vec![next[0].0];
-        let mut tris = vec![next[0].2];
+        let mut ring: Ring = SmallVec::new();
+        let mut tris: Ring = SmallVec::new();
+        ring.push(next[0].0);
+        tris.push(next[0].2);
         let mut cur = next[0].1;
         while cur != ring[0] {
             let step = next.iter().find(|s| s.0 == cur)?;
@@ -94,126 +194,250 @@ impl State {
         (ring.len() == fan.len()).then_some((ring, tris))
     }
 
-    /// The squared distance from `v` to the area-weighted mean plane of its fan.
-    fn cost(&self, v: u32, fan: &[u32]) -> f64 {
-        let (mut n, mut c, mut area) = ([0.0; 3], [0.0; 3], 0.0);
-        for &t in fan {
-            let tri = self.tris[t as usize];
-            let tn = self.normal(tri);
-            let a = dot(tn, tn).sqrt();
-            for k in 0..3 {
-                n[k] += tn[k];
-                c[k] += a * tri.iter().map(|&x| self.pos[x as usize][k]).sum::<f64>() / 3.0;
-            }
-            area += a;
-        }
-        let l = dot(n, n).sqrt();
-        if l == 0.0 || area == 0.0 {
-            return f64::INFINITY;
-        }
-        let centre = c.map(|x| x / area);
-        let d = dot(sub(self.pos[v as usize], centre), n) / l;
-        d * d
-    }
-
-    fn edge_exists_outside(&self, a: u32, b: u32, fan: &[u32]) -> bool {
-        self.vt[a as usize]
-            .iter()
-            .any(|&t| !fan.contains(&t) && self.tris[t as usize].contains(&b))
-    }
-
-    /// The best valid triangulation of the hole left by `v`.
-    fn plan(&self, v: u32) -> Option<Removal> {
+    /// The removal of `v` with its hole's best valid triangulation, priced; None where `v`
+    /// may not go or no triangulation of its hole is valid.
+    fn plan(&self, v: u32, s: &mut Scratch) -> Option<Removal> {
         if !self.removable[v as usize] || self.removed[v as usize] {
             return None;
         }
         let (ring, fan) = self.ring(v)?;
         let k = ring.len();
-        let fan_normal = fan.iter().fold([0.0; 3], |acc, &t| {
-            let n = self.normal(self.tris[t as usize]);
-            [acc[0] + n[0], acc[1] + n[1], acc[2] + n[2]]
-        });
-        let fl = dot(fan_normal, fan_normal).sqrt();
-        let ok = |i: usize, m: usize, j: usize| -> Option<f64> {
-            let t = [ring[i], ring[m], ring[j]];
-            let n = self.normal(t);
-            let l = dot(n, n).sqrt();
-            if l == 0.0 || dot(n, fan_normal) <= self.cos_dev * l * fl {
+        let pv = self.pos[v as usize];
+        let fan_normals: SmallVec<[P3; 16]> = fan
+            .iter()
+            .map(|&t| self.normal(self.tris[t as usize]))
+            .collect();
+        // The fan's normals summed from its first triangle: triangle (i, m, j) of the ring
+        // spans the fan's triangles i to j - 1, whose sum it is held to.
+        let mut pre: SmallVec<[P3; 17]> = SmallVec::new();
+        pre.push([0.0; 3]);
+        for n in &fan_normals {
+            let a = pre[pre.len() - 1];
+            pre.push([a[0] + n[0], a[1] + n[1], a[2] + n[2]]);
+        }
+        // In 2D the fan's orientation, which every new triangle keeps.
+        let side = if self.planar {
+            let t = self.tris[fan[0] as usize];
+            let o = orient2d(self.flat(t[0]), self.flat(t[1]), self.flat(t[2]));
+            if o == 0.0 {
+                // A degenerate input triangle has no side to keep: its corners stay.
                 return None;
             }
-            for &f in &fan {
-                let o = self.input_normal[f as usize];
-                if dot(n, o) <= 0.0 {
-                    return None;
-                }
-            }
-            // A diagonal must not already be an edge of the mesh outside the fan.
-            for (a, b) in [(i, m), (m, j), (i, j)] {
-                let adjacent = b == a + 1 || (a == 0 && b == k - 1);
-                if !adjacent && self.edge_exists_outside(ring[a], ring[b], &fan) {
-                    return None;
-                }
-            }
-            Some(min_angle(t.map(|x| self.pos[x as usize])))
+            o
+        } else {
+            0.0
         };
-        // best[i][j]: the largest smallest angle over triangulations of ring[i..=j].
-        let mut best = vec![vec![f64::NEG_INFINITY; k]; k];
-        let mut split = vec![vec![usize::MAX; k]; k];
+        // The edges among the ring outside the fan (the diagonals that would repeat them),
+        // and across each ring edge the triangle outside, whose fold with the fan's triangle
+        // there no new triangle may sharpen past the bound.
+        s.outside.clear();
+        s.outside.resize(k, 0);
+        let mut across: SmallVec<[Option<P3>; 16]> = SmallVec::from_elem(None, k);
+        for a in 0..k {
+            let next = ring[(a + 1) % k];
+            for &t in &self.vt[ring[a] as usize] {
+                let tri = self.tris[t as usize];
+                if tri.contains(&v) {
+                    continue;
+                }
+                for x in tri {
+                    if let Some(b) = ring.iter().position(|&r| r == x) {
+                        if b != a {
+                            s.outside[a] |= 1u64 << b;
+                        }
+                    }
+                }
+                if across[a].is_none() && tri.contains(&next) {
+                    let n = self.normal(tri);
+                    let f = fan_normals[a];
+                    let folded = dot(n, f) < self.cos_fold * (dot(n, n) * dot(f, f)).sqrt();
+                    // A fold the fan already made is the input's: not held against the hole.
+                    across[a] = (!folded).then_some(n);
+                }
+            }
+        }
+        let floor = self.min_quality.map_or(f64::NEG_INFINITY, |bound| {
+            let sharpest = fan
+                .iter()
+                .map(|&t| -smallest_angle_cos(self.tris[t as usize].map(|x| self.pos[x as usize])))
+                .fold(f64::INFINITY, f64::min);
+            bound.min(sharpest)
+        });
+        let spread = ring
+            .iter()
+            .map(|&x| {
+                let d = sub(self.pos[x as usize], pv);
+                dot(d, d)
+            })
+            .sum::<f64>()
+            / k as f64;
+        let inputs: SmallVec<[P3; 16]> =
+            fan.iter().map(|&t| self.input_normal[t as usize]).collect();
+        let gv = self.gathered[v as usize];
+        let folds = |n: P3, o: P3| dot(n, o) < self.cos_fold * (dot(n, n) * dot(o, o)).sqrt();
+        // Whether triangle (i, m, j) of the ring, of corners `p` and normal `n`, may be made
+        // (the fold across a diagonal is tested in the programme, against its other side).
+        let valid = |i: usize, m: usize, j: usize, p: [P3; 3], n: P3| -> bool {
+            if self.planar {
+                let o = orient2d(self.flat(ring[i]), self.flat(ring[m]), self.flat(ring[j]));
+                if o == 0.0 || (o > 0.0) != (side > 0.0) {
+                    return false;
+                }
+            } else {
+                let (u, w) = (sub(p[1], p[0]), sub(p[2], p[0]));
+                let nn = dot(n, n);
+                let under = sub(pre[j], pre[i]);
+                if !apart_squared(nn, dot(u, u), dot(w, w))
+                    || dot(n, under) <= self.cos_dev * (nn * dot(under, under)).sqrt()
+                    || inputs[i..j].iter().any(|&o| dot(n, o) <= 0.0)
+                {
+                    return false;
+                }
+                let g = [ring[i], ring[m], ring[j]].map(|x| self.gathered[x as usize]);
+                if !faces_along(n, [0, 1, 2].map(|c| g[0][c] + g[1][c] + g[2][c] + gv[c])) {
+                    return false;
+                }
+                // Against the triangles outside across the ring's edges it takes.
+                for (a, b) in [(i, m), (m, j), (j, i)] {
+                    if (a + 1) % k == b && across[a].is_some_and(|o| folds(n, o)) {
+                        return false;
+                    }
+                }
+            }
+            // No diagonal that is an edge already.
+            [(i, m), (m, j), (i, j)].iter().all(|&(a, b)| {
+                let side_of_ring = b == a + 1 || (a == 0 && b == k - 1);
+                side_of_ring || s.outside[a] & (1 << b) == 0
+            })
+        };
+        // The triangulation of least error: the removed vertex's quadric integrated over
+        // the new triangles (exactly, by the rule of the edges' midpoints, for a quadratic),
+        // so that the hole is filled along the planes the vertex stands for (across a crease
+        // or a ridge, the diagonal along it); between triangulations of equal error (flat
+        // regions), the better shaped, by each triangle's area times how far its smallest
+        // angle's cosine exceeds an equilateral triangle's, weighed against squared
+        // distances of [`SHAPE_WEIGHT`] times the ring's mean squared edge length. The
+        // shape guard holds each triangle: under its bound only where the fan was as sharp,
+        // so that slivers of the input do not pin their vertices.
+        let qv = &self.q[v as usize];
+        let shape_weight = SHAPE_WEIGHT * spread;
+        let at = |i: usize, j: usize| i * k + j;
+        // Per pair of the ring, i < j: the squared distance and the quadric at the midpoint
+        // (each pair serves every triangle on it).
+        s.pairs.clear();
+        s.pairs.resize(k * k, (0.0, 0.0));
+        for i in 0..k {
+            let a = self.pos[ring[i] as usize];
+            for j in i + 1..k {
+                let b = self.pos[ring[j] as usize];
+                let d = sub(b, a);
+                let m = [0, 1, 2].map(|c| 0.5 * (a[c] + b[c]));
+                s.pairs[at(i, j)] = (dot(d, d), qv.eval(m));
+            }
+        }
+        s.best.clear();
+        s.best.resize(k * k, f64::INFINITY);
+        s.split.clear();
+        s.split.resize(k * k, usize::MAX);
+        s.normal.clear();
+        s.normal.resize(k * k, [0.0; 3]);
         for i in 0..k - 1 {
-            best[i][i + 1] = f64::INFINITY;
+            s.best[at(i, i + 1)] = 0.0;
         }
         for len in 2..k {
             for i in 0..k - len {
                 let j = i + len;
                 for m in i + 1..j {
-                    let (l, r) = (best[i][m], best[m][j]);
-                    if l == f64::NEG_INFINITY || r == f64::NEG_INFINITY {
+                    let sum = s.best[at(i, m)] + s.best[at(m, j)];
+                    if sum >= s.best[at(i, j)] {
                         continue;
                     }
-                    let Some(q) = ok(i, m, j) else { continue };
-                    let v = q.min(l).min(r);
-                    if v > best[i][j] {
-                        best[i][j] = v;
-                        split[i][j] = m;
+                    let p = [ring[i], ring[m], ring[j]].map(|x| self.pos[x as usize]);
+                    let n = self.normal([ring[i], ring[m], ring[j]]);
+                    let [(lim, eim), (lmj, emj), (lij, eij)] =
+                        [at(i, m), at(m, j), at(i, j)].map(|x| s.pairs[x]);
+                    let quality = -smallest_cos(lim, lmj, lij);
+                    if quality < floor {
+                        continue;
                     }
+                    let e = eim + emj + eij;
+                    let area = 0.5 * dot(n, n).sqrt();
+                    let value = sum + area * (e / 3.0 + shape_weight * (-0.5 - quality));
+                    if value >= s.best[at(i, j)] || !valid(i, m, j, p, n) {
+                        continue;
+                    }
+                    // Nor a sharp fold across a diagonal, against the triangle chosen beyond it.
+                    if !self.planar
+                        && ((m > i + 1 && folds(n, s.normal[at(i, m)]))
+                            || (j > m + 1 && folds(n, s.normal[at(m, j)])))
+                    {
+                        continue;
+                    }
+                    s.best[at(i, j)] = value;
+                    s.split[at(i, j)] = m;
+                    s.normal[at(i, j)] = n;
                 }
             }
         }
-        let worst = best[0][k - 1];
-        if worst == f64::NEG_INFINITY {
+        if s.best[at(0, k - 1)] == f64::INFINITY {
             return None;
         }
-        // As for a collapse, a hole may be filled under the bound only where the fan it
-        // replaces was already as sharp: slivers of the input do not pin their vertices.
-        if worst < self.min_angle {
-            let sharpest = fan
-                .iter()
-                .map(|&t| min_angle(self.tris[t as usize].map(|x| self.pos[x as usize])))
-                .fold(f64::INFINITY, f64::min);
-            if worst < sharpest {
-                return None;
-            }
-        }
-        let mut new = Vec::with_capacity(k - 2);
-        let mut stack = vec![(0usize, k - 1)];
+        // Each ring position but the first and the last is the apex of one new triangle,
+        // which takes the slot of the fan's triangle there (one of those it spans, whose
+        // input normal it was held to): new triangle a - 1 has apex a.
+        let mut new: SmallVec<[[u32; 3]; 14]> = SmallVec::from_elem([0; 3], k - 2);
+        let mut stack: SmallVec<[(usize, usize); 16]> = SmallVec::new();
+        stack.push((0, k - 1));
         while let Some((i, j)) = stack.pop() {
             if j <= i + 1 {
                 continue;
             }
-            let m = split[i][j];
-            new.push([ring[i], ring[m], ring[j]]);
+            let m = s.split[at(i, j)];
+            new[m - 1] = [ring[i], ring[m], ring[j]];
             stack.push((i, m));
             stack.push((m, j));
         }
-        Some(Removal { ring, fan, new })
+        // The point of the new triangles nearest the removed vertex, where its planes go.
+        let (mut nearest, mut d2, mut point) = (0, f64::INFINITY, pv);
+        for (i, t) in new.iter().enumerate() {
+            let [a, b, c] = t.map(|x| self.pos[x as usize]);
+            let p = closest_on_triangle(pv, a, b, c);
+            let d = sub(p, pv);
+            if dot(d, d) < d2 {
+                (nearest, d2, point) = (i, dot(d, d), p);
+            }
+        }
+        let t = new[nearest].map(|x| self.pos[x as usize]);
+        let weights = barycentric(point, t);
+        // Between equal errors (flat regions), the vertex with the shortest edges first, so
+        // that the mesh thins evenly.
+        let q = &self.q[v as usize];
+        let qe = self.qe.as_ref().map_or(q, |e| &e[v as usize]);
+        let cost = q.eval(point) + TIE_BREAK * spread;
+        Some(Removal {
+            ring,
+            fan,
+            new,
+            cost,
+            error: qe.eval(point).sqrt(),
+            nearest,
+            weights,
+        })
     }
 
-    /// Replaces the fan by the new triangles (reusing the fan's slots); returns the triangles
-    /// removed (two).
+    fn flat(&self, v: u32) -> [f64; 2] {
+        let p = self.pos[v as usize];
+        [p[0], p[1]]
+    }
+
+    /// Replaces the fan by the new triangles (in the slots of the fan's triangles at their
+    /// apexes; the first and the last die) and hands the removed vertex's planes and
+    /// orientation on; returns the triangles removed (two).
     fn apply(&mut self, v: u32, r: &Removal) -> usize {
+        let k = r.ring.len();
         for (slot, &t) in r.fan.iter().enumerate() {
-            if slot < r.new.len() {
-                self.tris[t as usize] = r.new[slot];
+            if (1..k - 1).contains(&slot) {
+                self.tris[t as usize] = r.new[slot - 1];
             } else {
                 self.alive[t as usize] = false;
             }
@@ -223,12 +447,24 @@ impl State {
             let tris = &self.tris;
             let list = &mut self.vt[x as usize];
             list.retain(|&t| alive[t as usize] && tris[t as usize].contains(&x));
-            for (slot, &t) in r.fan.iter().enumerate() {
-                if slot < r.new.len() && self.tris[t as usize].contains(&x) && !list.contains(&t) {
+            for &t in &r.fan[1..k - 1] {
+                if self.tris[t as usize].contains(&x) && !list.contains(&t) {
                     list.push(t);
                 }
             }
             self.stamp[x as usize] += 1;
+        }
+        let (qv, gv) = (self.q[v as usize], self.gathered[v as usize]);
+        let qev = self.qe.as_ref().map(|e| e[v as usize]);
+        for (c, &x) in r.new[r.nearest].iter().enumerate() {
+            let w = r.weights[c];
+            self.q[x as usize] = self.q[x as usize].add(&qv.scaled(w));
+            if let (Some(e), Some(qev)) = (self.qe.as_mut(), qev) {
+                e[x as usize] = e[x as usize].add(&qev.scaled(w));
+            }
+            // Only signs are read: every corner takes the whole orientation.
+            let g = &mut self.gathered[x as usize];
+            *g = [0, 1, 2].map(|i| g[i] + gv[i]);
         }
         self.vt[v as usize].clear();
         self.removed[v as usize] = true;
@@ -236,9 +472,10 @@ impl State {
     }
 }
 
-/// Simplification by vertex removal; the options' stop criteria, locks, feature angle, normal
-/// deviation and minimum angle apply as for edge collapse (the error is the removed vertex's
-/// distance to its fan's mean plane, relative to the bounding-box diagonal).
+/// Simplification by vertex removal; the options' stop criteria, locks, feature angle, area
+/// weighting, normal deviation and minimum angle apply as for edge collapse (the error is the
+/// root of the removed vertex's quadric at the nearest point of the new triangles, relative to
+/// the bounding-box diagonal, as the collapses report theirs).
 pub(crate) fn simplify_by_removal(
     mesh: &TriMesh,
     o: &SimplifyOptions,
@@ -255,6 +492,17 @@ pub(crate) fn simplify_by_removal(
         cross(sub(b, a), sub(c, a))
     };
     let input_normal: Vec<P3> = tris.iter().map(normal).collect();
+    let unit_area = if o.area_weighted {
+        super::setup::mean_area(&input_normal)
+    } else {
+        1.0
+    };
+    let (verts, qe) =
+        super::setup::plane_quadrics(&pos, &tris, &input_normal, o.area_weighted, unit_area);
+    let qe = match qe {
+        ErrorQuadrics::All(q) => Some(q),
+        ErrorQuadrics::Lined(_) => None,
+    };
     let mut removable = vec![true; nv];
     for &v in &o.locked {
         removable[v as usize] = false;
@@ -269,6 +517,10 @@ pub(crate) fn simplify_by_removal(
     }
     let diag = super::run::bbox_diagonal(&pos);
     let mut s = State {
+        planar: dim == 2,
+        q: verts.iter().map(|v| v.q).collect(),
+        gathered: verts.iter().map(|v| v.gathered).collect(),
+        qe,
         pos,
         tris,
         alive: vec![true; nt],
@@ -278,23 +530,21 @@ pub(crate) fn simplify_by_removal(
         stamp: vec![0; nv],
         input_normal,
         cos_dev: o.max_normal_deviation_deg.to_radians().cos(),
-        min_angle: o.min_angle_deg.to_radians(),
+        cos_fold: MAX_FOLD_DEG.to_radians().cos(),
+        min_quality: (o.min_angle_deg > 0.0).then(|| -o.min_angle_deg.to_radians().cos()),
     };
     let goal = super::run::goal(o, nt);
     let max_error = super::run::max_error(o, diag);
+    let mut scratch = Scratch::default();
     let mut heap = BinaryHeap::new();
-    let price = |s: &State, v: u32| {
-        s.ring(v).map(|(_, fan)| Entry {
-            cost: s.cost(v, &fan),
-            v,
-            stamp: s.stamp[v as usize],
-        })
+    let entry = |s: &State, v: u32, r: &Removal| Entry {
+        cost: r.cost,
+        v,
+        stamp: s.stamp[v as usize],
     };
     for v in 0..nv as u32 {
-        if s.removable[v as usize] {
-            if let Some(e) = price(&s, v) {
-                heap.push(e);
-            }
+        if let Some(r) = s.plan(v, &mut scratch) {
+            heap.push(entry(&s, v, &r));
         }
     }
     let (mut count, mut error, mut removals) = (nt, 0.0f64, 0usize);
@@ -307,17 +557,24 @@ pub(crate) fn simplify_by_removal(
         if s.removed[e.v as usize] || s.stamp[e.v as usize] != e.stamp {
             continue;
         }
-        let distance = e.cost.sqrt();
-        if distance > max_error {
+        // The fan is as priced, but a removal beside it may have changed which diagonals
+        // are free, and so the triangulation: planned again, and queued again if dearer.
+        let Some(plan) = s.plan(e.v, &mut scratch) else {
+            continue;
+        };
+        if plan.cost > e.cost {
+            heap.push(entry(&s, e.v, &plan));
             continue;
         }
-        let Some(plan) = s.plan(e.v) else { continue };
+        if plan.error > max_error {
+            continue;
+        }
         count -= s.apply(e.v, &plan);
         removals += 1;
-        error = error.max(distance);
+        error = error.max(plan.error);
         for &x in &plan.ring {
-            if let Some(n) = price(&s, x) {
-                heap.push(n);
+            if let Some(r) = s.plan(x, &mut scratch) {
+                heap.push(entry(&s, x, &r));
             }
         }
     }

@@ -62,7 +62,7 @@ const EQUILATERAL: f64 = 0.433_012_701_892_219_3;
 
 /// The mean area of the non-degenerate triangles with these (unnormalised) normals, 1 for
 /// none.
-fn mean_area(normals: &[[f64; 3]]) -> f64 {
+pub(super) fn mean_area(normals: &[[f64; 3]]) -> f64 {
     let (sum, count) = normals
         .iter()
         .map(|&n| 0.5 * norm(n))
@@ -161,7 +161,7 @@ fn fans(nv: usize, tris: &[[u32; 3]]) -> Vec<Fan> {
 /// Each vertex's record with the quadrics of its triangles' planes and of its tangent plane,
 /// and the error quadrics of the same planes; under area weighting, the triangles' weights
 /// count in `unit_area`s.
-fn plane_quadrics(
+pub(super) fn plane_quadrics(
     pos: &[[f64; 3]],
     tris: &[[u32; 3]],
     normals: &[[f64; 3]],

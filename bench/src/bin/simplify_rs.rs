@@ -23,7 +23,8 @@ use umesh_bench::surface::{Surface, compare, topology_kept};
 fn run(tool: &str, m: &TriMesh, ratio: f64) -> TriMesh {
     let target = (ratio * m.num_triangles() as f64).ceil() as usize;
     match tool {
-        "umesh" | "umesh-features" | "umesh-noshape" | "umesh-area" | "umesh-single" => {
+        "umesh" | "umesh-features" | "umesh-noshape" | "umesh-area" | "umesh-single"
+        | "umesh-distance" | "umesh-half" | "umesh-removal" => {
             let o = umesh::simplify::SimplifyOptions {
                 target_triangles: target,
                 feature_angle_deg: if tool == "umesh-features" { 40.0 } else { 0.0 },
@@ -38,6 +39,16 @@ fn run(tool: &str, m: &TriMesh, ratio: f64) -> TriMesh {
                 // One queue all the way, rather than two halves side by side up to near the
                 // target (the default from 8192 triangles).
                 single_queue: tool == "umesh-single",
+                criterion: if tool == "umesh-distance" {
+                    umesh::simplify::Criterion::Distance
+                } else {
+                    umesh::simplify::Criterion::Quadric
+                },
+                operator: match tool {
+                    "umesh-half" => umesh::simplify::Operator::HalfEdgeCollapse,
+                    "umesh-removal" => umesh::simplify::Operator::VertexRemoval,
+                    _ => umesh::simplify::Operator::EdgeCollapse,
+                },
                 ..Default::default()
             };
             umesh::simplify::simplify(m, &o).unwrap().mesh
