@@ -1480,9 +1480,9 @@ fn mean_distance(from: &umesh::TriMesh, to: &umesh::TriMesh, step: usize) -> f64
 
 /// Vertex removal keeps the input vertices it does not remove, as half-edge collapse does, and
 /// its errors add up through the quadrics the removed vertices hand on: the input lies about as
-/// near its result as near half-edge collapse's (to a tenth: fandisk's 1.9 times as far on
+/// near its result as near half-edge collapse's (to a tenth: fandisk's 1.8 times as far on
 /// average, its creases cut where no feature angle holds them; the rocker-arm's and the bunny's
-/// 0.8 times). Priced by the distance to each fan's mean plane alone (the method's original
+/// 0.85 and 0.8 times). Priced by the distance to each fan's mean plane alone (the method's original
 /// cost, which forgets earlier removals), they came out 23.8, 2.4 and 1.8 times as far.
 #[test]
 fn vertex_removal_is_as_near_the_input_as_half_edge_collapse() {

@@ -194,6 +194,58 @@ impl State {
         (ring.len() == fan.len()).then_some((ring, tris))
     }
 
+    /// What removing `v` costs about, without planning it, with the tie-break of
+    /// [`State::plan`]: its quadric at the least of its projection onto the mean plane of
+    /// its fan (area-weighted, through the fan's centroid), where a smooth hole's
+    /// triangulation passes near, and the midpoints between its neighbours, one of which
+    /// a diagonal along a crease or a ridge passes through; None where `v` may not go.
+    /// Mostly a little below the plan's cost, so that what comes up is planned and, if
+    /// dearer, queued again: an estimate above it would hold back a removal whose turn has
+    /// come (the projection alone, for a vertex of a crease: fandisk to a tenth then came
+    /// out 1.20 % of the diagonal from the input, against 0.25 % by planning every
+    /// vertex).
+    fn estimate(&self, v: u32) -> Option<f64> {
+        if !self.removable[v as usize] || self.removed[v as usize] {
+            return None;
+        }
+        let (ring, fan) = self.ring(v)?;
+        let pv = self.pos[v as usize];
+        let q = &self.q[v as usize];
+        let (mut n, mut c, mut area) = ([0.0; 3], [0.0; 3], 0.0);
+        for &t in &fan {
+            let tri = self.tris[t as usize];
+            let tn = self.normal(tri);
+            let a = dot(tn, tn).sqrt();
+            for x in tri {
+                let p = self.pos[x as usize];
+                for i in 0..3 {
+                    c[i] += a * p[i] / 3.0;
+                }
+            }
+            for i in 0..3 {
+                n[i] += tn[i];
+            }
+            area += a;
+        }
+        let nn = dot(n, n);
+        let mut least = f64::INFINITY;
+        if nn > 0.0 && area > 0.0 {
+            let h = dot(sub(pv, c.map(|x| x / area)), n) / nn;
+            least = q.eval([0, 1, 2].map(|i| pv[i] - h * n[i]));
+        }
+        let mut spread = 0.0;
+        for (i, &a) in ring.iter().enumerate() {
+            let pa = self.pos[a as usize];
+            let d = sub(pa, pv);
+            spread += dot(d, d);
+            for &b in &ring[i + 1..] {
+                let pb = self.pos[b as usize];
+                least = least.min(q.eval([0, 1, 2].map(|c| 0.5 * (pa[c] + pb[c]))));
+            }
+        }
+        Some(least + TIE_BREAK * spread / ring.len() as f64)
+    }
+
     /// The removal of `v` with its hole's best valid triangulation, priced; None where `v`
     /// may not go or no triangulation of its hole is valid.
     fn plan(&self, v: u32, s: &mut Scratch) -> Option<Removal> {
@@ -537,14 +589,14 @@ pub(crate) fn simplify_by_removal(
     let max_error = super::run::max_error(o, diag);
     let mut scratch = Scratch::default();
     let mut heap = BinaryHeap::new();
-    let entry = |s: &State, v: u32, r: &Removal| Entry {
-        cost: r.cost,
+    let entry = |s: &State, v: u32, cost: f64| Entry {
+        cost,
         v,
         stamp: s.stamp[v as usize],
     };
     for v in 0..nv as u32 {
-        if let Some(r) = s.plan(v, &mut scratch) {
-            heap.push(entry(&s, v, &r));
+        if let Some(c) = s.estimate(v) {
+            heap.push(entry(&s, v, c));
         }
     }
     let (mut count, mut error, mut removals) = (nt, 0.0f64, 0usize);
@@ -557,13 +609,14 @@ pub(crate) fn simplify_by_removal(
         if s.removed[e.v as usize] || s.stamp[e.v as usize] != e.stamp {
             continue;
         }
-        // The fan is as priced, but a removal beside it may have changed which diagonals
-        // are free, and so the triangulation: planned again, and queued again if dearer.
+        // Planned when it comes up, and queued again at its cost where that is dearer than
+        // the estimate it was queued at (or than the cost of a plan before a removal beside
+        // it changed which diagonals are free).
         let Some(plan) = s.plan(e.v, &mut scratch) else {
             continue;
         };
         if plan.cost > e.cost {
-            heap.push(entry(&s, e.v, &plan));
+            heap.push(entry(&s, e.v, plan.cost));
             continue;
         }
         if plan.error > max_error {
@@ -573,8 +626,8 @@ pub(crate) fn simplify_by_removal(
         removals += 1;
         error = error.max(plan.error);
         for &x in &plan.ring {
-            if let Some(r) = s.plan(x, &mut scratch) {
-                heap.push(entry(&s, x, &r));
+            if let Some(c) = s.estimate(x) {
+                heap.push(entry(&s, x, c));
             }
         }
     }
