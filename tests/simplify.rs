@@ -1393,9 +1393,9 @@ fn a_needle_keeps_its_tip() {
 /// Vertex removal on every shared mesh at three ratios: input vertices at their input
 /// positions, topology and manifoldness kept, no triangle without area or facing against the
 /// input triangle whose slot it holds (one of those it replaced), and no smallest angle made
-/// under the default 5 degrees. Where a mesh reaches a ratio by collapses, removal may stop
-/// short (corners and saddles whose every triangulation folds), but not on the closed smooth
-/// ones: the bunny and the rocker-arm reach 1 %.
+/// under the default 5 degrees. Removal may stop short of a ratio that collapses reach: every
+/// boundary vertex stays (the teapot's 989 hold it above 1 200 triangles), and so do vertices
+/// whose every triangulation folds; but the bunny, fandisk, the rocker-arm and spot reach 1 %.
 #[test]
 fn vertex_removal_on_every_shared_mesh() {
     let names = [
@@ -1438,7 +1438,7 @@ fn vertex_removal_on_every_shared_mesh() {
             if t0.is_manifold {
                 assert!(t1.is_manifold, "{what}");
             }
-            if ["stanford-bunny", "rocker-arm"].contains(&name) {
+            if ["stanford-bunny", "fandisk", "rocker-arm", "spot"].contains(&name) {
                 let target = (ratio * m.num_triangles() as f64).ceil() as usize;
                 assert!(s.mesh.num_triangles() <= target + 2, "{what}");
             }
@@ -1479,18 +1479,14 @@ fn mean_distance(from: &umesh::TriMesh, to: &umesh::TriMesh, step: usize) -> f64
 }
 
 /// Vertex removal keeps the input vertices it does not remove, as half-edge collapse does, and
-/// its errors add up through the quadrics the removed vertices hand on: the input lies about as
-/// near its result as near half-edge collapse's (to a tenth: fandisk's 1.8 times as far on
-/// average, its creases cut where no feature angle holds them; the rocker-arm's and the bunny's
-/// 0.85 and 0.8 times). Priced by the distance to each fan's mean plane alone (the method's original
-/// cost, which forgets earlier removals), they came out 23.8, 2.4 and 1.8 times as far.
+/// its errors add up through the quadrics the removed vertices hand on: the input lies no
+/// farther from its result than from half-edge collapse's (to a tenth, on average: fandisk's
+/// 0.93 times as far, the rocker-arm's 0.85, the bunny's 0.81). Priced by the distance to each
+/// fan's mean plane alone (the method's original cost, which forgets earlier removals), they
+/// came out 23.8, 2.4 and 1.8 times as far.
 #[test]
 fn vertex_removal_is_as_near_the_input_as_half_edge_collapse() {
-    for (name, bound) in [
-        ("fandisk", 2.5),
-        ("rocker-arm", 1.0),
-        ("stanford-bunny", 1.0),
-    ] {
+    for name in ["fandisk", "rocker-arm", "stanford-bunny"] {
         let m = mesh(name);
         let run = |operator| {
             let o = SimplifyOptions {
@@ -1502,6 +1498,6 @@ fn vertex_removal_is_as_near_the_input_as_half_edge_collapse() {
         };
         let removal = mean_distance(&m, &run(Operator::VertexRemoval), 5);
         let half = mean_distance(&m, &run(Operator::HalfEdgeCollapse), 5);
-        assert!(removal <= bound * half, "{name}: {removal} against {half}");
+        assert!(removal <= half, "{name}: {removal} against {half}");
     }
 }

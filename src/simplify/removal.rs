@@ -16,10 +16,11 @@
 //! non-manifold vertices stay, so the output's vertices are input vertices at their input
 //! positions and genus and boundary loops are kept. A new triangle must not duplicate an edge
 //! already in the mesh (the graph stays simple), must not be degenerate (in 2D by exact
-//! orientation tests), must keep within the normal-deviation bound of the fan's normal, must
-//! face along the input triangles it replaces and the input orientation gathered at its
-//! corners, and must not fold sharper than [`MAX_FOLD_DEG`] against a neighbour where the fan
-//! did not.
+//! orientation tests), must keep within the normal-deviation bound of one of the fan's
+//! triangles it spans (as a collapse holds each triangle to itself before), must face along
+//! the input triangle whose slot it takes (the fan's triangle at its apex, one of those it
+//! spans) and the input orientation gathered at its corners, and must not fold sharper than
+//! [`MAX_FOLD_DEG`] against a neighbour where the fan did not.
 
 // Several arrays indexed by ring position are walked together.
 #![allow(clippy::needless_range_loop)]
@@ -259,14 +260,6 @@ impl State {
             .iter()
             .map(|&t| self.normal(self.tris[t as usize]))
             .collect();
-        // The fan's normals summed from its first triangle: triangle (i, m, j) of the ring
-        // spans the fan's triangles i to j - 1, whose sum it is held to.
-        let mut pre: SmallVec<[P3; 17]> = SmallVec::new();
-        pre.push([0.0; 3]);
-        for n in &fan_normals {
-            let a = pre[pre.len() - 1];
-            pre.push([a[0] + n[0], a[1] + n[1], a[2] + n[2]]);
-        }
         // In 2D the fan's orientation, which every new triangle keeps.
         let side = if self.planar {
             let t = self.tris[fan[0] as usize];
@@ -338,10 +331,11 @@ impl State {
             } else {
                 let (u, w) = (sub(p[1], p[0]), sub(p[2], p[0]));
                 let nn = dot(n, n);
-                let under = sub(pre[j], pre[i]);
                 if !apart_squared(nn, dot(u, u), dot(w, w))
-                    || dot(n, under) <= self.cos_dev * (nn * dot(under, under)).sqrt()
-                    || inputs[i..j].iter().any(|&o| dot(n, o) <= 0.0)
+                    || !fan_normals[i..j]
+                        .iter()
+                        .any(|&f| dot(n, f) > self.cos_dev * (nn * dot(f, f)).sqrt())
+                    || dot(n, inputs[m]) <= 0.0
                 {
                     return false;
                 }
