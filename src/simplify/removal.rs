@@ -20,7 +20,8 @@
 //! triangles it spans (as a collapse holds each triangle to itself before), must face along
 //! the input triangle whose slot it takes (the fan's triangle at its apex, one of those it
 //! spans) and the input orientation gathered at its corners, and must not fold sharper than
-//! [`MAX_FOLD_DEG`] against a neighbour where the fan did not.
+//! 100 degrees (the bound of the collapses' fold check) against a neighbour where the fan did
+//! not.
 
 // Several arrays indexed by ring position are walked together.
 #![allow(clippy::needless_range_loop)]
