@@ -9,8 +9,8 @@
 //! then pass to the corners of the triangle holding that point, by barycentric weight, so that
 //! the error of earlier removals counts in the later ones around them (priced by the distance
 //! to the fan's mean plane alone, as the original method does, the error does not add up:
-//! fandisk to a tenth came out 2.8 % of the diagonal from the input, against 0.04 % by edge
-//! collapse). The cheapest removal goes first, from a heap with per-vertex version stamps.
+//! fandisk to a tenth came out 2.8 % of the diagonal from the input, against 0.063 % now and
+//! 0.036 % by edge collapse). The cheapest removal goes first, from a heap with per-vertex version stamps.
 //!
 //! Only interior vertices with a single closed fan are removed; boundary, feature, locked and
 //! non-manifold vertices stay, so the output's vertices are input vertices at their input
@@ -202,10 +202,12 @@ impl State {
     /// triangulation passes near, and the midpoints between its neighbours, one of which
     /// a diagonal along a crease or a ridge passes through; None where `v` may not go.
     /// Mostly a little below the plan's cost, so that what comes up is planned and, if
-    /// dearer, queued again: an estimate above it would hold back a removal whose turn has
-    /// come (the projection alone, for a vertex of a crease: fandisk to a tenth then came
-    /// out 1.20 % of the diagonal from the input, against 0.25 % by planning every
-    /// vertex).
+    /// dearer, queued again: an estimate above it holds back a removal whose turn has come
+    /// (the projection alone does so for a crease's vertices). Fandisk to a tenth comes out
+    /// 0.063 % of the diagonal from the input (sampled Hausdorff), against 0.94 % queued by
+    /// the projection alone and 0.65 % with every vertex planned whenever its fan changes
+    /// (which also took the bunny three times as long); the rocker-arm 0.57 % against 0.59
+    /// and 0.67, the bunny 0.28 % against 0.36 and 0.33.
     fn estimate(&self, v: u32) -> Option<f64> {
         if !self.removable[v as usize] || self.removed[v as usize] {
             return None;
