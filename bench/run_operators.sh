@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # umesh's simplification operators side by side: edge collapse (the default), half-edge
-# collapse and vertex removal (both keep input vertices at their input positions), and edge
-# collapse under the distance criterion, on every shared mesh to 10 % and 1 %; every result
+# collapse and vertex removal (both keep input vertices at their input positions; removal
+# with each of its hole fills, least error and largest smallest angle), and edge collapse
+# under the distance criterion, on every shared mesh to 10 % and 1 %; every result
 # measured by simplify_rs as in run_simplify.sh (triangles reached, median in-process seconds,
 # sampled symmetric Hausdorff and RMS in % of the bounding-box diagonal, smallest angle,
 # triangles facing against the input, topology kept). No anchor: no tool of run_simplify.sh
@@ -20,7 +21,7 @@ printf '%-16s %6s %-15s %7s %9s %10s %8s %6s %4s %s\n' \
 for file in "$data"/*.obj; do
   mesh=$(basename "$file" .obj)
   for ratio in 0.1 0.01; do
-    "$rs" run umesh,umesh-half,umesh-removal,umesh-distance "$file" "$ratio" "$reps" \
+    "$rs" run umesh,umesh-half,umesh-removal,umesh-removal-angle,umesh-distance "$file" "$ratio" "$reps" \
       "$work/operators/$mesh-$ratio-%.obj" | while read -r tool s; do
       "$rs" measure "$tool" "$file" "$work/operators/$mesh-$ratio-$tool.obj" "$s" |
         awk -v r="$ratio" '{printf "%-16s %6s %-15s %7d %9.4f %10.4f %8.5f %6.2f %4d %s\n",

@@ -70,6 +70,20 @@ int main(int argc, char **argv) {
     for (int k = 0; k < 3; ++k) same_pos = same_pos && umesh_mesh_coords(vr)[3 * v + k] == umesh_mesh_coords(fandisk)[3 * org[v] + k];
   CHECK(same_pos);
   umesh_mesh_free(vr);
+  /* The other hole fill, a bad one, and a hole fill asked of the collapses. */
+  vo.hole_fill = UMESH_HOLE_FILL_MAX_MIN_ANGLE;
+  CHECK(umesh_simplify(fandisk, &vo, &vr) == UMESH_OK);
+  CHECK(umesh_mesh_num_triangles(vr) <= 2590);
+  umesh_mesh_free(vr);
+  vr = NULL;
+  vo.hole_fill = 5;
+  CHECK_ERR(umesh_simplify(fandisk, &vo, &vr), UMESH_ERR_INVALID_ARGUMENT, "hole_fill");
+  vo.hole_fill = UMESH_HOLE_FILL_MAX_MIN_ANGLE;
+  vo.collapse = UMESH_SIMPLIFY_EDGE_COLLAPSE;
+  CHECK_ERR(umesh_simplify(fandisk, &vo, &vr), UMESH_ERR_INVALID_ARGUMENT, "hole_fill");
+  CHECK(vr == NULL);
+  vo.collapse = UMESH_SIMPLIFY_VERTEX_REMOVAL;
+  vo.hole_fill = UMESH_HOLE_FILL_LEAST_ERROR;
   umesh_progressive *none = NULL;
   CHECK_ERR(umesh_simplify_progressive(fandisk, &vo, &none), UMESH_ERR_INVALID_ARGUMENT, "edge collapses");
 

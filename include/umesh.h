@@ -138,6 +138,20 @@
 #define UMESH_SIMPLIFY_DISTANCE 1
 
 /**
+ * umesh_simplify_options.hole_fill: vertex removal fills each hole with its valid
+ * triangulation of least error (the removed vertex's quadric integrated over the new
+ * triangles), the better shaped between equal ones (default).
+ */
+#define UMESH_HOLE_FILL_LEAST_ERROR 0
+
+/**
+ * umesh_simplify_options.hole_fill: vertex removal fills each hole with its valid
+ * triangulation whose smallest angle is largest, the one of least error between equal ones
+ * (better shaped, farther from the input).
+ */
+#define UMESH_HOLE_FILL_MAX_MIN_ANGLE 1
+
+/**
  * Bins of the smallest-angle histogram in umesh_quality (5 degrees each, 0 to 60).
  */
 #define UMESH_QUALITY_HISTOGRAM_BINS 12
@@ -676,6 +690,12 @@ typedef struct umesh_simplify_options {
    * and peaks lower in memory (the halves are copies).
    */
   int32_t single_queue;
+  /**
+   * How vertex removal fills its holes: UMESH_HOLE_FILL_LEAST_ERROR (default) or
+   * UMESH_HOLE_FILL_MAX_MIN_ANGLE. Vertex removal only: with another collapse, anything
+   * but the default is refused.
+   */
+  int32_t hole_fill;
 } umesh_simplify_options;
 
 /**

@@ -67,6 +67,14 @@ module umesh_c
   ! umesh_simplify_options.criterion: the one-sided distance from the input vertices gathered
   ! into the collapsed edge to the triangles around the merged vertex (slower; collapses only).
   integer(c_int32_t), parameter :: UMESH_SIMPLIFY_DISTANCE = 1
+  ! umesh_simplify_options.hole_fill: vertex removal fills each hole with its valid
+  ! triangulation of least error (the removed vertex's quadric integrated over the new
+  ! triangles), the better shaped between equal ones (default).
+  integer(c_int32_t), parameter :: UMESH_HOLE_FILL_LEAST_ERROR = 0
+  ! umesh_simplify_options.hole_fill: vertex removal fills each hole with its valid
+  ! triangulation whose smallest angle is largest, the one of least error between equal ones
+  ! (better shaped, farther from the input).
+  integer(c_int32_t), parameter :: UMESH_HOLE_FILL_MAX_MIN_ANGLE = 1
   ! Bins of the smallest-angle histogram in umesh_quality (5 degrees each, 0 to 60).
   integer(c_int32_t), parameter :: UMESH_QUALITY_HISTOGRAM_BINS = 12
   ! Major version of the header; the shared library's SONAME carries it.
@@ -405,6 +413,10 @@ module umesh_c
     ! is the same on any number of threads. On one core, one queue is about a sixth faster
     ! and peaks lower in memory (the halves are copies).
     integer(c_int32_t) :: single_queue
+    ! How vertex removal fills its holes: UMESH_HOLE_FILL_LEAST_ERROR (default) or
+    ! UMESH_HOLE_FILL_MAX_MIN_ANGLE. Vertex removal only: with another collapse, anything
+    ! but the default is refused.
+    integer(c_int32_t) :: hole_fill
   end type umesh_simplify_options
 
   ! What umesh_mesh_weld changed.

@@ -242,6 +242,17 @@ fn simplify_takes_its_options_and_names_a_bad_one() {
     assert_ne!(plain, result(&["--area-weighted"]));
     assert_ne!(plain, result(&["--max-normal-deviation", "20"]));
     assert_ne!(plain, result(&["--min-angle", "0"]));
+    let removal = result(&["--operator", "vertex-removal"]);
+    assert_ne!(plain, removal);
+    assert_ne!(
+        removal,
+        result(&[
+            "--operator",
+            "vertex-removal",
+            "--hole-fill",
+            "max-min-angle"
+        ])
+    );
     // A bound of no turn at all is refused, naming the option, before anything is written; so
     // is letting holes close while the boundary is held.
     let refused = dir.join("refused.obj");
@@ -262,6 +273,7 @@ fn simplify_takes_its_options_and_names_a_bad_one() {
         "max_normal_deviation_deg is 0",
     );
     refuse(&["--close-holes", "--keep-boundary"], "close_holes");
+    refuse(&["--hole-fill", "max-min-angle"], "hole_fill");
     std::fs::remove_dir_all(&dir).unwrap();
 }
 

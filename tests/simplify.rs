@@ -1501,3 +1501,42 @@ fn vertex_removal_is_as_near_the_input_as_half_edge_collapse() {
         assert!(removal <= half, "{name}: {removal} against {half}");
     }
 }
+
+/// The mean over triangles of the smallest angle, degrees.
+fn mean_smallest_angle(m: &umesh::TriMesh) -> f64 {
+    let t = m.triangles();
+    t.iter().map(|&t| smallest_angle_deg(m, t)).sum::<f64>() / t.len() as f64
+}
+
+/// The two hole fills of vertex removal trade shape for nearness: filled for the largest
+/// smallest angle, the triangles come out better shaped on average and the input farther from
+/// them than filled for the least error. Asked of the collapses, which fill no holes, a hole
+/// fill is refused.
+#[test]
+fn vertex_removal_hole_fills_trade_shape_for_nearness() {
+    use umesh::simplify::HoleFill;
+    for name in ["rocker-arm", "stanford-bunny"] {
+        let m = mesh(name);
+        let run = |hole_fill| {
+            let o = SimplifyOptions {
+                target_ratio: 0.1,
+                operator: Operator::VertexRemoval,
+                hole_fill,
+                ..Default::default()
+            };
+            simplify(&m, &o).unwrap().mesh
+        };
+        let (near, shaped) = (run(HoleFill::LeastError), run(HoleFill::MaxMinAngle));
+        let (a0, a1) = (mean_smallest_angle(&near), mean_smallest_angle(&shaped));
+        assert!(a1 > a0, "{name}: {a1} against {a0} degrees");
+        let (d0, d1) = (mean_distance(&m, &near, 5), mean_distance(&m, &shaped, 5));
+        assert!(d0 < d1, "{name}: {d0} against {d1}");
+    }
+    let o = SimplifyOptions {
+        target_ratio: 0.5,
+        hole_fill: HoleFill::MaxMinAngle,
+        ..Default::default()
+    };
+    let e = simplify(&mesh("spot"), &o).unwrap_err();
+    assert!(e.message().contains("hole_fill"), "{}", e.message());
+}

@@ -202,6 +202,9 @@ enum Command {
         /// The collapse operator.
         #[arg(long, value_enum, default_value = "edge")]
         operator: CollapseArg,
+        /// How vertex removal fills its holes (--operator vertex-removal only).
+        #[arg(long, value_enum, default_value = "least-error")]
+        hole_fill: HoleFillArg,
         /// Boundary vertices never move.
         #[arg(long)]
         keep_boundary: bool,
@@ -306,6 +309,15 @@ enum CollapseArg {
     HalfEdge,
     /// Interior vertices are removed and their holes triangulated anew.
     VertexRemoval,
+}
+
+#[derive(Clone, Copy, clap::ValueEnum)]
+enum HoleFillArg {
+    /// The valid triangulation of least quadric error, the better shaped between equal ones.
+    LeastError,
+    /// The valid triangulation whose smallest angle is largest (better shaped, farther from
+    /// the input).
+    MaxMinAngle,
 }
 
 #[derive(Clone, Copy, clap::ValueEnum)]
@@ -493,6 +505,7 @@ fn run(cli: Cli) -> Result<(), Error> {
             triangles,
             max_error,
             operator,
+            hole_fill,
             keep_boundary,
             close_holes,
             feature_angle,
@@ -502,7 +515,7 @@ fn run(cli: Cli) -> Result<(), Error> {
             distance,
             single_queue,
         } => {
-            use umesh::simplify::{Criterion, Operator, SimplifyOptions};
+            use umesh::simplify::{Criterion, HoleFill, Operator, SimplifyOptions};
             let m = umesh::io::read(&input)?;
             let target_triangles = match triangles {
                 Some(t) => usize::try_from(t).map_err(|_| {
@@ -518,6 +531,10 @@ fn run(cli: Cli) -> Result<(), Error> {
                     CollapseArg::Edge => Operator::EdgeCollapse,
                     CollapseArg::HalfEdge => Operator::HalfEdgeCollapse,
                     CollapseArg::VertexRemoval => Operator::VertexRemoval,
+                },
+                hole_fill: match hole_fill {
+                    HoleFillArg::LeastError => HoleFill::LeastError,
+                    HoleFillArg::MaxMinAngle => HoleFill::MaxMinAngle,
                 },
                 lock_boundary: keep_boundary,
                 close_holes,

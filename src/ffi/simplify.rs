@@ -4,7 +4,9 @@ use super::guard::{count_arg, ffi_guard, ffi_guard_value, index_list, non_null};
 use super::mesh::{Origins, handle_ref, umesh_mesh};
 use super::status::umesh_status;
 use crate::error::{Error, Result};
-use crate::simplify::{Criterion, Operator, SimplifyOptions, simplify, simplify_with_progress};
+use crate::simplify::{
+    Criterion, HoleFill, Operator, SimplifyOptions, simplify, simplify_with_progress,
+};
 
 /// umesh_simplify_options.collapse: both ends merge at the point of least quadric error.
 pub const UMESH_SIMPLIFY_EDGE_COLLAPSE: i32 = 0;
@@ -25,6 +27,15 @@ pub const UMESH_SIMPLIFY_QUADRIC: i32 = 0;
 /// umesh_simplify_options.criterion: the one-sided distance from the input vertices gathered
 /// into the collapsed edge to the triangles around the merged vertex (slower; collapses only).
 pub const UMESH_SIMPLIFY_DISTANCE: i32 = 1;
+
+/// umesh_simplify_options.hole_fill: vertex removal fills each hole with its valid
+/// triangulation of least error (the removed vertex's quadric integrated over the new
+/// triangles), the better shaped between equal ones (default).
+pub const UMESH_HOLE_FILL_LEAST_ERROR: i32 = 0;
+/// umesh_simplify_options.hole_fill: vertex removal fills each hole with its valid
+/// triangulation whose smallest angle is largest, the one of least error between equal ones
+/// (better shaped, farther from the input).
+pub const UMESH_HOLE_FILL_MAX_MIN_ANGLE: i32 = 1;
 
 /// Options of umesh_simplify(); fill with umesh_simplify_options_default(). At least one of
 /// target_triangles, target_ratio and max_error must be set; the first reached stops.
@@ -84,6 +95,10 @@ pub struct umesh_simplify_options {
     /// is the same on any number of threads. On one core, one queue is about a sixth faster
     /// and peaks lower in memory (the halves are copies).
     pub single_queue: i32,
+    /// How vertex removal fills its holes: UMESH_HOLE_FILL_LEAST_ERROR (default) or
+    /// UMESH_HOLE_FILL_MAX_MIN_ANGLE. Vertex removal only: with another collapse, anything
+    /// but the default is refused.
+    pub hole_fill: i32,
 }
 
 const DEFAULT_SIMPLIFY: umesh_simplify_options = umesh_simplify_options {
@@ -103,6 +118,7 @@ const DEFAULT_SIMPLIFY: umesh_simplify_options = umesh_simplify_options {
     criterion: UMESH_SIMPLIFY_QUADRIC,
     close_holes: 0,
     single_queue: 0,
+    hole_fill: UMESH_HOLE_FILL_LEAST_ERROR,
 };
 
 /// The default options (no stop criterion yet: set one). Never fails.
@@ -131,6 +147,16 @@ fn read(o: &umesh_simplify_options) -> Result<SimplifyOptions> {
             )));
         }
     };
+    let hole_fill = match o.hole_fill {
+        UMESH_HOLE_FILL_LEAST_ERROR => HoleFill::LeastError,
+        UMESH_HOLE_FILL_MAX_MIN_ANGLE => HoleFill::MaxMinAngle,
+        c => {
+            return Err(Error::invalid_argument(format!(
+                "options->hole_fill is {c}, not UMESH_HOLE_FILL_LEAST_ERROR or \
+                 UMESH_HOLE_FILL_MAX_MIN_ANGLE"
+            )));
+        }
+    };
     let target = count_arg(o.target_triangles, "options->target_triangles")?;
     // SAFETY: the caller promises num_locked_vertices ints.
     let locked = unsafe {
@@ -148,6 +174,7 @@ fn read(o: &umesh_simplify_options) -> Result<SimplifyOptions> {
         operator,
         area_weighted: o.area_weighted != 0,
         criterion,
+        hole_fill,
         lock_boundary: o.lock_boundary != 0,
         close_holes: o.close_holes != 0,
         feature_angle_deg: o.feature_angle_deg,

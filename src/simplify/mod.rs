@@ -23,6 +23,6 @@ mod validity;
 
 pub(crate) use collapse::collapse_short_edges;
 pub use collapse::{simplify, simplify_with_progress};
-pub use options::{Criterion, Operator, Simplified, SimplifyOptions};
+pub use options::{Criterion, HoleFill, Operator, Simplified, SimplifyOptions};
 pub use progressive::{Progressive, simplify_progressive};
 pub use quadric::Quadric;

@@ -32,6 +32,24 @@ pub enum Criterion {
     Distance,
 }
 
+/// How vertex removal fills the hole a removed vertex leaves.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum HoleFill {
+    /// The valid triangulation of least error: the removed vertex's quadric integrated over
+    /// the new triangles, so that the hole is filled along the planes the vertex stands for
+    /// (across a crease or a ridge, the diagonal along it); the better shaped between equal
+    /// ones.
+    #[default]
+    LeastError,
+    /// The valid triangulation whose smallest angle is largest, the one of least error
+    /// between equal ones: better shaped, farther from the input. To a tenth, the mean of
+    /// the triangles' smallest angles comes to 30.2, 33.9 and 37.0 degrees on fandisk, the
+    /// rocker-arm and the bunny, against 20.6, 22.6 and 29.6 under least error (edge
+    /// collapse's 28.8 on the rocker-arm, 35.1 on the bunny), and the sampled Hausdorff error
+    /// to 0.25, 0.64 and 0.52 % of the diagonal, against 0.063, 0.57 and 0.28 %.
+    MaxMinAngle,
+}
+
 /// What to simplify to and what to keep.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SimplifyOptions {
@@ -50,9 +68,12 @@ pub struct SimplifyOptions {
     /// that the result does not depend on the mesh's units (the error bound stays
     /// unweighted).
     pub area_weighted: bool,
-    /// The cost of a collapse (edge and half-edge collapse; vertex removal prices by plane
-    /// distance).
+    /// The cost of a collapse (edge and half-edge collapse; vertex removal prices by the
+    /// removed vertex's quadric error, see [`Operator::VertexRemoval`]).
     pub criterion: Criterion,
+    /// How vertex removal fills its holes (vertex removal only: another operator with
+    /// anything but the default is refused).
+    pub hole_fill: HoleFill,
     /// Boundary vertices never move (true), or slide along the boundary held by boundary
     /// quadrics (false).
     pub lock_boundary: bool,
@@ -96,6 +117,7 @@ impl Default for SimplifyOptions {
             operator: Operator::EdgeCollapse,
             area_weighted: false,
             criterion: Criterion::Quadric,
+            hole_fill: HoleFill::LeastError,
             lock_boundary: false,
             close_holes: false,
             feature_angle_deg: 0.0,
@@ -134,6 +156,11 @@ pub(super) fn check_options(mesh: &TriMesh, o: &SimplifyOptions) -> Result<()> {
     if o.criterion == Criterion::Distance && o.operator == Operator::VertexRemoval {
         return Err(Error::invalid_argument(
             "the distance criterion prices collapses; vertex removal prices by quadric error",
+        ));
+    }
+    if o.hole_fill != HoleFill::LeastError && o.operator != Operator::VertexRemoval {
+        return Err(Error::invalid_argument(
+            "hole_fill chooses how vertex removal fills its holes; the collapses make none",
         ));
     }
     if o.close_holes && o.operator == Operator::VertexRemoval {

@@ -26,7 +26,7 @@
 // Several arrays indexed by ring position are walked together.
 #![allow(clippy::needless_range_loop)]
 
-use super::options::{Simplified, SimplifyOptions};
+use super::options::{HoleFill, Simplified, SimplifyOptions};
 use super::pricing::TIE_BREAK;
 use super::quadric::{ErrorQuadrics, Quadric};
 use super::validity::MAX_FOLD_DEG;
@@ -88,6 +88,9 @@ struct Scratch {
     /// The least cost (error and shape, see [`State::plan`]) over the valid triangulations of
     /// ring[i..=j].
     best: Vec<f64>,
+    /// Under [`HoleFill::MaxMinAngle`], that triangulation's sharpest triangle (the cosine
+    /// of its smallest angle), which comes first.
+    worst: Vec<f64>,
     /// The apex of that triangulation's triangle on (i, j).
     split: Vec<usize>,
     /// That triangle's normal.
@@ -120,6 +123,7 @@ struct State {
     cos_fold: f64,
     /// The shape guard's bound, as minus the cosine of the smallest angle (None: no guard).
     min_quality: Option<f64>,
+    fill: HoleFill,
 }
 
 /// Whether `n` has a positive component along `g`.
@@ -386,19 +390,35 @@ impl State {
         }
         s.best.clear();
         s.best.resize(k * k, f64::INFINITY);
+        let max_min = self.fill == HoleFill::MaxMinAngle;
+        s.worst.clear();
+        s.worst
+            .resize(k * k, if max_min { f64::INFINITY } else { 0.0 });
         s.split.clear();
         s.split.resize(k * k, usize::MAX);
         s.normal.clear();
         s.normal.resize(k * k, [0.0; 3]);
         for i in 0..k - 1 {
             s.best[at(i, i + 1)] = 0.0;
+            s.worst[at(i, i + 1)] = f64::NEG_INFINITY;
         }
         for len in 2..k {
             for i in 0..k - len {
                 let j = i + len;
                 for m in i + 1..j {
                     let sum = s.best[at(i, m)] + s.best[at(m, j)];
-                    if sum >= s.best[at(i, j)] {
+                    // The sharpest of the two sides (-inf for an edge of the ring), under
+                    // MaxMinAngle compared before the sum.
+                    let sides = s.worst[at(i, m)].max(s.worst[at(m, j)]);
+                    let (now, now_worst) = (s.best[at(i, j)], s.worst[at(i, j)]);
+                    let beaten = |worst: f64, value: f64| {
+                        if max_min {
+                            worst > now_worst || (worst == now_worst && value >= now)
+                        } else {
+                            value >= now
+                        }
+                    };
+                    if beaten(sides, sum) {
                         continue;
                     }
                     let p = [ring[i], ring[m], ring[j]].map(|x| self.pos[x as usize]);
@@ -412,7 +432,8 @@ impl State {
                     let e = eim + emj + eij;
                     let area = 0.5 * dot(n, n).sqrt();
                     let value = sum + area * (e / 3.0 + shape_weight * (-0.5 - quality));
-                    if value >= s.best[at(i, j)] || !valid(i, m, j, p, n) {
+                    let worst = sides.max(-quality);
+                    if beaten(worst, value) || !valid(i, m, j, p, n) {
                         continue;
                     }
                     // Nor a sharp fold across a diagonal, against the triangle chosen beyond it.
@@ -423,6 +444,7 @@ impl State {
                         continue;
                     }
                     s.best[at(i, j)] = value;
+                    s.worst[at(i, j)] = if max_min { worst } else { 0.0 };
                     s.split[at(i, j)] = m;
                     s.normal[at(i, j)] = n;
                 }
@@ -581,6 +603,7 @@ pub(crate) fn simplify_by_removal(
         cos_dev: o.max_normal_deviation_deg.to_radians().cos(),
         cos_fold: MAX_FOLD_DEG.to_radians().cos(),
         min_quality: (o.min_angle_deg > 0.0).then(|| -o.min_angle_deg.to_radians().cos()),
+        fill: o.hole_fill,
     };
     let goal = super::run::goal(o, nt);
     let max_error = super::run::max_error(o, diag);

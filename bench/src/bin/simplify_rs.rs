@@ -23,8 +23,15 @@ use umesh_bench::surface::{Surface, compare, topology_kept};
 fn run(tool: &str, m: &TriMesh, ratio: f64) -> TriMesh {
     let target = (ratio * m.num_triangles() as f64).ceil() as usize;
     match tool {
-        "umesh" | "umesh-features" | "umesh-noshape" | "umesh-area" | "umesh-single"
-        | "umesh-distance" | "umesh-half" | "umesh-removal" => {
+        "umesh"
+        | "umesh-features"
+        | "umesh-noshape"
+        | "umesh-area"
+        | "umesh-single"
+        | "umesh-distance"
+        | "umesh-half"
+        | "umesh-removal"
+        | "umesh-removal-angle" => {
             let o = umesh::simplify::SimplifyOptions {
                 target_triangles: target,
                 feature_angle_deg: if tool == "umesh-features" { 40.0 } else { 0.0 },
@@ -46,8 +53,15 @@ fn run(tool: &str, m: &TriMesh, ratio: f64) -> TriMesh {
                 },
                 operator: match tool {
                     "umesh-half" => umesh::simplify::Operator::HalfEdgeCollapse,
-                    "umesh-removal" => umesh::simplify::Operator::VertexRemoval,
+                    "umesh-removal" | "umesh-removal-angle" => {
+                        umesh::simplify::Operator::VertexRemoval
+                    }
                     _ => umesh::simplify::Operator::EdgeCollapse,
+                },
+                hole_fill: if tool == "umesh-removal-angle" {
+                    umesh::simplify::HoleFill::MaxMinAngle
+                } else {
+                    umesh::simplify::HoleFill::LeastError
                 },
                 ..Default::default()
             };
