@@ -16,7 +16,7 @@ data="$here/../../shared/data/meshes"
 mkdir -p "$work/operators"
 (cd "$here" && cargo build --release --quiet --bins)
 rs="$here/target/release/simplify_rs"
-printf '%-16s %6s %-15s %7s %9s %10s %8s %6s %4s %s\n' \
+printf '%-16s %6s %-20s %7s %9s %10s %8s %6s %4s %s\n' \
   mesh target tool tris seconds Hausdorff% RMS% minang inv topology
 for file in "$data"/*.obj; do
   mesh=$(basename "$file" .obj)
@@ -24,7 +24,7 @@ for file in "$data"/*.obj; do
     "$rs" run umesh,umesh-half,umesh-removal,umesh-removal-angle,umesh-distance "$file" "$ratio" "$reps" \
       "$work/operators/$mesh-$ratio-%.obj" | while read -r tool s; do
       "$rs" measure "$tool" "$file" "$work/operators/$mesh-$ratio-$tool.obj" "$s" |
-        awk -v r="$ratio" '{printf "%-16s %6s %-15s %7d %9.4f %10.4f %8.5f %6.2f %4d %s\n",
+        awk -v r="$ratio" '{printf "%-16s %6s %-20s %7d %9.4f %10.4f %8.5f %6.2f %4d %s\n",
           $2, (r == 0.1 ? "10%" : "1%"), $1, $4, $5, $6, $7, $8, $9, $10}'
     done
   done
