@@ -118,9 +118,9 @@
 
 /**
  * umesh_simplify_options.collapse: vertices are removed and their holes triangulated anew,
- * priced by quadric error as collapses are (each hole filled by its valid triangulation of
- * least quadric error, the better shaped between equal ones); only interior vertices go, so
- * the boundary stays exactly (umesh_simplify only, not umesh_simplify_progressive).
+ * priced by quadric error as collapses are (each hole filled as hole_fill says: by default
+ * its valid triangulation of least quadric error); only interior vertices go, so the
+ * boundary stays exactly (umesh_simplify only, not umesh_simplify_progressive).
  */
 #define UMESH_SIMPLIFY_VERTEX_REMOVAL 2
 

@@ -15,9 +15,9 @@ pub const UMESH_SIMPLIFY_EDGE_COLLAPSE: i32 = 0;
 pub const UMESH_SIMPLIFY_HALF_EDGE_COLLAPSE: i32 = 1;
 
 /// umesh_simplify_options.collapse: vertices are removed and their holes triangulated anew,
-/// priced by quadric error as collapses are (each hole filled by its valid triangulation of
-/// least quadric error, the better shaped between equal ones); only interior vertices go, so
-/// the boundary stays exactly (umesh_simplify only, not umesh_simplify_progressive).
+/// priced by quadric error as collapses are (each hole filled as hole_fill says: by default
+/// its valid triangulation of least quadric error); only interior vertices go, so the
+/// boundary stays exactly (umesh_simplify only, not umesh_simplify_progressive).
 pub const UMESH_SIMPLIFY_VERTEX_REMOVAL: i32 = 2;
 
 /// umesh_simplify_options.criterion: the quadric error of the merged vertex (default): squared

@@ -13,8 +13,9 @@ pub enum Operator {
     HalfEdgeCollapse,
     /// A vertex is removed and its hole triangulated anew, priced by quadric error as the
     /// collapses are; the hole's triangulation is the valid one of least quadric error, the
-    /// better shaped between equal ones. Only interior vertices go, so the boundary stays
-    /// exactly (see [`super::removal`]).
+    /// better shaped between equal ones, or the one whose smallest angle is largest (see
+    /// [`HoleFill`]). Only interior vertices go, so the boundary stays exactly (see
+    /// [`super::removal`]).
     VertexRemoval,
 }
 
