@@ -530,6 +530,31 @@ fn planar_meshes_never_fold() {
         (area(&r.mesh) - area(&d.mesh)).abs() < 1e-9,
         "the domain changed"
     );
+    // Vertex removal keeps the boundary exactly, under either hole fill, fills each hole by
+    // exact orientation tests, and reaches the target (the hull's vertices are few).
+    for hole_fill in [
+        umesh::simplify::HoleFill::LeastError,
+        umesh::simplify::HoleFill::MaxMinAngle,
+    ] {
+        let o = SimplifyOptions {
+            operator: Operator::VertexRemoval,
+            hole_fill,
+            lock_boundary: false,
+            ..o.clone()
+        };
+        let r = simplify(&d.mesh, &o).unwrap();
+        assert!(r.mesh.first_non_ccw_triangle().is_none(), "{hole_fill:?}");
+        assert!(
+            (area(&r.mesh) - area(&d.mesh)).abs() < 1e-9,
+            "{hole_fill:?}: the domain changed"
+        );
+        let target = (0.1 * d.mesh.num_triangles() as f64).ceil() as usize;
+        assert!(
+            r.mesh.num_triangles() <= target,
+            "{hole_fill:?}: {} triangles",
+            r.mesh.num_triangles()
+        );
+    }
 }
 
 #[test]
