@@ -1506,7 +1506,7 @@ fn mean_distance(from: &umesh::TriMesh, to: &umesh::TriMesh, step: usize) -> f64
 /// Vertex removal keeps the input vertices it does not remove, as half-edge collapse does, and
 /// its errors add up through the quadrics the removed vertices hand on: the input lies no
 /// farther from its result than from half-edge collapse's (to a tenth, on average: fandisk's
-/// 0.93 times as far, the rocker-arm's 0.85, the bunny's 0.81). Priced by the distance to each
+/// 0.95 times as far, the rocker-arm's 0.85, the bunny's 0.81). Priced by the distance to each
 /// fan's mean plane alone (the method's original cost, which forgets earlier removals), they
 /// came out 23.8, 2.4 and 1.8 times as far.
 #[test]

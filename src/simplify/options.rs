@@ -45,9 +45,9 @@ pub enum HoleFill {
     /// The valid triangulation whose smallest angle is largest, the one of least error
     /// between equal ones: better shaped, farther from the input. To a tenth, the mean of
     /// the triangles' smallest angles comes to 30.2, 33.9 and 37.0 degrees on fandisk, the
-    /// rocker-arm and the bunny, against 20.6, 22.6 and 29.6 under least error (edge
+    /// rocker-arm and the bunny, against 20.7, 22.6 and 29.6 under least error (edge
     /// collapse's 28.8 on the rocker-arm, 35.1 on the bunny), and the sampled Hausdorff error
-    /// to 0.25, 0.64 and 0.52 % of the diagonal, against 0.063, 0.57 and 0.28 %.
+    /// to 0.24, 0.64 and 0.52 % of the diagonal, against 0.063, 0.57 and 0.28 %.
     MaxMinAngle,
 }
 

@@ -10,7 +10,8 @@
 //! the error of earlier removals counts in the later ones around them (priced by the distance
 //! to the fan's mean plane alone, as the original method does, the error does not add up:
 //! fandisk to a tenth came out 2.8 % of the diagonal from the input, against 0.063 % now and
-//! 0.036 % by edge collapse). The cheapest removal goes first, from a heap with per-vertex version stamps.
+//! 0.036 % by edge collapse). The cheapest removal goes first, from the collapses' queue
+//! with per-vertex version stamps.
 //!
 //! Only interior vertices with a single closed fan are removed; boundary, feature, locked and
 //! non-manifold vertices stay, so the output's vertices are input vertices at their input
@@ -26,7 +27,9 @@
 // Several arrays indexed by ring position are walked together.
 #![allow(clippy::needless_range_loop)]
 
+use super::heap::{Entry, Queue};
 use super::options::{HoleFill, Simplified, SimplifyOptions};
+use super::prefetch::prefetch;
 use super::pricing::TIE_BREAK;
 use super::quadric::{ErrorQuadrics, Quadric};
 use super::validity::MAX_FOLD_DEG;
@@ -37,8 +40,6 @@ use crate::geom::vec3::{
 };
 use crate::mesh::TriMesh;
 use smallvec::SmallVec;
-use std::cmp::Ordering;
-use std::collections::BinaryHeap;
 
 /// The most neighbours a removed vertex may have: the edges among them are held in one 64-bit
 /// mask per neighbour. A vertex of more stays (no shared mesh has one, and the hole's
@@ -48,24 +49,6 @@ const MAX_RING: usize = 64;
 /// The weight of the new triangles' shapes in the choice of the hole's triangulation,
 /// against the removed vertex's quadric error, in the ring's mean squared edge length.
 const SHAPE_WEIGHT: f64 = 1e-3;
-
-#[derive(Debug, Clone, Copy, PartialEq)]
-struct Entry {
-    cost: f64,
-    v: u32,
-    stamp: u32,
-}
-impl Eq for Entry {}
-impl Ord for Entry {
-    fn cmp(&self, o: &Self) -> Ordering {
-        o.cost.total_cmp(&self.cost).then(o.v.cmp(&self.v))
-    }
-}
-impl PartialOrd for Entry {
-    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
-        Some(self.cmp(o))
-    }
-}
 
 type Ring = SmallVec<[u32; 16]>;
 
@@ -285,6 +268,13 @@ impl State {
         s.outside.clear();
         s.outside.resize(k, 0);
         let mut across: SmallVec<[Option<P3>; 16]> = SmallVec::from_elem(None, k);
+        // The ring's fans lie anywhere in a large mesh: their triangles asked for first, all
+        // at once, so that their misses overlap.
+        for &a in &ring {
+            for &t in &self.vt[a as usize] {
+                prefetch(&self.tris[t as usize]);
+            }
+        }
         for a in 0..k {
             let next = ring[(a + 1) % k];
             for &t in &self.vt[ring[a] as usize] {
@@ -608,46 +598,51 @@ pub(crate) fn simplify_by_removal(
     let goal = super::run::goal(o, nt);
     let max_error = super::run::max_error(o, diag);
     let mut scratch = Scratch::default();
-    let mut heap = BinaryHeap::new();
-    let entry = |s: &State, v: u32, cost: f64| Entry {
-        cost,
-        v,
-        stamp: s.stamp[v as usize],
-    };
-    for v in 0..nv as u32 {
-        if let Some(c) = s.estimate(v) {
-            heap.push(entry(&s, v, c));
-        }
-    }
+    // The collapses' queue (only its cheap end ordered: a binary heap of a million-triangle
+    // mesh's entries, far beyond the caches, took a third of bunny-loop2's run in its sifts).
+    // An entry's edge is the vertex twice, its time the vertex's stamp.
+    let entry = |s: &State, v: u32, cost: f64| Entry::new(cost, v, v, s.stamp[v as usize]);
+    let mut queue = Queue::new(
+        (0..nv as u32)
+            .filter_map(|v| s.estimate(v).map(|c| entry(&s, v, c)))
+            .collect(),
+    );
     let (mut count, mut error, mut removals) = (nt, 0.0f64, 0usize);
     let mut reporter = super::run::Reporter::new(nt, goal);
     while count > goal {
         if !reporter.keep_going(count, progress) {
             return Ok(None);
         }
-        let Some(e) = heap.pop() else { break };
-        if s.removed[e.v as usize] || s.stamp[e.v as usize] != e.stamp {
-            continue;
+        let current = |e: &Entry| !s.removed[e.a as usize] && s.stamp[e.a as usize] == e.time;
+        // Each change of a fan queues its vertex again and leaves the old entry stale: past
+        // two entries per vertex left, the stale ones go.
+        if queue.len() > 2 * (nv - removals) + 1024 {
+            queue.retain(current);
         }
+        let Some(e) = queue.pop_current(current) else {
+            break;
+        };
+        let v = e.a;
         // Planned when it comes up, and queued again at its cost where that is dearer than
         // the estimate it was queued at (or than the cost of a plan before a removal beside
         // it changed which diagonals are free).
-        let Some(plan) = s.plan(e.v, &mut scratch) else {
+        let Some(plan) = s.plan(v, &mut scratch) else {
             continue;
         };
-        if plan.cost > e.cost {
-            heap.push(entry(&s, e.v, plan.cost));
+        let priced = entry(&s, v, plan.cost);
+        if !priced.no_dearer_than(&e) {
+            queue.push(priced);
             continue;
         }
         if plan.error > max_error {
             continue;
         }
-        count -= s.apply(e.v, &plan);
+        count -= s.apply(v, &plan);
         removals += 1;
         error = error.max(plan.error);
         for &x in &plan.ring {
             if let Some(c) = s.estimate(x) {
-                heap.push(entry(&s, x, c));
+                queue.push(entry(&s, x, c));
             }
         }
     }
