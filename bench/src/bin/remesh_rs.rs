@@ -50,17 +50,7 @@ fn arg<T: std::str::FromStr>(s: &str, what: &str) -> T {
 }
 
 fn main() {
-    let a: Vec<String> = std::env::args().collect();
-    let wanted = match a.get(1).map(String::as_str) {
-        Some("run") => 8,
-        Some("length") => 3,
-        Some("measure") => 7,
-        _ => usize::MAX,
-    };
-    if a.len() != wanted {
-        eprintln!("{USAGE}");
-        std::process::exit(2);
-    }
+    let a = umesh_bench::cli::command_args(USAGE, &[("run", 8), ("length", 3), ("measure", 7)]);
     match a[1].as_str() {
         "run" => {
             let m = umesh::io::read(&a[2]).unwrap();

@@ -94,17 +94,7 @@ const USAGE: &str = "usage: simplify_rs run TOOL[,TOOL...] MESH RATIO REPS OUT-w
     | simplify_rs measure TOOL INPUT RESULT SECONDS | simplify_rs big-bunny BUNNY OUT";
 
 fn main() {
-    let a: Vec<String> = std::env::args().collect();
-    let wanted = match a.get(1).map(String::as_str) {
-        Some("run") => 7,
-        Some("measure") => 6,
-        Some("big-bunny") => 4,
-        _ => usize::MAX,
-    };
-    if a.len() != wanted {
-        eprintln!("{USAGE}");
-        std::process::exit(2);
-    }
+    let a = umesh_bench::cli::command_args(USAGE, &[("run", 7), ("measure", 6), ("big-bunny", 4)]);
     match a[1].as_str() {
         "run" => {
             // The tools take turns, run by run, so that a slow spell of the machine falls on
