@@ -32,7 +32,7 @@ use super::options::{HoleFill, Simplified, SimplifyOptions};
 use super::prefetch::prefetch;
 use super::pricing::TIE_BREAK;
 use super::quadric::{ErrorQuadrics, Quadric};
-use super::validity::MAX_FOLD_DEG;
+use super::validity::{MAX_FOLD_DEG, faces_along};
 use crate::error::Result;
 use crate::geom::predicates::orient2d;
 use crate::geom::vec3::{
@@ -71,8 +71,8 @@ struct Scratch {
     /// The least cost (error and shape, see [`State::plan`]) over the valid triangulations of
     /// ring[i..=j].
     best: Vec<f64>,
-    /// Under [`HoleFill::MaxMinAngle`], that triangulation's sharpest triangle (the cosine
-    /// of its smallest angle), which comes first.
+    /// That triangulation's sharpest triangle (the cosine of its smallest angle), which
+    /// [`HoleFill::MaxMinAngle`] compares first.
     worst: Vec<f64>,
     /// The apex of that triangulation's triangle on (i, j).
     split: Vec<usize>,
@@ -107,11 +107,6 @@ struct State {
     /// The shape guard's bound, as minus the cosine of the smallest angle (None: no guard).
     min_quality: Option<f64>,
     fill: HoleFill,
-}
-
-/// Whether `n` has a positive component along `g`.
-fn faces_along(n: P3, g: [f32; 3]) -> bool {
-    n[0] * g[0] as f64 + n[1] * g[1] as f64 + n[2] * g[2] as f64 > 0.0
 }
 
 /// The cosine of the smallest angle of a triangle of squared sides `a`, `b`, `c` (1 for a
@@ -224,17 +219,27 @@ impl State {
             let h = dot(sub(pv, c.map(|x| x / area)), n) / nn;
             least = q.eval([0, 1, 2].map(|i| pv[i] - h * n[i]));
         }
-        let mut spread = 0.0;
         for (i, &a) in ring.iter().enumerate() {
             let pa = self.pos[a as usize];
-            let d = sub(pa, pv);
-            spread += dot(d, d);
             for &b in &ring[i + 1..] {
                 let pb = self.pos[b as usize];
                 least = least.min(q.eval([0, 1, 2].map(|c| 0.5 * (pa[c] + pb[c]))));
             }
         }
-        Some(least + TIE_BREAK * spread / ring.len() as f64)
+        Some(least + TIE_BREAK * self.spread(v, &ring))
+    }
+
+    /// The mean squared distance from `v` to its neighbours `ring`: the scale of the
+    /// tie-break between removals and of the shape term in the fill.
+    fn spread(&self, v: u32, ring: &[u32]) -> f64 {
+        let pv = self.pos[v as usize];
+        ring.iter()
+            .map(|&x| {
+                let d = sub(self.pos[x as usize], pv);
+                dot(d, d)
+            })
+            .sum::<f64>()
+            / ring.len() as f64
     }
 
     /// The removal of `v` with its hole's best valid triangulation, priced; None where `v`
@@ -305,14 +310,7 @@ impl State {
                 .fold(f64::INFINITY, f64::min);
             bound.min(sharpest)
         });
-        let spread = ring
-            .iter()
-            .map(|&x| {
-                let d = sub(self.pos[x as usize], pv);
-                dot(d, d)
-            })
-            .sum::<f64>()
-            / k as f64;
+        let spread = self.spread(v, &ring);
         let inputs: SmallVec<[P3; 16]> =
             fan.iter().map(|&t| self.input_normal[t as usize]).collect();
         let gv = self.gathered[v as usize];
@@ -382,8 +380,7 @@ impl State {
         s.best.resize(k * k, f64::INFINITY);
         let max_min = self.fill == HoleFill::MaxMinAngle;
         s.worst.clear();
-        s.worst
-            .resize(k * k, if max_min { f64::INFINITY } else { 0.0 });
+        s.worst.resize(k * k, f64::INFINITY);
         s.split.clear();
         s.split.resize(k * k, usize::MAX);
         s.normal.clear();
@@ -434,7 +431,7 @@ impl State {
                         continue;
                     }
                     s.best[at(i, j)] = value;
-                    s.worst[at(i, j)] = if max_min { worst } else { 0.0 };
+                    s.worst[at(i, j)] = worst;
                     s.split[at(i, j)] = m;
                     s.normal[at(i, j)] = n;
                 }
@@ -472,9 +469,8 @@ impl State {
         let weights = barycentric(point, t);
         // Between equal errors (flat regions), the vertex with the shortest edges first, so
         // that the mesh thins evenly.
-        let q = &self.q[v as usize];
-        let qe = self.qe.as_ref().map_or(q, |e| &e[v as usize]);
-        let cost = q.eval(point) + TIE_BREAK * spread;
+        let qe = self.qe.as_ref().map_or(qv, |e| &e[v as usize]);
+        let cost = qv.eval(point) + TIE_BREAK * spread;
         Some(Removal {
             ring,
             fan,

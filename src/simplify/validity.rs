@@ -64,7 +64,7 @@ pub(super) enum Refusal {
 }
 
 /// Whether normal `n` has a positive component along the gathered orientation `g`.
-fn faces_along(n: [f64; 3], g: [f32; 3]) -> bool {
+pub(super) fn faces_along(n: [f64; 3], g: [f32; 3]) -> bool {
     let n = n.map(|c| c as f32);
     n[0] * g[0] + n[1] * g[1] + n[2] * g[2] > 0.0
 }
