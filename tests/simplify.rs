@@ -63,20 +63,38 @@ fn sides_and_normal(a: [f64; 3], b: [f64; 3], c: [f64; 3]) -> ([f64; 3], [f64; 3
     (u, w, n)
 }
 
+/// The meshes of `../shared/data/meshes`.
+const SHARED_MESHES: [&str; 9] = [
+    "beetle",
+    "cheburashka",
+    "cow",
+    "fandisk",
+    "rocker-arm",
+    "spot",
+    "stanford-bunny",
+    "suzanne",
+    "teapot",
+];
+
+/// Asserts that `out` has the genus, boundary loops and components of an input of topology
+/// `t0`, no more non-manifold edges, and is manifold where the input is.
+fn assert_topology_kept(t0: &umesh::Topology, out: &umesh::TriMesh, what: &str) {
+    let t1 = umesh::topology(out);
+    assert_eq!(t1.genus, t0.genus, "{what}");
+    assert_eq!(t1.num_boundary_loops, t0.num_boundary_loops, "{what}");
+    assert_eq!(t1.num_components, t0.num_components, "{what}");
+    assert!(
+        t1.num_nonmanifold_edges <= t0.num_nonmanifold_edges,
+        "{what}"
+    );
+    if t0.is_manifold {
+        assert!(t1.is_manifold, "{what}");
+    }
+}
+
 #[test]
 fn every_shared_mesh_at_three_ratios() {
-    let names = [
-        "beetle",
-        "cheburashka",
-        "cow",
-        "fandisk",
-        "rocker-arm",
-        "spot",
-        "stanford-bunny",
-        "suzanne",
-        "teapot",
-    ];
-    for name in names {
+    for name in SHARED_MESHES {
         let m = mesh(name);
         let t0 = umesh::topology(&m);
         for ratio in [0.5, 0.1, 0.01] {
@@ -95,20 +113,7 @@ fn every_shared_mesh_at_three_ratios() {
                     s.mesh.num_triangles()
                 );
             }
-            let t1 = umesh::topology(&s.mesh);
-            assert_eq!(t1.genus, t0.genus, "{name} {ratio}");
-            assert_eq!(
-                t1.num_boundary_loops, t0.num_boundary_loops,
-                "{name} {ratio}"
-            );
-            assert_eq!(t1.num_components, t0.num_components, "{name} {ratio}");
-            assert!(
-                t1.num_nonmanifold_edges <= t0.num_nonmanifold_edges,
-                "{name} {ratio}"
-            );
-            if t0.is_manifold {
-                assert!(t1.is_manifold, "{name} {ratio}");
-            }
+            assert_topology_kept(&t0, &s.mesh, &format!("{name} {ratio}"));
             for t in 0..s.mesh.num_triangles() {
                 let n = normal(&s.mesh, t);
                 let len = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
@@ -1423,18 +1428,7 @@ fn a_needle_keeps_its_tip() {
 /// whose every triangulation folds; but the bunny, fandisk, the rocker-arm and spot reach 1 %.
 #[test]
 fn vertex_removal_on_every_shared_mesh() {
-    let names = [
-        "beetle",
-        "cheburashka",
-        "cow",
-        "fandisk",
-        "rocker-arm",
-        "spot",
-        "stanford-bunny",
-        "suzanne",
-        "teapot",
-    ];
-    for name in names {
+    for name in SHARED_MESHES {
         let m = mesh(name);
         let t0 = umesh::topology(&m);
         let sharpest_input = m
@@ -1450,19 +1444,7 @@ fn vertex_removal_on_every_shared_mesh() {
             };
             let s = simplify(&m, &o).unwrap();
             let what = format!("{name} {ratio}");
-            let t1 = umesh::topology(&s.mesh);
-            assert_eq!(
-                (t1.genus, t1.num_boundary_loops, t1.num_components),
-                (t0.genus, t0.num_boundary_loops, t0.num_components),
-                "{what}"
-            );
-            assert!(
-                t1.num_nonmanifold_edges <= t0.num_nonmanifold_edges,
-                "{what}"
-            );
-            if t0.is_manifold {
-                assert!(t1.is_manifold, "{what}");
-            }
+            assert_topology_kept(&t0, &s.mesh, &what);
             if ["stanford-bunny", "fandisk", "rocker-arm", "spot"].contains(&name) {
                 let target = (ratio * m.num_triangles() as f64).ceil() as usize;
                 assert!(s.mesh.num_triangles() <= target + 2, "{what}");
