@@ -158,6 +158,86 @@ fn fans(nv: usize, tris: &[[u32; 3]]) -> Vec<Fan> {
     vt
 }
 
+/// What an edge is to a simplification: a line (the boundary's, a crease's), a plain edge, or
+/// a non-manifold one, whose ends stay.
+pub(super) enum EdgeKind {
+    Boundary,
+    Crease,
+    Plain,
+    NonManifold,
+}
+
+/// The kind of the edge of half-edges `group`, creases sharper than `feature_angle_deg` (0:
+/// none), by the triangles' `normals`.
+pub(super) fn edge_kind(group: &[u32], normals: &[[f64; 3]], feature_angle_deg: f64) -> EdgeKind {
+    let normal = |h: u32| normals[(h / 3) as usize];
+    match group.len() {
+        1 => EdgeKind::Boundary,
+        // Without creases to find, the triangles' normals are not read (a cache miss or two an
+        // edge on a large mesh).
+        2 if feature_angle_deg > 0.0
+            && is_crease(normal(group[0]), normal(group[1]), feature_angle_deg) =>
+        {
+            EdgeKind::Crease
+        }
+        2 => EdgeKind::Plain,
+        _ => EdgeKind::NonManifold,
+    }
+}
+
+/// The planes that hold a boundary or feature line's edge against one of its triangles.
+pub(super) struct LinePlanes {
+    /// The plane through the edge across the triangle, weighted for pricing.
+    across: Quadric,
+    /// A boundary edge's triangle's own plane, in pricing only (the error quadric has that
+    /// plane already, from the triangle).
+    lift: Option<Quadric>,
+    /// The plane across at unit weight, for the error reported.
+    pub error: Quadric,
+}
+
+impl LinePlanes {
+    /// Adds the pricing planes to `q`.
+    pub fn add_to(&self, q: &mut Quadric) {
+        *q = q.add(&self.across);
+        if let Some(lift) = &self.lift {
+            *q = q.add(lift);
+        }
+    }
+}
+
+/// The planes that hold the line edge (`a`, `b`) against its triangle of normal `n` (`boundary`:
+/// the edge's only triangle); None where the triangle is degenerate across the edge. Under area
+/// weighting, an edge's planes weigh as the equilateral triangle on it, in `unit_area`s.
+pub(super) fn line_planes(
+    a: [f64; 3],
+    b: [f64; 3],
+    n: [f64; 3],
+    boundary: bool,
+    area_weighted: bool,
+    unit_area: f64,
+) -> Option<LinePlanes> {
+    let e = sub(b, a);
+    let across = cross(e, n);
+    let l = norm(across);
+    if l <= 0.0 {
+        return None;
+    }
+    let unit = div(across, l);
+    let w = BOUNDARY_WEIGHT
+        * if area_weighted {
+            EQUILATERAL * dot(e, e) / unit_area
+        } else {
+            1.0
+        };
+    Some(LinePlanes {
+        across: Quadric::plane(unit, a, w),
+        // The normal is not zero: the plane across exists.
+        lift: boundary.then(|| Quadric::plane(div(n, norm(n)), a, LIFT_WEIGHT * w)),
+        error: Quadric::plane(unit, a, 1.0),
+    })
+}
+
 /// Each vertex's record with the quadrics of its triangles' planes and of its tangent plane,
 /// and the error quadrics of the same planes; under area weighting, the triangles' weights
 /// count in `unit_area`s.
@@ -287,23 +367,15 @@ pub(super) fn start<'a, 'm>(
             twins.as_deref(),
             o.feature_angle_deg > 0.0,
             |a, b, g| {
-                let is_line = match g.len() {
-                    1 => {
+                let is_line = match edge_kind(g, &normals, o.feature_angle_deg) {
+                    EdgeKind::Boundary => {
                         on_boundary[a as usize] = true;
                         on_boundary[b as usize] = true;
                         true
                     }
-                    // Without creases to find, the triangles' normals are not read (a
-                    // cache miss or two an edge on a large mesh).
-                    2 => {
-                        o.feature_angle_deg > 0.0
-                            && is_crease(
-                                normals[(g[0] / 3) as usize],
-                                normals[(g[1] / 3) as usize],
-                                o.feature_angle_deg,
-                            )
-                    }
-                    _ => {
+                    EdgeKind::Crease => true,
+                    EdgeKind::Plain => false,
+                    EdgeKind::NonManifold => {
                         locked[a as usize] = true;
                         locked[b as usize] = true;
                         false
@@ -314,36 +386,20 @@ pub(super) fn start<'a, 'm>(
                     line_count[a as usize] += 1;
                     line_count[b as usize] += 1;
                     // Planes through the edge, across its triangle(s), hold the line.
-                    let e = sub(pos[b as usize], pos[a as usize]);
                     for &h in g {
-                        let n = normals[(h / 3) as usize];
-                        let across = cross(e, n);
-                        let l = norm(across);
-                        if l > 0.0 {
-                            let unit = div(across, l);
-                            // Under area weighting, an edge's planes weigh as the equilateral
-                            // triangle on it.
-                            let w = BOUNDARY_WEIGHT
-                                * if o.area_weighted {
-                                    EQUILATERAL * dot(e, e) / unit_area
-                                } else {
-                                    1.0
-                                };
-                            let c = Quadric::plane(unit, pos[a as usize], w);
-                            let ce = Quadric::plane(unit, pos[a as usize], 1.0);
-                            // A boundary edge's triangle's own plane holds it too, in pricing only
-                            // (the error quadric has that plane already, from the triangle). The
-                            // normal is not zero: the plane across exists.
-                            let lift = (g.len() == 1).then(|| {
-                                Quadric::plane(div(n, norm(n)), pos[a as usize], LIFT_WEIGHT * w)
-                            });
+                        let planes = line_planes(
+                            pos[a as usize],
+                            pos[b as usize],
+                            normals[(h / 3) as usize],
+                            g.len() == 1,
+                            o.area_weighted,
+                            unit_area,
+                        );
+                        if let Some(planes) = planes {
                             for v in [a, b] {
                                 let q = &mut verts[v as usize].q;
-                                qe.add_line(v, &ce, q);
-                                *q = q.add(&c);
-                                if let Some(lift) = &lift {
-                                    *q = q.add(lift);
-                                }
+                                qe.add_line(v, &planes.error, q);
+                                planes.add_to(q);
                             }
                         }
                     }
