@@ -279,6 +279,16 @@ fn assert_a_mesh(m: &TriMesh, what: &str) {
     );
 }
 
+/// Whether two triangles of `m` have the same corners.
+fn repeats_a_triangle(m: &TriMesh) -> bool {
+    let mut seen = std::collections::HashSet::new();
+    m.triangles().iter().any(|t| {
+        let mut k = *t;
+        k.sort_unstable();
+        !seen.insert(k)
+    })
+}
+
 fn mean_edge(m: &TriMesh) -> f64 {
     let (mut sum, mut count) = (0.0, 0);
     for t in m.triangles() {
@@ -313,6 +323,21 @@ fn run_case(seed: u64) {
         assert!(s.mesh.num_triangles() <= m.num_triangles());
         if let Some(x) = euler {
             assert_eq!(closed_euler(&s.mesh), Some(x), "simplify: topology");
+        }
+        // Unless holes may close: the genus, boundary loops and components kept, no edge
+        // made non-manifold, no triangle made twice.
+        if !o.close_holes {
+            let (a, b) = (umesh::topology(&m), umesh::topology(&s.mesh));
+            assert_eq!(
+                (a.genus, a.num_boundary_loops, a.num_components),
+                (b.genus, b.num_boundary_loops, b.num_components),
+                "simplify: topology under {o:?}"
+            );
+            assert!(b.num_nonmanifold_edges <= a.num_nonmanifold_edges);
+            assert!(
+                repeats_a_triangle(&m) || !repeats_a_triangle(&s.mesh),
+                "simplify: a triangle made twice under {o:?}"
+            );
         }
     }
     if o.operator != Operator::VertexRemoval {
