@@ -119,8 +119,10 @@
 /**
  * umesh_simplify_options.collapse: vertices are removed and their holes triangulated anew,
  * priced by quadric error as collapses are (each hole filled as hole_fill says: by default
- * its valid triangulation of least quadric error); only interior vertices go, so the
- * boundary stays exactly (umesh_simplify only, not umesh_simplify_progressive).
+ * its valid triangulation of least quadric error); interior vertices go, and a boundary's
+ * (unless lock_boundary) and a feature line's, the line running on between their neighbours
+ * on it; corners stay, and the output's vertices are input vertices at their input positions
+ * (umesh_simplify only, not umesh_simplify_progressive).
  */
 #define UMESH_SIMPLIFY_VERTEX_REMOVAL 2
 
@@ -631,7 +633,8 @@ typedef struct umesh_simplify_options {
   int32_t area_weighted;
   /**
    * Non-zero: boundary vertices never move. 0 (default): they slide along the boundary,
-   * held by boundary quadrics; boundary loops are kept either way.
+   * held by boundary quadrics (under vertex removal: may be removed, the boundary running
+   * straight on between their neighbours); boundary loops are kept either way.
    */
   int32_t lock_boundary;
   /**

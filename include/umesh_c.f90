@@ -57,8 +57,10 @@ module umesh_c
   integer(c_int32_t), parameter :: UMESH_SIMPLIFY_HALF_EDGE_COLLAPSE = 1
   ! umesh_simplify_options.collapse: vertices are removed and their holes triangulated anew,
   ! priced by quadric error as collapses are (each hole filled as hole_fill says: by default
-  ! its valid triangulation of least quadric error); only interior vertices go, so the
-  ! boundary stays exactly (umesh_simplify only, not umesh_simplify_progressive).
+  ! its valid triangulation of least quadric error); interior vertices go, and a boundary's
+  ! (unless lock_boundary) and a feature line's, the line running on between their neighbours
+  ! on it; corners stay, and the output's vertices are input vertices at their input positions
+  ! (umesh_simplify only, not umesh_simplify_progressive).
   integer(c_int32_t), parameter :: UMESH_SIMPLIFY_VERTEX_REMOVAL = 2
   ! umesh_simplify_options.criterion: the quadric error of the merged vertex (default): squared
   ! distances to the planes of the input triangles it gathered and to the input's tangent planes
@@ -375,7 +377,8 @@ module umesh_c
     ! in the priority (the result does not depend on the mesh's units). Default 0.
     integer(c_int32_t) :: area_weighted
     ! Non-zero: boundary vertices never move. 0 (default): they slide along the boundary,
-    ! held by boundary quadrics; boundary loops are kept either way.
+    ! held by boundary quadrics (under vertex removal: may be removed, the boundary running
+    ! straight on between their neighbours); boundary loops are kept either way.
     integer(c_int32_t) :: lock_boundary
     ! Edges whose triangles meet at more than this dihedral angle (degrees) are kept like
     ! the boundary (0, the default: no features): their vertices stay on them, corners where

@@ -535,30 +535,68 @@ fn planar_meshes_never_fold() {
         (area(&r.mesh) - area(&d.mesh)).abs() < 1e-9,
         "the domain changed"
     );
-    // Vertex removal keeps the boundary exactly, under either hole fill, fills each hole by
-    // exact orientation tests, and reaches the target (the hull's vertices are few).
+    // Vertex removal, under either hole fill, fills each hole by exact orientation tests and
+    // reaches the target; with the boundary locked the domain is exactly the same, and free,
+    // boundary vertices go only where the boundary is convex or straight: the domain never
+    // grows.
+    let boundary_count = |m: &umesh::TriMesh| {
+        umesh::mesh::boundary_vertices(m)
+            .iter()
+            .filter(|&&b| b)
+            .count()
+    };
     for hole_fill in [
         umesh::simplify::HoleFill::LeastError,
         umesh::simplify::HoleFill::MaxMinAngle,
     ] {
+        for lock_boundary in [true, false] {
+            let o = SimplifyOptions {
+                operator: Operator::VertexRemoval,
+                hole_fill,
+                lock_boundary,
+                ..o.clone()
+            };
+            let r = simplify(&d.mesh, &o).unwrap();
+            let what = format!("{hole_fill:?}, lock_boundary {lock_boundary}");
+            assert!(r.mesh.first_non_ccw_triangle().is_none(), "{what}");
+            let (before, after) = (area(&d.mesh), area(&r.mesh));
+            if lock_boundary {
+                assert!((after - before).abs() < 1e-9, "{what}: the domain changed");
+            } else {
+                assert!(after <= before + 1e-9, "{what}: the domain grew");
+            }
+            let target = (0.1 * d.mesh.num_triangles() as f64).ceil() as usize;
+            assert!(
+                r.mesh.num_triangles() <= target,
+                "{what}: {} triangles",
+                r.mesh.num_triangles()
+            );
+        }
+    }
+    // A square's grid: its sides' vertices are on straight lines, and go free (by the
+    // boundary's quadrics, which hold straight lines), leaving the square exactly; locked,
+    // every one stays.
+    let n = 24;
+    let grid: Vec<f64> = (0..n * n)
+        .flat_map(|i| [(i % n) as f64, (i / n) as f64])
+        .collect();
+    let g = umesh::delaunay::delaunay(&grid, &Default::default()).unwrap();
+    for lock_boundary in [true, false] {
         let o = SimplifyOptions {
+            target_ratio: 0.05,
             operator: Operator::VertexRemoval,
-            hole_fill,
-            lock_boundary: false,
-            ..o.clone()
+            lock_boundary,
+            ..Default::default()
         };
-        let r = simplify(&d.mesh, &o).unwrap();
-        assert!(r.mesh.first_non_ccw_triangle().is_none(), "{hole_fill:?}");
-        assert!(
-            (area(&r.mesh) - area(&d.mesh)).abs() < 1e-9,
-            "{hole_fill:?}: the domain changed"
-        );
-        let target = (0.1 * d.mesh.num_triangles() as f64).ceil() as usize;
-        assert!(
-            r.mesh.num_triangles() <= target,
-            "{hole_fill:?}: {} triangles",
-            r.mesh.num_triangles()
-        );
+        let r = simplify(&g.mesh, &o).unwrap();
+        assert!(r.mesh.first_non_ccw_triangle().is_none());
+        assert!((area(&r.mesh) - area(&g.mesh)).abs() < 1e-9);
+        let (b0, b1) = (boundary_count(&g.mesh), boundary_count(&r.mesh));
+        if lock_boundary {
+            assert_eq!(b1, b0);
+        } else {
+            assert!(b1 < b0 / 2, "{b1} of {b0} boundary vertices left");
+        }
     }
 }
 
@@ -1002,12 +1040,18 @@ fn a_sheet_covered_twice_simplifies_and_remeshes() {
 
 #[test]
 fn vertex_removal_keeps_input_vertices_and_the_boundary() {
-    for name in ["stanford-bunny", "fandisk", "rocker-arm"] {
+    for (name, lock_boundary) in [
+        ("stanford-bunny", true),
+        ("stanford-bunny", false),
+        ("fandisk", false),
+        ("rocker-arm", false),
+    ] {
         let m = mesh(name);
         let o = SimplifyOptions {
             target_ratio: 0.2,
             operator: Operator::VertexRemoval,
             feature_angle_deg: 40.0,
+            lock_boundary,
             ..Default::default()
         };
         let s = simplify(&m, &o).unwrap();
@@ -1024,16 +1068,21 @@ fn vertex_removal_keeps_input_vertices_and_the_boundary() {
         for (v, &orig) in s.vertex_origin.iter().enumerate() {
             assert_eq!(s.mesh.point(v), m.point(orig as usize), "{name}");
         }
-        // Every boundary vertex of the input survives.
-        let b0 = umesh::mesh::boundary_vertices(&m)
-            .iter()
-            .filter(|&&b| b)
-            .count();
-        let b1 = umesh::mesh::boundary_vertices(&s.mesh)
-            .iter()
-            .filter(|&&b| b)
-            .count();
-        assert_eq!(b0, b1, "{name}");
+        // The boundary's vertices are the input's; with the boundary locked, every one of them.
+        let on0 = umesh::mesh::boundary_vertices(&m);
+        let on1 = umesh::mesh::boundary_vertices(&s.mesh);
+        for (v, &orig) in s.vertex_origin.iter().enumerate() {
+            assert!(!on1[v] || on0[orig as usize], "{name}: vertex {v}");
+        }
+        let (b0, b1) = (
+            on0.iter().filter(|&&b| b).count(),
+            on1.iter().filter(|&&b| b).count(),
+        );
+        if lock_boundary || b0 == 0 {
+            assert_eq!(b0, b1, "{name}");
+        } else {
+            assert!(b1 < b0, "{name}: every boundary vertex stayed");
+        }
         for t in 0..s.mesh.num_triangles() {
             let n = normal(&s.mesh, t);
             assert!(n.iter().any(|&x| x != 0.0), "{name}: a degenerate triangle");
@@ -1445,7 +1494,12 @@ fn vertex_removal_on_every_shared_mesh() {
             let s = simplify(&m, &o).unwrap();
             let what = format!("{name} {ratio}");
             assert_topology_kept(&t0, &s.mesh, &what);
-            if ["stanford-bunny", "fandisk", "rocker-arm", "spot"].contains(&name) {
+            // Every mesh to a half; to a tenth but the two whose small components, corners and
+            // non-manifold edges hold them (the beetle, suzanne); the closed four to 1 %.
+            let reaches = ratio >= 0.5
+                || (ratio >= 0.1 && !["beetle", "suzanne"].contains(&name))
+                || ["stanford-bunny", "fandisk", "rocker-arm", "spot"].contains(&name);
+            if reaches {
                 let target = (ratio * m.num_triangles() as f64).ceil() as usize;
                 assert!(s.mesh.num_triangles() <= target + 2, "{what}");
             }
@@ -1468,6 +1522,116 @@ fn vertex_removal_on_every_shared_mesh() {
                 );
             }
         }
+    }
+}
+
+/// The edges of `m` whose triangles meet at more than `deg` degrees, as pairs of corners.
+fn crease_edges(m: &umesh::TriMesh, deg: f64) -> Vec<([f64; 3], [f64; 3])> {
+    use umesh::mesh::edges::{EdgeGroups, origin, target};
+    let tris = m.triangles();
+    let unit = |t: usize| {
+        let n = normal(m, t);
+        let l = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
+        n.map(|x| x / l)
+    };
+    EdgeGroups::new(m)
+        .iter()
+        .filter(|g| g.len() == 2)
+        .filter(|g| {
+            let (a, b) = (unit((g[0] / 3) as usize), unit((g[1] / 3) as usize));
+            a[0] * b[0] + a[1] * b[1] + a[2] * b[2] < deg.to_radians().cos()
+        })
+        .map(|g| {
+            let (a, b) = (origin(tris, g[0]), target(tris, g[0]));
+            (m.point3(a as usize), m.point3(b as usize))
+        })
+        .collect()
+}
+
+/// Vertex removal takes feature lines' vertices out along them (the line runs on through the
+/// new edge between the neighbours on it): fandisk with creases held reaches a tenth (with
+/// every crease vertex kept it stopped at 1 496 triangles for 1 294), its creases stay lines of
+/// sharp edges near the input's, and they thin out.
+#[test]
+fn vertex_removal_runs_feature_lines_on() {
+    let m = mesh("fandisk");
+    let o = SimplifyOptions {
+        target_ratio: 0.1,
+        operator: Operator::VertexRemoval,
+        feature_angle_deg: 40.0,
+        ..Default::default()
+    };
+    let s = simplify(&m, &o).unwrap();
+    let target = (0.1 * m.num_triangles() as f64).ceil() as usize;
+    assert!(
+        s.mesh.num_triangles() <= target + 2,
+        "{}",
+        s.mesh.num_triangles()
+    );
+    let (before, after) = (crease_edges(&m, 40.0), crease_edges(&s.mesh, 40.0));
+    assert!(
+        after.len() * 4 < before.len() * 3,
+        "{} -> {}",
+        before.len(),
+        after.len()
+    );
+    let segment = |p: [f64; 3], (a, b): ([f64; 3], [f64; 3])| {
+        let e = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
+        let d = [p[0] - a[0], p[1] - a[1], p[2] - a[2]];
+        let ee = e[0] * e[0] + e[1] * e[1] + e[2] * e[2];
+        let t = ((d[0] * e[0] + d[1] * e[1] + d[2] * e[2]) / ee).clamp(0.0, 1.0);
+        let x = [d[0] - t * e[0], d[1] - t * e[1], d[2] - t * e[2]];
+        (x[0] * x[0] + x[1] * x[1] + x[2] * x[2]).sqrt()
+    };
+    let farthest = before
+        .iter()
+        .map(|&(a, b)| {
+            let mid = [
+                0.5 * (a[0] + b[0]),
+                0.5 * (a[1] + b[1]),
+                0.5 * (a[2] + b[2]),
+            ];
+            after
+                .iter()
+                .map(|&e| segment(mid, e))
+                .fold(f64::INFINITY, f64::min)
+        })
+        .fold(0.0, f64::max);
+    let rel = farthest / diagonal(&m);
+    assert!(
+        rel < 0.001,
+        "an input crease lies {rel} of the diagonal from the result's"
+    );
+}
+
+/// Vertex removal on the smallest shapes: a tetrahedron (each vertex's hole is the face
+/// opposite, already there, under either orientation), three triangles on one edge (a
+/// triangle alone at the boundary opens the edge across, which must have one twin beyond)
+/// and two triangles on an edge the same way round: nothing may go, and nothing does.
+#[test]
+fn vertex_removal_leaves_what_it_cannot_reduce() {
+    let p = vec![0., 0., 0., 1., 0., 0., 0., 1., 0., 0., 0., 1., 1., 1., 1.];
+    let tetrahedron = vec![[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]];
+    let mut turned = tetrahedron.clone();
+    turned[3] = [1, 3, 2];
+    let book = vec![[0, 1, 2], [1, 0, 3], [0, 1, 4]];
+    let same_way = vec![[0, 1, 2], [0, 1, 3]];
+    for (what, tris) in [
+        ("tetrahedron", tetrahedron),
+        ("a face turned", turned),
+        ("book", book),
+        ("same way", same_way),
+    ] {
+        let m = umesh::TriMesh::new(3, p.clone(), tris).unwrap();
+        let t0 = umesh::topology(&m);
+        let o = SimplifyOptions {
+            target_triangles: 1,
+            operator: Operator::VertexRemoval,
+            ..Default::default()
+        };
+        let s = simplify(&m, &o).unwrap();
+        assert_eq!(s.mesh.num_triangles(), m.num_triangles(), "{what}");
+        assert_topology_kept(&t0, &s.mesh, what);
     }
 }
 

@@ -205,7 +205,7 @@ enum Command {
         /// How vertex removal fills its holes (--operator vertex-removal only).
         #[arg(long, value_enum, default_value = "least-error")]
         hole_fill: HoleFillArg,
-        /// Boundary vertices never move.
+        /// Boundary vertices never move (nor, under vertex removal, go).
         #[arg(long)]
         keep_boundary: bool,
         /// Let a hole whose boundary has shrunk to three edges close (the genus is kept).
@@ -307,7 +307,8 @@ enum CollapseArg {
     Edge,
     /// One end moves onto the other (vertices stay input vertices).
     HalfEdge,
-    /// Interior vertices are removed and their holes triangulated anew.
+    /// Vertices are removed and their holes triangulated anew (along boundaries and feature
+    /// lines too; vertices stay input vertices).
     VertexRemoval,
 }
 

@@ -16,8 +16,10 @@ pub const UMESH_SIMPLIFY_HALF_EDGE_COLLAPSE: i32 = 1;
 
 /// umesh_simplify_options.collapse: vertices are removed and their holes triangulated anew,
 /// priced by quadric error as collapses are (each hole filled as hole_fill says: by default
-/// its valid triangulation of least quadric error); only interior vertices go, so the
-/// boundary stays exactly (umesh_simplify only, not umesh_simplify_progressive).
+/// its valid triangulation of least quadric error); interior vertices go, and a boundary's
+/// (unless lock_boundary) and a feature line's, the line running on between their neighbours
+/// on it; corners stay, and the output's vertices are input vertices at their input positions
+/// (umesh_simplify only, not umesh_simplify_progressive).
 pub const UMESH_SIMPLIFY_VERTEX_REMOVAL: i32 = 2;
 
 /// umesh_simplify_options.criterion: the quadric error of the merged vertex (default): squared
@@ -57,7 +59,8 @@ pub struct umesh_simplify_options {
     /// in the priority (the result does not depend on the mesh's units). Default 0.
     pub area_weighted: i32,
     /// Non-zero: boundary vertices never move. 0 (default): they slide along the boundary,
-    /// held by boundary quadrics; boundary loops are kept either way.
+    /// held by boundary quadrics (under vertex removal: may be removed, the boundary running
+    /// straight on between their neighbours); boundary loops are kept either way.
     pub lock_boundary: i32,
     /// Edges whose triangles meet at more than this dihedral angle (degrees) are kept like
     /// the boundary (0, the default: no features): their vertices stay on them, corners where

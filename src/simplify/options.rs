@@ -14,7 +14,9 @@ pub enum Operator {
     /// A vertex is removed and its hole triangulated anew, priced by quadric error as the
     /// collapses are; the hole's triangulation is the valid one of least quadric error, the
     /// better shaped between equal ones, or the one whose smallest angle is largest (see
-    /// [`HoleFill`]). Only interior vertices go, so the boundary stays exactly (see
+    /// [`HoleFill`]). Interior vertices go, and so do a boundary's and a feature line's,
+    /// the line running on through the new edge between the vertex's neighbours on it; corners
+    /// stay, and the output's vertices are input vertices at their input positions (see
     /// [`super::removal`]).
     VertexRemoval,
 }
@@ -76,7 +78,8 @@ pub struct SimplifyOptions {
     /// anything but the default is refused).
     pub hole_fill: HoleFill,
     /// Boundary vertices never move (true), or slide along the boundary held by boundary
-    /// quadrics (false).
+    /// quadrics (false; under vertex removal they may be removed, the boundary running
+    /// straight on between their neighbours, priced by the same quadrics).
     pub lock_boundary: bool,
     /// A hole whose boundary has shrunk to three edges may close: the collapse of one of its
     /// edges joins the other two into one interior edge, and the boundary loop is gone (the
@@ -86,7 +89,8 @@ pub struct SimplifyOptions {
     pub close_holes: bool,
     /// Edges whose two triangles meet at more than this dihedral angle, degrees, are features
     /// kept like the boundary (0: no features): their vertices stay on them, corners where
-    /// three or more meet never move, and an open line's ends move only along it.
+    /// three or more meet never move, and an open line's ends move only along it (vertex
+    /// removal takes a line's vertices out along it, and may take its ends).
     pub feature_angle_deg: f64,
     /// No triangle's normal may turn by more than this, degrees (default 60).
     pub max_normal_deviation_deg: f64,
@@ -166,7 +170,7 @@ pub(super) fn check_options(mesh: &TriMesh, o: &SimplifyOptions) -> Result<()> {
     }
     if o.close_holes && o.operator == Operator::VertexRemoval {
         return Err(Error::invalid_argument(
-            "close_holes closes holes by edge collapse; vertex removal keeps the boundary exactly",
+            "close_holes closes holes by edge collapse; vertex removal keeps every boundary loop",
         ));
     }
     if o.close_holes && o.lock_boundary {
