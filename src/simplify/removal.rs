@@ -333,7 +333,7 @@ impl State {
 
     /// The new line edge of a removal of kind `kind` from `ring` (as [`State::shaped`] gives
     /// it): the boundary's or the feature line's.
-    fn line_edge(&self, ring: &Ring, kind: Kind) -> Option<(u32, u32)> {
+    fn line_edge(&self, ring: &[u32], kind: Kind) -> Option<(u32, u32)> {
         match kind {
             Kind::Interior => None,
             Kind::Boundary => Some((ring[0], ring[ring.len() - 1])),
@@ -357,8 +357,10 @@ impl State {
     /// The removal of `v` with its hole's best valid triangulation, priced; None where `v`
     /// may not go or no triangulation of its hole is valid.
     fn plan(&self, v: u32, s: &mut Scratch) -> Option<Removal> {
-        let (mut ring, mut fan) = (Ring::new(), Ring::new());
-        let kind = self.shaped(v, &mut ring, &mut fan)?;
+        let (mut ring_buf, mut fan_buf) = (Ring::new(), Ring::new());
+        let kind = self.shaped(v, &mut ring_buf, &mut fan_buf)?;
+        // Read through slices: each index of a small vector asks where its items are.
+        let (ring, fan): (&[u32], &[u32]) = (&ring_buf, &fan_buf);
         let k = ring.len();
         let pv = self.pos[v as usize];
         // The polygons to fill, as intervals of ring positions closed by the edge between
@@ -376,7 +378,7 @@ impl State {
         } else {
             Ring::new()
         };
-        let ext: &[u32] = if n > k { &ext } else { &ring };
+        let ext: &[u32] = if n > k { &ext } else { ring };
         let r = |i: usize| ext[i];
         let wrap = |i: usize| if i == k { 0 } else { i };
         let fan_normals: SmallVec<[P3; 16]> = fan
@@ -411,13 +413,13 @@ impl State {
         let mut across: SmallVec<[Option<P3>; 16]> = SmallVec::from_elem(None, k);
         // The triangles outside with all three corners on the ring, as masks of ring
         // positions: a new triangle on three existing edges must not repeat one.
-        let mut caps: SmallVec<[u64; 2]> = SmallVec::new();
+        let (mut caps, mut num_caps) = ([0u64; 4], 0);
         // The triangles beyond the fan's far edge when the fan is one triangle, and whether
         // one of them runs along it the other way (its twin).
         let (mut beyond_count, mut twin) = (0, false);
         // The ring's fans lie anywhere in a large mesh: their triangles asked for first, all
         // at once, so that their misses overlap.
-        for &a in &ring {
+        for &a in ring {
             for &t in &self.vt[a as usize] {
                 prefetch(&self.tris[t as usize]);
             }
@@ -441,7 +443,12 @@ impl State {
                 }
                 // Each such triangle once, from its first corner on the ring.
                 if on_ring == 3 && corners & ((1u64 << a) - 1) == 0 {
-                    caps.push(corners);
+                    // More is a tangle of a few triangles, left as it is.
+                    if num_caps == caps.len() {
+                        return None;
+                    }
+                    caps[num_caps] = corners;
+                    num_caps += 1;
                 }
                 if k == 2 && a == 0 && corners == 3 {
                     beyond_count += 1;
@@ -460,7 +467,7 @@ impl State {
         // The new line edge must not be an edge already; where it is one of the ring's sides
         // (the fan's triangle there dies), not a line already. Removing a boundary vertex of
         // one triangle opens the edge across from it, which must have a triangle beyond.
-        if let Some((a, b)) = self.line_edge(&ring, kind) {
+        if let Some((a, b)) = self.line_edge(ring, kind) {
             let bp = ring.iter().position(|&x| x == b)?;
             let is_side = bp == 1 || bp == k - 1;
             let beyond = s.outside[0] & (1u64 << bp) != 0;
@@ -482,7 +489,7 @@ impl State {
                 .fold(f64::INFINITY, f64::min);
             bound.min(sharpest)
         });
-        let spread = self.spread(v, &ring);
+        let spread = self.spread(v, ring);
         let inputs: SmallVec<[P3; 16]> =
             fan.iter().map(|&t| self.input_normal[t as usize]).collect();
         let gv = self.gathered[v as usize];
@@ -528,7 +535,7 @@ impl State {
             let corners = (1u64 << i) | (1 << m) | (1 << wrap(j));
             [(i, m), (m, j), (i, j)].iter().all(|&(a, b)| {
                 b == a + 1 || polygons.contains(&(a, b)) || s.outside[a] & (1 << wrap(b)) == 0
-            }) && !caps.contains(&corners)
+            }) && !caps[..num_caps].contains(&corners)
         };
         // The triangulation of least error: the removed vertex's quadric integrated over
         // the new triangles (exactly, by the rule of the edges' midpoints, for a quadratic),
@@ -637,7 +644,7 @@ impl State {
             stack.push((m, j));
         }
         new.sort_unstable_by_key(|x| x.0);
-        let line = self.line_edge(&ring, kind);
+        let line = self.line_edge(ring, kind);
         // Where the removed vertex's planes go: a line's vertex's to the ends of the new line
         // edge, at its point nearest the vertex; otherwise to the corners of the new
         // triangle nearest it.
@@ -667,8 +674,8 @@ impl State {
         let qe = self.qe.as_ref().map_or(qv, |e| &e[v as usize]);
         let cost = qv.eval(point) + TIE_BREAK * spread;
         Some(Removal {
-            ring,
-            fan,
+            ring: ring_buf,
+            fan: fan_buf,
             new,
             cost,
             error: qe.eval(point).sqrt(),
