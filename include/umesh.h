@@ -640,7 +640,8 @@ typedef struct umesh_simplify_options {
   /**
    * Edges whose triangles meet at more than this dihedral angle (degrees) are kept like
    * the boundary (0, the default: no features): their vertices stay on them, corners where
-   * three or more meet never move, and an open line's ends move only along it.
+   * three or more meet never move, and an open line's ends move only along it (vertex
+   * removal takes a line's vertices out along it, and may take its ends).
    */
   double feature_angle_deg;
   /**

@@ -382,7 +382,8 @@ module umesh_c
     integer(c_int32_t) :: lock_boundary
     ! Edges whose triangles meet at more than this dihedral angle (degrees) are kept like
     ! the boundary (0, the default: no features): their vertices stay on them, corners where
-    ! three or more meet never move, and an open line's ends move only along it.
+    ! three or more meet never move, and an open line's ends move only along it (vertex
+    ! removal takes a line's vertices out along it, and may take its ends).
     real(c_double) :: feature_angle_deg
     ! No triangle's normal may turn by more than this, degrees, in (0, 180]. Default 60.
     real(c_double) :: max_normal_deviation_deg

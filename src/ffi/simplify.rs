@@ -64,7 +64,8 @@ pub struct umesh_simplify_options {
     pub lock_boundary: i32,
     /// Edges whose triangles meet at more than this dihedral angle (degrees) are kept like
     /// the boundary (0, the default: no features): their vertices stay on them, corners where
-    /// three or more meet never move, and an open line's ends move only along it.
+    /// three or more meet never move, and an open line's ends move only along it (vertex
+    /// removal takes a line's vertices out along it, and may take its ends).
     pub feature_angle_deg: f64,
     /// No triangle's normal may turn by more than this, degrees, in (0, 180]. Default 60.
     pub max_normal_deviation_deg: f64,
