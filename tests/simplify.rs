@@ -489,6 +489,17 @@ fn simplification_makes_no_sharp_fold() {
     assert!(checked >= 10, "only {checked} fields under 100 degrees");
 }
 
+/// The signed area of a planar mesh.
+fn area(m: &umesh::TriMesh) -> f64 {
+    m.triangles()
+        .iter()
+        .map(|t| {
+            let [a, b, c] = t.map(|v| m.point(v as usize).to_vec());
+            0.5 * ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]))
+        })
+        .sum()
+}
+
 #[test]
 fn planar_meshes_never_fold() {
     let mut pts = Vec::new();
@@ -522,15 +533,6 @@ fn planar_meshes_never_fold() {
     };
     let r = simplify(&d.mesh, &o).unwrap();
     assert!(r.mesh.first_non_ccw_triangle().is_none());
-    let area = |m: &umesh::TriMesh| -> f64 {
-        m.triangles()
-            .iter()
-            .map(|t| {
-                let [a, b, c] = t.map(|v| m.point(v as usize).to_vec());
-                0.5 * ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]))
-            })
-            .sum()
-    };
     assert!(
         (area(&r.mesh) - area(&d.mesh)).abs() < 1e-9,
         "the domain changed"
@@ -596,6 +598,49 @@ fn planar_meshes_never_fold() {
             assert_eq!(b1, b0);
         } else {
             assert!(b1 < b0 / 2, "{b1} of {b0} boundary vertices left");
+        }
+    }
+}
+
+/// Vertex removal on a domain with reflex corners and a hole (the shared letter A, meshed and
+/// refined at 25 degrees): free boundary vertices go only where the boundary is convex or
+/// straight, so the domain only shrinks (taken wherever it turns outward, it grew by up to 45 %
+/// at 5 %), the triangles stay counter-clockwise and the boundary loops stay.
+#[test]
+fn vertex_removal_never_grows_a_planar_domain() {
+    use umesh::refine::cdt::{CdtOptions, triangulate_pslg};
+    use umesh::refine::quality::{QualityOptions, refine_pslg};
+    let pslg = umesh::io::poly::read_poly(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/data/pslg/A.poly"),
+    )
+    .unwrap();
+    let o = CdtOptions::default();
+    let q = QualityOptions {
+        min_angle_deg: 25.0,
+        ..Default::default()
+    };
+    for m in [
+        triangulate_pslg(&pslg, &o).unwrap().mesh,
+        refine_pslg(&pslg, &o, &q).unwrap().cdt.mesh,
+    ] {
+        let loops = umesh::topology(&m).num_boundary_loops;
+        for ratio in [0.5, 0.2, 0.05] {
+            let s = simplify(
+                &m,
+                &SimplifyOptions {
+                    target_ratio: ratio,
+                    operator: Operator::VertexRemoval,
+                    ..Default::default()
+                },
+            )
+            .unwrap();
+            let what = format!("{} triangles to {ratio}", m.num_triangles());
+            assert!(s.mesh.first_non_ccw_triangle().is_none(), "{what}");
+            assert!(
+                area(&s.mesh) <= area(&m) * (1.0 + 1e-12),
+                "{what}: the domain grew"
+            );
+            assert_eq!(umesh::topology(&s.mesh).num_boundary_loops, loops, "{what}");
         }
     }
 }
