@@ -40,7 +40,7 @@ use super::options::{HoleFill, Simplified, SimplifyOptions};
 use super::prefetch::prefetch;
 use super::pricing::TIE_BREAK;
 use super::quadric::{ErrorQuadrics, Quadric};
-use super::setup::{EdgeKind, edge_kind, line_planes};
+use super::setup::{is_line_edge, line_planes};
 use super::validity::{MAX_FOLD_DEG, faces_along};
 use crate::error::Result;
 use crate::geom::predicates::orient2d;
@@ -755,63 +755,38 @@ fn lines(
     qe: &mut Option<Vec<Quadric>>,
     removable: &mut [bool],
 ) -> (Vec<SmallVec<[u32; 2]>>, Vec<bool>) {
-    let tris = mesh.triangles();
-    let mut line: Vec<SmallVec<[u32; 2]>> = vec![SmallVec::new(); mesh.num_vertices()];
-    let mut on_boundary = vec![false; mesh.num_vertices()];
-    let mut edges: Vec<(u32, u32, SmallVec<[u32; 2]>)> = Vec::new();
+    let (tris, nv) = (mesh.triangles(), mesh.num_vertices());
+    let mut line: Vec<SmallVec<[u32; 2]>> = vec![SmallVec::new(); nv];
+    let mut on_boundary = vec![false; nv];
+    let mut stays = vec![false; nv];
     for g in EdgeGroups::new(mesh).iter() {
         let (a, b) = (origin(tris, g[0]), target(tris, g[0]));
-        let is_line = match edge_kind(g, input_normal, o.feature_angle_deg) {
-            EdgeKind::Boundary => {
-                on_boundary[a as usize] = true;
-                on_boundary[b as usize] = true;
-                true
-            }
-            EdgeKind::Crease => true,
-            EdgeKind::Plain => false,
-            EdgeKind::NonManifold => {
-                removable[a as usize] = false;
-                removable[b as usize] = false;
-                false
-            }
-        };
-        if is_line {
-            line[a as usize].push(b);
-            line[b as usize].push(a);
-            edges.push((a, b, g.iter().copied().collect()));
+        let is_line = is_line_edge(
+            (a, b),
+            g,
+            input_normal,
+            o.feature_angle_deg,
+            &mut on_boundary,
+            &mut stays,
+        );
+        if !is_line {
+            continue;
         }
-    }
-    if !edges.is_empty() && qe.is_none() {
-        *qe = Some(q.to_vec());
-    }
-    for (a, b, g) in edges {
-        let (pa, pb) = (mesh.point3(a as usize), mesh.point3(b as usize));
-        for &h in &g {
-            let Some(planes) = line_planes(
-                pa,
-                pb,
-                input_normal[(h / 3) as usize],
-                g.len() == 1,
-                o.area_weighted,
-                unit_area,
-            ) else {
-                continue;
-            };
-            for x in [a, b] {
-                if let Some(e) = qe.as_mut() {
-                    e[x as usize] = e[x as usize].add(&planes.error);
-                }
-                planes.add_to(&mut q[x as usize]);
+        line[a as usize].push(b);
+        line[b as usize].push(a);
+        // The error quadrics part from the pricing ones at the first line's planes.
+        let errors = qe.get_or_insert_with(|| q.to_vec());
+        let ends = (mesh.point3(a as usize), mesh.point3(b as usize));
+        for planes in line_planes(ends, g, input_normal, o.area_weighted, unit_area) {
+            for x in [a as usize, b as usize] {
+                errors[x] = errors[x].add(&planes.error);
+                planes.add_to(&mut q[x]);
             }
         }
-        if g.len() == 1 && o.lock_boundary {
-            removable[a as usize] = false;
-            removable[b as usize] = false;
-        }
     }
-    for (r, l) in removable.iter_mut().zip(&line) {
-        if l.len() > 2 {
-            *r = false;
+    for v in 0..nv {
+        if stays[v] || line[v].len() > 2 || (o.lock_boundary && on_boundary[v]) {
+            removable[v] = false;
         }
     }
     (line, on_boundary)

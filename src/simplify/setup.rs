@@ -158,30 +158,34 @@ fn fans(nv: usize, tris: &[[u32; 3]]) -> Vec<Fan> {
     vt
 }
 
-/// What an edge is to a simplification: a line (the boundary's, a crease's), a plain edge, or
-/// a non-manifold one, whose ends stay.
-pub(super) enum EdgeKind {
-    Boundary,
-    Crease,
-    Plain,
-    NonManifold,
-}
-
-/// The kind of the edge of half-edges `group`, creases sharper than `feature_angle_deg` (0:
-/// none), by the triangles' `normals`.
-pub(super) fn edge_kind(group: &[u32], normals: &[[f64; 3]], feature_angle_deg: f64) -> EdgeKind {
+/// Whether the edge (`a`, `b`) of half-edges `group` is a line: the boundary's, or a crease
+/// sharper than `feature_angle_deg` (0: none) between the triangles of `normals`. A boundary
+/// edge's ends are marked in `on_boundary`, a non-manifold edge's, which stay, in `stays`.
+pub(super) fn is_line_edge(
+    (a, b): (u32, u32),
+    group: &[u32],
+    normals: &[[f64; 3]],
+    feature_angle_deg: f64,
+    on_boundary: &mut [bool],
+    stays: &mut [bool],
+) -> bool {
     let normal = |h: u32| normals[(h / 3) as usize];
+    let (a, b) = (a as usize, b as usize);
     match group.len() {
-        1 => EdgeKind::Boundary,
+        1 => {
+            (on_boundary[a], on_boundary[b]) = (true, true);
+            true
+        }
         // Without creases to find, the triangles' normals are not read (a cache miss or two an
         // edge on a large mesh).
-        2 if feature_angle_deg > 0.0
-            && is_crease(normal(group[0]), normal(group[1]), feature_angle_deg) =>
-        {
-            EdgeKind::Crease
+        2 => {
+            feature_angle_deg > 0.0
+                && is_crease(normal(group[0]), normal(group[1]), feature_angle_deg)
         }
-        2 => EdgeKind::Plain,
-        _ => EdgeKind::NonManifold,
+        _ => {
+            (stays[a], stays[b]) = (true, true);
+            false
+        }
     }
 }
 
@@ -206,10 +210,32 @@ impl LinePlanes {
     }
 }
 
-/// The planes that hold the line edge (`a`, `b`) against its triangle of normal `n` (`boundary`:
-/// the edge's only triangle); None where the triangle is degenerate across the edge. Under area
-/// weighting, an edge's planes weigh as the equilateral triangle on it, in `unit_area`s.
+/// The planes that hold the line edge (`a`, `b`) of half-edges `group` against each of its
+/// triangles (of `normals`) that is not degenerate across it. Under area weighting, an edge's
+/// planes weigh as the equilateral triangle on it, in `unit_area`s.
 pub(super) fn line_planes(
+    (a, b): ([f64; 3], [f64; 3]),
+    group: &[u32],
+    normals: &[[f64; 3]],
+    area_weighted: bool,
+    unit_area: f64,
+) -> impl Iterator<Item = LinePlanes> {
+    let boundary = group.len() == 1;
+    group.iter().filter_map(move |&h| {
+        edge_planes(
+            a,
+            b,
+            normals[(h / 3) as usize],
+            boundary,
+            area_weighted,
+            unit_area,
+        )
+    })
+}
+
+/// [`line_planes`] against one triangle of normal `n` (`boundary`: the edge's only one); None
+/// where it is degenerate across the edge.
+fn edge_planes(
     a: [f64; 3],
     b: [f64; 3],
     n: [f64; 3],
@@ -367,40 +393,25 @@ pub(super) fn start<'a, 'm>(
             twins.as_deref(),
             o.feature_angle_deg > 0.0,
             |a, b, g| {
-                let is_line = match edge_kind(g, &normals, o.feature_angle_deg) {
-                    EdgeKind::Boundary => {
-                        on_boundary[a as usize] = true;
-                        on_boundary[b as usize] = true;
-                        true
-                    }
-                    EdgeKind::Crease => true,
-                    EdgeKind::Plain => false,
-                    EdgeKind::NonManifold => {
-                        locked[a as usize] = true;
-                        locked[b as usize] = true;
-                        false
-                    }
-                };
+                let is_line = is_line_edge(
+                    (a, b),
+                    g,
+                    &normals,
+                    o.feature_angle_deg,
+                    &mut on_boundary,
+                    &mut locked,
+                );
                 if is_line {
                     lines.insert(key(a, b));
                     line_count[a as usize] += 1;
                     line_count[b as usize] += 1;
                     // Planes through the edge, across its triangle(s), hold the line.
-                    for &h in g {
-                        let planes = line_planes(
-                            pos[a as usize],
-                            pos[b as usize],
-                            normals[(h / 3) as usize],
-                            g.len() == 1,
-                            o.area_weighted,
-                            unit_area,
-                        );
-                        if let Some(planes) = planes {
-                            for v in [a, b] {
-                                let q = &mut verts[v as usize].q;
-                                qe.add_line(v, &planes.error, q);
-                                planes.add_to(q);
-                            }
+                    let ends = (pos[a as usize], pos[b as usize]);
+                    for planes in line_planes(ends, g, &normals, o.area_weighted, unit_area) {
+                        for v in [a, b] {
+                            let q = &mut verts[v as usize].q;
+                            qe.add_line(v, &planes.error, q);
+                            planes.add_to(q);
                         }
                     }
                 }
