@@ -75,6 +75,19 @@ enum Kind {
     Line { q: usize },
 }
 
+impl Kind {
+    /// The ring position of the far end of the new line edge (the near one is position 0) in
+    /// a ring of `k` neighbours as [`State::shaped`] gives it: the boundary's or the feature
+    /// line's.
+    fn line_end(self, k: usize) -> Option<usize> {
+        match self {
+            Kind::Interior => None,
+            Kind::Boundary => Some(k - 1),
+            Kind::Line { q } => Some(q),
+        }
+    }
+}
+
 /// A planned removal: the ring, the fan's triangles (triangle i holds ring[i] and
 /// ring[i + 1]), the new triangles with the fan's slot each takes, its cost and error, where
 /// the removed vertex's planes go (vertices and weights) and, for a line's vertex, the new
@@ -295,7 +308,8 @@ impl State {
         let pv = self.pos[v as usize];
         let q = &self.q[v as usize];
         let tie = TIE_BREAK * self.spread(v, &ring);
-        if let Some((a, b)) = self.line_edge(&ring, kind) {
+        if let Some(e) = kind.line_end(ring.len()) {
+            let (a, b) = (ring[0], ring[e]);
             let (pa, pb) = (self.pos[a as usize], self.pos[b as usize]);
             return Some(q.eval(at_weight(pa, pb, along(pv, pa, pb))) + tie);
         }
@@ -329,16 +343,6 @@ impl State {
             }
         }
         Some(least + tie)
-    }
-
-    /// The new line edge of a removal of kind `kind` from `ring` (as [`State::shaped`] gives
-    /// it): the boundary's or the feature line's.
-    fn line_edge(&self, ring: &[u32], kind: Kind) -> Option<(u32, u32)> {
-        match kind {
-            Kind::Interior => None,
-            Kind::Boundary => Some((ring[0], ring[ring.len() - 1])),
-            Kind::Line { q } => Some((ring[0], ring[q])),
-        }
     }
 
     /// The mean squared distance from `v` to its neighbours `ring`: the scale of the
@@ -467,18 +471,22 @@ impl State {
         // The new line edge must not be an edge already; where it is one of the ring's sides
         // (the fan's triangle there dies), not a line already. Removing a boundary vertex of
         // one triangle opens the edge across from it, which must have a triangle beyond.
-        if let Some((a, b)) = self.line_edge(ring, kind) {
-            let bp = ring.iter().position(|&x| x == b)?;
-            let is_side = bp == 1 || bp == k - 1;
-            let beyond = s.outside[0] & (1u64 << bp) != 0;
-            // Its one triangle goes, and the edge across opens: the triangle beyond, its twin,
-            // must be the only one, or the component would go or come apart.
-            let one_triangle = kind == Kind::Boundary && k == 2;
-            if self.line[a as usize].contains(&b)
-                || (one_triangle && !(beyond_count == 1 && twin))
-                || (!is_side && beyond)
-                || (kind == Kind::Boundary && !one_triangle && beyond)
-            {
+        let end = kind.line_end(k);
+        let line = end.map(|e| (ring[0], ring[e]));
+        if let Some(e) = end {
+            let (a, b) = (ring[0], ring[e]);
+            let beyond = s.outside[0] & (1u64 << e) != 0;
+            let refused = self.line[a as usize].contains(&b)
+                || match kind {
+                    // Its one triangle goes, and the edge across opens: the triangle beyond,
+                    // its twin, must be the only one, or the component would go or come apart.
+                    Kind::Boundary if k == 2 => !(beyond_count == 1 && twin),
+                    Kind::Boundary => beyond,
+                    // One of the ring's sides is an edge already (the fan's triangle there
+                    // dies); any other must not be.
+                    _ => e != 1 && e != k - 1 && beyond,
+                };
+            if refused {
                 return None;
             }
         }
@@ -644,7 +652,6 @@ impl State {
             stack.push((m, j));
         }
         new.sort_unstable_by_key(|x| x.0);
-        let line = self.line_edge(ring, kind);
         // Where the removed vertex's planes go: a line's vertex's to the ends of the new line
         // edge, at its point nearest the vertex; otherwise to the corners of the new
         // triangle nearest it.
