@@ -1,31 +1,13 @@
 //! Orderings, partitions, schedules, halos and orientations on the shared meshes, each checked
 //! against facts recomputed here independently of the library.
 
-use std::path::{Path, PathBuf};
+mod meshes;
+
+use meshes::{SHARED_MESHES, mesh};
 use umesh::graph::{
     Cells, Graph, MeshGraph, Ordering, PartitionMethod, PartitionOptions, check_permutation,
     mesh_halo, order, ordering_metrics, orient_mesh, partition_mesh, partition_metrics, schedule,
 };
-
-fn data_dir() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/data/meshes")
-}
-
-const MESHES: [&str; 9] = [
-    "beetle",
-    "cheburashka",
-    "cow",
-    "fandisk",
-    "rocker-arm",
-    "spot",
-    "stanford-bunny",
-    "suzanne",
-    "teapot",
-];
-
-fn mesh(name: &str) -> umesh::TriMesh {
-    umesh::io::read(data_dir().join(format!("{name}.obj"))).unwrap()
-}
 
 fn band(g: &Graph, perm: &[u32]) -> u32 {
     let mut pos = vec![0usize; perm.len()];
@@ -78,7 +60,7 @@ fn scipy_rcm(g: &Graph) -> Vec<u32> {
 
 #[test]
 fn rcm_is_no_wider_than_scipy_and_rosen_never_widens() {
-    for name in MESHES {
+    for name in SHARED_MESHES {
         let m = mesh(name);
         for kind in [MeshGraph::Vertex, MeshGraph::Dual] {
             let g = Graph::of_mesh(&m, kind);
@@ -285,7 +267,7 @@ fn halos_match_between_neighbours() {
 
 #[test]
 fn orientations_are_bounded_and_answer_adjacency() {
-    for name in MESHES {
+    for name in SHARED_MESHES {
         let m = mesh(name);
         let g = Graph::of_mesh(&m, MeshGraph::Vertex);
         let o = orient_mesh(&m);

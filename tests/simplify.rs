@@ -1,12 +1,10 @@
 //! Simplification of the shared meshes: targets reached, topology kept, constraints held.
 
+mod meshes;
+
+use meshes::{SHARED_MESHES, mesh};
 use std::path::Path;
 use umesh::simplify::{Operator, SimplifyOptions, simplify};
-
-fn mesh(name: &str) -> umesh::TriMesh {
-    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("../shared/data/meshes/{name}.obj"));
-    umesh::io::read(p).unwrap()
-}
 
 #[test]
 fn shared_meshes_keep_their_topology() {
@@ -62,19 +60,6 @@ fn sides_and_normal(a: [f64; 3], b: [f64; 3], c: [f64; 3]) -> ([f64; 3], [f64; 3
     ];
     (u, w, n)
 }
-
-/// The meshes of `../shared/data/meshes`.
-const SHARED_MESHES: [&str; 9] = [
-    "beetle",
-    "cheburashka",
-    "cow",
-    "fandisk",
-    "rocker-arm",
-    "spot",
-    "stanford-bunny",
-    "suzanne",
-    "teapot",
-];
 
 /// Asserts that `out` has the genus, boundary loops and components of an input of topology
 /// `t0`, no more non-manifold edges, and is manifold where the input is.
