@@ -93,6 +93,31 @@ pub fn smallest_angle_cos(p: [P3; 3]) -> f64 {
     m
 }
 
+/// A triangle's three squared side lengths with the shortest first, the other two in their
+/// order.
+#[inline]
+pub fn shortest_first(a: f64, b: f64, c: f64) -> (f64, f64, f64) {
+    if a <= b && a <= c {
+        (a, b, c)
+    } else if b <= c {
+        (b, a, c)
+    } else {
+        (c, a, b)
+    }
+}
+
+/// The cosine of the smallest angle of a triangle of squared sides `a`, `b`, `c` (1 for a
+/// degenerate one): the angle opposite the shortest side, by the law of cosines.
+pub fn smallest_angle_cos_of_sides(a: f64, b: f64, c: f64) -> f64 {
+    let (short, x, y) = shortest_first(a, b, c);
+    let den = 2.0 * (x * y).sqrt();
+    if den > 0.0 {
+        ((x + y - short) / den).min(1.0)
+    } else {
+        1.0
+    }
+}
+
 /// Whether a triangle's smallest angle is under the angle whose cosine is `cos_bound`
 /// (positive: a bound under a right angle), as `smallest_angle_cos(p) > cos_bound` answers
 /// up to rounding. Only the corner opposite the shortest side is looked at, where the smallest

@@ -11,6 +11,7 @@ use crate::delaunay::triangulation::{Location, next, prev};
 use crate::error::{Error, Result};
 use crate::geom::constructions::{angle_at, circumcentre};
 use crate::geom::predicates::orient2d;
+use crate::geom::vec3::shortest_first;
 use crate::mesh::NONE;
 
 /// The most smoothing passes the C API and the command line accept
@@ -199,14 +200,7 @@ impl Refiner<'_> {
         }
         let [p, q, r] = self.corners(t);
         let d2 = |u: [f64; 2], v: [f64; 2]| (u[0] - v[0]).powi(2) + (u[1] - v[1]).powi(2);
-        let (x, y, z) = (d2(q, r), d2(r, p), d2(p, q));
-        let (a, b, c) = if x <= y && x <= z {
-            (x, y, z)
-        } else if y <= z {
-            (y, x, z)
-        } else {
-            (z, x, y)
-        };
+        let (a, b, c) = shortest_first(d2(q, r), d2(r, p), d2(p, q));
         let num = b + c - a;
         num > 0.0 && num * num > 4.0 * self.cos2_min * b * c
     }

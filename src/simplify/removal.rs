@@ -45,7 +45,8 @@ use super::validity::{MAX_FOLD_DEG, faces_along};
 use crate::error::Result;
 use crate::geom::predicates::orient2d;
 use crate::geom::vec3::{
-    P3, apart_squared, closest_on_triangle, cross, dot, smallest_angle_cos, sub,
+    P3, apart_squared, closest_on_triangle, cross, dot, smallest_angle_cos,
+    smallest_angle_cos_of_sides, sub,
 };
 use crate::mesh::TriMesh;
 use crate::mesh::edges::{EdgeGroups, origin, target};
@@ -149,24 +150,6 @@ struct State {
     /// The shape guard's bound, as minus the cosine of the smallest angle (None: no guard).
     min_quality: Option<f64>,
     fill: HoleFill,
-}
-
-/// The cosine of the smallest angle of a triangle of squared sides `a`, `b`, `c` (1 for a
-/// degenerate one): the angle opposite the shortest side.
-fn smallest_cos(a: f64, b: f64, c: f64) -> f64 {
-    let (short, x, y) = if a <= b && a <= c {
-        (a, b, c)
-    } else if b <= c {
-        (b, a, c)
-    } else {
-        (c, a, b)
-    };
-    let den = 2.0 * (x * y).sqrt();
-    if den > 0.0 {
-        ((x + y - short) / den).min(1.0)
-    } else {
-        1.0
-    }
 }
 
 /// The barycentric weights of `p`, a point of triangle `t`, clamped into the triangle.
@@ -607,7 +590,7 @@ impl State {
                         let tn = self.normal([r(i), r(m), r(j)]);
                         let [(lim, eim), (lmj, emj), (lij, eij)] =
                             [at(i, m), at(m, j), at(i, j)].map(|x| s.pairs[x]);
-                        let quality = -smallest_cos(lim, lmj, lij);
+                        let quality = -smallest_angle_cos_of_sides(lim, lmj, lij);
                         if quality < floor {
                             continue;
                         }
