@@ -1,6 +1,7 @@
 /* Simplification and optimisation from C: results, and every bad input. */
 #include "check.h"
 
+#include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
 
@@ -34,6 +35,12 @@ int main(int argc, char **argv) {
   so.max_error = -1;
   CHECK_ERR(umesh_simplify(fandisk, &so, &out), UMESH_ERR_INVALID_ARGUMENT, "max_error");
   so.max_error = 0;
+  /* Two normals are at most 180 degrees apart: a larger feature angle is a mistake. */
+  so.feature_angle_deg = 200;
+  CHECK_ERR(umesh_simplify(fandisk, &so, &out), UMESH_ERR_INVALID_ARGUMENT, "feature_angle_deg");
+  so.feature_angle_deg = NAN;
+  CHECK_ERR(umesh_simplify(fandisk, &so, &out), UMESH_ERR_INVALID_ARGUMENT, "feature_angle_deg");
+  CHECK(out == NULL);
   so.feature_angle_deg = 40;
   CHECK(umesh_simplify(fandisk, &so, &out) == UMESH_OK);
   CHECK(umesh_mesh_num_triangles(out) <= 2600);
@@ -148,6 +155,11 @@ int main(int argc, char **argv) {
   CHECK_ERR(umesh_optimize(out, &oo, NULL), UMESH_ERR_INVALID_ARGUMENT, "planar");
   oo.swap = 42;
   CHECK_ERR(umesh_optimize(out, &oo, NULL), UMESH_ERR_INVALID_ARGUMENT, "swap");
+  oo = umesh_optimize_options_default();
+  oo.feature_angle_deg = NAN; /* swaps alone read it too */
+  CHECK_ERR(umesh_optimize(out, &oo, NULL), UMESH_ERR_INVALID_ARGUMENT, "feature_angle_deg");
+  oo.feature_angle_deg = 181;
+  CHECK_ERR(umesh_optimize(out, &oo, NULL), UMESH_ERR_INVALID_ARGUMENT, "feature_angle_deg");
   oo = umesh_optimize_options_default();
   oo.smoothing_iterations = -2;
   CHECK_ERR(umesh_optimize(out, &oo, NULL), UMESH_ERR_INVALID_ARGUMENT, "smoothing_iterations");

@@ -1963,8 +1963,8 @@ struct umesh_optimize_options umesh_optimize_options_default(void);
  * mesh: changed in place. options: NULL for umesh_optimize_options_default().
  * num_swaps: if not NULL, receives the number of swaps.
  * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (mesh NULL, an unknown option value, a
- * negative count, Delaunay swaps on a 3D mesh, a deviation outside (0, 180], a locked vertex
- * out of range), UMESH_ERR_TOPOLOGY (a non-manifold or inconsistently oriented mesh, with the
+ * negative count, Delaunay swaps on a 3D mesh, a feature angle outside [0, 180], a deviation
+ * outside (0, 180], a locked vertex out of range), UMESH_ERR_TOPOLOGY (a non-manifold or inconsistently oriented mesh, with the
  * edge named). The mesh is unchanged on failure; borrowed views of it are invalid after a
  * success. Not thread-safe for the same mesh.
  */
@@ -2263,16 +2263,16 @@ struct umesh_simplify_options umesh_simplify_options_default(void);
  *      vertices are the surviving input vertices in input order (umesh_mesh_vertex_origin),
  *      and umesh_mesh_simplification_error gives the error reached.
  * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (NULL arguments, no stop criterion, a ratio
- * outside [0, 1], a negative or non-finite error or angle, an unknown collapse, a locked
- * vertex out of range, close_holes with vertex removal or lock_boundary), UMESH_ERR_CANCELLED
- * (the progress callback returned non-zero). Thread-safe: the input is only read. On an input
- * of 50 000 triangles or more, the setup and the first pricing run on as many threads as the
- * process may run at once (the environment variable UMESH_NUM_THREADS, read at the first
- * such call, sets their number), and from 8192 triangles edge and half-edge collapses run in
- * two halves side by side on two threads, the setup shared out too (unless single_queue);
- * the threads start and end within the call (where the system starts no more, their work
- * runs on the calling thread), and the progress callback is called on the calling thread
- * only. The result is the same, bit for bit, whatever their number.
+ * outside [0, 1], a negative or non-finite error or angle, a feature angle above 180, an
+ * unknown collapse, a locked vertex out of range, close_holes with vertex removal or
+ * lock_boundary), UMESH_ERR_CANCELLED (the progress callback returned non-zero). Thread-safe:
+ * the input is only read. On an input of 50 000 triangles or more, the setup and the first
+ * pricing run on as many threads as the process may run at once (the environment variable
+ * UMESH_NUM_THREADS, read at the first such call, sets their number), and from 8192 triangles
+ * edge and half-edge collapses run in two halves side by side on two threads, the setup shared
+ * out too (unless single_queue); the threads start and end within the call (where the system
+ * starts no more, their work runs on the calling thread), and the progress callback is called
+ * on the calling thread only. The result is the same, bit for bit, whatever their number.
  */
 enum umesh_status umesh_simplify(const struct umesh_mesh *input,
                                  const struct umesh_simplify_options *options,

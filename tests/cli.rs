@@ -272,8 +272,48 @@ fn simplify_takes_its_options_and_names_a_bad_one() {
         &["--max-normal-deviation", "0"],
         "max_normal_deviation_deg is 0",
     );
+    refuse(&["--feature-angle", "200"], "feature_angle_deg is 200");
+    refuse(&["--feature-angle", "NaN"], "feature_angle_deg is NaN");
     refuse(&["--close-holes", "--keep-boundary"], "close_holes");
     refuse(&["--hole-fill", "max-min-angle"], "hole_fill");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// A mesh file that cannot be written (an unknown extension, a format umesh only reads) is
+/// refused before the work that would fill it, and nothing is written.
+#[test]
+fn outputs_are_checked_before_the_work() {
+    let dir = std::env::temp_dir().join(format!("umesh-cli-outputs-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let input = data("meshes/cow.obj");
+    let poly = data("pslg/A.poly");
+    for (name, says) in [
+        ("out.xyz", "unknown mesh file extension 'xyz'"),
+        ("out.wrl", "does not write them"),
+    ] {
+        let out = dir.join(name);
+        let out = out.to_str().unwrap();
+        for args in [
+            vec!["simplify", &input, out, "--ratio", "0.5"],
+            vec!["optimize", &input, out],
+            vec!["remesh", &input, out, "--length", "0.05"],
+            vec!["convert", &input, out],
+            vec!["repair", &input, out],
+            vec!["reorder", &input, out],
+            vec!["mesh", &poly, "-o", out, "--min-angle", "30"],
+        ] {
+            let run = umesh(&args);
+            assert_eq!(run.status.code(), Some(1), "{args:?}"); // UMESH_ERR_INVALID_ARGUMENT
+            let err = String::from_utf8(run.stderr).unwrap();
+            assert!(err.contains(says), "{args:?}: {err}");
+            assert!(run.stdout.is_empty(), "{args:?} did its work first");
+            assert!(!Path::new(out).exists());
+        }
+    }
+    // An explicit format takes the place of the extension.
+    let out = dir.join("out.xyz");
+    ok(&["convert", &input, out.to_str().unwrap(), "--format", "off"]);
+    assert!(umesh::io::read_format(&out, umesh::io::Format::Off).is_ok());
     std::fs::remove_dir_all(&dir).unwrap();
 }
 

@@ -71,7 +71,7 @@ enum Command {
     Delaunay {
         /// The points.
         points: PathBuf,
-        /// The mesh file to write (.off, .obj).
+        /// The mesh file to write, in the format its extension names.
         #[arg(short, long)]
         output: Option<PathBuf>,
         /// An SVG picture to write, triangles coloured by their smallest angle.
@@ -99,7 +99,7 @@ enum Command {
     Mesh {
         /// The graph.
         poly: PathBuf,
-        /// The mesh file to write (.off, .obj).
+        /// The mesh file to write, in the format its extension names.
         #[arg(short, long)]
         output: Option<PathBuf>,
         /// An SVG picture to write.
@@ -149,7 +149,7 @@ enum Command {
         /// Smallest angle, degrees.
         #[arg(long, default_value_t = 30.0)]
         min_angle: f64,
-        /// The mesh file to write (.off, .obj).
+        /// The mesh file to write, in the format its extension names.
         #[arg(short, long)]
         output: Option<PathBuf>,
         /// An SVG picture of the whole mesh.
@@ -487,7 +487,33 @@ fn print_info(path: &std::path::Path, m: &TriMesh, t: &Topology) {
     }
 }
 
+/// Checks the mesh files `command` will write before it runs: a long run should not end on an
+/// unknown or read-only extension.
+fn check_mesh_outputs(command: &Command) -> Result<(), Error> {
+    let outputs: Vec<&PathBuf> = match command {
+        Command::Convert {
+            output,
+            format: None,
+            ..
+        }
+        | Command::Repair { output, .. }
+        | Command::Reorder { output, .. }
+        | Command::Simplify { output, .. }
+        | Command::Optimize { output, .. }
+        | Command::Remesh { output, .. } => vec![output],
+        Command::Delaunay { output, .. }
+        | Command::Mesh { output, .. }
+        | Command::Airfoil { output, .. } => output.iter().collect(),
+        _ => Vec::new(),
+    };
+    for path in outputs {
+        umesh::io::writable_format(path)?;
+    }
+    Ok(())
+}
+
 fn run(cli: Cli) -> Result<(), Error> {
+    check_mesh_outputs(&cli.command)?;
     match cli.command {
         Command::Info { file } => {
             let m = umesh::io::read(&file)?;

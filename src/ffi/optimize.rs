@@ -121,8 +121,8 @@ fn read(o: &umesh_optimize_options) -> Result<OptimizeOptions> {
 /// mesh: changed in place. options: NULL for umesh_optimize_options_default().
 /// num_swaps: if not NULL, receives the number of swaps.
 /// Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (mesh NULL, an unknown option value, a
-/// negative count, Delaunay swaps on a 3D mesh, a deviation outside (0, 180], a locked vertex
-/// out of range), UMESH_ERR_TOPOLOGY (a non-manifold or inconsistently oriented mesh, with the
+/// negative count, Delaunay swaps on a 3D mesh, a feature angle outside [0, 180], a deviation
+/// outside (0, 180], a locked vertex out of range), UMESH_ERR_TOPOLOGY (a non-manifold or inconsistently oriented mesh, with the
 /// edge named). The mesh is unchanged on failure; borrowed views of it are invalid after a
 /// success. Not thread-safe for the same mesh.
 #[unsafe(no_mangle)]

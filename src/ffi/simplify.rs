@@ -206,16 +206,16 @@ fn read(o: &umesh_simplify_options) -> Result<SimplifyOptions> {
 ///      vertices are the surviving input vertices in input order (umesh_mesh_vertex_origin),
 ///      and umesh_mesh_simplification_error gives the error reached.
 /// Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (NULL arguments, no stop criterion, a ratio
-/// outside [0, 1], a negative or non-finite error or angle, an unknown collapse, a locked
-/// vertex out of range, close_holes with vertex removal or lock_boundary), UMESH_ERR_CANCELLED
-/// (the progress callback returned non-zero). Thread-safe: the input is only read. On an input
-/// of 50 000 triangles or more, the setup and the first pricing run on as many threads as the
-/// process may run at once (the environment variable UMESH_NUM_THREADS, read at the first
-/// such call, sets their number), and from 8192 triangles edge and half-edge collapses run in
-/// two halves side by side on two threads, the setup shared out too (unless single_queue);
-/// the threads start and end within the call (where the system starts no more, their work
-/// runs on the calling thread), and the progress callback is called on the calling thread
-/// only. The result is the same, bit for bit, whatever their number.
+/// outside [0, 1], a negative or non-finite error or angle, a feature angle above 180, an
+/// unknown collapse, a locked vertex out of range, close_holes with vertex removal or
+/// lock_boundary), UMESH_ERR_CANCELLED (the progress callback returned non-zero). Thread-safe:
+/// the input is only read. On an input of 50 000 triangles or more, the setup and the first
+/// pricing run on as many threads as the process may run at once (the environment variable
+/// UMESH_NUM_THREADS, read at the first such call, sets their number), and from 8192 triangles
+/// edge and half-edge collapses run in two halves side by side on two threads, the setup shared
+/// out too (unless single_queue); the threads start and end within the call (where the system
+/// starts no more, their work runs on the calling thread), and the progress callback is called
+/// on the calling thread only. The result is the same, bit for bit, whatever their number.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umesh_simplify(
     input: *const umesh_mesh,

@@ -349,6 +349,29 @@ pub fn write(mesh: &TriMesh, path: impl AsRef<Path>) -> Result<()> {
     write_format(mesh, path, Format::from_path(path)?)
 }
 
+/// The format `path` will be written in, from its extension, checked before any work is done
+/// for it: a long run should not end on an unknown or read-only extension.
+///
+/// Errors: `InvalidArgument` for an unknown extension or a format umesh only reads.
+pub fn writable_format(path: impl AsRef<Path>) -> Result<Format> {
+    let path = path.as_ref();
+    let format = Format::from_path(path)?;
+    check_writable(path, format)?;
+    Ok(format)
+}
+
+fn check_writable(path: &Path, format: Format) -> Result<()> {
+    if format.can_write() {
+        Ok(())
+    } else {
+        Err(Error::invalid_argument(format!(
+            "'{}': umesh reads {} files but does not write them",
+            path.display(),
+            format.name()
+        )))
+    }
+}
+
 /// Writes `mesh` to `path` in `format`, whatever its extension.
 pub fn write_format(mesh: &TriMesh, path: impl AsRef<Path>, format: Format) -> Result<()> {
     write_file(mesh, &Labels::default(), path, format)
@@ -368,13 +391,7 @@ pub fn write_file(
     format: Format,
 ) -> Result<()> {
     let path = path.as_ref();
-    if !format.can_write() {
-        return Err(Error::invalid_argument(format!(
-            "'{}': umesh reads {} files but does not write them",
-            path.display(),
-            format.name()
-        )));
-    }
+    check_writable(path, format)?;
     labels
         .check(mesh)
         .map_err(|e| Error::invalid_argument(e.message()))?;

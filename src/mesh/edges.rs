@@ -141,6 +141,19 @@ pub fn vertex_triangles(tris: &[[u32; 3]], num_vertices: usize) -> Vec<Vec<u32>>
     vt
 }
 
+/// Checks a feature angle (degrees) given by a caller: finite and in [0, 180]. Two normals are
+/// at most 180 degrees apart, so a larger bound would mark no crease, as 0 does; it is refused
+/// as the mistake it most likely is (radians, say), as NaN is.
+pub(crate) fn check_feature_angle(feature_angle_deg: f64) -> crate::error::Result<()> {
+    if (0.0..=180.0).contains(&feature_angle_deg) {
+        Ok(())
+    } else {
+        Err(crate::error::Error::invalid_argument(format!(
+            "feature_angle_deg is {feature_angle_deg}; it must be in [0, 180] degrees"
+        )))
+    }
+}
+
 /// Marks the vertices on a line the surface algorithms keep: a boundary edge, a non-manifold
 /// edge, or a crease sharper than `feature_angle_deg` (0: no creases).
 pub fn line_vertices(mesh: &TriMesh, feature_angle_deg: f64) -> Vec<bool> {

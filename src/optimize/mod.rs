@@ -114,6 +114,36 @@ mod tests {
     }
 
     #[test]
+    fn a_feature_angle_outside_a_half_turn_is_refused_and_nothing_changes() {
+        let m = jittered_grid();
+        for (swap, smoothing) in [
+            (Some(SwapCriterion::MaxMinAngle), None),
+            (None, Some(Smoothing::Laplacian)),
+        ] {
+            for angle in [f64::NAN, -1.0, 180.5, f64::INFINITY] {
+                let mut work = m.clone();
+                let o = OptimizeOptions {
+                    swap,
+                    smoothing,
+                    smoothing_iterations: 2,
+                    feature_angle_deg: angle,
+                    ..Default::default()
+                };
+                let e = optimize(&mut work, &o, &|_, _| false).unwrap_err();
+                assert_eq!(e.kind(), crate::ErrorKind::InvalidArgument);
+                assert!(e.message().contains("feature_angle_deg"), "{e}");
+                assert_eq!(work, m);
+            }
+        }
+        let mut work = m.clone();
+        let o = OptimizeOptions {
+            feature_angle_deg: 180.0,
+            ..Default::default()
+        };
+        assert!(optimize(&mut work, &o, &|_, _| false).is_ok());
+    }
+
+    #[test]
     fn delaunay_swaps_reach_the_delaunay_triangulation() {
         let mut m = jittered_grid();
         let o = OptimizeOptions {

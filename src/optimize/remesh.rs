@@ -86,7 +86,7 @@ fn split_long_edges(mesh: &TriMesh, longest: f64) -> (TriMesh, usize) {
 /// in `iterations` rounds.
 ///
 /// Errors: `InvalidArgument` for a target length that is not positive and finite, or a
-/// negative or non-finite feature angle; `Topology` for a non-manifold or inconsistently
+/// feature angle outside [0, 180]; `Topology` for a non-manifold or inconsistently
 /// oriented mesh (named).
 pub fn remesh(
     mesh: &TriMesh,
@@ -117,11 +117,7 @@ pub fn remesh_with_progress(
             "target_edge_length is {target_edge_length}; it must be finite and > 0"
         )));
     }
-    if !(feature_angle_deg.is_finite() && feature_angle_deg >= 0.0) {
-        return Err(Error::invalid_argument(format!(
-            "feature_angle_deg is {feature_angle_deg}; it must be finite and >= 0"
-        )));
-    }
+    crate::mesh::edges::check_feature_angle(feature_angle_deg)?;
     mesh.twins()?;
     let (longest, shortest) = (4.0 / 3.0 * target_edge_length, 0.8 * target_edge_length);
     let input = SurfaceTree::new(mesh);

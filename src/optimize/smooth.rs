@@ -47,7 +47,7 @@ fn bent_tip(normals: &[P3], n: P3) -> bool {
 /// vertices on edges sharper than `feature_angle_deg` (0: no features), vertices of
 /// non-manifold edges, and `locked`.
 ///
-/// Errors: `InvalidArgument` for a negative or non-finite feature angle or a locked vertex out
+/// Errors: `InvalidArgument` for a feature angle outside [0, 180] or a locked vertex out
 /// of range.
 pub fn smooth(
     mesh: &mut TriMesh,
@@ -70,11 +70,7 @@ pub(crate) fn smooth_projected(
     locked: &[u32],
     project: bool,
 ) -> Result<()> {
-    if !(feature_angle_deg.is_finite() && feature_angle_deg >= 0.0) {
-        return Err(Error::invalid_argument(format!(
-            "feature_angle_deg is {feature_angle_deg}; it must be finite and >= 0"
-        )));
-    }
+    crate::mesh::edges::check_feature_angle(feature_angle_deg)?;
     let nv = mesh.num_vertices();
     if let Some(&v) = locked.iter().find(|&&v| v as usize >= nv) {
         return Err(Error::invalid_argument(format!(

@@ -38,8 +38,8 @@ pub enum SwapCriterion {
 /// must stay; edges sharper than `feature_angle_deg` (0: none) stay too. Returns the number of
 /// swaps.
 ///
-/// Errors: `InvalidArgument` for the Delaunay criterion on a 3D mesh or a normal deviation
-/// outside (0, 180]; `Topology` for a non-manifold or inconsistently oriented mesh (named).
+/// Errors: `InvalidArgument` for the Delaunay criterion on a 3D mesh, a feature angle outside
+/// [0, 180] or a normal deviation outside (0, 180]; `Topology` for a non-manifold or inconsistently oriented mesh (named).
 pub fn swap_edges(
     mesh: &mut TriMesh,
     criterion: SwapCriterion,
@@ -58,6 +58,7 @@ pub fn swap_edges(
             "max_normal_deviation_deg is {max_normal_deviation_deg}; it must be in (0, 180]"
         )));
     }
+    crate::mesh::edges::check_feature_angle(feature_angle_deg)?;
     let mut twin = mesh.twins()?.to_vec();
     let nv = mesh.num_vertices();
     let pos: Vec<P3> = (0..nv).map(|v| mesh.point3(v)).collect();

@@ -193,7 +193,6 @@ pub(super) fn check_options(mesh: &TriMesh, o: &SimplifyOptions) -> Result<()> {
     }
     for (name, v) in [
         ("max_error", o.max_error),
-        ("feature_angle_deg", o.feature_angle_deg),
         ("min_angle_deg", o.min_angle_deg),
     ] {
         if !(v.is_finite() && v >= 0.0) {
@@ -202,6 +201,7 @@ pub(super) fn check_options(mesh: &TriMesh, o: &SimplifyOptions) -> Result<()> {
             )));
         }
     }
+    crate::mesh::edges::check_feature_angle(o.feature_angle_deg)?;
     if !(o.max_normal_deviation_deg > 0.0 && o.max_normal_deviation_deg <= 180.0) {
         return Err(Error::invalid_argument(format!(
             "max_normal_deviation_deg is {}; it must be in (0, 180]",
