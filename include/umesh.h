@@ -1982,8 +1982,9 @@ enum umesh_status umesh_optimize(struct umesh_mesh *mesh,
  * mesh: read, not changed. out: receives a new mesh owned by the caller (umesh_mesh_free), NULL
  * on failure.
  * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (mesh or out NULL, a target length that is
- * not positive and finite, iterations < 0), UMESH_ERR_TOPOLOGY (a non-manifold or
- * inconsistently oriented mesh, with the edge named). Thread-safe: the input is only read.
+ * not positive and finite or so short that the surface's area in equilateral triangles of it
+ * exceeds INT32_MAX, iterations < 0), UMESH_ERR_TOPOLOGY (a non-manifold or inconsistently
+ * oriented mesh, with the edge named). Thread-safe: the input is only read.
  */
 enum umesh_status umesh_remesh(const struct umesh_mesh *mesh,
                                double target_edge_length,
@@ -2511,8 +2512,9 @@ struct umesh_triangulate_options umesh_triangulate_options_default(void);
  * triangulation is refined (Ruppert) to those bounds; with conforming set, segments are split
  * until the whole mesh is Delaunay; umesh_mesh_refinement tells how it ended.
  * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (input or out NULL, a NULL array with a
- * positive count, a negative count, min_angle_deg outside [0, 60), a negative max_area or
- * max_steiner_points below -1), UMESH_ERR_INVALID_INPUT (a non-finite coordinate, a segment
+ * positive count, a negative count, min_angle_deg outside [0, 60), a negative max_area,
+ * max_steiner_points below -1, or without a budget area bounds that ask for more than
+ * INT32_MAX triangles), UMESH_ERR_INVALID_INPUT (a non-finite coordinate, a segment
  * index out of range or negative, a zero-length segment, crossing segments with splitting
  * off, a hole or region seed outside the triangulation; each named), UMESH_ERR_LIMIT (the
  * point budget was reached: unlike other failures, *out then holds the valid mesh so far,

@@ -100,6 +100,26 @@ fn area_bounds_and_budget() {
         )
         .is_err()
     );
+    // An area bound far too small for the domain (a unit mistaken, say) is refused up front,
+    // naming it, rather than refined until memory runs out; a budget still lets it run.
+    let (area, _, _) = area_and_min_angle(&r.cdt.mesh);
+    let tiny = QualityOptions {
+        max_area: area / 1e10,
+        ..q
+    };
+    let e = refine_pslg(&p, &CdtOptions::default(), &tiny).unwrap_err();
+    assert_eq!(e.kind(), umesh::ErrorKind::InvalidArgument);
+    assert!(e.message().contains("max_area"), "{e}");
+    let r = refine_pslg(
+        &p,
+        &CdtOptions::default(),
+        &QualityOptions {
+            max_steiner: Some(10),
+            ..tiny
+        },
+    )
+    .unwrap();
+    assert_eq!((r.outcome, r.num_added), (Outcome::Budget, 10));
 }
 
 #[test]

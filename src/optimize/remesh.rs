@@ -11,9 +11,9 @@ use super::smooth::{Smoothing, smooth_projected};
 use super::swap::{SwapCriterion, swap_edges};
 use crate::error::{Error, Result};
 use crate::geom::nearest::SurfaceTree;
-use crate::geom::vec3::{P3, dot, sub};
-use crate::mesh::TriMesh;
+use crate::geom::vec3::{P3, dot, norm, sub, triangle_normal};
 use crate::mesh::edges::{EdgeGroups, origin, target};
+use crate::mesh::{MAX_COUNT, TriMesh};
 use std::collections::HashMap;
 
 /// Splits every manifold edge longer than `longest` at its midpoint; each triangle is cut by
@@ -85,9 +85,10 @@ fn split_long_edges(mesh: &TriMesh, longest: f64) -> (TriMesh, usize) {
 /// Remeshes `mesh` (manifold, consistently oriented) towards edges of `target_edge_length`
 /// in `iterations` rounds.
 ///
-/// Errors: `InvalidArgument` for a target length that is not positive and finite, or a
-/// feature angle outside [0, 180]; `Topology` for a non-manifold or inconsistently
-/// oriented mesh (named).
+/// Errors: `InvalidArgument` for a target length that is not positive and finite or so short
+/// that the result would have more than [`MAX_COUNT`] triangles (the surface's area in
+/// equilateral triangles of it), or a feature angle outside [0, 180]; `Topology` for a
+/// non-manifold or inconsistently oriented mesh (named).
 pub fn remesh(
     mesh: &TriMesh,
     target_edge_length: f64,
@@ -119,6 +120,23 @@ pub fn remesh_with_progress(
     }
     crate::mesh::edges::check_feature_angle(feature_angle_deg)?;
     mesh.twins()?;
+    // The result's size, the area in equilateral triangles of the target length: a length in
+    // the wrong unit would otherwise split until memory runs out.
+    let area: f64 = mesh
+        .triangles()
+        .iter()
+        .map(|t| {
+            let [a, b, c] = t.map(|v| mesh.point3(v as usize));
+            0.5 * norm(triangle_normal(a, b, c))
+        })
+        .sum();
+    let expected = area / (3f64.sqrt() / 4.0 * target_edge_length * target_edge_length);
+    if expected > MAX_COUNT as f64 {
+        return Err(Error::invalid_argument(format!(
+            "target_edge_length is {target_edge_length:?}: the result would have some \
+             {expected:.1e} triangles, more than the {MAX_COUNT} a mesh may hold"
+        )));
+    }
     let (longest, shortest) = (4.0 / 3.0 * target_edge_length, 0.8 * target_edge_length);
     let input = SurfaceTree::new(mesh);
     let mut m = mesh.clone();

@@ -12,7 +12,7 @@ use crate::error::{Error, Result};
 use crate::geom::constructions::{angle_at, circumcentre};
 use crate::geom::predicates::orient2d;
 use crate::geom::vec3::shortest_first;
-use crate::mesh::NONE;
+use crate::mesh::{MAX_COUNT, NONE};
 
 /// The most smoothing passes the C API and the command line accept
 /// ([`QualityOptions::smoothing_passes`]).
@@ -859,7 +859,9 @@ fn shell(len: f64) -> f64 {
 /// The constrained Delaunay triangulation of `pslg`, refined to the quality `q` asks.
 ///
 /// Errors: as for [`super::cdt::triangulate_pslg`], and `InvalidArgument` for a minimum angle
-/// outside [0, 60) degrees or a negative or non-finite area bound.
+/// outside [0, 60) degrees, a negative or non-finite area bound, or (without a `max_steiner`
+/// budget to stop them) area bounds that ask for more than [`MAX_COUNT`] triangles (the
+/// domain's area over them).
 pub fn refine_pslg(pslg: &Pslg, options: &CdtOptions, q: &QualityOptions) -> Result<Refined> {
     refine_pslg_sized(pslg, options, q, None)
 }
@@ -990,6 +992,21 @@ pub fn refine_pslg_with(
         num_input: pslg.points.len(),
         star: Vec::new(),
     };
+    // Area bounds far too small for the domain (a unit mistaken, say) would refine until memory
+    // runs out: the least count of triangles they ask for, checked first.
+    if q.max_steiner.is_none_or(|n| n > MAX_COUNT) {
+        let least: f64 = (0..r.b.t.tris.len() as u32)
+            .filter(|&t| r.label[t as usize] >= 0 && r.area_bound(t) > 0.0)
+            .map(|t| r.area(t) / r.area_bound(t))
+            .sum();
+        if least > MAX_COUNT as f64 {
+            return Err(Error::invalid_argument(format!(
+                "the area bounds (max_area {:?} and the regions' own) ask for at least {least:.1e} \
+                 triangles, more than the {MAX_COUNT} a mesh may hold",
+                q.max_area
+            )));
+        }
+    }
     let mut reported = 0.0f64;
     let mut first_bad = 0usize;
     let mut next_report = 1024usize;
