@@ -30,7 +30,9 @@ use umesh::refine::{Pslg, Region};
 use umesh::simplify::{Criterion, Operator, SimplifyOptions, simplify, simplify_progressive};
 
 /// Cases per run: a few seconds in the debug build. `UMESH_RANDOM_CASES` asks for more (a
-/// release build with debug assertions runs some 2 000 a second).
+/// release build with debug assertions runs some 2 000 a second), from the seed
+/// `UMESH_RANDOM_FIRST` on (1 unless set), so that a long sweep can go past the cases run
+/// before.
 const CASES: u64 = 400;
 
 /// Marsaglia's xorshift: the sweep is the same on every machine.
@@ -376,13 +378,24 @@ fn run_case(seed: u64) {
     }
 }
 
+/// The first seed and the number of cases of a sweep of `default` cases unless asked for more.
+fn sweep(default: u64) -> (u64, u64) {
+    let var = |name: &str, default: u64| {
+        std::env::var(name)
+            .ok()
+            .and_then(|s| s.parse().ok())
+            .unwrap_or(default)
+    };
+    (
+        var("UMESH_RANDOM_FIRST", 1),
+        var("UMESH_RANDOM_CASES", default),
+    )
+}
+
 #[test]
 fn random_meshes_come_through_whole() {
-    let cases = std::env::var("UMESH_RANDOM_CASES")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(CASES);
-    let failed: Vec<u64> = (1..=cases)
+    let (first, cases) = sweep(CASES);
+    let failed: Vec<u64> = (first..first + cases)
         .filter(|&seed| std::panic::catch_unwind(|| run_case(seed)).is_err())
         .collect();
     assert!(failed.is_empty(), "seeds that failed: {failed:?}");
@@ -591,11 +604,8 @@ fn run_planar_case(seed: u64) {
 
 #[test]
 fn random_pslgs_come_through_whole() {
-    let cases = std::env::var("UMESH_RANDOM_CASES")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(4 * CASES);
-    let failed: Vec<u64> = (1..=cases)
+    let (first, cases) = sweep(4 * CASES);
+    let failed: Vec<u64> = (first..first + cases)
         .filter(|&seed| std::panic::catch_unwind(|| run_planar_case(seed)).is_err())
         .collect();
     assert!(failed.is_empty(), "seeds that failed: {failed:?}");
