@@ -272,6 +272,31 @@ fn simplify_takes_its_options_and_names_a_bad_one() {
         &["--max-normal-deviation", "0"],
         "max_normal_deviation_deg is 0",
     );
+    // A target the checks cannot reach is said to be missed: a tetrahedron keeps its four
+    // triangles (any collapse would flatten it), under each operator.
+    let tet = dir.join("tet.off");
+    std::fs::write(
+        &tet,
+        "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n",
+    )
+    .unwrap();
+    for (operator, says) in [
+        ("edge", "by 0 collapses"),
+        ("half-edge", "by 0 collapses"),
+        ("vertex-removal", "by 0 removals"),
+    ] {
+        let said = ok(&simplify_args(
+            tet.to_str().unwrap(),
+            refused.to_str().unwrap(),
+            ["--triangles", "1"],
+            &["--operator", operator],
+        ));
+        assert!(said.contains("4 -> 4 triangles"), "{said}");
+        assert!(said.contains(says), "{said}");
+        assert!(said.contains("quadric error"), "{said}");
+        assert!(said.contains("short of the target 1"), "{said}");
+    }
+    std::fs::remove_file(&refused).unwrap();
     refuse(&["--feature-angle", "200"], "feature_angle_deg is 200");
     refuse(&["--feature-angle", "NaN"], "feature_angle_deg is NaN");
     refuse(&["--close-holes", "--keep-boundary"], "close_holes");

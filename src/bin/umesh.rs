@@ -588,13 +588,37 @@ fn run(cli: Cli) -> Result<(), Error> {
             if let Some(b) = bar {
                 b.finish_and_clear();
             }
+            let target = o.target_count(m.num_triangles());
             say!(
-                "{} -> {} triangles by {} collapses in {:.3} s, error {:.3e} of the diagonal",
+                "{} -> {} triangles by {} {} in {:.3} s, {} error {:.3e} of the diagonal{}",
                 m.num_triangles(),
                 s.mesh.num_triangles(),
                 s.num_collapses,
+                if o.operator == Operator::VertexRemoval {
+                    "removals"
+                } else {
+                    "collapses"
+                },
                 start.elapsed().as_secs_f64(),
-                s.error
+                if o.criterion == Criterion::Distance {
+                    "distance"
+                } else {
+                    "quadric"
+                },
+                s.error,
+                // Short of the target with no error bound to stop it: the checks held it.
+                if o.max_error == 0.0 && s.mesh.num_triangles() > target {
+                    format!(
+                        " (short of the target {target}: no {} left keeps the mesh valid)",
+                        if o.operator == Operator::VertexRemoval {
+                            "removal"
+                        } else {
+                            "collapse"
+                        }
+                    )
+                } else {
+                    String::new()
+                }
             );
             umesh::io::write(&s.mesh, &output)?;
             say!("wrote {}", output.display());

@@ -417,7 +417,7 @@ impl Limits {
     /// `diag`: its goal and error bound, and no cost bound.
     pub(super) fn of_run(o: &SimplifyOptions, count: usize, diag: f64) -> Self {
         Limits {
-            goal: super::run::goal(o, count),
+            goal: o.target_count(count),
             bound: u32::MAX,
             max_error: super::run::max_error(o, diag),
             // Costs relative to the squared diagonal, for the queue's single-precision order
@@ -617,7 +617,7 @@ pub(super) fn run(
     // A run that is cut in halves has two threads at work anyway: its setup goes on both too
     // (fandisk and the rocker-arm 4 to 6 % faster).
     let parallel = super::parallel::shared_out(nt)
-        || super::halves::may_cut(o, nt, super::run::goal(o, nt), record, lengths);
+        || super::halves::may_cut(o, nt, o.target_count(nt), record, lengths);
     run_on(mesh, o, progress, record, lengths, parallel)
 }
 
@@ -632,7 +632,7 @@ fn run_on(
     parallel: bool,
 ) -> (Simplified, Option<Vec<Record>>, bool) {
     let nt = mesh.num_triangles();
-    let mut reporter = super::run::Reporter::new(nt, super::run::goal(o, nt));
+    let mut reporter = super::run::Reporter::new(nt, o.target_count(nt));
     let mut keep_going = |count: usize| reporter.keep_going(count, progress);
     // The setup and the halves on two threads where `parallel`: one kept for both (see
     // `helper`), and ended before the one queue that finishes.

@@ -113,6 +113,22 @@ pub struct SimplifyOptions {
     pub single_queue: bool,
 }
 
+impl SimplifyOptions {
+    /// The triangle count a simplification of `input_triangles` stops at: the larger of the
+    /// count and ratio targets (0 when neither is set). It may stop above it, where
+    /// `max_error` is reached first or no collapse left passes the checks.
+    pub fn target_count(&self, input_triangles: usize) -> usize {
+        let mut t = 0usize;
+        if self.target_triangles > 0 {
+            t = t.max(self.target_triangles);
+        }
+        if self.target_ratio > 0.0 {
+            t = t.max((self.target_ratio * input_triangles as f64).ceil() as usize);
+        }
+        t
+    }
+}
+
 impl Default for SimplifyOptions {
     fn default() -> Self {
         SimplifyOptions {

@@ -849,7 +849,7 @@ pub(crate) fn simplify_by_removal(
         min_quality: (o.min_angle_deg > 0.0).then(|| -o.min_angle_deg.to_radians().cos()),
         fill: o.hole_fill,
     };
-    let goal = super::run::goal(o, nt);
+    let goal = o.target_count(nt);
     let max_error = super::run::max_error(o, diag);
     let mut scratch = Scratch::default();
     // The collapses' queue (only its cheap end ordered: a binary heap of a million-triangle

@@ -20,19 +20,6 @@ pub(crate) fn bbox_diagonal(pos: &[P3]) -> f64 {
     norm(sub(hi, lo))
 }
 
-/// The triangle count to stop at: the larger of the count and ratio targets (0 when neither is
-/// set).
-pub(crate) fn goal(o: &SimplifyOptions, triangles: usize) -> usize {
-    let mut t = 0usize;
-    if o.target_triangles > 0 {
-        t = t.max(o.target_triangles);
-    }
-    if o.target_ratio > 0.0 {
-        t = t.max((o.target_ratio * triangles as f64).ceil() as usize);
-    }
-    t
-}
-
 /// The error bound in absolute units (infinite when unset).
 pub(crate) fn max_error(o: &SimplifyOptions, diag: f64) -> f64 {
     if o.max_error > 0.0 {

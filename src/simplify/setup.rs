@@ -365,7 +365,7 @@ pub(super) fn start<'a, 'm>(
         || {
             // The cut reads the input alone, and the quadrics are the shorter side (fandisk's
             // 0.65 ms against 0.8 for the fans and twins, the rocker-arm's 1.0 against 1.7).
-            let goal = super::run::goal(o, nt);
+            let goal = o.target_count(nt);
             (
                 plane_quadrics(&pos, &tris, &normals, o.area_weighted, unit_area),
                 super::halves::worth_cutting(o, &pos, &tris, goal, record, lengths),
