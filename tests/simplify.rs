@@ -124,6 +124,48 @@ fn every_shared_mesh_at_three_ratios() {
     }
 }
 
+/// A collapse whose best position fails the checks may go at another: half-edge collapse the
+/// other way, the distance criterion at the edge's ends or midpoint, as edge collapse by
+/// quadric does. With a single position, a refused collapse was lost for good: half-edge
+/// collapse stopped suzanne at 130 triangles for a tenth's 97 (edge collapse: 96), and the
+/// distance criterion the cow at 154 triangles for 1 %'s 59 (edge collapse: 58).
+#[test]
+fn every_operator_reaches_about_as_far_as_edge_collapse() {
+    use umesh::simplify::Criterion;
+    let count = |m: &umesh::TriMesh, ratio: f64, operator: Operator, criterion: Criterion| {
+        let o = SimplifyOptions {
+            target_ratio: ratio,
+            operator,
+            criterion,
+            ..Default::default()
+        };
+        simplify(m, &o).unwrap().mesh.num_triangles()
+    };
+    for name in SHARED_MESHES {
+        let m = mesh(name);
+        // Where edge collapse reaches a tenth, half-edge collapse does too.
+        let target = (0.1 * m.num_triangles() as f64).ceil() as usize;
+        let edge = count(&m, 0.1, Operator::EdgeCollapse, Criterion::Quadric);
+        let half = count(&m, 0.1, Operator::HalfEdgeCollapse, Criterion::Quadric);
+        if edge <= target + target / 20 {
+            assert!(
+                half <= target + target / 20,
+                "{name}: half-edge collapse to {half} triangles for {target}"
+            );
+        }
+        // The distance criterion, the slowest, on the meshes of some thousands of triangles,
+        // to 1 %: within half as many triangles again as edge collapse.
+        if m.num_triangles() <= 20_000 {
+            let edge = count(&m, 0.01, Operator::EdgeCollapse, Criterion::Quadric);
+            let distance = count(&m, 0.01, Operator::EdgeCollapse, Criterion::Distance);
+            assert!(
+                2 * distance <= 3 * edge,
+                "{name}: the distance criterion to {distance} triangles, edge collapse to {edge}"
+            );
+        }
+    }
+}
+
 /// The smallest angle of a triangle, degrees, measured here apart from the library's own.
 fn smallest_angle_deg(m: &umesh::TriMesh, t: [u32; 3]) -> f64 {
     let p = t.map(|v| m.point3(v as usize));

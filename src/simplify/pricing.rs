@@ -103,27 +103,59 @@ impl State<'_> {
         self.plain_pricing && !(va.constrained | vb.constrained | va.locked | vb.locked)
     }
 
-    /// Where the checks refuse plan `p`, the same collapse to the edge's ends and midpoint,
-    /// cheapest first: for edge collapse by quadric cost with both ends free (elsewhere the
-    /// pricing offers no other position it would take). Without them a collapse whose best
-    /// position folds a triangle is lost for good, and a small closed part, whose quadric's
-    /// least point lies inside it, stalls the run short of its target. Their errors are left
-    /// at 0: most fail the checks too, and [`with_error`](Self::with_error) sets the one taken.
+    /// Where the checks refuse plan `p`, the other positions of the same collapse that the
+    /// pricing would take, cheapest first: with both ends free under edge collapse, the edge's
+    /// ends and midpoint (priced as the plan was, by quadric or by distance); under half-edge
+    /// collapse, the other end, where the constraints let it stay. Without them a collapse whose
+    /// best position folds a triangle is lost for good, and a small closed part, whose
+    /// quadric's least point lies inside it, stalls the run short of its target (the cow to 1 %
+    /// stopped at 150 triangles for 59 under half-edge collapse, at 154 by distance). Their
+    /// quadric errors are left at 0: most fail the checks too, and
+    /// [`with_error`](Self::with_error) sets the one taken. Remeshing's collapses have no
+    /// other position.
     pub(super) fn other_positions(&self, p: &Plan) -> smallvec::SmallVec<[Plan; 3]> {
-        let mut out = smallvec::SmallVec::new();
-        let (va, vb) = (&self.v[p.keep as usize], &self.v[p.remove as usize]);
-        if !self.plainly_priced(va, vb) {
-            return out;
+        let mut out: smallvec::SmallVec<[Plan; 3]> = smallvec::SmallVec::new();
+        let (a, b) = (p.keep, p.remove);
+        let (va, vb) = (&self.v[a as usize], &self.v[b as usize]);
+        let mid = midpoint(va.pos, vb.pos);
+        let mut placements: smallvec::SmallVec<[(u32, u32, [f64; 3]); 3]> =
+            smallvec::SmallVec::new();
+        if self.plainly_priced(va, vb) {
+            placements.extend([va.pos, vb.pos, mid].map(|pos| (a, b, pos)));
+        } else if self.lengths.is_none() {
+            match (self.o.operator, self.fixed_ends(a, b)) {
+                (Operator::HalfEdgeCollapse, Some(_)) => {
+                    let [onto_a, onto_b] = self.half_edge_directions(a, b);
+                    if onto_a {
+                        placements.push((a, b, va.pos));
+                    }
+                    if onto_b {
+                        placements.push((b, a, vb.pos));
+                    }
+                }
+                (Operator::EdgeCollapse, Some((false, false))) => {
+                    placements.extend([va.pos, vb.pos, mid].map(|pos| (a, b, pos)));
+                }
+                _ => {}
+            }
         }
         let q = va.q.add(&vb.q);
         let d = sub(va.pos, vb.pos);
         let tie = TIE_BREAK * dot(d, d);
-        for pos in [va.pos, vb.pos, midpoint(va.pos, vb.pos)] {
+        for (keep, remove, pos) in placements {
             if pos != p.pos {
+                let (cost, error) = if self.distance_priced() {
+                    let d = self.distance_after(keep, remove, pos);
+                    (d * d + tie, d)
+                } else {
+                    (q.eval(pos) + tie, 0.0)
+                };
                 out.push(Plan {
+                    keep,
+                    remove,
                     pos,
-                    cost: q.eval(pos) + tie,
-                    error: 0.0,
+                    cost,
+                    error,
                     ..*p
                 });
             }
@@ -132,12 +164,52 @@ impl State<'_> {
         out
     }
 
-    /// Plan `p` (one of [`other_positions`](Self::other_positions)) with its quadric error.
+    /// Plan `p` (one of [`other_positions`](Self::other_positions)) with its error (the
+    /// distance criterion's is set already).
     pub(super) fn with_error(&self, p: Plan) -> Plan {
+        if self.distance_priced() {
+            return p;
+        }
         Plan {
             error: self.quadric_error(p.keep, p.remove, p.pos),
             ..p
         }
+    }
+
+    /// Whether edge (a, b) may collapse under the constraints (not across a frozen seam, nor
+    /// joining two constrained lines or pinching the boundary, nor between two locked
+    /// vertices), and if so which of its ends must stay where it is under edge collapse: a
+    /// locked end, a constrained end whose partner is not, and the line's next vertex where an
+    /// open line's end goes onto it (the line shortens along itself; a locked end stays, and
+    /// the next vertex may go onto it; remeshing locks every end).
+    fn fixed_ends(&self, a: u32, b: u32) -> Option<(bool, bool)> {
+        let (ai, bi) = (a as usize, b as usize);
+        if self.v[ai].frozen || self.v[bi].frozen {
+            return None;
+        }
+        let (ca, cb) = (self.v[ai].constrained, self.v[bi].constrained);
+        // Both ends of a line are constrained (a collapse carries a line only to a kept end
+        // that is), so most edges spare the set its hashing.
+        let line = ca && cb && self.lines.contains(&key(a, b));
+        if ca && cb && !line {
+            return None;
+        }
+        if self.v[ai].locked && self.v[bi].locked {
+            return None;
+        }
+        let end = |v: usize| self.line_count[v] == 1 && !self.v[v].locked;
+        Some((
+            self.v[ai].locked || (ca && !cb) || (line && end(bi) && !end(ai)),
+            self.v[bi].locked || (cb && !ca) || (line && end(ai) && !end(bi)),
+        ))
+    }
+
+    /// Which half-edge collapses of edge (a, b) the constraints allow: b onto a (a stays), and
+    /// a onto b. A locked vertex never goes, nor does a constrained one onto a free one.
+    fn half_edge_directions(&self, a: u32, b: u32) -> [bool; 2] {
+        let (va, vb) = (&self.v[a as usize], &self.v[b as usize]);
+        let (ca, cb) = (va.constrained, vb.constrained);
+        [!vb.locked && (!cb || ca), !va.locked && (!ca || cb)]
     }
 
     /// Whether collapses are priced by their distance from the input (outside remeshing,
@@ -168,25 +240,7 @@ impl State<'_> {
     /// under the distance criterion (`plan` sets the quadric one).
     fn general_plan(&self, a: u32, b: u32) -> Option<Plan> {
         let (ai, bi) = (a as usize, b as usize);
-        if self.v[ai].frozen || self.v[bi].frozen {
-            return None;
-        }
-        let (ca, cb) = (self.v[ai].constrained, self.v[bi].constrained);
-        // Both ends of a line are constrained (a collapse carries a line only to a kept end
-        // that is), so most edges spare the set its hashing.
-        let line = ca && cb && self.lines.contains(&key(a, b));
-        if ca && cb && !line {
-            return None; // would join two constrained lines, or pinch the boundary
-        }
-        if self.v[ai].locked && self.v[bi].locked {
-            return None;
-        }
-        // Which end may be removed, and which may move. An open line's end goes onto the
-        // line's next vertex, which stays: the line shortens along itself (a locked end stays,
-        // and the next vertex may go onto it; remeshing locks every end).
-        let end = |v: usize| self.line_count[v] == 1 && !self.v[v].locked;
-        let fixed_a = self.v[ai].locked || (ca && !cb) || (line && end(bi) && !end(ai));
-        let fixed_b = self.v[bi].locked || (cb && !ca) || (line && end(ai) && !end(bi));
+        let (fixed_a, fixed_b) = self.fixed_ends(a, b)?;
         let q = self.v[ai].q.add(&self.v[bi].q);
         let mut best: Option<Plan> = None;
         let (pa, pb) = (self.v[ai].pos, self.v[bi].pos);
@@ -247,10 +301,11 @@ impl State<'_> {
         };
         match self.o.operator {
             Operator::HalfEdgeCollapse => {
-                if !self.v[bi].locked && (!cb || ca) {
+                let [onto_a, onto_b] = self.half_edge_directions(a, b);
+                if onto_a {
                     consider(a, b, pa);
                 }
-                if !self.v[ai].locked && (!ca || cb) {
+                if onto_b {
                     consider(b, a, pb);
                 }
             }
