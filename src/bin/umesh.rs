@@ -589,36 +589,30 @@ fn run(cli: Cli) -> Result<(), Error> {
                 b.finish_and_clear();
             }
             let target = o.target_count(m.num_triangles());
+            let (steps, step) = if o.operator == Operator::VertexRemoval {
+                ("removals", "removal")
+            } else {
+                ("collapses", "collapse")
+            };
+            let criterion = if o.criterion == Criterion::Distance {
+                "distance"
+            } else {
+                "quadric"
+            };
+            // Short of the target with no error bound to stop it: the checks held it.
+            let short = if o.max_error == 0.0 && s.mesh.num_triangles() > target {
+                format!(" (short of the target {target}: no {step} left keeps the mesh valid)")
+            } else {
+                String::new()
+            };
             say!(
-                "{} -> {} triangles by {} {} in {:.3} s, {} error {:.3e} of the diagonal{}",
+                "{} -> {} triangles by {} {steps} in {:.3} s, {criterion} error {:.3e} of the \
+                 diagonal{short}",
                 m.num_triangles(),
                 s.mesh.num_triangles(),
                 s.num_collapses,
-                if o.operator == Operator::VertexRemoval {
-                    "removals"
-                } else {
-                    "collapses"
-                },
                 start.elapsed().as_secs_f64(),
-                if o.criterion == Criterion::Distance {
-                    "distance"
-                } else {
-                    "quadric"
-                },
                 s.error,
-                // Short of the target with no error bound to stop it: the checks held it.
-                if o.max_error == 0.0 && s.mesh.num_triangles() > target {
-                    format!(
-                        " (short of the target {target}: no {} left keeps the mesh valid)",
-                        if o.operator == Operator::VertexRemoval {
-                            "removal"
-                        } else {
-                            "collapse"
-                        }
-                    )
-                } else {
-                    String::new()
-                }
             );
             umesh::io::write(&s.mesh, &output)?;
             say!("wrote {}", output.display());
