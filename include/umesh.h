@@ -2513,8 +2513,9 @@ struct umesh_triangulate_options umesh_triangulate_options_default(void);
  * until the whole mesh is Delaunay; umesh_mesh_refinement tells how it ended.
  * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (input or out NULL, a NULL array with a
  * positive count, a negative count, min_angle_deg outside [0, 60), a negative max_area,
- * max_steiner_points below -1, or without a budget area bounds that ask for more than
- * INT32_MAX triangles), UMESH_ERR_INVALID_INPUT (a non-finite coordinate, a segment
+ * max_steiner_points below -1, without a budget area bounds that ask for more than INT32_MAX
+ * triangles, or a budget, no_boundary_steiner, frontal or smoothing_passes with nothing to
+ * refine to), UMESH_ERR_INVALID_INPUT (a non-finite coordinate, a segment
  * index out of range or negative, a zero-length segment, crossing segments with splitting
  * off, a hole or region seed outside the triangulation; each named), UMESH_ERR_LIMIT (the
  * point budget was reached: unlike other failures, *out then holds the valid mesh so far,

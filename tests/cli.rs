@@ -304,6 +304,84 @@ fn simplify_takes_its_options_and_names_a_bad_one() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
+/// Flags that would shape nothing asked for are refused, naming what they need, not ignored.
+#[test]
+fn flags_that_would_go_unused_are_refused() {
+    let poly = data("pslg/A.poly");
+    for (args, says) in [
+        (
+            vec!["delaunay", &data("pslg/dots.node"), "--labels"],
+            "--svg",
+        ),
+        (vec!["mesh", &poly, "--frontal"], "frontal"),
+        (vec!["mesh", &poly, "--smooth", "2"], "smoothing_passes"),
+        (vec!["mesh", &poly, "--max-steiner", "5"], "max_steiner"),
+        (
+            vec!["mesh", &poly, "--no-boundary-steiner"],
+            "no_boundary_steiner",
+        ),
+    ] {
+        let run = umesh(&args);
+        assert_eq!(run.status.code(), Some(1), "{args:?}"); // UMESH_ERR_INVALID_ARGUMENT
+        let err = String::from_utf8(run.stderr).unwrap();
+        assert!(err.contains(says), "{args:?}: {err}");
+    }
+    // With a bound to refine to, the same flags work.
+    let said = ok(&[
+        "mesh",
+        &poly,
+        "--min-angle",
+        "25",
+        "--frontal",
+        "--smooth",
+        "2",
+    ]);
+    assert!(said.contains("refinement complete"), "{said}");
+}
+
+/// `umesh optimize` smooths for the rounds asked; rounds without a smoothing are refused,
+/// not ignored.
+#[test]
+fn optimize_counts_rounds_only_with_a_smoothing() {
+    let dir = std::env::temp_dir().join(format!("umesh-cli-optimize-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let input = data("meshes/cow.obj");
+    let out = dir.join("smooth.obj");
+    let out = out.to_str().unwrap();
+    let said = ok(&[
+        "optimize",
+        &input,
+        out,
+        "--smooth",
+        "taubin",
+        "--iterations",
+        "3",
+    ]);
+    assert!(said.contains("swaps"), "{said}");
+    let (m0, m1) = (
+        umesh::io::read(&input).unwrap(),
+        umesh::io::read(out).unwrap(),
+    );
+    assert_eq!(m1.num_vertices(), m0.num_vertices());
+    assert_ne!(m1.coords(), m0.coords());
+    let unused = dir.join("unused.obj");
+    let run = umesh(&[
+        "optimize",
+        &input,
+        unused.to_str().unwrap(),
+        "--iterations",
+        "3",
+    ]);
+    assert_eq!(run.status.code(), Some(1)); // UMESH_ERR_INVALID_ARGUMENT
+    let err = String::from_utf8(run.stderr).unwrap();
+    assert!(
+        err.contains("--iterations") && err.contains("--smooth"),
+        "{err}"
+    );
+    assert!(!unused.exists());
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
 /// A mesh file that cannot be written (an unknown extension, a format umesh only reads) is
 /// refused before the work that would fill it, and nothing is written.
 #[test]

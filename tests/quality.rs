@@ -120,6 +120,44 @@ fn area_bounds_and_budget() {
     )
     .unwrap();
     assert_eq!((r.outcome, r.num_added), (Outcome::Budget, 10));
+    // Options that shape a refinement, where nothing asks for one, are refused by name rather
+    // than ignored.
+    let plain = QualityOptions::default();
+    for (name, shaped) in [
+        (
+            "max_steiner",
+            QualityOptions {
+                max_steiner: Some(10),
+                ..plain
+            },
+        ),
+        (
+            "no_boundary_steiner",
+            QualityOptions {
+                no_boundary_steiner: true,
+                ..plain
+            },
+        ),
+        (
+            "frontal",
+            QualityOptions {
+                frontal: true,
+                ..plain
+            },
+        ),
+        (
+            "smoothing_passes",
+            QualityOptions {
+                smoothing_passes: 2,
+                ..plain
+            },
+        ),
+    ] {
+        let e = refine_pslg(&p, &CdtOptions::default(), &shaped).unwrap_err();
+        assert_eq!(e.kind(), umesh::ErrorKind::InvalidArgument);
+        assert!(e.message().starts_with(name), "{e}");
+    }
+    assert!(refine_pslg(&p, &CdtOptions::default(), &plain).is_ok());
 }
 
 #[test]

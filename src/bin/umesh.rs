@@ -80,7 +80,7 @@ enum Command {
         /// The algorithm.
         #[arg(long, value_enum, default_value = "auto")]
         algorithm: AlgorithmArg,
-        /// Label the vertices in the picture.
+        /// Label the vertices in the picture (with --svg).
         #[arg(long)]
         labels: bool,
     },
@@ -245,9 +245,9 @@ enum Command {
         /// The smoothing.
         #[arg(long, value_enum, default_value = "none")]
         smooth: SmoothArg,
-        /// Smoothing rounds.
-        #[arg(long, default_value_t = 5)]
-        iterations: usize,
+        /// Smoothing rounds (with --smooth; 5 unless set).
+        #[arg(long)]
+        iterations: Option<usize>,
         /// Keep edges sharper than this dihedral angle (degrees) and fix their vertices.
         #[arg(long, default_value_t = 0.0)]
         feature_angle: f64,
@@ -626,6 +626,11 @@ fn run(cli: Cli) -> Result<(), Error> {
             feature_angle,
         } => {
             use umesh::optimize::{OptimizeOptions, Smoothing, SwapCriterion, optimize};
+            if iterations.is_some() && matches!(smooth, SmoothArg::None) {
+                return Err(Error::invalid_argument(
+                    "--iterations counts smoothing rounds: it needs --smooth",
+                ));
+            }
             let mut m = umesh::io::read(&input)?;
             let o = OptimizeOptions {
                 swap: match swap {
@@ -641,7 +646,7 @@ fn run(cli: Cli) -> Result<(), Error> {
                     SmoothArg::Taubin => Some(Smoothing::Taubin),
                     SmoothArg::Tangential => Some(Smoothing::Tangential),
                 },
-                smoothing_iterations: iterations,
+                smoothing_iterations: iterations.unwrap_or(5),
                 feature_angle_deg: feature_angle,
                 ..Default::default()
             };
@@ -815,6 +820,11 @@ fn run(cli: Cli) -> Result<(), Error> {
             algorithm,
             labels,
         } => {
+            if labels && svg.is_none() {
+                return Err(Error::invalid_argument(
+                    "--labels labels the picture's vertices: it needs --svg",
+                ));
+            }
             let xy = umesh::io::points::read_points(&points)?;
             let algorithm = match algorithm {
                 AlgorithmArg::Auto => Algorithm::Auto,

@@ -859,9 +859,10 @@ fn shell(len: f64) -> f64 {
 /// The constrained Delaunay triangulation of `pslg`, refined to the quality `q` asks.
 ///
 /// Errors: as for [`super::cdt::triangulate_pslg`], and `InvalidArgument` for a minimum angle
-/// outside [0, 60) degrees, a negative or non-finite area bound, or (without a `max_steiner`
+/// outside [0, 60) degrees, a negative or non-finite area bound, (without a `max_steiner`
 /// budget to stop them) area bounds that ask for more than [`MAX_COUNT`] triangles (the
-/// domain's area over them).
+/// domain's area over them), or a budget, `no_boundary_steiner`, `frontal` or smoothing
+/// passes where nothing asks for a refinement.
 pub fn refine_pslg(pslg: &Pslg, options: &CdtOptions, q: &QualityOptions) -> Result<Refined> {
     refine_pslg_sized(pslg, options, q, None)
 }
@@ -907,7 +908,20 @@ pub fn refine_pslg_with(
         && size.is_none()
         && pslg.regions.iter().all(|r| r.max_area <= 0.0)
     {
-        // Nothing to refine to: the constrained triangulation itself.
+        // Nothing to refine to: the constrained triangulation itself. Options that shape a
+        // refinement would go unused, which is refused rather than ignored.
+        let shaping = [
+            ("max_steiner", q.max_steiner.is_some()),
+            ("no_boundary_steiner", q.no_boundary_steiner),
+            ("frontal", q.frontal),
+            ("smoothing_passes", q.smoothing_passes > 0),
+        ];
+        if let Some((name, _)) = shaping.iter().find(|(_, set)| *set) {
+            return Err(Error::invalid_argument(format!(
+                "{name} shapes a refinement, and nothing asks for one: set min_angle_deg, \
+                 max_area, conforming, a size or a region's area bound"
+            )));
+        }
         let cdt = super::cdt::triangulate_pslg(pslg, options)?;
         return Ok(Refined {
             cdt,
