@@ -161,6 +161,9 @@ int main(int argc, char **argv) {
   oo.feature_angle_deg = 181;
   CHECK_ERR(umesh_optimize(out, &oo, NULL), UMESH_ERR_INVALID_ARGUMENT, "feature_angle_deg");
   oo = umesh_optimize_options_default();
+  oo.smoothing = UMESH_SMOOTH_TAUBIN; /* and no rounds: nothing would run */
+  CHECK_ERR(umesh_optimize(out, &oo, NULL), UMESH_ERR_INVALID_ARGUMENT, "smoothing_iterations is 0");
+  oo = umesh_optimize_options_default();
   oo.smoothing_iterations = -2;
   CHECK_ERR(umesh_optimize(out, &oo, NULL), UMESH_ERR_INVALID_ARGUMENT, "smoothing_iterations");
   CHECK_ERR(umesh_optimize(NULL, NULL, NULL), UMESH_ERR_INVALID_ARGUMENT, "mesh");

@@ -388,7 +388,7 @@ typedef struct umesh_optimize_options {
    */
   int32_t smoothing;
   /**
-   * Smoothing rounds (default 0).
+   * Smoothing rounds, at least 1 with a smoothing (default 0).
    */
   int32_t smoothing_iterations;
   /**
@@ -1963,10 +1963,11 @@ struct umesh_optimize_options umesh_optimize_options_default(void);
  * mesh: changed in place. options: NULL for umesh_optimize_options_default().
  * num_swaps: if not NULL, receives the number of swaps.
  * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (mesh NULL, an unknown option value, a
- * negative count, Delaunay swaps on a 3D mesh, a feature angle outside [0, 180], a deviation
- * outside (0, 180], a locked vertex out of range), UMESH_ERR_TOPOLOGY (a non-manifold or inconsistently oriented mesh, with the
- * edge named). The mesh is unchanged on failure; borrowed views of it are invalid after a
- * success. Not thread-safe for the same mesh.
+ * negative count, a smoothing with no rounds, Delaunay swaps on a 3D mesh, a feature angle
+ * outside [0, 180], a deviation outside (0, 180], a locked vertex out of range),
+ * UMESH_ERR_TOPOLOGY (a non-manifold or inconsistently oriented mesh, with the edge named).
+ * The mesh is unchanged on failure; borrowed views of it are invalid after a success. Not
+ * thread-safe for the same mesh.
  */
 enum umesh_status umesh_optimize(struct umesh_mesh *mesh,
                                  const struct umesh_optimize_options *options,

@@ -233,7 +233,7 @@ module umesh_c
     integer(c_int32_t) :: swap
     ! A UMESH_SMOOTH_* value (default UMESH_SMOOTH_NONE).
     integer(c_int32_t) :: smoothing
-    ! Smoothing rounds (default 0).
+    ! Smoothing rounds, at least 1 with a smoothing (default 0).
     integer(c_int32_t) :: smoothing_iterations
     ! Edges sharper than this dihedral angle (degrees) are kept and their vertices fixed
     ! (default 0: no features). Boundary vertices never move.

@@ -646,7 +646,11 @@ fn run(cli: Cli) -> Result<(), Error> {
                     SmoothArg::Taubin => Some(Smoothing::Taubin),
                     SmoothArg::Tangential => Some(Smoothing::Tangential),
                 },
-                smoothing_iterations: iterations.unwrap_or(5),
+                smoothing_iterations: if matches!(smooth, SmoothArg::None) {
+                    0
+                } else {
+                    iterations.unwrap_or(5)
+                },
                 feature_angle_deg: feature_angle,
                 ..Default::default()
             };

@@ -40,7 +40,7 @@ pub struct umesh_optimize_options {
     pub swap: i32,
     /// A UMESH_SMOOTH_* value (default UMESH_SMOOTH_NONE).
     pub smoothing: i32,
-    /// Smoothing rounds (default 0).
+    /// Smoothing rounds, at least 1 with a smoothing (default 0).
     pub smoothing_iterations: i32,
     /// Edges sharper than this dihedral angle (degrees) are kept and their vertices fixed
     /// (default 0: no features). Boundary vertices never move.
@@ -121,10 +121,11 @@ fn read(o: &umesh_optimize_options) -> Result<OptimizeOptions> {
 /// mesh: changed in place. options: NULL for umesh_optimize_options_default().
 /// num_swaps: if not NULL, receives the number of swaps.
 /// Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (mesh NULL, an unknown option value, a
-/// negative count, Delaunay swaps on a 3D mesh, a feature angle outside [0, 180], a deviation
-/// outside (0, 180], a locked vertex out of range), UMESH_ERR_TOPOLOGY (a non-manifold or inconsistently oriented mesh, with the
-/// edge named). The mesh is unchanged on failure; borrowed views of it are invalid after a
-/// success. Not thread-safe for the same mesh.
+/// negative count, a smoothing with no rounds, Delaunay swaps on a 3D mesh, a feature angle
+/// outside [0, 180], a deviation outside (0, 180], a locked vertex out of range),
+/// UMESH_ERR_TOPOLOGY (a non-manifold or inconsistently oriented mesh, with the edge named).
+/// The mesh is unchanged on failure; borrowed views of it are invalid after a success. Not
+/// thread-safe for the same mesh.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn umesh_optimize(
     mesh: *mut umesh_mesh,

@@ -18,7 +18,8 @@ pub struct OptimizeOptions {
     pub swap: Option<SwapCriterion>,
     /// The smoothing (`None`: none).
     pub smoothing: Option<Smoothing>,
-    /// Smoothing rounds.
+    /// Smoothing rounds, at least 1 with a smoothing (a smoothing of none would be set and
+    /// ignored).
     pub smoothing_iterations: usize,
     /// Edges sharper than this (degrees) are kept and their vertices fixed (0: no features).
     pub feature_angle_deg: f64,
@@ -45,12 +46,18 @@ impl Default for OptimizeOptions {
 /// edges that must not be swapped (a triangulation's constrained segments, say). On failure the
 /// mesh is unchanged.
 ///
-/// Errors: as [`swap_edges`] and [`smooth()`].
+/// Errors: as [`swap_edges`] and [`smooth()`], and `InvalidArgument` for a smoothing with no
+/// rounds.
 pub fn optimize(
     mesh: &mut TriMesh,
     o: &OptimizeOptions,
     protected: &dyn Fn(u32, u32) -> bool,
 ) -> Result<u64> {
+    if o.smoothing.is_some() && o.smoothing_iterations == 0 {
+        return Err(crate::error::Error::invalid_argument(
+            "smoothing is set and smoothing_iterations is 0: no round would run",
+        ));
+    }
     let mut work = mesh.clone();
     let mut swaps = 0;
     if let Some(c) = o.swap {
@@ -141,6 +148,25 @@ mod tests {
             ..Default::default()
         };
         assert!(optimize(&mut work, &o, &|_, _| false).is_ok());
+    }
+
+    #[test]
+    fn a_smoothing_without_rounds_is_refused() {
+        let m = jittered_grid();
+        let mut work = m.clone();
+        let o = OptimizeOptions {
+            smoothing: Some(Smoothing::Taubin),
+            ..Default::default()
+        };
+        let e = optimize(&mut work, &o, &|_, _| false).unwrap_err();
+        assert!(e.message().contains("smoothing_iterations is 0"), "{e}");
+        assert_eq!(work, m);
+        let o = OptimizeOptions {
+            smoothing_iterations: 2,
+            ..o
+        };
+        assert!(optimize(&mut work, &o, &|_, _| false).is_ok());
+        assert_ne!(work.coords(), m.coords());
     }
 
     #[test]
