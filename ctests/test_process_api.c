@@ -178,6 +178,7 @@ int main(int argc, char **argv) {
   umesh_mesh_free(even);
   CHECK_ERR(umesh_remesh(fandisk, 0, 3, &even), UMESH_ERR_INVALID_ARGUMENT, "target_edge_length");
   CHECK_ERR(umesh_remesh(fandisk, 0.2, -1, &even), UMESH_ERR_INVALID_ARGUMENT, "iterations");
+  CHECK_ERR(umesh_remesh(fandisk, 0.2, 0, &even), UMESH_ERR_INVALID_ARGUMENT, "iterations is 0");
   CHECK(even == NULL);
 
   /* A non-manifold mesh where a manifold is required. */

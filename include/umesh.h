@@ -1984,7 +1984,7 @@ enum umesh_status umesh_optimize(struct umesh_mesh *mesh,
  * on failure.
  * Returns UMESH_OK, or UMESH_ERR_INVALID_ARGUMENT (mesh or out NULL, a target length that is
  * not positive and finite or so short that the surface's area in equilateral triangles of it
- * exceeds INT32_MAX, iterations < 0), UMESH_ERR_TOPOLOGY (a non-manifold or inconsistently
+ * exceeds INT32_MAX, iterations < 1), UMESH_ERR_TOPOLOGY (a non-manifold or inconsistently
  * oriented mesh, with the edge named). Thread-safe: the input is only read.
  */
 enum umesh_status umesh_remesh(const struct umesh_mesh *mesh,

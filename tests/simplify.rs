@@ -997,6 +997,7 @@ fn remeshing_evens_the_edges_and_keeps_the_surface() {
         );
     }
     assert!(umesh::optimize::remesh(&mesh("spot"), -1.0, 1, 0.0).is_err());
+    assert!(umesh::optimize::remesh(&mesh("spot"), 0.05, 0, 0.0).is_err());
     // A length far too short for the surface (a unit mistaken, say) is refused up front, not
     // split until memory runs out: spot's area holds some 1e13 equilateral triangles of 1e-6.
     let e = umesh::optimize::remesh(&mesh("spot"), 1e-6, 1, 0.0).unwrap_err();

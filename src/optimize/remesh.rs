@@ -87,7 +87,7 @@ fn split_long_edges(mesh: &TriMesh, longest: f64) -> (TriMesh, usize) {
 ///
 /// Errors: `InvalidArgument` for a target length that is not positive and finite or so short
 /// that the result would have more than [`MAX_COUNT`] triangles (the surface's area in
-/// equilateral triangles of it), or a feature angle outside [0, 180]; `Topology` for a
+/// equilateral triangles of it), no rounds, or a feature angle outside [0, 180]; `Topology` for a
 /// non-manifold or inconsistently oriented mesh (named).
 pub fn remesh(
     mesh: &TriMesh,
@@ -119,6 +119,11 @@ pub fn remesh_with_progress(
         )));
     }
     crate::mesh::edges::check_feature_angle(feature_angle_deg)?;
+    if iterations == 0 {
+        return Err(Error::invalid_argument(
+            "iterations is 0: no round would run, and the target length would go unused",
+        ));
+    }
     mesh.twins()?;
     // The result's size, the area in equilateral triangles of the target length: a length in
     // the wrong unit would otherwise split until memory runs out.
