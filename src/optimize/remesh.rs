@@ -87,8 +87,8 @@ fn split_long_edges(mesh: &TriMesh, longest: f64) -> (TriMesh, usize) {
 ///
 /// Errors: `InvalidArgument` for a target length that is not positive and finite or so short
 /// that the result would have more than [`MAX_COUNT`] triangles (the surface's area in
-/// equilateral triangles of it), no rounds, or a feature angle outside [0, 180]; `Topology` for a
-/// non-manifold or inconsistently oriented mesh (named).
+/// equilateral triangles of it), no rounds, or a feature angle outside [0, 180]; `Topology`
+/// for a non-manifold or inconsistently oriented mesh (named).
 pub fn remesh(
     mesh: &TriMesh,
     target_edge_length: f64,

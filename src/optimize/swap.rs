@@ -39,7 +39,8 @@ pub enum SwapCriterion {
 /// swaps.
 ///
 /// Errors: `InvalidArgument` for the Delaunay criterion on a 3D mesh, a feature angle outside
-/// [0, 180] or a normal deviation outside (0, 180]; `Topology` for a non-manifold or inconsistently oriented mesh (named).
+/// [0, 180] or a normal deviation outside (0, 180]; `Topology` for a non-manifold or
+/// inconsistently oriented mesh (named).
 pub fn swap_edges(
     mesh: &mut TriMesh,
     criterion: SwapCriterion,

@@ -106,11 +106,11 @@ impl State<'_> {
     /// Where the checks refuse plan `p`, the other positions of the same collapse that the
     /// pricing would take, cheapest first: with both ends free under edge collapse, the edge's
     /// ends and midpoint (priced as the plan was, by quadric or by distance); under half-edge
-    /// collapse, the other end, where the constraints let it stay. Without them a collapse whose
-    /// best position folds a triangle is lost for good, and a small closed part, whose
-    /// quadric's least point lies inside it, stalls the run short of its target (the cow to 1 %
-    /// stopped at 150 triangles for 59 under half-edge collapse, at 154 by distance). Their
-    /// quadric errors are left at 0: most fail the checks too, and
+    /// collapse, the other end, where the constraints let it stay. Without them a collapse
+    /// whose best position folds a triangle is lost for good, and a small closed part, whose
+    /// quadric's least point lies inside it, stalls the run short of its target (the cow to
+    /// 1 % stopped at 150 triangles for 59 under half-edge collapse, at 154 by distance).
+    /// Their quadric errors are left at 0: most fail the checks too, and
     /// [`with_error`](Self::with_error) sets the one taken. Remeshing's collapses have no
     /// other position.
     pub(super) fn other_positions(&self, p: &Plan) -> smallvec::SmallVec<[Plan; 3]> {
