@@ -221,46 +221,28 @@ pub(super) fn line_planes(
     unit_area: f64,
 ) -> impl Iterator<Item = LinePlanes> {
     let boundary = group.len() == 1;
-    group.iter().filter_map(move |&h| {
-        edge_planes(
-            a,
-            b,
-            normals[(h / 3) as usize],
-            boundary,
-            area_weighted,
-            unit_area,
-        )
-    })
-}
-
-/// [`line_planes`] against one triangle of normal `n` (`boundary`: the edge's only one); None
-/// where it is degenerate across the edge.
-fn edge_planes(
-    a: [f64; 3],
-    b: [f64; 3],
-    n: [f64; 3],
-    boundary: bool,
-    area_weighted: bool,
-    unit_area: f64,
-) -> Option<LinePlanes> {
     let e = sub(b, a);
-    let across = cross(e, n);
-    let l = norm(across);
-    if l <= 0.0 {
-        return None;
-    }
-    let unit = div(across, l);
     let w = BOUNDARY_WEIGHT
         * if area_weighted {
             EQUILATERAL * dot(e, e) / unit_area
         } else {
             1.0
         };
-    Some(LinePlanes {
-        across: Quadric::plane(unit, a, w),
-        // The normal is not zero: the plane across exists.
-        lift: boundary.then(|| Quadric::plane(div(n, norm(n)), a, LIFT_WEIGHT * w)),
-        error: Quadric::plane(unit, a, 1.0),
+    group.iter().filter_map(move |&h| {
+        let n = normals[(h / 3) as usize];
+        let across = cross(e, n);
+        let l = norm(across);
+        // Degenerate across the edge: no plane there.
+        if l <= 0.0 {
+            return None;
+        }
+        let unit = div(across, l);
+        Some(LinePlanes {
+            across: Quadric::plane(unit, a, w),
+            // The normal is not zero: the plane across exists.
+            lift: boundary.then(|| Quadric::plane(div(n, norm(n)), a, LIFT_WEIGHT * w)),
+            error: Quadric::plane(unit, a, 1.0),
+        })
     })
 }
 
