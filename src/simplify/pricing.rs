@@ -117,27 +117,23 @@ impl State<'_> {
         let mut out: smallvec::SmallVec<[Plan; 3]> = smallvec::SmallVec::new();
         let (a, b) = (p.keep, p.remove);
         let (va, vb) = (&self.v[a as usize], &self.v[b as usize]);
-        let mid = midpoint(va.pos, vb.pos);
         let mut placements: smallvec::SmallVec<[(u32, u32, [f64; 3]); 3]> =
             smallvec::SmallVec::new();
-        if self.plainly_priced(va, vb) {
-            placements.extend([va.pos, vb.pos, mid].map(|pos| (a, b, pos)));
-        } else if self.lengths.is_none() {
-            match (self.o.operator, self.fixed_ends(a, b)) {
-                (Operator::HalfEdgeCollapse, Some(_)) => {
-                    let [onto_a, onto_b] = self.half_edge_directions(a, b);
-                    if onto_a {
-                        placements.push((a, b, va.pos));
-                    }
-                    if onto_b {
-                        placements.push((b, a, vb.pos));
-                    }
+        match (self.o.operator, self.lengths, self.fixed_ends(a, b)) {
+            (Operator::HalfEdgeCollapse, None, Some(_)) => {
+                let [onto_a, onto_b] = self.half_edge_directions(a, b);
+                if onto_a {
+                    placements.push((a, b, va.pos));
                 }
-                (Operator::EdgeCollapse, Some((false, false))) => {
-                    placements.extend([va.pos, vb.pos, mid].map(|pos| (a, b, pos)));
+                if onto_b {
+                    placements.push((b, a, vb.pos));
                 }
-                _ => {}
             }
+            (Operator::EdgeCollapse, None, Some((false, false))) => {
+                let mid = midpoint(va.pos, vb.pos);
+                placements.extend([va.pos, vb.pos, mid].map(|pos| (a, b, pos)));
+            }
+            _ => {}
         }
         let q = va.q.add(&vb.q);
         let d = sub(va.pos, vb.pos);
