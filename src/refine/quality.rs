@@ -1010,8 +1010,10 @@ pub fn refine_pslg_with(
     // runs out: the least count of triangles they ask for, checked first.
     if q.max_steiner.is_none_or(|n| n > MAX_COUNT) {
         let least: f64 = (0..r.b.t.tris.len() as u32)
-            .filter(|&t| r.label[t as usize] >= 0 && r.area_bound(t) > 0.0)
-            .map(|t| r.area(t) / r.area_bound(t))
+            .filter(|&t| r.label[t as usize] >= 0)
+            .map(|t| (r.area(t), r.area_bound(t)))
+            .filter(|&(_, bound)| bound > 0.0)
+            .map(|(area, bound)| area / bound)
             .sum();
         if least > MAX_COUNT as f64 {
             return Err(Error::invalid_argument(format!(
