@@ -22,6 +22,18 @@ fn ok(args: &[&str]) -> String {
     String::from_utf8(out.stdout).unwrap()
 }
 
+/// Runs a subcommand that must be refused as an invalid argument (exit code 1, the value of
+/// UMESH_ERR_INVALID_ARGUMENT) with a message holding each of `says`; its standard output.
+fn refused(args: &[&str], says: &[&str]) -> Vec<u8> {
+    let out = umesh(args);
+    assert_eq!(out.status.code(), Some(1), "{args:?}");
+    let err = String::from_utf8(out.stderr).unwrap();
+    for s in says {
+        assert!(err.contains(s), "{args:?}: {err}");
+    }
+    out.stdout
+}
+
 fn data(rel: &str) -> String {
     Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("../shared/data")
@@ -255,18 +267,18 @@ fn simplify_takes_its_options_and_names_a_bad_one() {
     );
     // A bound of no turn at all is refused, naming the option, before anything is written; so
     // is letting holes close while the boundary is held.
-    let refused = dir.join("refused.obj");
+    let out_refused = dir.join("refused.obj");
     let refuse = |extra: &[&str], says: &str| {
-        let run = umesh(&simplify_args(
-            &input,
-            refused.to_str().unwrap(),
-            ["--ratio", "0.5"],
-            extra,
-        ));
-        assert_eq!(run.status.code(), Some(1)); // UMESH_ERR_INVALID_ARGUMENT
-        let err = String::from_utf8(run.stderr).unwrap();
-        assert!(err.contains(says), "{err}");
-        assert!(!refused.exists());
+        refused(
+            &simplify_args(
+                &input,
+                out_refused.to_str().unwrap(),
+                ["--ratio", "0.5"],
+                extra,
+            ),
+            &[says],
+        );
+        assert!(!out_refused.exists());
     };
     refuse(
         &["--max-normal-deviation", "0"],
@@ -287,7 +299,7 @@ fn simplify_takes_its_options_and_names_a_bad_one() {
     ] {
         let said = ok(&simplify_args(
             tet.to_str().unwrap(),
-            refused.to_str().unwrap(),
+            out_refused.to_str().unwrap(),
             ["--triangles", "1"],
             &["--operator", operator],
         ));
@@ -296,7 +308,7 @@ fn simplify_takes_its_options_and_names_a_bad_one() {
         assert!(said.contains("quadric error"), "{said}");
         assert!(said.contains("short of the target 1"), "{said}");
     }
-    std::fs::remove_file(&refused).unwrap();
+    std::fs::remove_file(&out_refused).unwrap();
     refuse(&["--feature-angle", "200"], "feature_angle_deg is 200");
     refuse(&["--feature-angle", "NaN"], "feature_angle_deg is NaN");
     refuse(&["--close-holes", "--keep-boundary"], "close_holes");
@@ -321,10 +333,7 @@ fn flags_that_would_go_unused_are_refused() {
             "no_boundary_steiner",
         ),
     ] {
-        let run = umesh(&args);
-        assert_eq!(run.status.code(), Some(1), "{args:?}"); // UMESH_ERR_INVALID_ARGUMENT
-        let err = String::from_utf8(run.stderr).unwrap();
-        assert!(err.contains(says), "{args:?}: {err}");
+        refused(&args, &[says]);
     }
     // With a bound to refine to, the same flags work.
     let said = ok(&[
@@ -365,18 +374,15 @@ fn optimize_counts_rounds_only_with_a_smoothing() {
     assert_eq!(m1.num_vertices(), m0.num_vertices());
     assert_ne!(m1.coords(), m0.coords());
     let unused = dir.join("unused.obj");
-    let run = umesh(&[
-        "optimize",
-        &input,
-        unused.to_str().unwrap(),
-        "--iterations",
-        "3",
-    ]);
-    assert_eq!(run.status.code(), Some(1)); // UMESH_ERR_INVALID_ARGUMENT
-    let err = String::from_utf8(run.stderr).unwrap();
-    assert!(
-        err.contains("--iterations") && err.contains("--smooth"),
-        "{err}"
+    refused(
+        &[
+            "optimize",
+            &input,
+            unused.to_str().unwrap(),
+            "--iterations",
+            "3",
+        ],
+        &["--iterations", "--smooth"],
     );
     assert!(!unused.exists());
     std::fs::remove_dir_all(&dir).unwrap();
@@ -405,11 +411,8 @@ fn outputs_are_checked_before_the_work() {
             vec!["reorder", &input, out],
             vec!["mesh", &poly, "-o", out, "--min-angle", "30"],
         ] {
-            let run = umesh(&args);
-            assert_eq!(run.status.code(), Some(1), "{args:?}"); // UMESH_ERR_INVALID_ARGUMENT
-            let err = String::from_utf8(run.stderr).unwrap();
-            assert!(err.contains(says), "{args:?}: {err}");
-            assert!(run.stdout.is_empty(), "{args:?} did its work first");
+            let said = refused(&args, &[says]);
+            assert!(said.is_empty(), "{args:?} did its work first");
             assert!(!Path::new(out).exists());
         }
     }
